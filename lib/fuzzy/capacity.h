@@ -1,0 +1,53 @@
+#pragma once
+// Compile-time capacities of a loaded fuzzy system. Every array in System and Workspace is sized
+// by these; a rule file that needs more is refused at load time with a diagnostic naming the
+// limit (never truncated). Override with -DSTIFFIS_FUZZY_<NAME>=N for a bigger or smaller build.
+
+#include <cstddef>
+
+namespace stiffis::fuzzy {
+
+#ifdef STIFFIS_FUZZY_SCALAR
+using Scalar = STIFFIS_FUZZY_SCALAR;  ///< arithmetic type of the engine (float for an MCU build)
+#else
+using Scalar = double;  ///< arithmetic type of the engine; double by default
+#endif
+
+#ifndef STIFFIS_FUZZY_MAX_INPUTS
+#define STIFFIS_FUZZY_MAX_INPUTS 6
+#endif
+#ifndef STIFFIS_FUZZY_MAX_OUTPUTS
+#define STIFFIS_FUZZY_MAX_OUTPUTS 2
+#endif
+#ifndef STIFFIS_FUZZY_MAX_TERMS
+#define STIFFIS_FUZZY_MAX_TERMS 9
+#endif
+#ifndef STIFFIS_FUZZY_MAX_RULES
+#define STIFFIS_FUZZY_MAX_RULES 128
+#endif
+#ifndef STIFFIS_FUZZY_MAX_ANTECEDENTS
+#define STIFFIS_FUZZY_MAX_ANTECEDENTS 6
+#endif
+#ifndef STIFFIS_FUZZY_MAX_RULE_BLOCKS
+#define STIFFIS_FUZZY_MAX_RULE_BLOCKS 2
+#endif
+#ifndef STIFFIS_FUZZY_MAX_POINTS
+#define STIFFIS_FUZZY_MAX_POINTS 64
+#endif
+#ifndef STIFFIS_FUZZY_MAX_SAMPLES
+#define STIFFIS_FUZZY_MAX_SAMPLES 10001
+#endif
+
+inline constexpr std::size_t kMaxInputs = STIFFIS_FUZZY_MAX_INPUTS;      ///< input variables
+inline constexpr std::size_t kMaxOutputs = STIFFIS_FUZZY_MAX_OUTPUTS;    ///< output variables
+inline constexpr std::size_t kMaxTermsPerVariable = STIFFIS_FUZZY_MAX_TERMS;  ///< terms per variable
+inline constexpr std::size_t kMaxRules = STIFFIS_FUZZY_MAX_RULES;        ///< rules in all blocks
+inline constexpr std::size_t kMaxAntecedentsPerRule = STIFFIS_FUZZY_MAX_ANTECEDENTS;  ///< `x IS t` per rule
+/// RPN tokens per rule: every antecedent, every connective between them, and a NOT on each.
+inline constexpr std::size_t kMaxRuleTokens = 3 * kMaxAntecedentsPerRule;
+inline constexpr std::size_t kMaxRuleBlocks = STIFFIS_FUZZY_MAX_RULE_BLOCKS;  ///< FCL RULEBLOCKs
+inline constexpr std::size_t kMaxPoints = STIFFIS_FUZZY_MAX_POINTS;  ///< point-list vertices, whole system
+inline constexpr std::size_t kMaxOutputSamples = STIFFIS_FUZZY_MAX_SAMPLES;  ///< centroid sample points
+inline constexpr std::size_t kMaxNameLength = 23;  ///< characters in a variable, term or block name
+
+}  // namespace stiffis::fuzzy

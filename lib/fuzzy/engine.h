@@ -1,0 +1,61 @@
+#pragma once
+// Evaluation of a loaded System: the per-cycle entry point of the fuzzy engine.
+//
+//   fuzzy::Workspace ws;                 // once, per thread / per engine instance
+//   fuzzy::reset(system, ws);
+//   ...every cycle:
+//   auto status = fuzzy::evaluate(system, ws, inputs, outputs);
+//
+// Cost: bounded by the capacities (no loop depends on input values), no heap, no exceptions, no
+// OS calls. Re-entrant: the System is read-only; each thread uses its own Workspace.
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "fuzzy/system.h"
+
+namespace stiffis::fuzzy {
+
+/// Bits of Workspace::input_flags[i], set per evaluation.
+enum InputFlag : std::uint8_t {
+  kInputClamped = 1u << 0,    ///< outside its range; clamped to the nearer end (as evalfis)
+  kInputNotFinite = 1u << 1,  ///< NaN or infinite; the evaluation was refused
+};
+
+/// Bits of Workspace::output_flags[o], set per evaluation.
+enum OutputFlag : std::uint8_t {
+  kOutputNoRuleFired = 1u << 0,  ///< aggregated set empty: the DefaultPolicy value was returned
+  kOutputInputClamped = 1u << 1, ///< computed from at least one clamped input
+};
+
+/// Result of one evaluate() call.
+enum class EvalStatus : std::uint8_t {
+  kOk,              ///< outputs written (flags may still say clamped / no rule fired)
+  kInputNotFinite,  ///< an input was NaN/inf: outputs untouched, that input flagged
+  kArityMismatch,   ///< inputs.size() != input_count or outputs.size() < output_count
+};
+
+/// Per-instance working memory (the "Data" of the Model/Data split). Public fields are the
+/// introspection view of the last evaluation; scratch fields are the engine's own.
+struct Workspace {
+  std::array<Scalar, kMaxRules> rule_strength{};            ///< per rule: antecedent x weight
+  std::array<std::uint8_t, kMaxInputs> input_flags{};      ///< InputFlag bits per input
+  std::array<std::uint8_t, kMaxOutputs> output_flags{};    ///< OutputFlag bits per output
+  std::array<Scalar, kMaxOutputs> last_output{};           ///< previous crisp outputs (for NC)
+
+  // Scratch: memberships of every input term, activation of every output term.
+  std::array<std::array<Scalar, kMaxTermsPerVariable>, kMaxInputs> input_membership{};
+  std::array<std::array<Scalar, kMaxTermsPerVariable>, kMaxOutputs> term_activation{};
+};
+
+/// Prepare `ws` for `system`: clears flags; last_output = each output's default (midpoint when
+/// none). Call once after loading (and after a hot reload).
+void reset(const System& system, Workspace& ws);
+
+/// Evaluate all outputs for `inputs` (in the System's input order, one per input). Writes
+/// outputs[0 .. output_count). See EvalStatus for failure semantics.
+[[nodiscard]] EvalStatus evaluate(const System& system, Workspace& ws,
+                                  std::span<const Scalar> inputs, std::span<Scalar> outputs);
+
+}  // namespace stiffis::fuzzy
