@@ -1,0 +1,20 @@
+# The core (lib/) must build for a microcontroller later: check what its archives really call.
+set(core_archives "")
+foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness
+            stiffis_calibration stiffis_canproto stiffis_cycle)
+  if(TARGET ${lib})
+    list(APPEND core_archives $<TARGET_FILE:${lib}>)
+  endif()
+endforeach()
+add_test(NAME core_portability
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-core-symbols ${core_archives})
+set_tests_properties(core_portability PROPERTIES LABELS unit)
+
+# The check itself must be able to fail: an archive that calls fopen and throws is refused.
+add_library(portability_negative_sample STATIC negative_sample.cpp)
+add_test(NAME core_portability_rejects_os_calls
+         COMMAND bash -c [=[out=$("$0" "$1" 2>&1); rc=$?; echo "$out";
+                           [ $rc -eq 1 ] && grep -q fopen <<<"$out" && grep -q __cxa_throw <<<"$out"]=]
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check-core-symbols
+                 $<TARGET_FILE:portability_negative_sample>)
+set_tests_properties(core_portability_rejects_os_calls PROPERTIES LABELS unit)
