@@ -21,10 +21,12 @@
 //    If d > 1, one sequence_gaps event and d - 1 samples_missed are counted.
 //  * d in 128..255: an older frame: kOutOfOrder (ignored; the sample in progress is kept).
 //  * A sample in progress whose first frame is older than max_sample_span_ns when the next
-//    JOINTS frame arrives is dropped as incomplete before that frame is considered.
+//    JOINTS frame arrives is dropped as incomplete before that frame is considered; later
+//    frames with its counter are late: kOutOfOrder.
 //  * No sequence judgement is possible after a silence: the first JOINTS frame ever, after
 //    reset(), or after more than resync_after_ns without a JOINTS frame starts fresh (counted
-//    in resyncs, not as a gap). Keep resync_after_ns below 128 sample periods.
+//    in resyncs, not as a gap; a sample in progress then counts as incomplete). Keep
+//    resync_after_ns below 128 sample periods. A clock stepping backwards counts as no time.
 //  Examples: one whole sample lost -> 1 gap (1 missed); one frame of a sample lost -> 1
 //  incomplete; one frame sent twice -> 1 duplicate; a frame of sample n delayed after the first
 //  frame of n+1 -> 1 incomplete (n) + 1 out of order (the late frame); the frames of one sample
@@ -154,6 +156,7 @@ class SampleAssembler {
   std::uint8_t pending_parts_ = 0;     // bit p: JOINTS pair p received for L
   bool tracking_ = false;              // L is meaningful
   bool pending_complete_ = false;      // sample L was produced
+  bool pending_dropped_ = false;       // sample L was dropped for exceeding its span
   bool load_is_default_ = true;
   bool process_is_default_ = true;
 };
