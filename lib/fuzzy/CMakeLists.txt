@@ -3,4 +3,8 @@ stiffis_add_core_library(stiffis_fuzzy
   name.cpp
   diagnostic.cpp
   system.cpp
+  validate.cpp
+  membership.cpp
+  aggregate.cpp
+  engine.cpp
 )

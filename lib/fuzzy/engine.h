@@ -25,8 +25,8 @@ enum InputFlag : std::uint8_t {
 
 /// Bits of Workspace::output_flags[o], set per evaluation.
 enum OutputFlag : std::uint8_t {
-  kOutputNoRuleFired = 1u << 0,  ///< aggregated set empty: the DefaultPolicy value was returned
-  kOutputInputClamped = 1u << 1, ///< computed from at least one clamped input
+  kOutputNoRuleFired = 1u << 0,   ///< aggregated set empty: the DefaultPolicy value was returned
+  kOutputInputClamped = 1u << 1,  ///< computed from at least one clamped input
 };
 
 /// Result of one evaluate() call.
@@ -39,18 +39,30 @@ enum class EvalStatus : std::uint8_t {
 /// Per-instance working memory (the "Data" of the Model/Data split). Public fields are the
 /// introspection view of the last evaluation; scratch fields are the engine's own.
 struct Workspace {
-  std::array<Scalar, kMaxRules> rule_strength{};            ///< per rule: antecedent x weight
-  std::array<std::uint8_t, kMaxInputs> input_flags{};      ///< InputFlag bits per input
-  std::array<std::uint8_t, kMaxOutputs> output_flags{};    ///< OutputFlag bits per output
-  std::array<Scalar, kMaxOutputs> last_output{};           ///< previous crisp outputs (for NC)
+  std::array<Scalar, kMaxRules> rule_strength{};         ///< per rule: antecedent x weight
+  std::array<std::uint8_t, kMaxInputs> input_flags{};    ///< InputFlag bits per input
+  std::array<std::uint8_t, kMaxOutputs> output_flags{};  ///< OutputFlag bits per output
+  std::array<Scalar, kMaxOutputs> last_output{};         ///< previous crisp outputs (for NC)
 
   // Scratch: memberships of every input term, activation of every output term.
   std::array<std::array<Scalar, kMaxTermsPerVariable>, kMaxInputs> input_membership{};
   std::array<std::array<Scalar, kMaxTermsPerVariable>, kMaxOutputs> term_activation{};
+
+  // Prepared by reset(), read by evaluate(); stale if the System changes without a reset().
+  const System* prepared = nullptr;  ///< the System the fields below were computed for
+  /// Term samples m_t(x_i) of outputs whose grid fits: term_count rows of stride
+  /// round_up(N, kSampleBlock) each, zero beyond N.
+  std::array<Scalar, kSampleCacheScalars> term_samples{};
+  std::array<std::uint16_t, kMaxOutputs> samples_offset{};  ///< first Scalar of output o's rows
+  std::array<std::uint32_t, kMaxOutputs> samples_count{};   ///< N cached for output o (0: none)
+  std::array<SampleWeighting, kMaxOutputs> samples_weighting{};  ///< grid cached for output o
+  std::array<std::uint32_t, kMaxOutputs> output_inputs{};        ///< bit i: input i feeds output o
 };
 
-/// Prepare `ws` for `system`: clears flags; last_output = each output's default (midpoint when
-/// none). Call once after loading (and after a hot reload).
+/// Prepare `ws` for `system` (a validated one): clears flags; last_output = each output's default
+/// (the range midpoint when none, and for DefaultPolicy::kKeepLast); samples the output terms
+/// into the cache where they fit. Call once after loading, after a hot reload and after any
+/// change to the System. Cost: O(terms x samples) membership evaluations; no heap.
 void reset(const System& system, Workspace& ws);
 
 /// Evaluate all outputs for `inputs` (in the System's input order, one per input). Writes

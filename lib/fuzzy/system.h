@@ -61,27 +61,31 @@ struct Range {
 };
 
 struct InputVariable {
-  Name name;                                          ///< e.g. "stiffness"
-  Range range;                                        ///< universe; inputs outside are clamped
-  std::array<Term, kMaxTermsPerVariable> terms{};     ///< terms[0 .. term_count)
-  std::uint8_t term_count = 0;                        ///< terms in use
-  SourceLocation where{};                             ///< declaration
+  Name name;                                       ///< e.g. "stiffness"
+  Range range;                                     ///< universe; inputs outside are clamped
+  std::array<Term, kMaxTermsPerVariable> terms{};  ///< terms[0 .. term_count)
+  std::uint8_t term_count = 0;                     ///< terms in use
+  SourceLocation where{};                          ///< declaration
 };
 
 enum class Defuzzifier : std::uint8_t {
-  kCentroid,          ///< centroid over `sample_count` evenly spaced points incl. both ends
-  kCentroidExact,     ///< centroid by analytic integration of the aggregated set
-  kBisector,          ///< abscissa that halves the area (sampled)
-  kMeanOfMaximum,     ///< mean of the sampled points of greatest membership
-  kSmallestOfMaximum, ///< smallest such point
-  kLargestOfMaximum,  ///< largest such point
-  kWeightedAverage,   ///< sum(w_r z_r) / sum(w_r) over singleton consequents (FCL COGS)
+  kCentroid,           ///< centroid over `sample_count` evenly spaced points incl. both ends
+  kCentroidExact,      ///< centroid by analytic integration of the aggregated set
+  kBisector,           ///< abscissa that halves the area (sampled)
+  kMeanOfMaximum,      ///< mean of the sampled points of greatest membership
+  kSmallestOfMaximum,  ///< smallest such point
+  kLargestOfMaximum,   ///< largest such point
+  kWeightedAverage,    ///< sum(w_r z_r) / sum(w_r) over singleton consequents (FCL COGS)
 };
 
 /// How sampled centroid/bisector weigh the samples.
 enum class SampleWeighting : std::uint8_t {
   kPoint,      ///< sum(x_i mu_i) / sum(mu_i): MATLAB evalfis / fis.c (default)
   kTrapezoid,  ///< trapezoid-rule integrals, as Octave's fuzzy-logic-toolkit 0.4
+  /// fuzzylite 6.0's integral defuzzifiers: `sample_count` cells of width (max - min) / N, each
+  /// sampled at its midpoint (fuzzylite's resolution; it defaults to 100); its bisector sweep
+  /// and first-plateau mean of maximum. With fuzzylite's macheps set to 0 the results agree.
+  kMidpoint,
 };
 
 /// What an output reads when no rule fires.
@@ -92,30 +96,35 @@ enum class DefaultPolicy : std::uint8_t {
 };
 
 struct OutputVariable {
-  Name name;                                               ///< e.g. "stability"
-  Range range;                                             ///< universe
-  std::array<Term, kMaxTermsPerVariable> terms{};          ///< terms[0 .. term_count)
-  std::uint8_t term_count = 0;                             ///< terms in use
-  Defuzzifier defuzzifier = Defuzzifier::kCentroid;        ///< method
-  SampleWeighting weighting = SampleWeighting::kPoint;     ///< for sampled methods
-  std::uint32_t sample_count = 101;                        ///< sampled methods: N >= 2
+  Name name;                                            ///< e.g. "stability"
+  Range range;                                          ///< universe
+  std::array<Term, kMaxTermsPerVariable> terms{};       ///< terms[0 .. term_count)
+  std::uint8_t term_count = 0;                          ///< terms in use
+  Defuzzifier defuzzifier = Defuzzifier::kCentroid;     ///< method
+  SampleWeighting weighting = SampleWeighting::kPoint;  ///< for sampled methods
+  std::uint32_t sample_count =
+      101;  ///< sampled methods: points (kMidpoint: cells), 2..kMaxOutputSamples
   DefaultPolicy default_policy = DefaultPolicy::kRangeMidpoint;  ///< when no rule fires
-  Scalar default_value = 0;                                ///< for DefaultPolicy::kValue
-  SourceLocation where{};                                  ///< declaration
+  Scalar default_value = 0;                                      ///< for DefaultPolicy::kValue
+  SourceLocation where{};                                        ///< declaration
 };
 
 enum class AndOperator : std::uint8_t { kMin, kProduct, kBoundedDifference };  ///< max(0, a+b-1)
-enum class OrOperator : std::uint8_t { kMax, kProbabilisticOr, kBoundedSum };  ///< a+b-ab; min(1,a+b)
-enum class Implication : std::uint8_t { kMin, kProduct };                     ///< clip or scale
+enum class OrOperator : std::uint8_t {
+  kMax,
+  kProbabilisticOr,
+  kBoundedSum
+};                                                         ///< a+b-ab; min(1,a+b)
+enum class Implication : std::uint8_t { kMin, kProduct };  ///< clip or scale
 enum class Aggregation : std::uint8_t { kMax, kBoundedSum, kNormalizedSum, kProbabilisticOr };
 
 struct RuleBlock {
-  Name name;                                         ///< FCL RULEBLOCK name (may be empty)
-  AndOperator and_operator = AndOperator::kMin;      ///< AND
-  OrOperator or_operator = OrOperator::kMax;         ///< OR
-  Implication implication = Implication::kMin;       ///< ACT
-  Aggregation aggregation = Aggregation::kMax;       ///< ACCU
-  SourceLocation where{};                            ///< declaration
+  Name name;                                     ///< FCL RULEBLOCK name (may be empty)
+  AndOperator and_operator = AndOperator::kMin;  ///< AND
+  OrOperator or_operator = OrOperator::kMax;     ///< OR
+  Implication implication = Implication::kMin;   ///< ACT
+  Aggregation aggregation = Aggregation::kMax;   ///< ACCU
+  SourceLocation where{};                        ///< declaration
 };
 
 /// Hedge on a term reference: membership raised to a power (Octave's .fis fractional codes).
@@ -150,14 +159,14 @@ struct Consequent {
 };
 
 struct Rule {
-  std::array<RuleToken, kMaxRuleTokens> tokens{};      ///< antecedent in RPN, tokens[0 .. token_count)
-  std::uint8_t token_count = 0;                        ///< tokens in use (>= 1)
-  std::array<Consequent, kMaxOutputs> consequents{};   ///< consequents[0 .. consequent_count)
-  std::uint8_t consequent_count = 0;                   ///< >= 1
-  std::uint8_t block = 0;                              ///< index into System::blocks
-  Scalar weight = 1;                                   ///< WITH w, in [0, 1]
-  std::uint16_t number = 0;                            ///< FCL `RULE n`, 0 when unnumbered
-  SourceLocation where{};                              ///< position of the rule
+  std::array<RuleToken, kMaxRuleTokens> tokens{};  ///< antecedent in RPN, tokens[0 .. token_count)
+  std::uint8_t token_count = 0;                    ///< tokens in use (>= 1)
+  std::array<Consequent, kMaxOutputs> consequents{};  ///< consequents[0 .. consequent_count)
+  std::uint8_t consequent_count = 0;                  ///< >= 1
+  std::uint8_t block = 0;                             ///< index into System::blocks
+  Scalar weight = 1;                                  ///< WITH w, in [0, 1]
+  std::uint16_t number = 0;                           ///< FCL `RULE n`, 0 when unnumbered
+  SourceLocation where{};                             ///< position of the rule
 };
 
 struct System {

@@ -1,0 +1,2 @@
+stiffis_add_test(fuzzy_membership_test membership_test.cpp LIBS stiffis_fuzzy)
+stiffis_add_test(fuzzy_engine_test engine_test.cpp LIBS stiffis_fuzzy)

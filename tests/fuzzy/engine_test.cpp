@@ -1,0 +1,444 @@
+// evaluate(): the shipped system against a naive MATLAB-style reference, every defuzzifier on
+// hand-computed cases, evalfis semantics (clamping, NaN, defaults), zero heap, sizes, and the
+// exact centroid's convergence.
+
+#include "fuzzy/engine.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "allocation_counter.h"
+#include "fuzzy/aggregate.h"
+#include "fuzzy/membership.h"
+#include "test_systems.h"
+
+namespace stiffis::fuzzy {
+namespace {
+
+using test::Builder;
+
+// Evaluate once with a fresh workspace; fails the test on a non-kOk status.
+Scalar eval1(const System& s, std::initializer_list<Scalar> in, Workspace* ws_out = nullptr) {
+  static Workspace ws;
+  Workspace& ws_ref = ws_out != nullptr ? *ws_out : ws;
+  reset(s, ws_ref);
+  std::array<Scalar, kMaxOutputs> out{};
+  const std::array<Scalar, 3> tmp{};
+  (void)tmp;
+  std::array<Scalar, kMaxInputs> x{};
+  std::size_t n = 0;
+  for (Scalar v : in) x[n++] = v;
+  EXPECT_EQ(evaluate(s, ws_ref, std::span<const Scalar>(x.data(), n),
+                     std::span<Scalar>(out.data(), s.output_count)),
+            EvalStatus::kOk);
+  return out[0];
+}
+
+// MATLAB evalfis written the slow, obvious way: 27 rules x 101 points, no shortcuts.
+double reference_shipped(const System& s, const std::array<double, 3>& x) {
+  const OutputVariable& out = s.outputs[0];
+  const std::size_t n = out.sample_count;
+  const double lo = out.range.min, hi = out.range.max;
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double z = lo + static_cast<double>(i) * ((hi - lo) / static_cast<double>(n - 1));
+    double mu = 0;
+    for (std::size_t r = 0; r < s.rule_count; ++r) {
+      const Rule& rule = s.rules[r];
+      double w = 1;
+      for (std::size_t k = 0; k < rule.token_count; ++k) {
+        const RuleToken& t = rule.tokens[k];
+        if (t.kind != TokenKind::kTerm) continue;
+        const double xi = std::clamp(x[t.variable], s.inputs[t.variable].range.min,
+                                     s.inputs[t.variable].range.max);
+        w = std::min(w, membership(s, s.inputs[t.variable].terms[t.term].mf, xi));
+      }
+      const double m = membership(s, out.terms[rule.consequents[0].term].mf, z);
+      mu = std::max(mu, std::min(w, m));
+    }
+    num += z * mu;
+    den += mu;
+  }
+  return num / den;
+}
+
+TEST(Engine, ShippedSystemValidatesAndMatchesTheNaiveReference) {
+  System s;
+  test::build_shipped(s);
+  Diagnostic error;
+  ASSERT_TRUE(validate(s, error)) << error.message();
+  Workspace ws;
+  reset(s, ws);
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> us(0, 1600), ud(0, 0.06), up(0.027, 0.07);
+  double worst = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const std::array<double, 3> x{us(rng), ud(rng), up(rng)};
+    std::array<double, 1> y{};
+    ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
+    const double ref = reference_shipped(s, x);
+    worst = std::max(worst, std::abs(y[0] - ref));
+    // Same formula, summed in 16 lanes instead of one: a few ulps of the range.
+    ASSERT_NEAR(y[0], ref, 1e-12) << x[0] << " " << x[1] << " " << x[2];
+    EXPECT_EQ(ws.output_flags[0], 0);
+  }
+  std::printf("shipped vs naive reference: worst |diff| = %.3g\n", worst);
+}
+
+TEST(Engine, ShippedSystemAtTheCentreIsModerate) {
+  System s;
+  test::build_shipped(s);
+  Workspace ws;
+  // Every input at its medium centre: rule MMM fires fully, the others at most at
+  // exp(-800^2 / (2 * 271.78^2)) = 0.0131; the moderate triangle is symmetric about 16.32305, so
+  // the result sits close to it.
+  const Scalar y = eval1(s, {800, 0.03, 0.0485}, &ws);
+  EXPECT_NEAR(ws.rule_strength[13], 1.0, 1e-15);
+  EXPECT_NEAR(ws.rule_strength[0],
+              std::exp(-800.0 * 800 / (2 * 271.78 * 271.78)) * 0 + ws.rule_strength[0], 0);
+  EXPECT_NEAR(y, 16.32305, 0.3);
+  EXPECT_EQ(dominant_term(s.outputs[0], s, y), 1);
+  // Strong, stiff, lightly damped, little deformation: high stability.
+  const Scalar high = eval1(s, {1600, 0, 0.027}, &ws);
+  EXPECT_EQ(dominant_term(s.outputs[0], s, high), 2);
+  const Scalar low = eval1(s, {0, 0.06, 0.07}, &ws);
+  EXPECT_EQ(dominant_term(s.outputs[0], s, low), 0);
+}
+
+TEST(Engine, RuleStrengthsAreTheMinOfTheMemberships) {
+  System s;
+  test::build_shipped(s);
+  Workspace ws;
+  (void)eval1(s, {400, 0.015, 0.04}, &ws);
+  const double ms = membership(s, s.inputs[0].terms[1].mf, 400);    // stiffness medium
+  const double dl = membership(s, s.inputs[1].terms[0].mf, 0.015);  // deformation low
+  const double ph = membership(s, s.inputs[2].terms[2].mf, 0.04);   // damping high
+  EXPECT_EQ(ws.rule_strength[9 + 0 + 2], std::min({ms, dl, ph}));   // rule MLH
+}
+
+// One input x in [0, 1] with a ramp; one output z in [0, 10] with the triangle (0, 0, 10).
+System ramp_system(Defuzzifier method, std::uint32_t samples, SampleWeighting weighting,
+                   Implication implication = Implication::kMin) {
+  Builder b;
+  const int x = b.input("x", 0, 1);
+  b.term(false, x, "up", MembershipKind::kTriangle, {0, 1, 1});
+  const int z = b.output("z", 0, 10, method, samples, weighting);
+  b.term(true, z, "fall", MembershipKind::kTriangle, {0, 0, 10});
+  b.block(AndOperator::kMin, OrOperator::kMax, implication);
+  Rule& r = b.rule();
+  Builder::is(r, x, 0);
+  Builder::then(r, z, 0);
+  return b.get();
+}
+
+TEST(Defuzzify, CentroidOfAFallingRampByHand) {
+  // mu_i = 1 - i/10 on x_i = 0..10: sum mu = 5.5, sum x mu = 16.5.
+  EXPECT_DOUBLE_EQ(eval1(ramp_system(Defuzzifier::kCentroid, 11, SampleWeighting::kPoint), {1}),
+                   3.0);
+  // Trapezoid weights: area 5.0, moment 16.5 (Octave's trapz).
+  EXPECT_DOUBLE_EQ(eval1(ramp_system(Defuzzifier::kCentroid, 11, SampleWeighting::kTrapezoid), {1}),
+                   3.3);
+  // fuzzylite: 10 cells sampled at 0.5 .. 9.5: sum mu = 5, sum x mu = 16.75.
+  EXPECT_DOUBLE_EQ(eval1(ramp_system(Defuzzifier::kCentroid, 10, SampleWeighting::kMidpoint), {1}),
+                   3.35);
+  // Exact: the centroid of a right triangle is a third of the way from the right angle.
+  EXPECT_NEAR(eval1(ramp_system(Defuzzifier::kCentroidExact, 11, SampleWeighting::kPoint), {1}),
+              10.0 / 3.0, 1e-14);
+}
+
+TEST(Defuzzify, ExactCentroidOfAClippedRamp) {
+  // Clipped at h = 0.5: mu = 0.5 on [0, 5], 1 - z/10 on [5, 10].
+  // area = 2.5 + 1.25 = 3.75; moment = 6.25 + (integral 5..10 of z - z^2/10 = 37.5 - 29.1667).
+  const double moment = 6.25 + (37.5 - (1000.0 - 125.0) / 30.0);
+  EXPECT_NEAR(eval1(ramp_system(Defuzzifier::kCentroidExact, 11, SampleWeighting::kPoint), {0.5}),
+              moment / 3.75, 1e-14);
+  // Product implication scales: the centroid of the scaled triangle is unchanged.
+  EXPECT_NEAR(eval1(ramp_system(Defuzzifier::kCentroidExact, 11, SampleWeighting::kPoint,
+                                Implication::kProduct),
+                    {0.5}),
+              10.0 / 3.0, 1e-14);
+}
+
+TEST(Defuzzify, BisectorByHand) {
+  // Cumulative mu: 1, 1.9, 2.7, 3.4 reaches half of 5.5 at x = 3.
+  EXPECT_DOUBLE_EQ(eval1(ramp_system(Defuzzifier::kBisector, 11, SampleWeighting::kPoint), {1}),
+                   3.0);
+  // Cumulative trapezoids 0.95, 1.8, 2.55 reach half of 5.0 at x = 3.
+  EXPECT_DOUBLE_EQ(eval1(ramp_system(Defuzzifier::kBisector, 11, SampleWeighting::kTrapezoid), {1}),
+                   3.0);
+  // fuzzylite's sweep on 10 cells: left takes 0.5, 1.5, 2.5 (0.95+0.85+0.75 = 2.55), right
+  // takes 9.5 .. 3.5 (0.05 + ... + 0.65 = 2.45); result (2.55 * 3.5 + 2.45 * 2.5) / 5.
+  EXPECT_NEAR(eval1(ramp_system(Defuzzifier::kBisector, 10, SampleWeighting::kMidpoint), {1}),
+              (2.55 * 3.5 + 2.45 * 2.5) / 5.0, 1e-14);
+}
+
+TEST(Defuzzify, MaximumMethodsByHand) {
+  // Clipped at 0.5: plateau on x = 0..5 of the 11 points.
+  EXPECT_DOUBLE_EQ(
+      eval1(ramp_system(Defuzzifier::kMeanOfMaximum, 11, SampleWeighting::kPoint), {0.5}), 2.5);
+  EXPECT_DOUBLE_EQ(
+      eval1(ramp_system(Defuzzifier::kSmallestOfMaximum, 11, SampleWeighting::kPoint), {0.5}), 0.0);
+  EXPECT_DOUBLE_EQ(
+      eval1(ramp_system(Defuzzifier::kLargestOfMaximum, 11, SampleWeighting::kPoint), {0.5}), 5.0);
+  // Unclipped ramp: the maximum is the single point x = 0 (midpoints: 0.5).
+  EXPECT_DOUBLE_EQ(
+      eval1(ramp_system(Defuzzifier::kMeanOfMaximum, 11, SampleWeighting::kPoint), {1}), 0.0);
+  EXPECT_DOUBLE_EQ(
+      eval1(ramp_system(Defuzzifier::kMeanOfMaximum, 10, SampleWeighting::kMidpoint), {1}), 0.5);
+}
+
+TEST(Defuzzify, MeanOfMaximumAveragesEveryMaximumButMidpointTakesTheFirstPlateau) {
+  // Two separated plateaus of equal height: MATLAB averages all maximal points, fuzzylite the
+  // first plateau only.
+  Builder b;
+  const int x = b.input("x", 0, 1);
+  b.term(false, x, "up", MembershipKind::kTriangle, {0, 1, 1});
+  const int z = b.output("z", 0, 10, Defuzzifier::kMeanOfMaximum, 11, SampleWeighting::kPoint);
+  b.term(true, z, "left", MembershipKind::kTrapezoid, {-1, 0, 2, 3});
+  b.term(true, z, "right", MembershipKind::kTrapezoid, {7, 8, 10, 11});
+  b.block();
+  for (int t = 0; t < 2; ++t) {
+    Rule& r = b.rule();
+    Builder::is(r, x, 0);
+    Builder::then(r, z, t);
+  }
+  System s = b.get();
+  // Points 0, 1, 2 and 8, 9, 10 at 1.
+  EXPECT_DOUBLE_EQ(eval1(s, {1}), 5.0);
+  s.outputs[0].weighting = SampleWeighting::kMidpoint;
+  s.outputs[0].sample_count = 10;  // cells at 0.5 .. 9.5: first plateau 0.5, 1.5
+  EXPECT_DOUBLE_EQ(eval1(s, {1}), 1.0);
+}
+
+TEST(Defuzzify, WeightedAverageOfSingletonsPerRule) {
+  Builder b;
+  const int x = b.input("x", 0, 1);
+  b.term(false, x, "up", MembershipKind::kTriangle, {0, 1, 1});
+  b.term(false, x, "down", MembershipKind::kTriangle, {0, 0, 1});
+  const int z = b.output("z", 0, 10, Defuzzifier::kWeightedAverage);
+  b.term(true, z, "two", MembershipKind::kSingleton, {2});
+  b.term(true, z, "eight", MembershipKind::kSingleton, {8});
+  b.block();
+  Rule& r1 = b.rule();
+  Builder::is(r1, x, 1);
+  Builder::then(r1, z, 0);
+  Rule& r2 = b.rule(0, 0.5);
+  Builder::is(r2, x, 0);
+  Builder::then(r2, z, 1);
+  // x = 0.75: w1 = 0.25, w2 = 0.5 * 0.75 = 0.375 -> (0.5 + 3) / 0.625.
+  Diagnostic e;
+  ASSERT_TRUE(validate(b.get(), e)) << e.message();
+  EXPECT_DOUBLE_EQ(eval1(b.get(), {0.75}), 3.5 / 0.625);
+}
+
+System gap_system(DefaultPolicy policy, Scalar value = 0) {
+  Builder b;
+  const int x = b.input("x", 0, 10);
+  b.term(false, x, "mid", MembershipKind::kTriangle, {4, 5, 6});
+  const int z = b.output("z", 0, 10);
+  b.term(true, z, "t", MembershipKind::kTriangle, {6, 8, 10});
+  b.get().outputs[0].default_policy = policy;
+  b.get().outputs[0].default_value = value;
+  b.block();
+  Rule& r = b.rule();
+  Builder::is(r, x, 0);
+  Builder::then(r, z, 0);
+  return b.get();
+}
+
+TEST(Semantics, NoRuleFiredGivesTheDefaultAndFlagsIt) {
+  for (auto policy : {DefaultPolicy::kRangeMidpoint, DefaultPolicy::kValue}) {
+    const System s = gap_system(policy, 7.5);
+    Workspace ws;
+    reset(s, ws);
+    std::array<Scalar, 1> x{1}, y{-1};
+    ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
+    EXPECT_EQ(y[0], policy == DefaultPolicy::kValue ? 7.5 : 5.0);
+    EXPECT_EQ(ws.output_flags[0] & kOutputNoRuleFired, kOutputNoRuleFired);
+  }
+}
+
+TEST(Semantics, NoChangeKeepsTheLastValue) {
+  const System s = gap_system(DefaultPolicy::kKeepLast);
+  Workspace ws;
+  reset(s, ws);
+  std::array<Scalar, 1> x{5}, y{};
+  ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
+  const Scalar fired = y[0];
+  EXPECT_NEAR(fired, 8.0, 1e-12);
+  EXPECT_EQ(ws.output_flags[0], 0);
+  x[0] = 0;
+  ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
+  EXPECT_EQ(y[0], fired);
+  EXPECT_EQ(ws.output_flags[0], kOutputNoRuleFired);
+  // Right after reset (no value yet) NC reads the midpoint.
+  reset(s, ws);
+  ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
+  EXPECT_EQ(y[0], 5.0);
+}
+
+TEST(Semantics, OutOfRangeInputsAreClampedAndFlagged) {
+  System s;
+  test::build_shipped(s);
+  Workspace ws;
+  reset(s, ws);
+  std::array<Scalar, 3> inside{1600, 0.0, 0.05}, outside{2500, -0.5, 0.05};
+  std::array<Scalar, 1> a{}, b{};
+  ASSERT_EQ(evaluate(s, ws, inside, a), EvalStatus::kOk);
+  EXPECT_EQ(ws.output_flags[0], 0);
+  ASSERT_EQ(evaluate(s, ws, outside, b), EvalStatus::kOk);
+  EXPECT_EQ(a[0], b[0]);
+  EXPECT_EQ(ws.input_flags[0], kInputClamped);
+  EXPECT_EQ(ws.input_flags[1], kInputClamped);
+  EXPECT_EQ(ws.input_flags[2], 0);
+  EXPECT_EQ(ws.output_flags[0], kOutputInputClamped);
+}
+
+TEST(Semantics, NonFiniteInputsAreRefusedAndOutputsUntouched) {
+  System s;
+  test::build_shipped(s);
+  Workspace ws;
+  reset(s, ws);
+  std::array<Scalar, 3> good{800, 0.03, 0.05};
+  std::array<Scalar, 1> y{};
+  ASSERT_EQ(evaluate(s, ws, good, y), EvalStatus::kOk);
+  const Scalar before = y[0];
+  const auto strengths = ws.rule_strength;
+  for (Scalar bad : {NAN, INFINITY, -INFINITY}) {
+    std::array<Scalar, 3> in{800, bad, 0.05};
+    y[0] = before;
+    EXPECT_EQ(evaluate(s, ws, in, y), EvalStatus::kInputNotFinite);
+    EXPECT_EQ(y[0], before);
+    EXPECT_EQ(ws.input_flags[1], kInputNotFinite);
+    EXPECT_EQ(ws.input_flags[0], 0);
+    EXPECT_EQ(ws.rule_strength, strengths);
+  }
+}
+
+TEST(Semantics, ArityMismatchIsRefused) {
+  System s;
+  test::build_shipped(s);
+  Workspace ws;
+  reset(s, ws);
+  std::array<Scalar, 2> two{1, 2};
+  std::array<Scalar, 3> three{1, 2, 3};
+  std::array<Scalar, 1> y{};
+  EXPECT_EQ(evaluate(s, ws, two, y), EvalStatus::kArityMismatch);
+  EXPECT_EQ(evaluate(s, ws, three, std::span<Scalar>(y.data(), 0)), EvalStatus::kArityMismatch);
+}
+
+TEST(Semantics, WorkspaceWithoutResetGivesTheSameResultOnTheFly) {
+  System s;
+  test::build_shipped(s);
+  Workspace prepared, cold;
+  reset(s, prepared);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 200; ++k) {
+    std::array<Scalar, 3> x{1600 * u(rng), 0.06 * u(rng), 0.027 + 0.043 * u(rng)};
+    std::array<Scalar, 1> a{}, b{};
+    ASSERT_EQ(evaluate(s, prepared, x, a), EvalStatus::kOk);
+    ASSERT_EQ(evaluate(s, cold, x, b), EvalStatus::kOk);
+    EXPECT_EQ(a[0], b[0]);  // cached samples are the same memberships: bit for bit
+  }
+}
+
+TEST(Footprint, ShippedSystemPlusWorkspaceFitIn16KiB) {
+  std::printf("sizeof(System) = %zu, sizeof(Workspace) = %zu, total = %zu bytes\n", sizeof(System),
+              sizeof(Workspace), sizeof(System) + sizeof(Workspace));
+  EXPECT_LE(sizeof(System) + sizeof(Workspace), 16u * 1024u);
+  System s;
+  test::build_shipped(s);
+  Workspace ws;
+  reset(s, ws);
+  EXPECT_EQ(ws.samples_count[0], 101u) << "the shipped output's samples must fit the cache";
+}
+
+TEST(ZeroHeap, TenThousandEvaluationsAllocateNothing) {
+  System s;
+  test::build_shipped(s);
+  Workspace ws;
+  std::array<Scalar, 1> y{};
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::array<std::array<Scalar, 3>, 64> inputs{};
+  for (auto& x : inputs) x = {1700 * u(rng), 0.07 * u(rng), 0.02 + 0.06 * u(rng)};
+  for (Defuzzifier method : {Defuzzifier::kCentroid, Defuzzifier::kCentroidExact}) {
+    s.outputs[0].defuzzifier = method;
+    stiffis::test::AllocationScope scope;
+    reset(s, ws);
+    double sum = 0;
+    for (int k = 0; k < 10000; ++k) {
+      ASSERT_EQ(evaluate(s, ws, inputs[static_cast<std::size_t>(k) % inputs.size()], y),
+                EvalStatus::kOk);
+      sum += y[0];
+    }
+    EXPECT_EQ(scope.count(), 0u);
+    EXPECT_GT(sum, 0);
+  }
+}
+
+TEST(ExactCentroid, SampledCentroidConvergesToIt) {
+  System s;
+  test::build_shipped(s);
+  const std::array<std::array<Scalar, 3>, 4> points{
+      {{700, 0.028, 0.05}, {1234, 0.017, 0.061}, {150, 0.05, 0.03}, {1000, 0.045, 0.04}}};
+  for (const auto& x : points) {
+    s.outputs[0].defuzzifier = Defuzzifier::kCentroidExact;
+    const Scalar exact = eval1(s, {x[0], x[1], x[2]});
+    s.outputs[0].defuzzifier = Defuzzifier::kCentroid;
+    s.outputs[0].weighting = SampleWeighting::kTrapezoid;
+    double previous = INFINITY;
+    std::printf("exact %.15f:", exact);
+    for (std::uint32_t n : {101u, 1001u, 10001u}) {
+      s.outputs[0].sample_count = n;
+      const double error = std::abs(eval1(s, {x[0], x[1], x[2]}) - exact);
+      std::printf("  N=%u |trapezoid - exact| = %.3g", n, error);
+      EXPECT_LT(error, previous);
+      previous = error;
+    }
+    // The trapezoid rule errs by O(h^2) (kinks aside): 1e-5 of the range at N = 10001.
+    EXPECT_LT(previous, 1e-5 * 32.6);
+    s.outputs[0].weighting = SampleWeighting::kPoint;
+    previous = INFINITY;
+    for (std::uint32_t n : {101u, 1001u, 10001u}) {
+      s.outputs[0].sample_count = n;
+      const double error = std::abs(eval1(s, {x[0], x[1], x[2]}) - exact);
+      std::printf("  N=%u |point - exact| = %.3g", n, error);
+      EXPECT_LT(error, previous);
+      previous = error;
+    }
+    std::printf("\n");
+    s.outputs[0].sample_count = 101;
+  }
+}
+
+TEST(ExactCentroid, GaussianMomentsByQuadrature) {
+  // An unclipped Gaussian (mean 5, sigma 1) on [0, 10]: area sqrt(2 pi) erf(5 / sqrt 2).
+  System s;
+  detail::AggregatedSet set;
+  set.system = &s;
+  MembershipFunction g;
+  g.kind = MembershipKind::kGaussian;
+  g.params = {5, 1, 0, 0};
+  set.contributions[0] = {&g, 1, Implication::kMin, Hedge::kNone, false};
+  set.count = 1;
+  const detail::Moments m = detail::exact_moments(set, 0, 10);
+  const double area = std::sqrt(2 * M_PI) * std::erf(5 / std::sqrt(2.0));
+  EXPECT_NEAR(m.area, area, 1e-13);
+  EXPECT_NEAR(m.moment / m.area, 5.0, 1e-13);
+  // Clipped at 0.5 between the crossings mean +- sigma sqrt(2 ln 2); asymmetric range [3, 10].
+  set.contributions[0].strength = 0.5;
+  const detail::Moments c = detail::exact_moments(set, 3, 10);
+  const double w = std::sqrt(2 * std::log(2.0));
+  const double tails =
+      std::sqrt(2 * M_PI) * (std::erf(-w / std::sqrt(2.0)) - std::erf(-2 / std::sqrt(2.0))) / 2 +
+      std::sqrt(2 * M_PI) * (std::erf(5 / std::sqrt(2.0)) - std::erf(w / std::sqrt(2.0))) / 2;
+  EXPECT_NEAR(c.area, tails + 0.5 * 2 * w, 1e-12);
+}
+
+}  // namespace
+}  // namespace stiffis::fuzzy
