@@ -1,0 +1,46 @@
+#pragma once
+// A fixed-size, log-linear histogram of durations in nanoseconds, for the cycle's compute time
+// and wake-up latency (p50 / p99 / max without storing samples and without heap).
+//
+// Values below 64 ns are exact; above, each power of two is split into 32 buckets, so a reported
+// percentile is the upper edge of its bucket: never below the true value, at most 1/32 (3.1 %)
+// above it, and never above the recorded maximum. count, min and max are exact.
+//
+// Cost: record() is O(1) (a bit_width and an increment); percentile() walks the 1920 buckets.
+// Memory: sizeof(LatencyHistogram) is about 15 KiB. Not thread-safe: one writer, read it after
+// the writer stopped (or from the writer itself).
+
+#include <array>
+#include <cstdint>
+
+namespace stiffis::cycle {
+
+class LatencyHistogram {
+ public:
+  static constexpr unsigned kSubBucketBits = 5;  ///< 32 buckets per octave
+  static constexpr std::size_t kBucketCount = (64 - kSubBucketBits) * 32 + 32;  ///< all of uint64
+
+  /// Add one duration (ns).
+  void record(std::uint64_t value_ns);
+  /// Forget everything recorded.
+  void reset();
+
+  [[nodiscard]] std::uint64_t count() const { return count_; }                ///< values recorded
+  [[nodiscard]] std::uint64_t min() const { return count_ == 0 ? 0 : min_; }  ///< exact, ns
+  [[nodiscard]] std::uint64_t max() const { return max_; }                    ///< exact, ns
+  /// The smallest bucket edge at or above `fraction` (0..1) of the values, in ns, capped at
+  /// max(); 0 when empty. percentile(0.5) is the median, percentile(0.99) the p99.
+  [[nodiscard]] std::uint64_t percentile(double fraction) const;
+
+  /// Bucket of `value_ns` and the largest value in bucket `index` (exposed for tests).
+  [[nodiscard]] static std::size_t bucket_of(std::uint64_t value_ns);
+  [[nodiscard]] static std::uint64_t bucket_upper_edge(std::size_t index);
+
+ private:
+  std::array<std::uint64_t, kBucketCount> buckets_{};
+  std::uint64_t count_ = 0;
+  std::uint64_t min_ = UINT64_MAX;
+  std::uint64_t max_ = 0;
+};
+
+}  // namespace stiffis::cycle
