@@ -1,0 +1,39 @@
+#pragma once
+// Where the writers put their text: a small sink interface, so that the library never allocates.
+// BufferSink fills a caller-provided char array; a host tool may implement TextSink over a FILE*.
+
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+namespace stiffis::ruleformat {
+
+/// Receives text in pieces. put() returns false when the text does not fit (the writer then stops
+/// and reports the overflow as an error; nothing is silently cut).
+class TextSink {
+ public:
+  virtual ~TextSink() = default;
+  /// Append `text`; false if it cannot be taken whole.
+  virtual bool put(std::string_view text) = 0;
+};
+
+/// A TextSink over a caller-owned buffer. Always NUL-terminates (capacity is size - 1 chars).
+class BufferSink final : public TextSink {
+ public:
+  /// `buffer` must outlive the sink; its size includes room for the NUL.
+  explicit BufferSink(std::span<char> buffer);
+  bool put(std::string_view text) override;
+  /// The text written so far.
+  [[nodiscard]] std::string_view view() const { return {buffer_.data(), length_}; }
+  /// Characters the buffer can hold (excluding the NUL).
+  [[nodiscard]] std::size_t capacity() const { return buffer_.empty() ? 0 : buffer_.size() - 1; }
+  /// True once a put() did not fit.
+  [[nodiscard]] bool overflowed() const { return overflowed_; }
+
+ private:
+  std::span<char> buffer_;
+  std::size_t length_ = 0;
+  bool overflowed_ = false;
+};
+
+}  // namespace stiffis::ruleformat

@@ -1,0 +1,114 @@
+// Differential tests against fuzzylite 6.0: (1) fuzzylite's own FCL exporter output, with every
+// shape it has, loads into ours with the same parameters (the spellings' orders); (2) the
+// shipped system, read by fuzzylite's FisImporter from rules/ur5e_stability.fis and by our FCL
+// reader from the .fcl, gives the same outputs over thousands of inputs when our engine samples
+// the centroid as fuzzylite does (SampleWeighting::kMidpoint, resolution 100).
+#include <fl/Headers.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "fuzzy/engine.h"
+#include "ruleformat/fcl.h"
+#include "ruleformat/fis.h"
+#include "ruleformat_test_util.h"
+
+namespace stiffis::ruleformat {
+namespace {
+
+using test::make_system;
+using test::read_source_file;
+
+TEST(FuzzyliteFcl, ItsExportedShapesReadWithTheSameParameters) {
+  auto engine = std::make_unique<fl::Engine>("shapes");
+  auto* x = new fl::InputVariable("x", 0, 10);
+  x->addTerm(new fl::Triangle("tri", 1, 2, 3));
+  x->addTerm(new fl::Trapezoid("trap", 1, 2, 3, 4));
+  x->addTerm(new fl::Gaussian("gau", 5, 0.7));
+  x->addTerm(new fl::GaussianProduct("gp", 1, 0.2, 3, 0.4));
+  x->addTerm(new fl::Bell("bell", 5, 2, 3));   // center, width, slope
+  x->addTerm(new fl::Sigmoid("sig", 5, 1.5));  // inflection, slope
+  x->addTerm(new fl::Discrete("disc", fl::Discrete::toPairs({0, 0, 1, 1, 2, 0})));
+  engine->addInputVariable(x);
+  auto* y = new fl::OutputVariable("y", 0, 1);
+  y->addTerm(new fl::Triangle("a", 0, 0.5, 1));
+  y->setDefuzzifier(new fl::Centroid(100));
+  y->setAggregation(new fl::Maximum);
+  y->setDefaultValue(fl::nan);
+  engine->addOutputVariable(y);
+  auto* rules = new fl::RuleBlock("rb");
+  rules->setConjunction(new fl::Minimum);
+  rules->setDisjunction(new fl::Maximum);
+  rules->setImplication(new fl::Minimum);
+  rules->addRule(fl::Rule::parse(
+      "if x is tri and (x is not trap or x is very gau) then y is a with 0.5", engine.get()));
+  engine->addRuleBlock(rules);
+  fl::fuzzylite::setDecimals(6);
+  const std::string text = fl::FclExporter().toString(engine.get());
+
+  auto s = make_system();
+  fuzzy::Diagnostic error;
+  ASSERT_TRUE(load_fcl(text, *s, error))
+      << error.where.line << ":" << error.where.column << ": " << error.message() << "\n"
+      << text;
+  const auto& t = s->inputs[0].terms;
+  EXPECT_EQ(t[2].mf.params[0], 5);    // Gaussian mean
+  EXPECT_EQ(t[2].mf.params[1], 0.7);  // sigma
+  EXPECT_EQ(t[3].mf.params[0], 1);
+  EXPECT_EQ(t[3].mf.params[1], 0.2);
+  EXPECT_EQ(t[3].mf.params[2], 3);
+  EXPECT_EQ(t[3].mf.params[3], 0.4);
+  EXPECT_EQ(t[4].mf.params[0], 2);    // Bell width
+  EXPECT_EQ(t[4].mf.params[1], 3);    // slope
+  EXPECT_EQ(t[4].mf.params[2], 5);    // centre
+  EXPECT_EQ(t[5].mf.params[0], 1.5);  // Sigmoid slope
+  EXPECT_EQ(t[5].mf.params[1], 5);    // inflection
+  EXPECT_EQ(t[6].mf.kind, fuzzy::MembershipKind::kPointList);
+  EXPECT_EQ(s->rules[0].weight, 0.5);
+}
+
+TEST(FuzzyliteDifferential, ShippedSystemAgreesUnderFuzzylitesSampling) {
+  fl::fuzzylite::setMachEps(0);  // fuzzylite's tolerance otherwise snaps near-equal values
+  std::unique_ptr<fl::Engine> engine(
+      fl::FisImporter().fromString(read_source_file("rules/ur5e_stability.fis")));
+  ASSERT_NE(engine, nullptr);
+  std::string status;
+  ASSERT_TRUE(engine->isReady(&status)) << status;
+  auto* centroid = dynamic_cast<fl::Centroid*>(engine->getOutputVariable(0)->getDefuzzifier());
+  ASSERT_NE(centroid, nullptr);
+  ASSERT_EQ(centroid->getResolution(), 100);
+
+  auto s = make_system();
+  fuzzy::Diagnostic error;
+  ASSERT_TRUE(load_fcl(read_source_file("rules/ur5e_stability.fcl"), *s, error)) << error.message();
+  s->outputs[0].weighting = fuzzy::SampleWeighting::kMidpoint;
+  s->outputs[0].sample_count = 100;
+  ASSERT_TRUE(fuzzy::validate(*s, error)) << error.message();
+  auto ws = std::make_unique<fuzzy::Workspace>();
+  fuzzy::reset(*s, *ws);
+
+  std::mt19937_64 random(61131);
+  std::uniform_real_distribution<double> unit(0, 1);
+  double worst = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const std::array<double, 3> in{unit(random) * 1600, unit(random) * 0.06,
+                                   0.027 + unit(random) * 0.043};
+    for (int v = 0; v < 3; ++v)
+      engine->getInputVariable(static_cast<std::size_t>(v))
+          ->setValue(in[static_cast<std::size_t>(v)]);
+    engine->process();
+    const double theirs = engine->getOutputVariable(0)->getValue();
+    std::array<double, 1> ours{};
+    ASSERT_EQ(fuzzy::evaluate(*s, *ws, in, ours), fuzzy::EvalStatus::kOk);
+    worst = std::max(worst, std::fabs(theirs - ours[0]));
+    // Same sample points, same weights: only the order of floating-point additions differs.
+    ASSERT_NEAR(ours[0], theirs, 1e-9) << in[0] << " " << in[1] << " " << in[2];
+  }
+  RecordProperty("worst_abs_difference", std::to_string(worst));
+}
+
+}  // namespace
+}  // namespace stiffis::ruleformat
