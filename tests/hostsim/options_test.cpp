@@ -1,0 +1,56 @@
+#include "sim/options.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace stiffis::hostsim {
+namespace {
+
+std::optional<Options> parse(std::vector<std::string> args, std::string& error) {
+  static char program[] = "stiffis-hostsim";
+  std::vector<char*> argv{program};
+  for (auto& a : args) argv.push_back(a.data());
+  bool help = false;
+  return parse_options(static_cast<int>(argv.size()), argv.data(), error, help);
+}
+
+TEST(Options, ParsesAFullCommandLine) {
+  std::string error;
+  const auto o =
+      parse({"--config", "x.conf", "--rate", "2000", "--trajectory", "postures,polish,csv:a.csv",
+             "--samples", "10000", "--load", "1,-50,2", "--damping", "0.04", "--faults",
+             "drop=3,stall=1", "--stall-ms", "40", "--table", "--no-progress"},
+            error);
+  ASSERT_TRUE(o.has_value()) << error;
+  EXPECT_EQ(o->config_path, "x.conf");
+  EXPECT_DOUBLE_EQ(o->rate_hz, 2000.0);
+  ASSERT_EQ(o->trajectory.size(), 3u);
+  EXPECT_EQ(o->trajectory[1].kind, TrajectoryKind::kPolish);
+  EXPECT_EQ(o->trajectory[2].csv_path, "a.csv");
+  EXPECT_EQ(o->samples, 10000u);
+  EXPECT_DOUBLE_EQ((*o->load_n)[1], -50.0);
+  EXPECT_DOUBLE_EQ(*o->damping, 0.04);
+  EXPECT_EQ(o->faults.count[static_cast<std::size_t>(FaultKind::kDrop)], 3u);
+  EXPECT_EQ(o->faults.stall_ms, 40u);
+  EXPECT_TRUE(o->table);
+  EXPECT_FALSE(o->progress);
+}
+
+TEST(Options, RefusesBadValuesNamingTheFlag) {
+  std::string error;
+  EXPECT_FALSE(parse({"--rate", "100"}, error));
+  EXPECT_NE(error.find("--config FILE is required"), std::string::npos);
+  EXPECT_FALSE(parse({"--config", "c", "--rate", "-5"}, error));
+  EXPECT_NE(error.find("--rate"), std::string::npos);
+  EXPECT_FALSE(parse({"--config", "c", "--trajectory", "circle"}, error));
+  EXPECT_NE(error.find("unknown 'circle'"), std::string::npos);
+  EXPECT_FALSE(parse({"--config", "c", "--load", "1,2"}, error));
+  EXPECT_FALSE(parse({"--config", "c", "--bogus"}, error));
+  EXPECT_NE(error.find("unknown option '--bogus'"), std::string::npos);
+  EXPECT_FALSE(parse({"--config"}, error));
+}
+
+}  // namespace
+}  // namespace stiffis::hostsim

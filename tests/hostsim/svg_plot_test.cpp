@@ -1,0 +1,41 @@
+#include "sim/svg_plot.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace stiffis::hostsim {
+namespace {
+
+TEST(SvgPlot, WritesOnePanelPerSeriesWithGapsForMissingSamples) {
+  const std::string path = std::string(STIFFIS_BINARY_DIR) + "/plot_test.svg";
+  std::vector<double> x{0.0, 0.1, 0.2, 0.3, 0.4};
+  std::vector<PlotSeries> series{{"stability", "1", {1, 2, NAN, 4, 5}},
+                                 {"stiffness", "N/mm", {900, 950, 1000, 1100, 1200}}};
+  std::string error;
+  ASSERT_TRUE(write_svg_plot(path, "run <1>", x, series, {{0.2, "posture 2"}}, error)) << error;
+  std::stringstream text;
+  text << std::ifstream(path).rdbuf();
+  const std::string svg = text.str();
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("run &lt;1&gt;"), std::string::npos);
+  EXPECT_NE(svg.find("stiffness (N/mm)"), std::string::npos);
+  EXPECT_NE(svg.find("posture 2"), std::string::npos);
+  std::size_t polylines = 0;
+  for (std::size_t at = svg.find("<polyline"); at != std::string::npos;
+       at = svg.find("<polyline", at + 1))
+    ++polylines;
+  EXPECT_EQ(polylines, 3u);  // the NaN splits the stability line in two
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+TEST(SvgPlot, ReportsAnUnwritablePath) {
+  std::string error;
+  EXPECT_FALSE(write_svg_plot("/nonexistent-dir/x.svg", "t", {}, {}, {}, error));
+  EXPECT_NE(error.find("cannot write"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace stiffis::hostsim
