@@ -1,0 +1,1077 @@
+#include "sim/simulator.h"
+
+#include <poll.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "canproto/crc8.h"
+#include "canproto/messages.h"
+#include "canproto/sample_assembler.h"
+#include "cycle/pipeline.h"
+#include "kinematics/chain.h"
+#include "kinematics/forward_kinematics.h"
+#include "sim/bus_log.h"
+#include "sim/fault_plan.h"
+#include "sim/latency_stats.h"
+#include "sim/periodic_clock.h"
+#include "sim/svg_plot.h"
+#include "sim/trajectory.h"
+#include "transport/can_socket.h"
+
+namespace stiffis::hostsim {
+namespace {
+
+using canproto::Frame;
+using canproto::MessageKind;
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+std::int64_t realtime_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+// What the sender knows about one sample (written by the sending thread only).
+struct SentSample {
+  bool complete = false;  // the local assembler produced it from the frames sent: must be answered
+  canproto::JointSample sample{};
+  std::array<double, 3> force_n{};
+  double damping_ratio = 0;
+  std::int64_t sent_mono_ns = 0;
+  std::uint16_t segment = 0;
+  double time_s = 0;  // since the first sample
+};
+
+// What came back for one sample (written by the receiving thread only).
+struct ReceivedAnswer {
+  std::uint8_t result_copies = 0;
+  std::uint8_t indices_copies = 0;
+  Frame result{};
+  Frame indices{};
+  std::int64_t latency_ns = -1;
+  bool have_status = false;
+  bool status_inconsistent = false;  // two STATUS frames for this sample disagreed
+  canproto::StatusMessage status{};
+};
+
+// State shared by the two threads. The sequence table maps a counter to the newest record that
+// carries it; it is written before the completing frame goes out, so an answer always finds it.
+struct Shared {
+  std::vector<SentSample> sent;
+  std::vector<ReceivedAnswer> received;
+  std::array<std::atomic<std::int64_t>, 256> record_of_sequence{};
+  std::atomic<bool> stop{false};
+  std::atomic<bool> sending{false};  // between the first and the last sample
+  std::atomic<std::uint64_t> results_seen{0};
+  std::atomic<std::uint64_t> status_seen{0};
+};
+
+// Receiver-side statistics (owned by the receiver thread until it is joined).
+struct ReceiverStats {
+  LatencyStats latency;
+  LatencyStats compute;                 // from STATUS bytes 4-5
+  std::uint64_t stray_answers = 0;      // RESULT/INDICES whose sequence we never completed
+  std::uint64_t bad_answer_frames = 0;  // output frames that failed to decode (CRC, DLC, ...)
+  std::uint64_t status_frames = 0;
+  std::uint64_t stale_status = 0;
+  std::uint64_t stale_episodes = 0;  // stale episodes that began while we were sending
+  std::int64_t stale_detect_max_ns = 0;
+  std::int64_t stale_detect_min_ns = std::numeric_limits<std::int64_t>::max();
+  std::array<std::uint64_t, 6> flag_count{};  // STATUS byte 2 bits
+  std::uint64_t fault_status = 0;
+  transport::TransportCounters transport{};
+};
+
+std::uint8_t sequence_of(const Frame& f) {
+  return f.data[canproto::kSequenceByte];
+}
+
+void receive_loop(transport::CanSocket& rx, const canproto::ProtocolConfig& protocol,
+                  Shared& shared, ReceiverStats& stats, CandumpWriter* record,
+                  const char* interface) {
+  std::array<std::int64_t, 256> joints_time_ns{};  // kernel time of our own last JOINTS frame
+  std::int64_t last_joints_ns = 0;
+  bool in_stale = true;  // before the first sample the firmware reports stale input
+  pollfd pfd{rx.fd(), POLLIN, 0};
+  while (!shared.stop.load(std::memory_order_relaxed)) {
+    pfd.fd = rx.fd();
+    pfd.revents = 0;
+    ::poll(&pfd, 1, 10);
+    rx.service(monotonic_ns());
+    transport::RxFrame in;
+    for (int burst = 0; burst < 256; ++burst) {
+      const auto status = rx.receive(in);
+      if (status == transport::IoStatus::kErrorFrame || status == transport::IoStatus::kRejected)
+        continue;
+      if (status != transport::IoStatus::kOk) break;
+      const std::int64_t t_ns = in.kernel_time_ns != 0 ? in.kernel_time_ns : realtime_ns();
+      if (record != nullptr) record->write(t_ns / 1000, interface, in.frame);
+      const MessageKind kind = canproto::classify(in.frame.id, protocol);
+      const std::uint8_t seq = sequence_of(in.frame);
+      switch (kind) {
+        case MessageKind::kJoints12:
+        case MessageKind::kJoints34:
+        case MessageKind::kJoints56:
+          joints_time_ns[seq] = t_ns;
+          last_joints_ns = t_ns;
+          break;
+        case MessageKind::kResult:
+        case MessageKind::kIndices: {
+          bool ok = false;
+          if (kind == MessageKind::kResult) {
+            canproto::ResultMessage m;
+            ok = canproto::decode(in.frame, protocol, m) == canproto::DecodeStatus::kOk;
+          } else {
+            canproto::IndicesMessage m;
+            ok = canproto::decode(in.frame, protocol, m) == canproto::DecodeStatus::kOk;
+          }
+          if (!ok) {
+            ++stats.bad_answer_frames;
+            break;
+          }
+          const std::int64_t index = shared.record_of_sequence[seq].load(std::memory_order_acquire);
+          if (index < 0) {
+            ++stats.stray_answers;
+            break;
+          }
+          ReceivedAnswer& answer = shared.received[static_cast<std::size_t>(index)];
+          if (kind == MessageKind::kResult) {
+            if (answer.result_copies == 0) {
+              answer.result = in.frame;
+              answer.latency_ns = t_ns - joints_time_ns[seq];
+              stats.latency.add(answer.latency_ns);
+              shared.results_seen.fetch_add(1, std::memory_order_release);
+            }
+            if (answer.result_copies < 255) ++answer.result_copies;
+          } else {
+            if (answer.indices_copies == 0) answer.indices = in.frame;
+            if (answer.indices_copies < 255) ++answer.indices_copies;
+          }
+          break;
+        }
+        case MessageKind::kStatus: {
+          canproto::StatusMessage m;
+          if (canproto::decode(in.frame, protocol, m) != canproto::DecodeStatus::kOk) {
+            ++stats.bad_answer_frames;
+            break;
+          }
+          ++stats.status_frames;
+          shared.status_seen.fetch_add(1, std::memory_order_release);
+          for (std::size_t bit = 0; bit < stats.flag_count.size(); ++bit)
+            if ((m.flags >> bit) & 1u) ++stats.flag_count[bit];
+          if (m.state == canproto::State::kStaleInput) {
+            ++stats.stale_status;
+            if (!in_stale && shared.sending.load(std::memory_order_acquire)) {
+              ++stats.stale_episodes;
+              const std::int64_t delay = t_ns - last_joints_ns;
+              stats.stale_detect_max_ns = std::max(stats.stale_detect_max_ns, delay);
+              stats.stale_detect_min_ns = std::min(stats.stale_detect_min_ns, delay);
+            }
+            in_stale = true;
+            break;
+          }
+          in_stale = false;
+          if (m.state == canproto::State::kFault) ++stats.fault_status;
+          if (m.compute_time_ns > 0) stats.compute.add(m.compute_time_ns);
+          const std::int64_t index = shared.record_of_sequence[seq].load(std::memory_order_acquire);
+          if (index < 0) break;
+          ReceivedAnswer& answer = shared.received[static_cast<std::size_t>(index)];
+          if (answer.have_status && (answer.status.state != m.state ||
+                                     answer.status.stability_class != m.stability_class)) {
+            answer.status_inconsistent = true;
+          }
+          if (!answer.have_status) answer.status = m;
+          answer.have_status = true;
+          break;
+        }
+        default:
+          break;
+      }
+    }
+  }
+  stats.transport = rx.counters();
+}
+
+// --- building the trajectory ---------------------------------------------------------------
+
+KinematicsFn make_kinematics(const cycle::Model& model) {
+  return [chain = model.kernel.chain](const JointAngles& q) {
+    kinematics::JointVector qv;
+    for (Eigen::Index j = 0; j < 6; ++j) qv(j) = q[static_cast<std::size_t>(j)];
+    kinematics::JointFrames frames;
+    kinematics::Jacobian jac;
+    kinematics::pose_and_jacobian(chain, qv, frames, jac);
+    FlangeKinematics k;
+    for (Eigen::Index a = 0; a < 3; ++a) {
+      k.position_m[static_cast<std::size_t>(a)] = frames.end.translation_m(a);
+      for (Eigen::Index b = 0; b < 3; ++b)
+        k.rotation[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
+            frames.end.rotation(a, b);
+    }
+    for (Eigen::Index a = 0; a < 6; ++a)
+      for (Eigen::Index b = 0; b < 6; ++b)
+        k.jacobian[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = jac(a, b);
+    return k;
+  };
+}
+
+std::optional<Trajectory> build_trajectory(const Options& o, const ExpectedPipeline& pipeline,
+                                           std::string& error) {
+  Trajectory all;
+  const auto segment_samples = static_cast<std::size_t>(std::llround(o.segment_s * o.rate_hz));
+  const auto& posture5 = study_postures()[4];
+  JointAngles start{};
+  for (std::size_t j = 0; j < 6; ++j) start[j] = posture5.q_deg[j] / kRadToDeg;
+  for (const auto& spec : o.trajectory) {
+    switch (spec.kind) {
+      case TrajectoryKind::kPostures:
+        all.append(make_study_postures(std::max<std::size_t>(
+            1, static_cast<std::size_t>(std::llround(o.hold_s * o.rate_hz)))));
+        break;
+      case TrajectoryKind::kPolish: {
+        auto t = make_polish_sweep(start, segment_samples, o.rate_hz, PolishParams{},
+                                   make_kinematics(pipeline.model), error);
+        if (!t) return std::nullopt;
+        all.append(*t);
+        break;
+      }
+      case TrajectoryKind::kJointSweep:
+        all.append(make_joint_sweep(start, segment_samples, o.rate_hz));
+        break;
+      case TrajectoryKind::kRandom:
+        all.append(make_random(segment_samples, o.random_limit_deg / kRadToDeg, o.seed));
+        break;
+      case TrajectoryKind::kCsv: {
+        auto t = read_csv_trajectory(spec.csv_path, error);
+        if (!t) return std::nullopt;
+        all.append(*t);
+        break;
+      }
+    }
+  }
+  if (all.size() == 0) {
+    error = "the trajectory is empty";
+    return std::nullopt;
+  }
+  if (o.samples) {  // trim, or repeat from the start, to exactly --samples
+    Trajectory exact;
+    exact.segment_names = all.segment_names;
+    for (std::uint64_t i = 0; i < *o.samples; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i % all.size());
+      exact.q_rad.push_back(all.q_rad[k]);
+      exact.segment.push_back(all.segment[k]);
+      if (!all.process.empty()) exact.process.push_back(all.process[k]);
+    }
+    all = std::move(exact);
+  }
+  return all;
+}
+
+// --- sending ---------------------------------------------------------------------------------
+
+struct SenderStats {
+  std::uint64_t frames_sent = 0;
+  std::uint64_t tx_failed = 0;  // queue full or interface down: frame not on the bus
+  std::uint64_t samples_attempted = 0;
+  std::uint64_t complete = 0;  // samples the local assembler produced
+  std::int64_t elapsed_ns = 0;
+  std::uint64_t pacing_overruns = 0;
+  std::array<std::uint32_t, kFaultKindCount> injected{};
+  transport::TransportCounters transport{};
+};
+
+// Sends frames, mirroring each one into a local assembler so that the simulator knows exactly
+// which samples the firmware can have completed (a frame the kernel refused never reached it).
+class FrameSender {
+ public:
+  FrameSender(transport::CanSocket& tx, canproto::SampleAssembler& local, Shared& shared,
+              SenderStats& stats)
+      : tx_(tx), local_(local), shared_(shared), stats_(stats) {}
+
+  /// Send `frame`; if it completes a sample, that sample becomes record `record`.
+  void send(const Frame& frame, std::size_t record, std::uint16_t segment, double time_s) {
+    canproto::SampleAssembler trial = local_;
+    canproto::JointSample sample;
+    const std::int64_t now = monotonic_ns();
+    const auto r = trial.push(frame, now, sample);
+    const bool completes = r.status == canproto::AssembleStatus::kSampleReady;
+    if (completes) {
+      SentSample& s = shared_.sent[record];
+      s.sample = sample;
+      s.force_n = trial.force_n();
+      s.damping_ratio = trial.damping_ratio();
+      s.segment = segment;
+      s.time_s = time_s;
+      shared_.record_of_sequence[sample.sequence].store(static_cast<std::int64_t>(record),
+                                                        std::memory_order_release);
+    }
+    const auto status = tx_.send(frame);
+    if (status != transport::IoStatus::kOk) {
+      ++stats_.tx_failed;
+      return;
+    }
+    ++stats_.frames_sent;
+    local_ = trial;
+    if (completes) {
+      SentSample& s = shared_.sent[record];
+      s.complete = true;
+      s.sent_mono_ns = monotonic_ns();
+      ++stats_.complete;
+    }
+  }
+
+ private:
+  transport::CanSocket& tx_;
+  canproto::SampleAssembler& local_;
+  Shared& shared_;
+  SenderStats& stats_;
+};
+
+Frame joints_frame(const JointAngles& q, std::size_t pair, std::uint8_t seq,
+                   const canproto::ProtocolConfig& protocol) {
+  canproto::JointsMessage m;
+  m.pair = static_cast<canproto::JointPair>(pair);
+  m.q_rad = {q[2 * pair], q[2 * pair + 1]};
+  m.sequence = seq;
+  Frame f;
+  (void)canproto::encode(m, protocol, f);  // out-of-range angles saturate; the firmware sees that
+  return f;
+}
+
+class Progress {
+ public:
+  Progress(bool enabled, std::size_t total) : enabled_(enabled), total_(total) {}
+  void update(std::size_t done, const Shared& shared, const SenderStats& s, bool force = false) {
+    if (!enabled_) return;
+    const std::int64_t now = monotonic_ns();
+    if (!force && now - last_ns_ < 250'000'000) return;
+    last_ns_ = now;
+    std::fprintf(stderr,
+                 "\rstiffis-hostsim: %zu/%zu samples sent, %" PRIu64 " complete, %" PRIu64
+                 " answered, %" PRIu64 " STATUS, %" PRIu64 " tx failed   ",
+                 done, total_, s.complete, shared.results_seen.load(), shared.status_seen.load(),
+                 s.tx_failed);
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_) std::fputc('\n', stderr);
+  }
+
+ private:
+  bool enabled_;
+  std::size_t total_;
+  std::int64_t last_ns_ = 0;
+};
+
+void send_trajectory(const Options& o, const Trajectory& trajectory, const FaultPlan& plan,
+                     const canproto::ProtocolConfig& protocol, FrameSender& sender,
+                     transport::CanSocket& tx, Shared& shared, SenderStats& stats) {
+  const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / o.rate_hz));
+  PeriodicClock clock(period_ns);
+  Progress progress(o.progress, trajectory.size());
+  std::optional<Frame> late_frame;  // reorder: JOINTS_56 of the previous sample
+  std::uint32_t burst_left = 0;
+  std::optional<std::array<double, 3>> last_force;
+  std::optional<double> last_damping;
+  const std::int64_t start_ns = monotonic_ns();
+  shared.sending.store(true, std::memory_order_release);
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    if (i > 0 && burst_left == 0) clock.wait();
+    if (burst_left > 0 && --burst_left == 0) clock.restart();
+    tx.service(monotonic_ns());
+    ++stats.samples_attempted;
+    const auto seq = static_cast<std::uint8_t>(i & 0xFF);
+    const auto segment = trajectory.segment[i];
+    const double time_s = static_cast<double>(i) / o.rate_hz;
+
+    // Latched inputs: on change, and every --latched-every samples as a keep-alive.
+    std::optional<std::array<double, 3>> force = o.load_n;
+    std::optional<double> damping = o.damping;
+    if (!trajectory.process.empty() && trajectory.process[i]) {
+      force = trajectory.process[i]->force_n;
+      damping = trajectory.process[i]->damping_ratio;
+    }
+    const bool refresh = i % o.latched_every == 0;
+    if (force && (refresh || force != last_force)) {
+      canproto::LoadMessage m{*force, seq};
+      Frame f;
+      (void)canproto::encode(m, protocol, f);
+      sender.send(f, i, segment, time_s);
+      last_force = force;
+    }
+    if (damping && (refresh || damping != last_damping)) {
+      canproto::ProcessMessage m{*damping, seq};
+      Frame f;
+      (void)canproto::encode(m, protocol, f);
+      sender.send(f, i, segment, time_s);
+      last_damping = damping;
+    }
+
+    std::array<Frame, 3> frames{};
+    for (std::size_t p = 0; p < 3; ++p)
+      frames[p] = joints_frame(trajectory.q_rad[i], p, seq, protocol);
+    const auto fault = plan.at(i);
+    if (fault) ++stats.injected[static_cast<std::size_t>(*fault)];
+    const auto send = [&](const Frame& f) { sender.send(f, i, segment, time_s); };
+    const bool normal = !fault || *fault == FaultKind::kBurst || *fault == FaultKind::kStall;
+    if (normal) {
+      if (fault == FaultKind::kBurst) burst_left = plan.counts().burst_length;
+      send(frames[0]);
+      if (late_frame) {  // the previous sample was "reorder": its JOINTS_56 goes out now
+        sender.send(*late_frame, i - 1, trajectory.segment[i - 1], time_s);
+        late_frame.reset();
+      }
+      send(frames[1]);
+      send(frames[2]);
+    } else {
+      switch (*fault) {
+        case FaultKind::kDrop:
+          send(frames[0]);
+          send(frames[2]);
+          break;
+        case FaultKind::kCorruptCrc: {
+          Frame bad = frames[1];
+          bad.data[canproto::kCrcByte] ^= 0x5A;
+          send(frames[0]);
+          send(bad);
+          send(frames[2]);
+          break;
+        }
+        case FaultKind::kDuplicate:
+          send(frames[0]);
+          send(frames[1]);
+          send(frames[1]);
+          send(frames[2]);
+          break;
+        case FaultKind::kReorder:
+          send(frames[0]);
+          send(frames[1]);
+          late_frame = frames[2];
+          break;
+        case FaultKind::kTruncateDlc: {
+          Frame short_frame = frames[1];
+          short_frame.dlc = 7;
+          short_frame.data[7] = 0;
+          send(frames[0]);
+          send(short_frame);
+          send(frames[2]);
+          break;
+        }
+        case FaultKind::kGap:
+        case FaultKind::kBurst:
+        case FaultKind::kStall:
+          break;
+      }
+    }
+    if (fault == FaultKind::kStall) {
+      sleep_for_ns(static_cast<std::int64_t>(plan.counts().stall_ms) * 1'000'000);
+      clock.restart();
+    }
+    progress.update(i + 1, shared, stats);
+  }
+  shared.sending.store(false, std::memory_order_release);
+  stats.elapsed_ns = monotonic_ns() - start_ns;
+  stats.pacing_overruns = clock.overruns();
+  progress.update(trajectory.size(), shared, stats, true);
+  progress.finish();
+}
+
+void send_replay(const Options& o, const std::vector<transport::CandumpRecord>& log,
+                 const canproto::ProtocolConfig& protocol, FrameSender& sender,
+                 transport::CanSocket& tx, Shared& shared, SenderStats& stats) {
+  Progress progress(o.progress, log.size());
+  const std::int64_t start_ns = monotonic_ns();
+  const std::int64_t first_us = log.front().time_us;
+  std::size_t record = 0;
+  shared.sending.store(true, std::memory_order_release);
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const std::int64_t due_ns = start_ns + (log[i].time_us - first_us) * 1000;
+    const std::int64_t wait_ns = due_ns - monotonic_ns();
+    if (wait_ns > 0) sleep_for_ns(wait_ns);
+    tx.service(monotonic_ns());
+    // Only input frames are replayed: a recorded log also holds the firmware's answers.
+    if (!canproto::is_input(canproto::classify(log[i].frame.id, protocol))) continue;
+    ++stats.samples_attempted;
+    const std::uint64_t before = stats.complete;
+    sender.send(log[i].frame, record, 0, static_cast<double>(log[i].time_us - first_us) * 1e-6);
+    if (stats.complete != before) ++record;
+    if (record >= shared.sent.size()) break;
+    progress.update(i + 1, shared, stats);
+  }
+  shared.sending.store(false, std::memory_order_release);
+  stats.elapsed_ns = monotonic_ns() - start_ns;
+  progress.update(log.size(), shared, stats, true);
+  progress.finish();
+}
+
+// --- checking and reporting ---------------------------------------------------------------
+
+const char* class_name(canproto::StabilityClass c) {
+  switch (c) {
+    case canproto::StabilityClass::kLess:
+      return "less";
+    case canproto::StabilityClass::kModerate:
+      return "moderate";
+    case canproto::StabilityClass::kHigh:
+      return "high";
+  }
+  return "?";
+}
+
+const char* state_name(canproto::State s) {
+  switch (s) {
+    case canproto::State::kOk:
+      return "ok";
+    case canproto::State::kStaleInput:
+      return "stale";
+    case canproto::State::kSingular:
+      return "singular";
+    case canproto::State::kNoRuleFired:
+      return "no-rule";
+    case canproto::State::kFault:
+      return "fault";
+  }
+  return "?";
+}
+
+// The outcome of one sample after the check.
+struct Verdict {
+  bool expected_answer = false;  // the pipeline publishes RESULT + INDICES for it
+  bool answered = false;         // a RESULT came back
+  bool result_ok = true, indices_ok = true, status_ok = true, extra_ok = true;
+  cycle::Result expected{};
+  cycle::ResultFrames expected_frames{};
+  [[nodiscard]] bool ok() const { return result_ok && indices_ok && status_ok && extra_ok; }
+};
+
+struct CheckTotals {
+  std::uint64_t complete = 0, expected_answers = 0, answered = 0, lost = 0;
+  std::uint64_t result_mismatch = 0, indices_mismatch = 0, status_mismatch = 0;
+  std::uint64_t unexpected = 0;  // answers to samples that must not be answered, or extra copies
+  std::uint64_t mismatches = 0;  // samples with any of the above
+  std::int64_t last_lost_record = -1;
+  LatencyStats host_compute;
+};
+
+std::string describe_frame(const Frame& f) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%03X#%02X%02X%02X%02X%02X%02X%02X%02X (dlc %u)", f.id, f.data[0],
+                f.data[1], f.data[2], f.data[3], f.data[4], f.data[5], f.data[6], f.data[7], f.dlc);
+  return b;
+}
+
+std::vector<Verdict> check_answers(const ExpectedPipeline& pipeline, const Shared& shared,
+                                   std::size_t records, CheckTotals& totals) {
+  std::vector<Verdict> verdicts(records);
+  auto ws = std::make_unique<cycle::Workspace>();
+  const auto& protocol = pipeline.assembler.protocol;
+  std::size_t reported = 0;
+  const auto report = [&](std::size_t i, const char* what, const std::string& detail) {
+    if (reported++ < 10) {
+      std::fprintf(stderr, "stiffis-hostsim: MISMATCH sample %zu (seq %u): %s: %s\n", i,
+                   shared.sent[i].sample.sequence, what, detail.c_str());
+    }
+  };
+  for (std::size_t i = 0; i < records; ++i) {
+    const SentSample& s = shared.sent[i];
+    const ReceivedAnswer& r = shared.received[i];
+    Verdict& v = verdicts[i];
+    v.answered = r.result_copies > 0;
+    if (!s.complete) {
+      if (r.result_copies > 0 || r.indices_copies > 0) {
+        v.extra_ok = false;
+        ++totals.unexpected;
+        report(i, "answered although the sample was never complete on the bus",
+               describe_frame(r.result));
+      }
+    } else {
+      ++totals.complete;
+      const std::int64_t t0 = monotonic_ns();
+      const auto status = cycle::process(pipeline.model, *pipeline.rules, *ws, s.sample, s.force_n,
+                                         s.damping_ratio, v.expected);
+      totals.host_compute.add(monotonic_ns() - t0);
+      v.expected_answer = status == cycle::CycleStatus::kPublished;
+      if (v.expected_answer) {
+        ++totals.expected_answers;
+        (void)cycle::encode(v.expected, protocol, v.expected_frames);
+        if (!v.answered) {
+          ++totals.lost;
+          totals.last_lost_record = static_cast<std::int64_t>(i);
+        } else {
+          ++totals.answered;
+          if (!(r.result == v.expected_frames.result)) {
+            v.result_ok = false;
+            ++totals.result_mismatch;
+            report(i, "RESULT",
+                   "expected " + describe_frame(v.expected_frames.result) + ", got " +
+                       describe_frame(r.result));
+          }
+          if (r.indices_copies == 0 || !(r.indices == v.expected_frames.indices)) {
+            v.indices_ok = false;
+            ++totals.indices_mismatch;
+            report(i, "INDICES",
+                   "expected " + describe_frame(v.expected_frames.indices) + ", got " +
+                       (r.indices_copies ? describe_frame(r.indices) : std::string("nothing")));
+          }
+          if (r.result_copies > 1 || r.indices_copies > 1) {
+            v.extra_ok = false;
+            ++totals.unexpected;
+            report(i, "answered more than once",
+                   std::to_string(r.result_copies) + " RESULT frames");
+          }
+        }
+        if (r.have_status) {
+          const canproto::StatusMessage want = cycle::status_for(v.expected);
+          if (r.status_inconsistent || r.status.state != want.state ||
+              r.status.stability_class != want.stability_class) {
+            v.status_ok = false;
+            ++totals.status_mismatch;
+            report(
+                i, "STATUS",
+                std::string("expected state ") + state_name(want.state) + " class " +
+                    class_name(want.stability_class) + ", got state " + state_name(r.status.state) +
+                    " class " + class_name(r.status.stability_class) +
+                    (r.status_inconsistent ? " (and a different STATUS for the same sample)" : ""));
+          }
+        }
+      } else if (r.result_copies > 0) {
+        v.extra_ok = false;
+        ++totals.unexpected;
+        report(i, "answered although the pipeline publishes nothing for it",
+               std::string(cycle::to_string(status)));
+      }
+    }
+    if (!v.ok()) ++totals.mismatches;
+  }
+  if (reported > 10)
+    std::fprintf(stderr, "stiffis-hostsim: ... %zu more mismatches\n", reported - 10);
+  return verdicts;
+}
+
+double us(std::int64_t ns) {
+  return static_cast<double>(ns) / 1000.0;
+}
+
+void print_table(const Trajectory& t, const Shared& shared, const std::vector<Verdict>& verdicts,
+                 const ExpectedPipeline& pipeline) {
+  const auto& protocol = pipeline.assembler.protocol;
+  std::printf("\n%-12s %7s %15s %15s %10s %9s %10s %12s\n", "posture", "samples", "stiffness N/mm",
+              "deformation mm", "stability", "class", "study k", "study dD mm");
+  for (std::size_t seg = 0; seg < t.segment_names.size(); ++seg) {
+    double k_sum = 0, d_sum = 0, s_sum = 0, k_min = 1e300, k_max = -1e300;
+    std::size_t n = 0, samples = 0;
+    std::array<std::size_t, 3> classes{};
+    for (std::size_t i = 0; i < verdicts.size(); ++i) {
+      if (t.segment[i] != seg) continue;
+      ++samples;
+      const ReceivedAnswer& r = shared.received[i];
+      if (r.result_copies == 0) continue;
+      canproto::ResultMessage m;
+      if (canproto::decode(r.result, protocol, m) != canproto::DecodeStatus::kOk) continue;
+      ++n;
+      k_sum += m.working_stiffness_n_per_mm;
+      d_sum += m.deformation_um / 1000.0;
+      s_sum += m.stability;
+      k_min = std::min(k_min, m.working_stiffness_n_per_mm);
+      k_max = std::max(k_max, m.working_stiffness_n_per_mm);
+      const auto c = r.have_status ? r.status.stability_class
+                                   : cycle::stability_class(*pipeline.rules, m.stability);
+      ++classes[static_cast<std::size_t>(c)];
+    }
+    const std::string& name = t.segment_names[seg];
+    if (n == 0) {
+      std::printf("%-12s %7zu %15s %15s %10s %9s\n", name.c_str(), samples, "-", "-", "-", "-");
+      continue;
+    }
+    const auto dominant = static_cast<canproto::StabilityClass>(
+        std::max_element(classes.begin(), classes.end()) - classes.begin());
+    char stiffness[40];
+    if (k_max - k_min < 0.05) {
+      std::snprintf(stiffness, sizeof stiffness, "%.1f", k_sum / static_cast<double>(n));
+    } else {
+      std::snprintf(stiffness, sizeof stiffness, "%.0f..%.0f", k_min, k_max);
+    }
+    std::string study_k = "", study_d = "";
+    for (const auto& p : study_postures()) {
+      if (name == p.name) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.0f", p.stiffness_n_per_mm);
+        study_k = b;
+        std::snprintf(b, sizeof b, "%.4f", p.deformation_mm);
+        study_d = b;
+      }
+    }
+    std::printf("%-12s %7zu %15s %15.4f %10.3f %9s %10s %12s\n", name.c_str(), samples, stiffness,
+                d_sum / static_cast<double>(n), s_sum / static_cast<double>(n),
+                class_name(dominant), study_k.c_str(), study_d.c_str());
+  }
+  std::printf(
+      "(polish/sweep/random rows: stiffness min..max, deformation and stability means; "
+      "class: most frequent)\n");
+}
+
+bool write_csv(const std::string& path, const Trajectory* t, const Shared& shared,
+               const std::vector<Verdict>& verdicts, const canproto::ProtocolConfig& protocol,
+               std::string& error) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) {
+    error = path + ": cannot write: " + std::strerror(errno);
+    return false;
+  }
+  std::fprintf(f,
+               "index,time_s,segment,sequence,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg,fx_n,fy_n,"
+               "fz_n,damping,complete,expected_answer,answered,match,latency_us,state,class,"
+               "expected_stiffness_n_per_mm,stiffness_n_per_mm,expected_deformation_um,"
+               "deformation_um,expected_stability,stability,expected_normal_n_per_mm,"
+               "normal_n_per_mm,expected_min_n_per_mm,min_n_per_mm,expected_condition,condition\n");
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    const SentSample& s = shared.sent[i];
+    const ReceivedAnswer& r = shared.received[i];
+    const Verdict& v = verdicts[i];
+    canproto::ResultMessage got{};
+    canproto::IndicesMessage got_indices{};
+    canproto::ResultMessage want{};
+    canproto::IndicesMessage want_indices{};
+    const bool have = r.result_copies > 0 &&
+                      canproto::decode(r.result, protocol, got) == canproto::DecodeStatus::kOk;
+    const bool have_indices =
+        r.indices_copies > 0 &&
+        canproto::decode(r.indices, protocol, got_indices) == canproto::DecodeStatus::kOk;
+    if (v.expected_answer) {
+      (void)canproto::decode(v.expected_frames.result, protocol, want);
+      (void)canproto::decode(v.expected_frames.indices, protocol, want_indices);
+    }
+    const std::string segment =
+        t != nullptr ? t->segment_names[t->segment[i]] : std::string("replay");
+    std::fprintf(f, "%zu,%.6f,%s,%u", i, s.time_s, segment.c_str(), s.sample.sequence);
+    for (const double q : s.sample.q_rad) std::fprintf(f, ",%.6f", q * kRadToDeg);
+    std::fprintf(f, ",%.2f,%.2f,%.2f,%.5f,%d,%d,%d,%d,", s.force_n[0], s.force_n[1], s.force_n[2],
+                 s.damping_ratio, s.complete, v.expected_answer, v.answered, v.ok());
+    if (r.latency_ns >= 0) std::fprintf(f, "%.1f", us(r.latency_ns));
+    std::fprintf(f, ",%s,%s", r.have_status ? state_name(r.status.state) : "",
+                 r.have_status ? class_name(r.status.stability_class) : "");
+    const auto pair = [&](bool a, double x, bool b, double y, const char* fmt) {
+      std::fputc(',', f);
+      if (a) std::fprintf(f, fmt, x);
+      std::fputc(',', f);
+      if (b) std::fprintf(f, fmt, y);
+    };
+    pair(v.expected_answer, want.working_stiffness_n_per_mm, have, got.working_stiffness_n_per_mm,
+         "%.1f");
+    pair(v.expected_answer, want.deformation_um, have, got.deformation_um, "%.1f");
+    pair(v.expected_answer, want.stability, have, got.stability, "%.3f");
+    pair(v.expected_answer, want_indices.normal_stiffness_n_per_mm, have_indices,
+         got_indices.normal_stiffness_n_per_mm, "%.1f");
+    pair(v.expected_answer, want_indices.min_translational_stiffness_n_per_mm, have_indices,
+         got_indices.min_translational_stiffness_n_per_mm, "%.1f");
+    pair(v.expected_answer, want_indices.condition_number, have_indices,
+         got_indices.condition_number, "%.2f");
+    std::fputc('\n', f);
+  }
+  if (std::fclose(f) != 0) {
+    error = path + ": write failed";
+    return false;
+  }
+  return true;
+}
+
+bool write_plot(const std::string& path, const Trajectory* t, const Shared& shared,
+                std::size_t records, const canproto::ProtocolConfig& protocol, std::string& error) {
+  std::vector<double> x;
+  PlotSeries stability{"stability (RESULT)", "1", {}};
+  PlotSeries stiffness{"working stiffness (RESULT)", "N/mm", {}};
+  PlotSeries deformation{"deformation (RESULT)", "um", {}};
+  std::vector<PlotMarker> markers;
+  for (std::size_t i = 0; i < records; ++i) {
+    x.push_back(shared.sent[i].time_s);
+    canproto::ResultMessage m;
+    const ReceivedAnswer& r = shared.received[i];
+    if (r.result_copies > 0 &&
+        canproto::decode(r.result, protocol, m) == canproto::DecodeStatus::kOk) {
+      stability.y.push_back(m.stability);
+      stiffness.y.push_back(m.working_stiffness_n_per_mm);
+      deformation.y.push_back(m.deformation_um);
+    } else {
+      stability.y.push_back(NAN);
+      stiffness.y.push_back(NAN);
+      deformation.y.push_back(NAN);
+    }
+    if (t != nullptr && (i == 0 || t->segment[i] != t->segment[i - 1]))
+      markers.push_back({shared.sent[i].time_s, t->segment_names[t->segment[i]]});
+  }
+  return write_svg_plot(path, "stiffis-hostsim: firmware answers over time", x,
+                        {stability, stiffness, deformation}, markers, error);
+}
+
+// What the firmware's counters must show after the faults injected (canproto::AssemblerCounters
+// names), derived from the fault definitions alone (fault_plan.h), not from any assembler.
+struct FaultExpectation {
+  std::uint64_t incomplete_samples = 0, bad_crc = 0, wrong_dlc = 0, duplicates = 0,
+                out_of_order = 0, sequence_gaps = 0, samples_missed = 0, stale_episodes = 0,
+                unanswered = 0;
+};
+
+FaultExpectation expectation_of(const std::array<std::uint32_t, kFaultKindCount>& n) {
+  const auto c = [&](FaultKind k) {
+    return static_cast<std::uint64_t>(n[static_cast<std::size_t>(k)]);
+  };
+  FaultExpectation e;
+  e.incomplete_samples = c(FaultKind::kDrop) + c(FaultKind::kCorruptCrc) + c(FaultKind::kReorder) +
+                         c(FaultKind::kTruncateDlc);
+  e.bad_crc = c(FaultKind::kCorruptCrc);
+  e.wrong_dlc = c(FaultKind::kTruncateDlc);
+  e.duplicates = c(FaultKind::kDuplicate);
+  e.out_of_order = c(FaultKind::kReorder);
+  e.sequence_gaps = c(FaultKind::kGap);
+  e.samples_missed = c(FaultKind::kGap);
+  e.stale_episodes = c(FaultKind::kStall);
+  e.unanswered = e.incomplete_samples + c(FaultKind::kGap);
+  return e;
+}
+
+}  // namespace
+
+int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
+  const auto& protocol = pipeline.assembler.protocol;
+  const std::string interface = o.interface.empty() ? pipeline.config.can_interface : o.interface;
+  std::string error;
+
+  // What to send.
+  std::optional<Trajectory> trajectory;
+  std::vector<transport::CandumpRecord> log;
+  std::optional<FaultPlan> plan;
+  std::size_t records = 0;
+  if (!o.replay_path.empty()) {
+    if (!read_candump_log(o.replay_path, log, error)) {
+      std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+      return kExitSetup;
+    }
+    records = log.size() / 3 + 1;
+    plan = FaultPlan::make(FaultCounts{}, 0, error);
+  } else {
+    trajectory = build_trajectory(o, pipeline, error);
+    if (!trajectory) {
+      std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+      return kExitSetup;
+    }
+    records = trajectory->size();
+    plan = FaultPlan::make(o.faults, records, error);
+    if (!plan) {
+      std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+      return kExitSetup;
+    }
+  }
+
+  // Two sockets: one to send (receives nothing), one to listen (our own frames come back to it
+  // through the kernel's loopback, with the same kernel clock as the answers).
+  transport::SocketOptions tx_options;
+  tx_options.receive_errors = false;
+  tx_options.reopen_max_backoff_ns = 100'000'000;
+  transport::SocketOptions rx_options;
+  rx_options.reopen_max_backoff_ns = 100'000'000;
+  rx_options.receive_buffer_bytes = 1 << 20;
+  if (!o.record_path.empty()) {
+    rx_options.receive_all = true;
+  } else {
+    for (std::uint16_t k = 0; k < canproto::kInputMessageCount; ++k)
+      rx_options.filter_ids[static_cast<std::size_t>(rx_options.filter_count++)] =
+          static_cast<std::uint16_t>(protocol.input_base_id + k);
+    for (std::uint16_t k = 0; k < canproto::kOutputMessageCount; ++k)
+      rx_options.filter_ids[static_cast<std::size_t>(rx_options.filter_count++)] =
+          static_cast<std::uint16_t>(protocol.output_base_id + k);
+  }
+  transport::CanSocket tx;
+  transport::CanSocket rx;
+  for (auto* s : {&rx, &tx}) {
+    const auto status = s->open(interface, s == &tx ? tx_options : rx_options);
+    if (status != transport::OpenStatus::kOk) {
+      std::fprintf(stderr, "stiffis-hostsim: cannot open CAN interface '%s': %s (%s)\n",
+                   interface.c_str(), transport::to_string(status), std::strerror(s->last_errno()));
+      return kExitSetup;
+    }
+  }
+  CandumpWriter record;
+  if (!o.record_path.empty() && !record.open(o.record_path, error)) {
+    std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+    return kExitSetup;
+  }
+
+  Shared shared;
+  shared.sent.resize(records);
+  shared.received.resize(records);
+  for (auto& slot : shared.record_of_sequence) slot.store(-1);
+  ReceiverStats rx_stats;
+  rx_stats.latency.reserve(records);
+  rx_stats.compute.reserve(records * 2);
+  std::thread receiver(receive_loop, std::ref(rx), std::cref(protocol), std::ref(shared),
+                       std::ref(rx_stats), record.is_open() ? &record : nullptr, interface.c_str());
+
+  // The firmware is alive when it publishes STATUS (every supervision period).
+  const std::int64_t wait_until =
+      monotonic_ns() + static_cast<std::int64_t>(o.start_wait_ms) * 1'000'000;
+  while (shared.status_seen.load() == 0 && monotonic_ns() < wait_until) sleep_for_ns(1'000'000);
+  if (shared.status_seen.load() == 0) {
+    std::fprintf(stderr,
+                 "stiffis-hostsim: warning: no STATUS from the firmware on %s within %u ms\n",
+                 interface.c_str(), o.start_wait_ms);
+  }
+
+  canproto::SampleAssembler local;
+  local.configure(pipeline.assembler);
+  SenderStats tx_stats;
+  FrameSender sender(tx, local, shared, tx_stats);
+  if (trajectory) {
+    send_trajectory(o, *trajectory, *plan, protocol, sender, tx, shared, tx_stats);
+  } else {
+    send_replay(o, log, protocol, sender, tx, shared, tx_stats);
+    records = std::min<std::size_t>(records, tx_stats.complete);
+  }
+  tx_stats.transport = tx.counters();
+
+  // Drain: until every complete sample has a RESULT (or the time is up), then one more
+  // supervision period so the last STATUS arrives too.
+  const std::int64_t drain_until =
+      monotonic_ns() + static_cast<std::int64_t>(o.drain_ms) * 1'000'000;
+  while (shared.results_seen.load() < tx_stats.complete && monotonic_ns() < drain_until)
+    sleep_for_ns(1'000'000);
+  sleep_for_ns(static_cast<std::int64_t>(pipeline.config.supervision_period_us) * 2000);
+  shared.stop.store(true);
+  receiver.join();
+  record.close();
+
+  CheckTotals totals;
+  const auto verdicts = check_answers(pipeline, shared, records, totals);
+
+  // The local assembler saw exactly what went on the bus: if the faults did not produce what
+  // their definitions promise, the simulator itself is wrong and the comparison is meaningless.
+  const FaultExpectation expect = expectation_of(tx_stats.injected);
+  const auto& lc = local.counters();
+  const bool injection_consistent =
+      !trajectory || tx_stats.tx_failed > 0 ||
+      (lc.incomplete_samples == expect.incomplete_samples && lc.bad_crc == expect.bad_crc &&
+       lc.wrong_dlc == expect.wrong_dlc && lc.duplicates == expect.duplicates &&
+       lc.out_of_order == expect.out_of_order && lc.sequence_gaps == expect.sequence_gaps &&
+       lc.samples_missed == expect.samples_missed);
+  if (!injection_consistent) {
+    std::fprintf(stderr,
+                 "stiffis-hostsim: error: fault injection inconsistent with its definition: local "
+                 "assembler counted incomplete=%u bad_crc=%u wrong_dlc=%u duplicates=%u "
+                 "out_of_order=%u gaps=%u\n",
+                 lc.incomplete_samples, lc.bad_crc, lc.wrong_dlc, lc.duplicates, lc.out_of_order,
+                 lc.sequence_gaps);
+  }
+
+  if (o.table && trajectory) print_table(*trajectory, shared, verdicts, pipeline);
+  if (!o.csv_out.empty() &&
+      !write_csv(o.csv_out, trajectory ? &*trajectory : nullptr, shared, verdicts, protocol, error))
+    std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+  if (!o.plot_out.empty() && !write_plot(o.plot_out, trajectory ? &*trajectory : nullptr, shared,
+                                         records, protocol, error))
+    std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+
+  const double seconds = static_cast<double>(tx_stats.elapsed_ns) * 1e-9;
+  const auto& lat = rx_stats.latency;
+  const auto& fw = rx_stats.compute;
+  const auto& host = totals.host_compute;
+  std::printf("\nrun: %zu samples in %.2f s (%.0f Hz asked, %.0f Hz achieved) on %s; %" PRIu64
+              " frames sent, %" PRIu64 " refused by the kernel\n",
+              trajectory ? trajectory->size() : static_cast<std::size_t>(tx_stats.complete),
+              seconds, trajectory ? o.rate_hz : 0.0,
+              seconds > 0 ? static_cast<double>(tx_stats.samples_attempted) / seconds : 0.0,
+              interface.c_str(), tx_stats.frames_sent, tx_stats.tx_failed);
+  std::printf("answers: %" PRIu64 " expected, %" PRIu64 " received, %" PRIu64
+              " lost (%.3f %%), %" PRIu64 " mismatched (RESULT %" PRIu64 ", INDICES %" PRIu64
+              ", STATUS %" PRIu64 ", unexpected %" PRIu64 ")\n",
+              totals.expected_answers, totals.answered, totals.lost,
+              totals.expected_answers ? 100.0 * static_cast<double>(totals.lost) /
+                                            static_cast<double>(totals.expected_answers)
+                                      : 0.0,
+              totals.mismatches, totals.result_mismatch, totals.indices_mismatch,
+              totals.status_mismatch, totals.unexpected);
+  std::printf(
+      "latency (last JOINTS frame on the bus -> RESULT on the bus): p50 %.1f us, p99 %.1f us, max "
+      "%.1f us\n",
+      us(lat.percentile_ns(50)), us(lat.percentile_ns(99)), us(lat.max_ns()));
+  std::printf(
+      "compute time (firmware, from STATUS): p50 %.2f us, p99 %.2f us, max %.2f us; "
+      "host reference: p50 %.2f us, p99 %.2f us, max %.2f us\n",
+      us(fw.percentile_ns(50)), us(fw.percentile_ns(99)), us(fw.max_ns()),
+      us(host.percentile_ns(50)), us(host.percentile_ns(99)), us(host.max_ns()));
+  std::printf("STATUS: %" PRIu64 " frames, %" PRIu64
+              " stale episodes while sending (detected after %.1f..%.1f ms), "
+              "flags: reloaded %" PRIu64 ", reload rejected %" PRIu64 ", overrun %" PRIu64
+              ", crc %" PRIu64 ", gap %" PRIu64 ", clamped %" PRIu64 "\n",
+              rx_stats.status_frames, rx_stats.stale_episodes,
+              rx_stats.stale_episodes ? us(rx_stats.stale_detect_min_ns) / 1000.0 : 0.0,
+              us(rx_stats.stale_detect_max_ns) / 1000.0, rx_stats.flag_count[0],
+              rx_stats.flag_count[1], rx_stats.flag_count[2], rx_stats.flag_count[3],
+              rx_stats.flag_count[4], rx_stats.flag_count[5]);
+  if (record.lines() > 0)
+    std::printf("recorded %zu frames to %s\n", record.lines(), o.record_path.c_str());
+
+  // The machine-readable line (tests parse it: key=value, space separated, one line).
+  std::printf(
+      "hostsim-summary samples=%zu complete=%" PRIu64 " expected_answers=%" PRIu64
+      " answered=%" PRIu64 " lost=%" PRIu64 " last_lost_sample=%" PRId64 " mismatches=%" PRIu64
+      " result_mismatch=%" PRIu64 " indices_mismatch=%" PRIu64 " status_mismatch=%" PRIu64
+      " unexpected=%" PRIu64 " stray_answers=%" PRIu64 " bad_answer_frames=%" PRIu64
+      " frames_sent=%" PRIu64 " tx_failed=%" PRIu64
+      " latency_p50_us=%.1f latency_p99_us=%.1f latency_max_us=%.1f fw_compute_p50_us=%.2f"
+      " fw_compute_p99_us=%.2f fw_compute_max_us=%.2f status_frames=%" PRIu64
+      " stale_episodes=%" PRIu64
+      " stale_detect_min_us=%.0f stale_detect_max_us=%.0f flag_reloaded=%" PRIu64
+      " flag_reload_rejected=%" PRIu64 " flag_crc=%" PRIu64 " flag_gap=%" PRIu64
+      " rate_hz=%.1f elapsed_s=%.3f",
+      trajectory ? trajectory->size() : static_cast<std::size_t>(tx_stats.complete),
+      totals.complete, totals.expected_answers, totals.answered, totals.lost,
+      totals.last_lost_record, totals.mismatches, totals.result_mismatch, totals.indices_mismatch,
+      totals.status_mismatch, totals.unexpected, rx_stats.stray_answers, rx_stats.bad_answer_frames,
+      tx_stats.frames_sent, tx_stats.tx_failed, us(lat.percentile_ns(50)),
+      us(lat.percentile_ns(99)), us(lat.max_ns()), us(fw.percentile_ns(50)),
+      us(fw.percentile_ns(99)), us(fw.max_ns()), rx_stats.status_frames, rx_stats.stale_episodes,
+      rx_stats.stale_episodes ? us(rx_stats.stale_detect_min_ns) : 0.0,
+      us(rx_stats.stale_detect_max_ns), rx_stats.flag_count[0], rx_stats.flag_count[1],
+      rx_stats.flag_count[3], rx_stats.flag_count[4], trajectory ? o.rate_hz : 0.0, seconds);
+  for (std::size_t k = 0; k < kFaultKindCount; ++k)
+    std::printf(" injected_%s=%u", fault_name(static_cast<FaultKind>(k)), tx_stats.injected[k]);
+  std::printf(" expect_incomplete_samples=%" PRIu64 " expect_bad_crc=%" PRIu64
+              " expect_wrong_dlc=%" PRIu64 " expect_duplicates=%" PRIu64
+              " expect_out_of_order=%" PRIu64 " expect_sequence_gaps=%" PRIu64
+              " expect_samples_missed=%" PRIu64 " expect_stale_episodes=%" PRIu64
+              " expect_unanswered=%" PRIu64 " injection_consistent=%d\n",
+              expect.incomplete_samples, expect.bad_crc, expect.wrong_dlc, expect.duplicates,
+              expect.out_of_order, expect.sequence_gaps, expect.samples_missed,
+              expect.stale_episodes, expect.unanswered, injection_consistent ? 1 : 0);
+  std::fflush(stdout);
+
+  const bool mismatch = totals.mismatches > 0 || !injection_consistent;
+  const bool loss = totals.lost > o.max_loss;
+  if (mismatch)
+    std::fprintf(stderr, "stiffis-hostsim: FAILED: %" PRIu64 " mismatched samples\n",
+                 totals.mismatches);
+  if (loss)
+    std::fprintf(stderr,
+                 "stiffis-hostsim: FAILED: %" PRIu64 " answers lost (allowed %" PRIu64 ")\n",
+                 totals.lost, o.max_loss);
+  if (totals.expected_answers == 0) {
+    std::fprintf(stderr, "stiffis-hostsim: FAILED: no sample was answerable (nothing checked)\n");
+    return kExitFailed;
+  }
+  if ((mismatch && !o.allow_mismatch) || loss) return kExitFailed;
+  return kExitOk;
+}
+
+}  // namespace stiffis::hostsim
