@@ -157,7 +157,7 @@ class CanSocket {
 
  private:
   int open_socket(int& out_fd);
-  void go_down(int err, std::int64_t now_ns);
+  void go_down(int err);
   void note_overflow(std::uint32_t dropped_total);
   void count_error_frame(std::uint32_t can_id);
 

@@ -1,0 +1,46 @@
+# stiffis_add_vcan_test(NAME COMMAND cmd args... [TIMEOUT seconds])
+#
+# Registers a CTest test (label `vcan`) that runs `cmd args...` through hostsim/vcan/vcan-sandbox,
+# i.e. on a real vcan interface: natively when the host kernel has vcan and we are root, else
+# inside user-mode Linux. The command reads the interface name from $STIFFIS_CAN_IFACE. One
+# CTest test is one sandbox run (one UML boot, ~3-10 s), so register a whole GoogleTest binary,
+# not each TEST. Generator expressions ($<TARGET_FILE:...>) work in COMMAND.
+#
+# Sanitizer builds: AddressSanitizer cannot run inside UML (its fixed shadow range
+# [0x7fff8000, 0x10007fff8000) lies beyond UML's user address space, which ends at 0x7fc0000000,
+# and UML maps shared libraries inside that range: "Shadow memory range interleaves with an
+# existing memory mapping"). No ASAN_OPTIONS setting moves the shadow. So with
+# STIFFIS_SANITIZE=ON the vcan tests are registered only where the sandbox runs natively; on a
+# UML-only host (this machine, CI) they run in the release configuration.
+
+set(STIFFIS_VCAN_SANDBOX ${CMAKE_CURRENT_LIST_DIR}/vcan-sandbox)
+
+if(NOT DEFINED STIFFIS_VCAN_MODE_DETECTED)
+  execute_process(COMMAND ${STIFFIS_VCAN_SANDBOX} --which
+                  OUTPUT_VARIABLE _stiffis_vcan_mode OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _stiffis_vcan_rc)
+  if(NOT _stiffis_vcan_rc EQUAL 0)
+    set(_stiffis_vcan_mode "unavailable")
+  endif()
+  set(STIFFIS_VCAN_MODE_DETECTED ${_stiffis_vcan_mode} CACHE INTERNAL "vcan sandbox mode at configure")
+  message(STATUS "vcan sandbox: ${STIFFIS_VCAN_MODE_DETECTED}")
+endif()
+
+function(stiffis_add_vcan_test name)
+  cmake_parse_arguments(V "" "TIMEOUT" "COMMAND" ${ARGN})
+  if(NOT V_COMMAND)
+    message(FATAL_ERROR "stiffis_add_vcan_test(${name}): COMMAND is required")
+  endif()
+  if(NOT V_TIMEOUT)
+    set(V_TIMEOUT 300)
+  endif()
+  if(STIFFIS_SANITIZE AND NOT STIFFIS_VCAN_MODE_DETECTED STREQUAL "native")
+    message(STATUS "vcan test ${name}: not registered in this sanitizer build (ASan cannot run "
+                   "inside user-mode Linux; the release build runs it)")
+    return()
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${STIFFIS_VCAN_SANDBOX} --timeout ${V_TIMEOUT} -- ${V_COMMAND})
+  math(EXPR ctest_timeout "${V_TIMEOUT} + 30")
+  set_tests_properties(${name} PROPERTIES LABELS vcan TIMEOUT ${ctest_timeout})
+endfunction()

@@ -1,0 +1,11 @@
+stiffis_add_test(candump_log_test candump_log_test.cpp LIBS stiffis_transport)
+
+# The socket tests need a real CAN bus: built like the others, but registered as ONE CTest test
+# that runs the whole binary inside the vcan sandbox (one boot), never on the bare host.
+add_executable(can_socket_vcan_test can_socket_vcan_test.cpp)
+target_link_libraries(can_socket_vcan_test PRIVATE
+                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_transport
+                      GTest::gtest_main stiffis_warnings)
+if(COMMAND stiffis_add_vcan_test)
+  stiffis_add_vcan_test(transport_vcan COMMAND $<TARGET_FILE:can_socket_vcan_test> TIMEOUT 300)
+endif()

@@ -1,0 +1,462 @@
+// CanSocket on a real vcan interface (run through hostsim/vcan/vcan-sandbox, which names it in
+// $STIFFIS_CAN_IFACE). Other parties on the bus are plain raw sockets written here with
+// <linux/can.h> directly, and can-utils' cansend/candump, so the socket is checked against
+// independent clients, not against itself. Needs root on that kernel (ip/tc); the sandbox is.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <linux/can.h>
+#include <linux/can/error.h>
+#include <linux/can/raw.h>
+#include <net/if.h>
+#include <poll.h>
+#include <sys/ioctl.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "allocation_counter.h"
+#include "transport/can_socket.h"
+#include "transport/candump_log.h"
+
+namespace stiffis::transport {
+namespace {
+
+std::string iface() {
+  const char* name = std::getenv("STIFFIS_CAN_IFACE");
+  return name != nullptr && *name != '\0' ? name : "vcan0";
+}
+
+int sh(const std::string& command) {
+  const int rc = std::system(command.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::int64_t monotonic_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+std::int64_t realtime_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+// An independent raw CAN socket (blocking sends), for frames CanSocket cannot or must not make.
+class RawPeer {
+ public:
+  explicit RawPeer(bool fd_frames = false) {
+    fd_ = ::socket(PF_CAN, SOCK_RAW, CAN_RAW);
+    EXPECT_GE(fd_, 0) << "socket(PF_CAN): " << std::strerror(errno);
+    const int on = 1;
+    if (fd_frames) {
+      EXPECT_EQ(::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on), 0);
+    }
+    sockaddr_can addr{};
+    addr.can_family = AF_CAN;
+    addr.can_ifindex = static_cast<int>(if_nametoindex(iface().c_str()));
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0)
+        << std::strerror(errno);
+  }
+  ~RawPeer() { ::close(fd_); }
+  bool send(canid_t id, std::uint8_t len, std::uint8_t fill = 0) {
+    can_frame f{};
+    f.can_id = id;
+    f.len = len;
+    std::memset(f.data, fill, len);
+    return ::write(fd_, &f, sizeof f) == static_cast<ssize_t>(sizeof f);
+  }
+  bool send_fd(canid_t id, std::uint8_t len) {
+    canfd_frame f{};
+    f.can_id = id;
+    f.len = len;
+    return ::write(fd_, &f, sizeof f) == static_cast<ssize_t>(sizeof f);
+  }
+  // Read one classic frame, waiting up to timeout_ms.
+  bool receive(can_frame& f, int timeout_ms = 1000) {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, timeout_ms) != 1) return false;
+    return ::read(fd_, &f, sizeof f) == static_cast<ssize_t>(sizeof f);
+  }
+  int fd() const { return fd_; }
+
+ private:
+  int fd_ = -1;
+};
+
+SocketOptions input_filter() {
+  SocketOptions o;
+  for (int i = 0; i < 5; ++i)
+    o.filter_ids[static_cast<std::size_t>(i)] = static_cast<std::uint16_t>(0x110 + i);
+  o.filter_count = 5;
+  return o;
+}
+
+// Wait for and receive one data frame (skipping nothing: any other status is returned).
+IoStatus receive_wait(CanSocket& s, RxFrame& out, int timeout_ms = 1000) {
+  pollfd p{s.fd(), POLLIN, 0};
+  if (::poll(&p, 1, timeout_ms) != 1) return IoStatus::kWouldBlock;
+  return s.receive(out);
+}
+
+canproto::Frame frame(std::uint16_t id, std::uint8_t dlc, std::uint8_t first) {
+  canproto::Frame f;
+  f.id = id;
+  f.dlc = dlc;
+  for (std::uint8_t i = 0; i < dlc; ++i) f.data[i] = static_cast<std::uint8_t>(first + i);
+  return f;
+}
+
+TEST(CanSocketVcan, OpenRefusesBadArguments) {
+  CanSocket s;
+  SocketOptions o;
+  EXPECT_EQ(s.open("", o), OpenStatus::kBadName);
+  EXPECT_EQ(s.open("a_name_of_16_chr", o), OpenStatus::kBadName);
+  EXPECT_EQ(s.open("nosuchcan0", o), OpenStatus::kNoSuchInterface);
+  EXPECT_EQ(s.open("lo", o), OpenStatus::kNotCanInterface);
+  o.filter_count = kMaxFilters + 1;
+  EXPECT_EQ(s.open(iface(), o), OpenStatus::kBadOptions);
+  o.filter_count = 1;
+  o.filter_ids[0] = 0x800;
+  EXPECT_EQ(s.open(iface(), o), OpenStatus::kBadOptions);
+  EXPECT_EQ(s.state(), LinkState::kClosed);
+  EXPECT_EQ(s.fd(), -1);
+  RxFrame rx;
+  EXPECT_EQ(s.receive(rx), IoStatus::kClosed);
+  EXPECT_EQ(s.send(frame(0x110, 8, 0)), IoStatus::kClosed);
+  ASSERT_EQ(s.open(iface(), input_filter()), OpenStatus::kOk);
+  EXPECT_EQ(s.open(iface(), input_filter()), OpenStatus::kAlreadyOpen);
+  EXPECT_STREQ(s.interface_name(), iface().c_str());
+  EXPECT_EQ(s.state(), LinkState::kUp);
+}
+
+TEST(CanSocketVcan, RoundTripWithKernelTimestamps) {
+  CanSocket rx_socket;
+  ASSERT_EQ(rx_socket.open(iface(), input_filter()), OpenStatus::kOk);
+  ASSERT_TRUE(rx_socket.has_kernel_timestamps());
+  CanSocket tx_socket;
+  ASSERT_EQ(tx_socket.open(iface(), SocketOptions{}), OpenStatus::kOk);
+
+  const std::int64_t before = realtime_ns();
+  constexpr int kFrames = 200;
+  for (int i = 0; i < kFrames; ++i) {
+    ASSERT_EQ(tx_socket.send(frame(static_cast<std::uint16_t>(0x110 + i % 5), 8,
+                                   static_cast<std::uint8_t>(i))),
+              IoStatus::kOk);
+  }
+  std::int64_t previous = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    RxFrame rx;
+    ASSERT_EQ(receive_wait(rx_socket, rx), IoStatus::kOk) << "frame " << i;
+    EXPECT_EQ(rx.frame,
+              frame(static_cast<std::uint16_t>(0x110 + i % 5), 8, static_cast<std::uint8_t>(i)));
+    EXPECT_GE(rx.kernel_time_ns, before);
+    EXPECT_LE(rx.kernel_time_ns, realtime_ns());
+    EXPECT_GE(rx.kernel_time_ns, previous);  // in order
+    previous = rx.kernel_time_ns;
+    EXPECT_EQ(rx.hardware_time_ns, 0);  // vcan has no hardware clock
+  }
+  RxFrame rx;
+  EXPECT_EQ(rx_socket.receive(rx), IoStatus::kWouldBlock);
+  EXPECT_EQ(rx_socket.counters().rx_frames, static_cast<std::uint32_t>(kFrames));
+  EXPECT_EQ(tx_socket.counters().tx_frames, static_cast<std::uint32_t>(kFrames));
+  // The sender's own frames do not come back to it (no RECV_OWN_MSGS, no matching filter).
+  EXPECT_EQ(tx_socket.receive(rx), IoStatus::kWouldBlock);
+}
+
+TEST(CanSocketVcan, FiltersPassOnlyTheGivenStandardDataFrames) {
+  CanSocket s;
+  ASSERT_EQ(s.open(iface(), input_filter()), OpenStatus::kOk);
+  RawPeer peer;
+  ASSERT_TRUE(peer.send(0x555, 8));                 // foreign ID
+  ASSERT_TRUE(peer.send(0x110 | CAN_EFF_FLAG, 8));  // extended, same low bits
+  ASSERT_TRUE(peer.send(0x110 | CAN_RTR_FLAG, 0));  // remote frame
+  ASSERT_TRUE(peer.send(0x190, 8));                 // an output ID
+  ASSERT_TRUE(peer.send(0x112, 8, 0xAA));           // ours
+  RxFrame rx;
+  ASSERT_EQ(receive_wait(s, rx), IoStatus::kOk);
+  EXPECT_EQ(rx.frame.id, 0x112);
+  EXPECT_EQ(rx.frame.data[0], 0xAA);
+  EXPECT_EQ(s.receive(rx), IoStatus::kWouldBlock);
+  EXPECT_EQ(s.counters().rx_frames, 1u);
+  EXPECT_EQ(s.counters().rx_rejected_other, 0u);  // the kernel filter did the work
+
+  SocketOptions all;
+  all.receive_all = true;
+  CanSocket everything;
+  ASSERT_EQ(everything.open(iface(), all), OpenStatus::kOk);
+  ASSERT_TRUE(peer.send(0x555, 2));
+  ASSERT_TRUE(peer.send(0x555 | CAN_EFF_FLAG, 2));
+  ASSERT_EQ(receive_wait(everything, rx), IoStatus::kOk);
+  EXPECT_EQ(rx.frame.id, 0x555);
+  EXPECT_EQ(rx.frame.dlc, 2);
+  EXPECT_EQ(everything.receive(rx), IoStatus::kWouldBlock);  // extended never passes
+
+  CanSocket none;  // filter_count 0: no data frames at all
+  ASSERT_EQ(none.open(iface(), SocketOptions{}), OpenStatus::kOk);
+  ASSERT_TRUE(peer.send(0x110, 8));
+  ASSERT_EQ(receive_wait(s, rx), IoStatus::kOk);       // delivered to the filtered socket...
+  EXPECT_EQ(none.receive(rx), IoStatus::kWouldBlock);  // ...but not to this one
+}
+
+TEST(CanSocketVcan, ErrorFramesAreCountedByClass) {
+  CanSocket s;
+  ASSERT_EQ(s.open(iface(), input_filter()), OpenStatus::kOk);
+  RawPeer peer;
+  // vcan never raises bus errors itself; a raw socket may inject error frames, which the kernel
+  // delivers to every socket whose CAN_RAW_ERR_FILTER matches.
+  ASSERT_TRUE(peer.send(CAN_ERR_FLAG | CAN_ERR_CRTL | CAN_ERR_BUSOFF, CAN_ERR_DLC));
+  ASSERT_TRUE(peer.send(CAN_ERR_FLAG | CAN_ERR_ACK, CAN_ERR_DLC));
+  ASSERT_TRUE(peer.send(CAN_ERR_FLAG | CAN_ERR_PROT | CAN_ERR_TRX | CAN_ERR_LOSTARB, CAN_ERR_DLC));
+  ASSERT_TRUE(peer.send(CAN_ERR_FLAG | CAN_ERR_TX_TIMEOUT | CAN_ERR_BUSERROR | CAN_ERR_RESTARTED,
+                        CAN_ERR_DLC));
+  RxFrame rx;
+  for (int i = 0; i < 4; ++i) ASSERT_EQ(receive_wait(s, rx), IoStatus::kErrorFrame) << i;
+  const TransportCounters& c = s.counters();
+  EXPECT_EQ(c.rx_error_frames, 4u);
+  EXPECT_EQ(c.err_controller, 1u);
+  EXPECT_EQ(c.err_bus_off, 1u);
+  EXPECT_EQ(c.err_no_ack, 1u);
+  EXPECT_EQ(c.err_protocol, 1u);
+  EXPECT_EQ(c.err_transceiver, 1u);
+  EXPECT_EQ(c.err_lost_arbitration, 1u);
+  EXPECT_EQ(c.err_tx_timeout, 1u);
+  EXPECT_EQ(c.err_bus_error, 1u);
+  EXPECT_EQ(c.err_restarted, 1u);
+  EXPECT_EQ(c.rx_frames, 0u);
+
+  SocketOptions quiet = input_filter();
+  quiet.receive_errors = false;
+  CanSocket deaf;
+  ASSERT_EQ(deaf.open(iface(), quiet), OpenStatus::kOk);
+  ASSERT_TRUE(peer.send(CAN_ERR_FLAG | CAN_ERR_BUSOFF, CAN_ERR_DLC));
+  ASSERT_EQ(receive_wait(s, rx), IoStatus::kErrorFrame);
+  EXPECT_EQ(deaf.receive(rx), IoStatus::kWouldBlock);
+}
+
+TEST(CanSocketVcan, CanFdFramesAreRefusedAndCounted) {
+  int mtu = 0;
+  {
+    ifreq ifr{};
+    std::strncpy(ifr.ifr_name, iface().c_str(), IFNAMSIZ - 1);
+    RawPeer probe;
+    ASSERT_EQ(::ioctl(probe.fd(), SIOCGIFMTU, &ifr), 0);
+    mtu = ifr.ifr_mtu;
+  }
+  ASSERT_EQ(mtu, static_cast<int>(CANFD_MTU)) << "vcan is created FD-capable by default";
+  CanSocket s;
+  ASSERT_EQ(s.open(iface(), input_filter()), OpenStatus::kOk);
+  RawPeer fd_peer(true);
+  ASSERT_TRUE(fd_peer.send_fd(0x110, 12));
+  ASSERT_TRUE(fd_peer.send_fd(0x111, 8));  // FD format even with 8 bytes: still refused
+  ASSERT_TRUE(fd_peer.send(0x111, 8));     // classic: accepted
+  RxFrame rx;
+  EXPECT_EQ(receive_wait(s, rx), IoStatus::kRejected);
+  EXPECT_EQ(receive_wait(s, rx), IoStatus::kRejected);
+  EXPECT_EQ(receive_wait(s, rx), IoStatus::kOk);
+  EXPECT_EQ(s.counters().rx_rejected_fd, 2u);
+  EXPECT_EQ(s.counters().rx_frames, 1u);
+}
+
+TEST(CanSocketVcan, ReceiveQueueOverflowIsCountedExactly) {
+  SocketOptions o = input_filter();
+  o.receive_buffer_bytes = 1;  // the kernel rounds up to its minimum: a few frames only
+  CanSocket slow;
+  ASSERT_EQ(slow.open(iface(), o), OpenStatus::kOk);
+  CanSocket sender;
+  ASSERT_EQ(sender.open(iface(), SocketOptions{}), OpenStatus::kOk);
+  constexpr int kFlood = 400;
+  for (int i = 0; i < kFlood; ++i) ASSERT_EQ(sender.send(frame(0x113, 8, 1)), IoStatus::kOk);
+  RxFrame rx;
+  while (slow.receive(rx) == IoStatus::kOk) {
+  }
+  // The kernel reports its drop total with the next frame queued after the drops.
+  ASSERT_EQ(sender.send(frame(0x113, 8, 2)), IoStatus::kOk);
+  ASSERT_EQ(receive_wait(slow, rx), IoStatus::kOk);
+  EXPECT_EQ(rx.frame.data[0], 2);
+  const TransportCounters& c = slow.counters();
+  EXPECT_GT(c.rx_overflow_drops, 0u);
+  EXPECT_EQ(c.rx_frames + c.rx_overflow_drops, static_cast<std::uint32_t>(kFlood + 1));
+  std::printf("rcvbuf minimum held %u of %d frames; %u drops counted\n", c.rx_frames - 1, kFlood,
+              c.rx_overflow_drops);
+}
+
+TEST(CanSocketVcan, FullTxQueueIsCountedNeverBlocks) {
+  // A plug qdisc holds every frame until released; its byte limit makes the queue full after
+  // 160 / 16 (skb length of a classic frame) = 10 frames, so the rest get ENOBUFS.
+  const std::string dev = iface();
+  ASSERT_EQ(sh("tc qdisc replace dev " + dev + " root plug limit 160"), 0)
+      << "tc plug qdisc unavailable (sch_plug module)";
+  ASSERT_EQ(sh("tc qdisc change dev " + dev + " root plug block"), 0);
+  RawPeer listener;
+  CanSocket s;
+  ASSERT_EQ(s.open(dev, SocketOptions{}), OpenStatus::kOk);
+  constexpr int kSends = 25;
+  int ok = 0;
+  int full = 0;
+  const std::int64_t start = monotonic_ns();
+  for (int i = 0; i < kSends; ++i) {
+    const IoStatus st = s.send(frame(0x190, 8, static_cast<std::uint8_t>(i)));
+    if (st == IoStatus::kOk) ++ok;
+    if (st == IoStatus::kWouldBlock) ++full;
+  }
+  const std::int64_t elapsed = monotonic_ns() - start;
+  EXPECT_EQ(ok, 10);
+  EXPECT_EQ(full, kSends - 10);
+  EXPECT_EQ(s.counters().tx_queue_full, static_cast<std::uint32_t>(kSends - 10));
+  EXPECT_EQ(s.counters().tx_frames, 10u);
+  EXPECT_LT(elapsed, 1'000'000'000);  // generous: the point is that nothing waited
+  // vcan (echo off) loops frames back to local sockets in the CAN core when the qdisc accepts
+  // them, so the listener sees exactly the ten accepted frames, in order, and none refused.
+  can_frame f;
+  for (int i = 0; i < 10; ++i) {
+    ASSERT_TRUE(listener.receive(f)) << i;
+    EXPECT_EQ(f.data[0], i);
+  }
+  EXPECT_FALSE(listener.receive(f, 100));
+  ASSERT_EQ(sh("tc qdisc change dev " + dev + " root plug release_indefinite"), 0);
+  EXPECT_EQ(sh("tc qdisc del dev " + dev + " root"), 0);
+  EXPECT_EQ(s.send(frame(0x190, 8, 0)), IoStatus::kOk);
+}
+
+// Call service() with the real monotonic clock until the socket is up again or timeout_ms.
+bool service_until_up(CanSocket& s, int timeout_ms) {
+  const std::int64_t end = monotonic_ns() + std::int64_t{timeout_ms} * 1'000'000;
+  while (monotonic_ns() < end) {
+    s.service(monotonic_ns());
+    if (s.state() == LinkState::kUp) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+TEST(CanSocketVcan, SurvivesInterfaceDownUpAndRecreation) {
+  const std::string dev = iface();
+  SocketOptions o = input_filter();
+  o.reopen_min_backoff_ns = 2'000'000;
+  o.reopen_max_backoff_ns = 50'000'000;
+  CanSocket s;
+  ASSERT_EQ(s.open(dev, o), OpenStatus::kOk);
+  const int fd = s.fd();
+  const std::uint32_t generation = s.generation();
+  RawPeer peer;
+  RxFrame rx;
+  ASSERT_TRUE(peer.send(0x110, 8, 1));
+  ASSERT_EQ(receive_wait(s, rx), IoStatus::kOk);
+
+  // Down with no traffic: seen through POLLERR/SO_ERROR by service().
+  ASSERT_EQ(sh("ip link set " + dev + " down"), 0);
+  s.service(monotonic_ns());
+  EXPECT_EQ(s.state(), LinkState::kDown);
+  EXPECT_EQ(s.counters().link_down_events, 1u);
+  EXPECT_EQ(s.send(frame(0x190, 8, 0)), IoStatus::kDown);
+  EXPECT_EQ(s.counters().tx_while_down, 1u);
+  EXPECT_EQ(s.receive(rx), IoStatus::kDown);
+  // While the interface stays down, service() keeps backing off and never reopens.
+  EXPECT_FALSE(service_until_up(s, 100));
+  EXPECT_EQ(s.counters().reopen_attempts, 0u);
+
+  ASSERT_EQ(sh("ip link set " + dev + " up"), 0);
+  ASSERT_TRUE(service_until_up(s, 2000));
+  EXPECT_EQ(s.fd(), fd);  // same descriptor number: the loop's poll set stays valid
+  EXPECT_EQ(s.generation(), generation + 1);
+  EXPECT_EQ(s.counters().reopens, 1u);
+  RawPeer peer_after;  // the old peer has its own pending ENETDOWN
+  ASSERT_TRUE(peer_after.send(0x111, 8, 2));
+  ASSERT_EQ(receive_wait(s, rx), IoStatus::kOk);
+  EXPECT_EQ(rx.frame.id, 0x111);
+  EXPECT_EQ(s.send(frame(0x190, 8, 0)), IoStatus::kOk);
+
+  // Interface deleted and created again (new ifindex): the old binding is dead, a reopen fixes it.
+  ASSERT_EQ(sh("ip link del " + dev + " && ip link add dev " + dev + " type vcan && ip link set " +
+               dev + " up"),
+            0);
+  s.service(monotonic_ns());
+  if (s.state() == LinkState::kUp) {
+    // Not yet noticed (no pending error); the next I/O reports it.
+    (void)s.send(frame(0x190, 8, 0));
+    (void)s.receive(rx);
+    s.service(monotonic_ns());
+  }
+  EXPECT_EQ(s.state(), LinkState::kDown);
+  ASSERT_TRUE(service_until_up(s, 2000));
+  EXPECT_EQ(s.fd(), fd);
+  RawPeer fresh_peer;  // bound to the new interface
+  ASSERT_TRUE(fresh_peer.send(0x112, 8, 3));
+  ASSERT_EQ(receive_wait(s, rx), IoStatus::kOk);
+  EXPECT_EQ(rx.frame.data[0], 3);
+  EXPECT_EQ(s.counters().reopens, 2u);
+  EXPECT_EQ(s.counters().link_down_events, 2u);
+}
+
+TEST(CanSocketVcan, CanUtilsRoundTrip) {
+  const std::string dev = iface();
+  CanSocket s;
+  ASSERT_EQ(s.open(dev, input_filter()), OpenStatus::kOk);
+
+  // cansend -> our socket.
+  ASSERT_EQ(sh("cansend " + dev + " 113#11223344556677AB"), 0);
+  RxFrame rx;
+  ASSERT_EQ(receive_wait(s, rx), IoStatus::kOk);
+  canproto::Frame expected;
+  expected.id = 0x113;
+  expected.dlc = 8;
+  expected.data = {0x11, 0x22, 0x33, 0x44, 0x55, 0x66, 0x77, 0xAB};
+  EXPECT_EQ(rx.frame, expected);
+
+  // our socket -> candump -L (log format on stdout), parsed with our own candump reader.
+  const std::string log = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
+                          "/stiffis-candump-" + std::to_string(getpid()) + ".log";
+  ASSERT_EQ(sh("(timeout 20 candump -L -n 1 " + dev + ",191:7FF > " + log + " 2>&1 &)"), 0);
+  canproto::Frame sent;
+  sent.id = 0x191;
+  sent.dlc = 8;
+  sent.data = {4, 2, 0x3F, 0, 0xD2, 0x04, 9, 0x5A};
+  std::string line;
+  for (int attempt = 0; attempt < 200 && line.empty(); ++attempt) {  // until candump listens
+    ASSERT_EQ(s.send(sent), IoStatus::kOk);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::ifstream in(log);
+    std::getline(in, line);
+  }
+  std::remove(log.c_str());
+  ASSERT_FALSE(line.empty()) << "candump printed nothing";
+  CandumpRecord record;
+  ASSERT_EQ(parse_candump_line(line, record), CandumpParse::kOk) << line;
+  EXPECT_EQ(record.frame, sent) << line;
+  EXPECT_STREQ(record.interface.data(), dev.c_str());
+  EXPECT_NEAR(static_cast<double>(record.time_us) * 1e3, static_cast<double>(realtime_ns()), 30e9);
+}
+
+TEST(CanSocketVcan, SendAndReceiveDoNotAllocate) {
+  CanSocket rx_socket;
+  ASSERT_EQ(rx_socket.open(iface(), input_filter()), OpenStatus::kOk);
+  CanSocket tx_socket;
+  ASSERT_EQ(tx_socket.open(iface(), SocketOptions{}), OpenStatus::kOk);
+  int received = 0;
+  {
+    stiffis::test::AllocationScope scope;
+    for (int i = 0; i < 1000; ++i) {
+      ASSERT_EQ(tx_socket.send(frame(0x110, 8, static_cast<std::uint8_t>(i))), IoStatus::kOk);
+      RxFrame rx;
+      while (rx_socket.receive(rx) == IoStatus::kOk) ++received;
+      tx_socket.service(monotonic_ns());
+      rx_socket.service(monotonic_ns());
+    }
+    EXPECT_EQ(scope.count(), 0u);
+  }
+  RxFrame rx;
+  while (receive_wait(rx_socket, rx, 100) == IoStatus::kOk) ++received;
+  EXPECT_EQ(received, 1000);
+}
+
+}  // namespace
+}  // namespace stiffis::transport
