@@ -614,13 +614,13 @@ bool Parser::parse_defuzzify() {
       const SourceLocation value_at = token_.where;
       Scalar samples = 0;
       if (!read_number(samples, "the number of sample points")) return false;
-      if (samples < 2 || samples != static_cast<Scalar>(static_cast<std::uint32_t>(samples))) {
-        error_.set(value_at, "RESOLUTION must be a whole number of sample points, at least 2");
-        return false;
-      }
       if (samples > static_cast<Scalar>(fuzzy::kMaxOutputSamples)) {
         error_.set(value_at, "too many sample points: the engine holds at most %zu (%s)",
                    fuzzy::kMaxOutputSamples, detail::kSamplesLimit);
+        return false;
+      }
+      if (samples < 2 || samples != static_cast<Scalar>(static_cast<std::uint32_t>(samples))) {
+        error_.set(value_at, "RESOLUTION must be a whole number of sample points, at least 2");
         return false;
       }
       variable.sample_count = static_cast<std::uint32_t>(samples);

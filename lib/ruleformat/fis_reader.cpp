@@ -74,7 +74,7 @@ class Reader {
   bool read_number(Cursor& c, Scalar& value, const char* what);
   bool read_count(Cursor& c, std::uint32_t& value, std::size_t limit, const char* what,
                   const char* limit_name);
-  bool read_name(Cursor& c, fuzzy::Name& name);
+  bool read_name(Cursor& c, fuzzy::Name& name, bool allow_empty = false);
   bool read_mf(Cursor& c, fuzzy::Term& term, std::size_t key_at);
   bool end_of_line(Cursor& c);
   bool finish_variables(SourceLocation at);
@@ -150,11 +150,14 @@ bool Reader::read_count(Cursor& c, std::uint32_t& value, std::size_t limit, cons
   return end_of_line(c);
 }
 
-bool Reader::read_name(Cursor& c, fuzzy::Name& name) {
+bool Reader::read_name(Cursor& c, fuzzy::Name& name, bool allow_empty) {
   const std::size_t start = c.at;
   std::string_view value;
   if (!read_quoted(c, value)) return false;
-  if (value.empty()) return fail(c.where(start), "empty name");
+  if (value.empty()) {
+    if (allow_empty) return true;
+    return fail(c.where(start), "empty name");
+  }
   for (const char ch : value) {
     const bool ok = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') ||
                     (ch >= '0' && ch <= '9') || ch == '_';
@@ -237,7 +240,7 @@ bool Reader::system_key(Cursor& c, std::string_view key, std::size_t value_at) {
   std::string_view value;
   if (iequals(key, "Name")) {
     if (!once(keys_.name)) return false;
-    return read_name(c, system_.name) && end_of_line(c);
+    return read_name(c, system_.name, /*allow_empty=*/true) && end_of_line(c);
   }
   if (iequals(key, "Type")) {
     if (!once(keys_.type) || !read_quoted(c, value)) return false;
@@ -506,7 +509,7 @@ bool Reader::variable_key(Cursor& c, std::string_view key, std::size_t value_at)
     }
     if (!keys.mf_count) return fail(c.where(0), "MF before NumMFs");
     if (number > static_cast<Scalar>(keys.declared_mfs)) {
-      error_.set(c.where(0), "MF%u but NumMFs=%u", static_cast<unsigned>(number),
+      error_.set(c.where(0), "MF%.0f but NumMFs=%u", static_cast<double>(number),
                  keys.declared_mfs);
       return false;
     }
@@ -568,6 +571,9 @@ bool Reader::rule_line(Cursor& c) {
       return fail(c.where(at),
                   "unknown hedge code (fractions: .05 somewhat, .2 very, "
                   ".3 extremely, .4 very very)");
+    }
+    if (whole < 1) {
+      return fail(c.where(at), "a hedge or NOT needs a term index (0 alone means not used)");
     }
     if (whole > static_cast<Scalar>(term_count)) {
       error_.set(c.where(at), "term index %.0f exceeds the variable's %zu terms",

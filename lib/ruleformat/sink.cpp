@@ -2,17 +2,19 @@
 
 namespace stiffis::ruleformat {
 
-BufferSink::BufferSink(std::span<char> buffer) : buffer_(buffer) {
+BufferSink::BufferSink(std::span<char> buffer)
+    : TextSink(&BufferSink::append, this), buffer_(buffer) {
   if (!buffer_.empty()) buffer_[0] = '\0';
 }
 
-bool BufferSink::put(std::string_view text) {
-  if (overflowed_ || text.size() > capacity() - length_) {
-    overflowed_ = true;
+bool BufferSink::append(void* self, std::string_view text) {
+  BufferSink& sink = *static_cast<BufferSink*>(self);
+  if (sink.overflowed_ || text.size() > sink.capacity() - sink.length_) {
+    sink.overflowed_ = true;
     return false;
   }
-  for (const char c : text) buffer_[length_++] = c;
-  buffer_[length_] = '\0';
+  for (const char c : text) sink.buffer_[sink.length_++] = c;
+  sink.buffer_[sink.length_] = '\0';
   return true;
 }
 

@@ -9,20 +9,30 @@
 namespace stiffis::ruleformat {
 
 /// Receives text in pieces. put() returns false when the text does not fit (the writer then stops
-/// and reports the overflow as an error; nothing is silently cut).
+/// and reports the overflow as an error; nothing is silently cut). A function pointer plus a
+/// context rather than a virtual interface: the core is built without RTTI and its callers are
+/// not, and a vtable shared between the two breaks UBSan's vptr check.
 class TextSink {
  public:
-  virtual ~TextSink() = default;
+  /// Appends `text` to whatever `context` is; false if it cannot be taken whole.
+  using PutFunction = bool (*)(void* context, std::string_view text);
+  TextSink(PutFunction put_function, void* context) : put_(put_function), context_(context) {}
   /// Append `text`; false if it cannot be taken whole.
-  virtual bool put(std::string_view text) = 0;
+  bool put(std::string_view text) { return put_(context_, text); }
+
+ private:
+  PutFunction put_;
+  void* context_;
 };
 
 /// A TextSink over a caller-owned buffer. Always NUL-terminates (capacity is size - 1 chars).
 class BufferSink final : public TextSink {
  public:
-  /// `buffer` must outlive the sink; its size includes room for the NUL.
+  /// `buffer` must outlive the sink; its size includes room for the NUL. Not copyable (the
+  /// TextSink part points at this object).
   explicit BufferSink(std::span<char> buffer);
-  bool put(std::string_view text) override;
+  BufferSink(const BufferSink&) = delete;
+  BufferSink& operator=(const BufferSink&) = delete;
   /// The text written so far.
   [[nodiscard]] std::string_view view() const { return {buffer_.data(), length_}; }
   /// Characters the buffer can hold (excluding the NUL).
@@ -31,6 +41,7 @@ class BufferSink final : public TextSink {
   [[nodiscard]] bool overflowed() const { return overflowed_; }
 
  private:
+  static bool append(void* self, std::string_view text);
   std::span<char> buffer_;
   std::size_t length_ = 0;
   bool overflowed_ = false;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fuzzy/engine.h"
+#include "fuzzy/membership.h"
 #include "ruleformat/fcl.h"
 #include "ruleformat/fis.h"
 #include "ruleformat_test_util.h"
@@ -68,6 +69,65 @@ TEST(FuzzyliteFcl, ItsExportedShapesReadWithTheSameParameters) {
   EXPECT_EQ(t[5].mf.params[1], 5);    // inflection
   EXPECT_EQ(t[6].mf.kind, fuzzy::MembershipKind::kPointList);
   EXPECT_EQ(s->rules[0].weight, 0.5);
+  // And they mean the same curves: memberships agree with fuzzylite's own terms.
+  for (std::size_t i = 0; i < 7; ++i) {
+    const fl::Term* theirs = x->getTerm(i);
+    for (int k = 0; k <= 1000; ++k) {
+      const double at = 0.01 * k;
+      EXPECT_NEAR(fuzzy::membership(*s, t[i].mf, at), theirs->membership(at), 1e-12)
+          << theirs->getName() << " at " << at;
+    }
+  }
+}
+
+TEST(FuzzyliteFis, ParameterOrdersMeanTheSameCurvesAsFuzzylitesFisImporter) {
+  const char* text = R"([System]
+Name='orders'
+Type='mamdani'
+NumInputs=1
+NumOutputs=1
+NumRules=1
+AndMethod='min'
+OrMethod='max'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='centroid'
+
+[Input1]
+Name='x'
+Range=[0 10]
+NumMFs=7
+MF1='tri':'trimf',[1 2.5 4]
+MF2='trap':'trapmf',[1 2 6 8]
+MF3='g':'gaussmf',[1.5 3]
+MF4='g2':'gauss2mf',[1 2 0.5 4]
+MF5='b':'gbellmf',[2 4 6]
+MF6='s':'sigmf',[3 5]
+MF7='p':'discretemf',[0 0 5 1 10 0]
+
+[Output1]
+Name='y'
+Range=[0 1]
+NumMFs=1
+MF1='a':'trimf',[0 0.5 1]
+
+[Rules]
+1, 1 (1) : 1
+)";
+  std::unique_ptr<fl::Engine> engine(fl::FisImporter().fromString(text));
+  auto s = make_system();
+  fuzzy::Diagnostic error;
+  ASSERT_TRUE(load_fis(text, *s, error)) << error.message();
+  const fl::InputVariable* x = engine->getInputVariable(0);
+  ASSERT_EQ(x->numberOfTerms(), 7u);
+  for (std::size_t i = 0; i < 7; ++i) {
+    for (int k = 0; k <= 1000; ++k) {
+      const double at = 0.01 * k;
+      EXPECT_NEAR(fuzzy::membership(*s, s->inputs[0].terms[i].mf, at),
+                  x->getTerm(i)->membership(at), 1e-12)
+          << x->getTerm(i)->getName() << " at " << at;
+    }
+  }
 }
 
 TEST(FuzzyliteDifferential, ShippedSystemAgreesUnderFuzzylitesSampling) {
