@@ -23,6 +23,8 @@ struct JointFrames {
   std::array<Vector3, kJointCount> axis{};      ///< z_{i-1}: axis of joint i, base frame, unit
   std::array<Vector3, kJointCount> origin_m{};  ///< p_{i-1}: origin of frame i-1 (on axis i), m
   Pose end{};                                   ///< end frame (TCP or flange) in the base frame
+  JointVector cos_theta = JointVector::Ones();  ///< cos(q_i + theta_offset_i)
+  JointVector sin_theta = JointVector::Zero();  ///< sin(q_i + theta_offset_i)
 };
 
 /// Pose of the end frame. ~6 sincos + ~200 flops.

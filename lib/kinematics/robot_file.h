@@ -73,7 +73,8 @@ int format_robot_file_error(const RobotFileError& error, std::string_view file_n
                             std::size_t buffer_size);
 
 /// Writes `model` in the robot file format (radians and metres, %.17g, so that parsing it back
-/// gives the same doubles). Returns the characters needed (as snprintf).
+/// gives the same DH doubles; a tool rotation goes through roll/pitch/yaw, exact to ~1e-16).
+/// Returns the characters needed (as snprintf).
 int write_robot_file(const RobotModel& model, char* buffer, std::size_t buffer_size);
 
 }  // namespace stiffis::kinematics

@@ -10,7 +10,7 @@
 
 #include <cstdint>
 
-#include "kinematics/chain.h"
+#include "kinematics/forward_kinematics.h"
 
 namespace stiffis::kinematics {
 
@@ -48,6 +48,11 @@ struct SingularityReport {
 /// UR family: closed form from the angles (3 sincos). Other arms: numeric determinant of
 /// `jacobian` (fixed-size LU, no heap). Always finite for finite inputs.
 [[nodiscard]] SingularityReport singularity_report(const Chain& chain, const JointVector& q_rad,
+                                                   const Jacobian& jacobian,
+                                                   const SingularityThresholds& thresholds);
+
+/// Same, reusing the joint sines/cosines of a forward pass (no trigonometric calls).
+[[nodiscard]] SingularityReport singularity_report(const Chain& chain, const JointFrames& frames,
                                                    const Jacobian& jacobian,
                                                    const SingularityThresholds& thresholds);
 

@@ -1,0 +1,187 @@
+#include "stiffness/kernel.h"
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "stiffness/symmetric_eigen3.h"
+
+namespace stiffis::stiffness {
+namespace {
+
+constexpr Scalar kMetresPerMm = 1e-3;
+
+bool settings_valid(const Settings& s) {
+  const auto& t = s.singularity;
+  return s.working_wrench.allFinite() && s.surface_normal.allFinite() &&
+         s.surface_normal.norm() > 0 && t.elbow_sin >= 0 && t.wrist_sin >= 0 &&
+         t.shoulder_radius_m >= 0 && t.normalized_determinant >= 0 && std::isfinite(t.elbow_sin) &&
+         std::isfinite(t.wrist_sin) && std::isfinite(t.shoulder_radius_m) &&
+         std::isfinite(t.normalized_determinant);
+}
+
+// 1/x in N/mm for a compliance x in m/N, capped so that a (numerically) zero compliance still
+// yields a finite, flagged figure.
+Scalar stiffness_n_per_mm(Scalar compliance_m_per_n) {
+  const Scalar floor = kMetresPerMm / kMaxReportedStiffnessNPerMm;
+  return compliance_m_per_n > floor ? kMetresPerMm / compliance_m_per_n
+                                    : kMaxReportedStiffnessNPerMm;
+}
+
+}  // namespace
+
+ModelStatus prepare_model(const kinematics::RobotModel& robot, const Settings& settings,
+                          Model& model) {
+  ModelStatus status;
+  kinematics::Chain chain;
+  status.robot = kinematics::prepare_chain(robot, chain);
+  status.settings_valid = settings_valid(settings);
+  if (status.robot.error != kinematics::ModelError::kNone || !status.settings_valid) return status;
+  model.chain = chain;
+  model.settings = settings;
+  model.settings.surface_normal.normalize();
+  const Vector3 force = settings.working_wrench.head<3>();
+  model.force_n = force.norm();
+  model.force_direction = model.force_n > 0 ? Vector3(force / model.force_n) : Vector3::Zero();
+  return status;
+}
+
+Status check_joint_angles(const Model& model, const JointVector& q_rad, std::uint8_t& joint) {
+  joint = 0;
+  for (std::size_t i = 0; i < kinematics::kJointCount; ++i) {
+    const Scalar q = q_rad(static_cast<Eigen::Index>(i));
+    if (!std::isfinite(q)) {
+      joint = static_cast<std::uint8_t>(i + 1);
+      return Status::kRejectedNotFinite;
+    }
+  }
+  for (std::size_t i = 0; i < kinematics::kJointCount; ++i) {
+    const Scalar q = q_rad(static_cast<Eigen::Index>(i));
+    const kinematics::JointDh& limits = model.chain.model.joints[i];
+    if (q < limits.min_rad || q > limits.max_rad) {
+      joint = static_cast<std::uint8_t>(i + 1);
+      return Status::kRejectedOutOfLimits;
+    }
+  }
+  return Status::kOk;
+}
+
+Status compute(const Model& model, Workspace& ws, const JointVector& q_rad, Output& out) {
+  std::uint8_t bad_joint = 0;
+  const Status input = check_joint_angles(model, q_rad, bad_joint);
+  if (input != Status::kOk) {
+    ws.last_rejected_joint = bad_joint;
+    if (input == Status::kRejectedNotFinite)
+      ++ws.rejected_not_finite;
+    else
+      ++ws.rejected_out_of_limits;
+    return input;
+  }
+  const Settings& settings = model.settings;
+  const kinematics::Chain& chain = model.chain;
+  const JointVector joint_stiffness = chain.model.joint_stiffness();
+  std::uint32_t flags = 0;
+
+  kinematics::pose_and_jacobian(chain, q_rad, ws.frames, out.jacobian);
+  const Jacobian& jacobian = out.jacobian;
+  out.pose = ws.frames.end;
+  out.singularity =
+      kinematics::singularity_report(chain, ws.frames, jacobian, settings.singularity);
+  const bool near_singular = out.singularity.flags != 0;
+  if (near_singular) flags |= kFlagNearSingular;
+
+  out.compliance = cartesian_compliance(jacobian, joint_stiffness);
+  Matrix6 effective_stiffness = Matrix6::Zero();  // K_theta - K_C when the CCT applies
+  bool cct = false;
+  if (settings.complementary_stiffness) {
+    std::array<Jacobian, kinematics::kJointCount> derivative;
+    kinematics::jacobian_derivative(ws.frames, derivative);
+    const Matrix6 complementary = complementary_stiffness(derivative, settings.working_wrench);
+    if (cct_compliance(jacobian, joint_stiffness, complementary, out.compliance)) {
+      cct = true;
+      flags |= kFlagCctApplied;
+      effective_stiffness = -complementary;
+      effective_stiffness.diagonal() += joint_stiffness;
+    } else {
+      flags |= kFlagCctNotPositiveDefinite;
+    }
+  }
+
+  // K_X only away from singularities: there J^-1 grows as 1/det J and K_X is meaningless.
+  if (settings.cartesian_stiffness && !near_singular) {
+    const Eigen::PartialPivLU<Jacobian> lu(jacobian);
+    const Jacobian inverse = lu.inverse();
+    Matrix6 stiffness;
+    if (cct) {
+      stiffness.noalias() = inverse.transpose() * effective_stiffness * inverse;
+    } else {
+      Jacobian scaled;
+      scaled.noalias() = joint_stiffness.asDiagonal() * inverse;
+      stiffness.noalias() = inverse.transpose() * scaled;
+    }
+    if (stiffness.allFinite()) {
+      out.cartesian_stiffness = stiffness;
+      flags |= kFlagCartesianStiffnessValid;
+    }
+  }
+
+  const Matrix6& compliance = out.compliance;
+  out.translational_compliance = compliance.topLeftCorner<3, 3>();
+  const Matrix3& ct = out.translational_compliance;
+  out.deflection.noalias() = compliance * settings.working_wrench;
+  const Scalar deflection_m = out.deflection.head<3>().norm();
+  out.deflection_mm = deflection_m / kMetresPerMm;
+
+  if (model.force_n > 0) {
+    out.working_stiffness_n_per_mm = stiffness_n_per_mm(deflection_m / model.force_n);
+    out.force_direction_stiffness_n_per_mm =
+        stiffness_n_per_mm(model.force_direction.dot(ct * model.force_direction));
+  } else {
+    flags |= kFlagNoWorkingForce;
+    out.working_stiffness_n_per_mm = 0;
+    out.force_direction_stiffness_n_per_mm = 0;
+  }
+  out.normal_stiffness_n_per_mm =
+      stiffness_n_per_mm(settings.surface_normal.dot(ct * settings.surface_normal));
+
+  out.compliance_eigenvalues = symmetric_eigenvalues3(ct);
+  out.min_stiffness_n_per_mm = stiffness_n_per_mm(out.compliance_eigenvalues(2));
+  out.max_stiffness_n_per_mm = stiffness_n_per_mm(out.compliance_eigenvalues(0));
+
+  Matrix3 ct_inverse;
+  if (invert_symmetric3(ct, ct_inverse)) {
+    out.translational_stiffness = ct_inverse;
+    const Scalar condition = frobenius_condition3(ct, ct_inverse);
+    out.condition_number =
+        condition < kMaxReportedConditionNumber ? condition : kMaxReportedConditionNumber;
+  } else {
+    flags |= kFlagTranslationalSingular;
+    out.translational_stiffness.setZero();
+    out.condition_number = kMaxReportedConditionNumber;
+  }
+  out.manipulability = translational_manipulability(jacobian);
+  out.flags = flags;
+
+  ++ws.accepted;
+  ws.last_rejected_joint = 0;
+  if (near_singular) {
+    ++ws.near_singular;
+    return Status::kNearSingular;
+  }
+  return Status::kOk;
+}
+
+const char* to_string(Status status) {
+  switch (status) {
+    case Status::kOk:
+      return "ok";
+    case Status::kNearSingular:
+      return "near a singularity (outputs finite, flagged)";
+    case Status::kRejectedNotFinite:
+      return "rejected: joint angle is NaN or infinite";
+    case Status::kRejectedOutOfLimits:
+      return "rejected: joint angle out of limits";
+  }
+  return "unknown status";
+}
+
+}  // namespace stiffis::stiffness

@@ -1,0 +1,24 @@
+# The stiffness kernel: identities, definitions of every index, near-singular sweeps, input
+# rejection, the CCT against finite differences, zero heap (counting allocator and Eigen's own
+# runtime malloc check).
+stiffis_add_test(stiffness_kernel_test kernel_test.cpp LIBS stiffis_stiffness)
+target_include_directories(stiffness_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
+stiffis_add_test(stiffness_eigen3_test symmetric_eigen3_test.cpp LIBS stiffis_stiffness)
+stiffis_add_test(stiffness_cct_test cct_test.cpp LIBS stiffis_stiffness)
+target_include_directories(stiffness_cct_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
+
+# Eigen checks "no malloc" only in code compiled with EIGEN_RUNTIME_NO_MALLOC and assertions on,
+# so this test compiles the kernel's sources itself with both (whatever the build type).
+set(kernel_sources)
+foreach(src robot_model ur_presets chain forward_kinematics ur_singularity robot_file)
+  list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/kinematics/${src}.cpp)
+endforeach()
+foreach(src symmetric_eigen3 compliance kernel)
+  list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/stiffness/${src}.cpp)
+endforeach()
+stiffis_add_test(stiffness_eigen_no_malloc_test eigen_no_malloc_test.cpp ${kernel_sources}
+                 LIBS Eigen3::Eigen)
+target_include_directories(stiffness_eigen_no_malloc_test PRIVATE ${PROJECT_SOURCE_DIR}/lib
+                           ${PROJECT_SOURCE_DIR}/tests/kinematics)
+target_compile_definitions(stiffness_eigen_no_malloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(stiffness_eigen_no_malloc_test PRIVATE -UNDEBUG)

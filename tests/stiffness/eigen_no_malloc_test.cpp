@@ -1,0 +1,71 @@
+// Eigen's own runtime check: this binary compiles the kinematics and kernel sources with
+// EIGEN_RUNTIME_NO_MALLOC and assertions on, so any dynamic allocation inside Eigen while
+// set_is_malloc_allowed(false) aborts the test (independently of the counting allocator).
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+
+#include "allocation_counter.h"
+#include "kinematics/ur_presets.h"
+#include "random_postures.h"
+#include "stiffness/kernel.h"
+
+#ifndef EIGEN_RUNTIME_NO_MALLOC
+#error "this test must be compiled with EIGEN_RUNTIME_NO_MALLOC"
+#endif
+#ifdef NDEBUG
+#error "this test needs assertions (eigen_assert) enabled"
+#endif
+
+namespace stiffis::stiffness {
+namespace {
+
+TEST(EigenNoMalloc, TheCheckIsLive) {
+  // Guard against a silently disabled check: a dynamic matrix must trip it.
+  Eigen::internal::set_is_malloc_allowed(false);
+  EXPECT_DEATH(
+      {
+        Eigen::MatrixXd m(20, 20);
+        m.setZero();
+      },
+      "");
+  Eigen::internal::set_is_malloc_allowed(true);
+}
+
+TEST(EigenNoMalloc, ComputeOnEveryPresetWithCctAndCartesianStiffness) {
+  for (const kinematics::RobotModel& robot : kinematics::ur_presets()) {
+    Settings settings;
+    settings.complementary_stiffness = true;
+    Model model;
+    ASSERT_TRUE(prepare_model(robot, settings, model).settings_valid);
+    std::mt19937_64 rng(51);
+    std::vector<JointVector> postures;
+    for (int n = 0; n < 1000; ++n) postures.push_back(test::random_posture(robot, rng));
+    postures.push_back(JointVector::Zero());
+    Workspace ws;
+    Output out;
+    test::AllocationScope scope;
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (const JointVector& q : postures) (void)compute(model, ws, q, out);
+    Eigen::internal::set_is_malloc_allowed(true);
+    EXPECT_EQ(scope.count(), 0u);
+    EXPECT_EQ(ws.accepted, 1001u);
+  }
+}
+
+TEST(EigenNoMalloc, NonUrArmUsesTheLuDeterminantWithoutAllocating) {
+  std::mt19937_64 rng(52);
+  Model model;
+  ASSERT_TRUE(prepare_model(test::random_arm(rng), Settings{}, model).settings_valid);
+  Workspace ws;
+  Output out;
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int n = 0; n < 200; ++n)
+    (void)compute(model, ws, test::random_posture(model.chain.model, rng), out);
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_FALSE(out.singularity.closed_form);
+}
+
+}  // namespace
+}  // namespace stiffis::stiffness
