@@ -9,3 +9,10 @@ target_link_libraries(can_socket_vcan_test PRIVATE
 if(COMMAND stiffis_add_vcan_test)
   stiffis_add_vcan_test(transport_vcan COMMAND $<TARGET_FILE:can_socket_vcan_test> TIMEOUT 300)
 endif()
+
+# The sandbox's own contract (exit codes, streams, env, timeout, isolation); no sanitizer
+# binaries involved, so it runs in every configuration.
+add_test(NAME vcan_sandbox
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vcan_sandbox_test.sh
+                 ${PROJECT_SOURCE_DIR}/hostsim/vcan/vcan-sandbox)
+set_tests_properties(vcan_sandbox PROPERTIES LABELS vcan TIMEOUT 400)
