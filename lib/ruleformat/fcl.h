@@ -32,7 +32,9 @@
 //     .fis code; fuzzylite's `extremely` is a different curve). The `;` after a rule may be
 //     omitted before RULE / END_RULEBLOCK, as fuzzylite writes it.
 //   Missing OR / AND take the De Morgan dual of the other (MIN-MAX, PROD-ASUM, BDIF-BSUM).
-//   A variable without RANGE is an error (the universe is needed for sampling and clamping).
+//   A variable without RANGE (optional in IEC 61131-7) gets the hull of its terms' supports when
+//   they are all finite (points, triangles, trapezoids, singletons); otherwise it is an error.
+//   The writer always writes RANGE.
 //
 // Every error (lexical, syntactic, semantic, capacity) stops the load and fills `error` with
 // the line and column of the offending token; nothing is skipped or truncated. The loader calls

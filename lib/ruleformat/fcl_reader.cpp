@@ -153,6 +153,9 @@ class Parser {
   bool parse_hedge(fuzzy::Hedge& hedge);
   bool parse_conclusions(fuzzy::Rule& rule);
   bool push_token(fuzzy::Rule& rule, const fuzzy::RuleToken& step, SourceLocation at);
+  bool derive_range(fuzzy::Range& range,
+                    const std::array<fuzzy::Term, fuzzy::kMaxTermsPerVariable>& terms,
+                    std::uint8_t term_count, const fuzzy::Name& variable, SourceLocation at);
   bool finish();
 
   [[nodiscard]] int find_input_term(int variable, std::string_view term) const;
@@ -1036,6 +1039,52 @@ bool Parser::parse_conclusions(fuzzy::Rule& rule) {
   }
 }
 
+// No RANGE (IEC 61131-7 makes it optional; jFuzzyLogic's examples omit it): the universe is the
+// hull of the terms' supports, which is exact for point lists, triangles, trapezoids and
+// singletons. Shapes with unbounded support would need a guessed cut-off, so they need a RANGE.
+bool Parser::derive_range(fuzzy::Range& range,
+                          const std::array<fuzzy::Term, fuzzy::kMaxTermsPerVariable>& terms,
+                          std::uint8_t term_count, const fuzzy::Name& variable, SourceLocation at) {
+  bool first = true;
+  for (std::uint8_t t = 0; t < term_count; ++t) {
+    const fuzzy::MembershipFunction& mf = terms[t].mf;
+    Scalar lo = 0;
+    Scalar hi = 0;
+    switch (mf.kind) {
+      case fuzzy::MembershipKind::kTriangle:
+        lo = mf.params[0];
+        hi = mf.params[2];
+        break;
+      case fuzzy::MembershipKind::kTrapezoid:
+        lo = mf.params[0];
+        hi = mf.params[3];
+        break;
+      case fuzzy::MembershipKind::kSingleton:
+        lo = hi = mf.params[0];
+        break;
+      case fuzzy::MembershipKind::kPointList:
+        lo = system_.points[mf.first_point].x;
+        hi = system_.points[mf.first_point + mf.point_count - 1u].x;
+        break;
+      default:
+        error_.set(at,
+                   "'%s' has no RANGE, and term '%s' has no finite support to take it from "
+                   "(give RANGE := (min .. max))",
+                   variable.text.data(), terms[t].name.text.data());
+        return false;
+    }
+    if (first || lo < range.min) range.min = lo;
+    if (first || hi > range.max) range.max = hi;
+    first = false;
+  }
+  if (!(range.min < range.max)) {
+    error_.set(at, "'%s' has no RANGE, and its terms span no interval (give RANGE := (min .. max))",
+               variable.text.data());
+    return false;
+  }
+  return true;
+}
+
 bool Parser::finish() {
   for (std::uint8_t i = 0; i < system_.input_count; ++i) {
     const auto& v = system_.inputs[i];
@@ -1047,9 +1096,8 @@ bool Parser::finish() {
       error_.set(input_state_[i].block_where, "FUZZIFY '%s' defines no TERM", v.name.text.data());
       return false;
     }
-    if (!input_state_[i].has_range) {
-      error_.set(v.where, "input '%s' has no RANGE (give RANGE := (min .. max) in FUZZIFY)",
-                 v.name.text.data());
+    if (!input_state_[i].has_range &&
+        !derive_range(system_.inputs[i].range, v.terms, v.term_count, v.name, v.where)) {
       return false;
     }
   }
@@ -1064,9 +1112,8 @@ bool Parser::finish() {
                  v.name.text.data());
       return false;
     }
-    if (!output_state_[i].has_range) {
-      error_.set(v.where, "output '%s' has no RANGE (give RANGE := (min .. max) in DEFUZZIFY)",
-                 v.name.text.data());
+    if (!output_state_[i].has_range &&
+        !derive_range(system_.outputs[i].range, v.terms, v.term_count, v.name, v.where)) {
       return false;
     }
   }

@@ -307,6 +307,52 @@ END_FUNCTION_BLOCK)";
   expect_same_system(*s, *again);
 }
 
+// jFuzzyLogic's examples give no RANGE and use point lists: the universe is the terms' hull.
+TEST(FclDialects, RangeIsTakenFromFiniteTermsWhenAbsent) {
+  const char* text = R"(FUNCTION_BLOCK tipping
+VAR_INPUT
+  service : REAL;
+  food : REAL;
+END_VAR
+VAR_OUTPUT
+  tip : REAL;
+END_VAR
+FUZZIFY service
+  TERM poor := (0, 1) (4, 0) ;
+  TERM good := (1, 0) (4,1) (6,1) (9,0);
+  TERM excellent := (6, 0) (9, 1);
+END_FUZZIFY
+FUZZIFY food
+  TERM rancid := (0, 1) (1, 1) (3,0) ;
+  TERM delicious := (7,0) (9,1);
+END_FUZZIFY
+DEFUZZIFY tip
+  TERM cheap := (0,0) (5,1) (10,0);
+  TERM average := trian 10 15 20;
+  TERM generous := trian 20 25 30;
+  METHOD : COG;
+  DEFAULT := 0;
+END_DEFUZZIFY
+RULEBLOCK No1
+  AND : MIN;
+  ACT : MIN;
+  ACCU : MAX;
+  RULE 1 : IF service IS poor OR food IS rancid THEN tip IS cheap;
+  RULE 2 : IF service IS good THEN tip IS average;
+  RULE 3 : IF service IS excellent AND food IS delicious THEN tip IS generous;
+END_RULEBLOCK
+END_FUNCTION_BLOCK)";
+  auto s = make_system();
+  fuzzy::Diagnostic error;
+  ASSERT_TRUE(load_fcl(text, *s, error)) << error.where.line << ": " << error.message();
+  EXPECT_EQ(s->inputs[0].range.min, 0);
+  EXPECT_EQ(s->inputs[0].range.max, 9);
+  EXPECT_EQ(s->inputs[1].range.max, 9);
+  EXPECT_EQ(s->outputs[0].range.min, 0);
+  EXPECT_EQ(s->outputs[0].range.max, 30);
+  EXPECT_EQ(s->outputs[0].default_value, 0);
+}
+
 TEST(FclWriter, ReportsAFullBufferInsteadOfCutting) {
   auto s = make_system();
   fuzzy::Diagnostic error;

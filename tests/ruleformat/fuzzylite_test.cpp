@@ -170,5 +170,92 @@ TEST(FuzzyliteDifferential, ShippedSystemAgreesUnderFuzzylitesSampling) {
   RecordProperty("worst_abs_difference", std::to_string(worst));
 }
 
+// fuzzylite's own FCL dialect (ACCU in DEFUZZIFY, no ';' after rules, `is not`, hedges, mixed
+// AND/OR with AND binding tighter, as fuzzylite's parser also does), read by both.
+TEST(FuzzyliteDifferential, ItsFclDialectReadsToTheSameOutputs) {
+  const std::string text = R"(FUNCTION_BLOCK dialect
+VAR_INPUT
+  a: REAL;
+  b: REAL;
+END_VAR
+VAR_OUTPUT
+  u: REAL;
+  v: REAL;
+END_VAR
+FUZZIFY a
+  RANGE := (0.000 .. 10.000);
+  TERM lo := Gaussian 0.000 2.500;
+  TERM mid := Bell 5.000 2.000 3.000;
+  TERM hi := Sigmoid 7.000 1.500;
+END_FUZZIFY
+FUZZIFY b
+  RANGE := (-1.000 .. 1.000);
+  TERM neg := GaussianProduct -1.000 0.300 -0.500 0.400;
+  TERM pos := Gaussian 1.000 0.600;
+END_FUZZIFY
+DEFUZZIFY u
+  RANGE := (0.000 .. 1.000);
+  TERM small := Triangle -0.500 0.000 0.500;
+  TERM large := Trapezoid 0.300 0.700 1.000 1.500;
+  METHOD : COG;
+  ACCU : ASUM;
+  DEFAULT := 0.500;
+END_DEFUZZIFY
+DEFUZZIFY v
+  RANGE := (0.000 .. 4.000);
+  TERM one := Triangle 0.000 1.000 2.000;
+  TERM three := (2.000, 0.000) (3.000, 1.000) (4.000, 0.000);
+  METHOD : COG;
+  ACCU : ASUM;
+  DEFAULT := 2.000;
+END_DEFUZZIFY
+RULEBLOCK mixed
+  AND : PROD;
+  OR : ASUM;
+  ACT : PROD;
+  RULE 1 : if a is lo or a is mid and b is not neg then u is small
+  RULE 2 : if a is very hi and b is somewhat pos then u is large and v is three with 0.8
+  RULE 3 : if (a is lo or a is hi) and b is neg then v is one with 0.6
+  RULE 4 : if a is not mid then v is three
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+  fl::fuzzylite::setMachEps(0);
+  std::unique_ptr<fl::Engine> engine(fl::FclImporter().fromString(text));
+  std::string status;
+  ASSERT_TRUE(engine->isReady(&status)) << status;
+  auto s = make_system();
+  fuzzy::Diagnostic error;
+  ASSERT_TRUE(load_fcl(text, *s, error))
+      << error.where.line << ":" << error.where.column << ": " << error.message();
+  for (std::uint8_t o = 0; o < s->output_count; ++o) {
+    s->outputs[o].weighting = fuzzy::SampleWeighting::kMidpoint;  // fuzzylite's Centroid(100)
+    s->outputs[o].sample_count = 100;
+  }
+  ASSERT_TRUE(fuzzy::validate(*s, error)) << error.message();
+  auto ws = std::make_unique<fuzzy::Workspace>();
+  fuzzy::reset(*s, *ws);
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::array<double, 2> lowest{1e9, 1e9}, highest{-1e9, -1e9};
+  for (int i = 0; i < 5000; ++i) {
+    const std::array<double, 2> in{unit(random) * 10, -1 + 2 * unit(random)};
+    engine->getInputVariable(0)->setValue(in[0]);
+    engine->getInputVariable(1)->setValue(in[1]);
+    engine->process();
+    std::array<double, 2> ours{};
+    ASSERT_EQ(fuzzy::evaluate(*s, *ws, in, ours), fuzzy::EvalStatus::kOk);
+    ASSERT_NEAR(ours[0], engine->getOutputVariable(0)->getValue(), 1e-9) << in[0] << " " << in[1];
+    ASSERT_NEAR(ours[1], engine->getOutputVariable(1)->getValue(), 1e-9) << in[0] << " " << in[1];
+    for (std::size_t o = 0; o < 2; ++o) {
+      lowest[o] = std::min(lowest[o], ours[o]);
+      highest[o] = std::max(highest[o], ours[o]);
+    }
+  }
+  // The inputs exercise the rules: both outputs move over a good part of their ranges.
+  EXPECT_GT(highest[0] - lowest[0], 0.3);
+  EXPECT_GT(highest[1] - lowest[1], 1.0);
+}
+
 }  // namespace
 }  // namespace stiffis::ruleformat
