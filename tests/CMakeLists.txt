@@ -25,7 +25,7 @@ stiffis_add_test(allocation_counter_test support/allocation_counter_test.cpp)
 include(${PROJECT_SOURCE_DIR}/hostsim/vcan/vcan_test.cmake OPTIONAL)
 
 foreach(component fuzzy ruleformat kinematics stiffness calibration canproto transport cycle cli
-                  cli_robot firmware hostsim portability e2e)
+                  cli_robot firmware hostsim portability e2e benchmarks)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -1,0 +1,34 @@
+# Benchmarks side by side with the anchors (fuzzylite 6.0, Orocos KDL) on the same inputs:
+#   stiffis-bench      Google Benchmark: ns/op and heap allocations per op
+#   stiffis-bench-ops  runs N ops of one workload, for callgrind instruction counts
+# tests/benchmarks/report prints the README's table; `report --check` is CI's regression guard.
+if(STIFFIS_SANITIZE)
+  return()  # timings and instruction counts of sanitized code would measure the sanitizer
+endif()
+foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness)
+  if(NOT TARGET ${lib})
+    message(WARNING "benchmarks not built: ${lib} is missing")
+    return()
+  endif()
+endforeach()
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+
+add_library(stiffis_bench_workloads STATIC workloads.cpp)
+target_compile_definitions(stiffis_bench_workloads PRIVATE STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(stiffis_bench_workloads SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(stiffis_bench_workloads
+  PUBLIC stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness
+         PkgConfig::FUZZYLITE ${orocos_kdl_LIBRARIES}
+  PRIVATE stiffis_warnings)
+# fuzzylite's and KDL's headers are not -Wconversion/-Wshadow clean.
+target_compile_options(stiffis_bench_workloads PRIVATE -Wno-conversion -Wno-sign-conversion
+                       -Wno-shadow -Wno-old-style-cast -Wno-double-promotion -Wno-pedantic)
+
+add_executable(stiffis-bench bench_main.cpp)
+target_link_libraries(stiffis-bench PRIVATE stiffis_bench_workloads benchmark::benchmark
+                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_warnings)
+add_executable(stiffis-bench-ops instructions_main.cpp)
+target_link_libraries(stiffis-bench-ops PRIVATE stiffis_bench_workloads stiffis_warnings)

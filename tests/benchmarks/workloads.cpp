@@ -1,0 +1,336 @@
+#include "workloads.h"
+
+#include <fl/Headers.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "fuzzy/engine.h"
+#include "kinematics/forward_kinematics.h"
+#include "kinematics/ur_presets.h"
+#include "ruleformat/fcl.h"
+#include "ruleformat/ruleformat.h"
+#include "stiffness/kernel.h"
+
+namespace stiffis::bench {
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string source_path(const char* relative) {
+  return std::string(STIFFIS_SOURCE_DIR) + "/" + relative;
+}
+
+// ---- Fuzzy systems ------------------------------------------------------------------------
+
+// A shape with more inputs and terms than the shipped one: 4 inputs x 5 triangles, 7 output
+// triangles, rules ANDing four terms. Rule keywords are lower case because fuzzylite's FCL
+// importer drops upper-case rules (while reporting success).
+std::string wide_system_fcl() {
+  std::ostringstream f;
+  f << "FUNCTION_BLOCK wide\nVAR_INPUT\n";
+  for (int i = 0; i < 4; ++i) f << "  x" << i << " : REAL;\n";
+  f << "END_VAR\nVAR_OUTPUT\n  z : REAL;\nEND_VAR\n";
+  for (int i = 0; i < 4; ++i) {
+    f << "FUZZIFY x" << i << "\n  RANGE := (0 .. 1);\n";
+    for (int t = 0; t < 5; ++t) {
+      const double c = 0.25 * t;
+      f << "  TERM t" << t << " := Triangle " << c - 0.25 << " " << c << " " << c + 0.25 << ";\n";
+    }
+    f << "END_FUZZIFY\n";
+  }
+  f << "DEFUZZIFY z\n  RANGE := (0 .. 1);\n";
+  for (int t = 0; t < 7; ++t) {
+    const double c = t / 6.0;
+    f << "  TERM o" << t << " := Triangle " << c - 1 / 6.0 << " " << c << " " << c + 1 / 6.0
+      << ";\n";
+  }
+  f << "  METHOD : COG;\n  ACCU : MAX;\n  DEFAULT := 0.5;\nEND_DEFUZZIFY\n";
+  f << "RULEBLOCK rules\n  AND : MIN;\n  OR : MAX;\n  ACT : MIN;\n";
+  const std::size_t rule_count = std::min<std::size_t>(100, fuzzy::kMaxRules);
+  std::mt19937 rng(7);
+  for (std::size_t r = 0; r < rule_count; ++r) {
+    int sum = 0;
+    f << "  RULE " << r + 1 << " : if ";
+    for (int i = 0; i < 4; ++i) {
+      const int t = static_cast<int>(rng() % 5);
+      sum += t;
+      f << (i ? " and " : "") << "x" << i << " is t" << t;
+    }
+    f << " then z is o" << (sum * 6 + 8) / 16 << ";\n";
+  }
+  f << "END_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+  return f.str();
+}
+
+// Singleton (zero-order Sugeno-like) output: 2 inputs x 7 Gaussians, the full 49-rule grid,
+// 7 singleton consequents, weighted average (FCL COGS; fuzzylite WeightedAverage).
+std::string singleton_system_fcl() {
+  std::ostringstream f;
+  f << "FUNCTION_BLOCK singleton\nVAR_INPUT\n  a : REAL;\n  b : REAL;\nEND_VAR\n"
+    << "VAR_OUTPUT\n  z : REAL;\nEND_VAR\n";
+  for (const char* v : {"a", "b"}) {
+    f << "FUZZIFY " << v << "\n  RANGE := (-1 .. 1);\n";
+    for (int t = 0; t < 7; ++t)
+      f << "  TERM g" << t << " := Gaussian " << -1 + t / 3.0 << " 0.15;\n";
+    f << "END_FUZZIFY\n";
+  }
+  f << "DEFUZZIFY z\n  RANGE := (-10 .. 10);\n";
+  for (int t = 0; t < 7; ++t) f << "  TERM s" << t << " := " << -9 + 3 * t << ";\n";
+  f << "  METHOD : COGS;\n  DEFAULT := 0;\nEND_DEFUZZIFY\n";
+  f << "RULEBLOCK rules\n  AND : PROD;\n  OR : MAX;\n  ACT : MIN;\n";
+  int n = 0;
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j)
+      f << "  RULE " << ++n << " : if a is g" << i << " and b is g" << j << " then z is s"
+        << (i + j) / 2 << ";\n";
+  f << "END_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+  return f.str();
+}
+
+// Inputs spread over each variable's range (a little beyond it, to exercise clamping).
+std::vector<std::vector<double>> fuzzy_inputs(
+    const std::vector<std::pair<double, double>>& ranges) {
+  std::mt19937 rng(42);
+  std::vector<std::vector<double>> rows(kInputCount);
+  for (auto& row : rows)
+    for (auto [lo, hi] : ranges) row.push_back(std::uniform_real_distribution<double>(lo, hi)(rng));
+  return rows;
+}
+
+class StiffisFuzzy : public Workload {
+ public:
+  enum class Centroid { kSampled, kExact };
+  StiffisFuzzy(const std::string& fcl, Centroid centroid)
+      : system_(std::make_unique<fuzzy::System>()) {
+    fuzzy::Diagnostic error;
+    if (!ruleformat::load_fcl(fcl, *system_, error))
+      throw std::runtime_error("stiffis rejects the benchmark system: " +
+                               std::string(error.message()));
+    if (centroid == Centroid::kExact)
+      for (std::size_t o = 0; o < system_->output_count; ++o)
+        system_->outputs[o].defuzzifier = fuzzy::Defuzzifier::kCentroidExact;
+    std::vector<std::pair<double, double>> ranges;
+    for (std::size_t i = 0; i < system_->input_count; ++i)
+      ranges.emplace_back(system_->inputs[i].range.min, system_->inputs[i].range.max);
+    inputs_ = fuzzy_inputs(ranges);
+    fuzzy::reset(*system_, workspace_);
+  }
+  double step(std::size_t i) override {
+    const auto& in = inputs_[i % kInputCount];
+    double out[fuzzy::kMaxOutputs];
+    (void)fuzzy::evaluate(*system_, workspace_, std::span<const double>(in),
+                          std::span<double>(out));
+    return out[0];
+  }
+
+ private:
+  std::unique_ptr<fuzzy::System> system_;
+  fuzzy::Workspace workspace_;
+  std::vector<std::vector<double>> inputs_;
+};
+
+class FuzzyliteFuzzy : public Workload {
+ public:
+  explicit FuzzyliteFuzzy(fl::Engine* engine) : engine_(engine) {
+    std::string status;
+    if (!engine_->isReady(&status)) throw std::runtime_error("fuzzylite not ready: " + status);
+    for (auto* block : engine_->ruleBlocks())
+      for (auto* rule : block->rules())
+        if (!rule->isLoaded()) throw std::runtime_error("fuzzylite dropped: " + rule->getText());
+    std::vector<std::pair<double, double>> ranges;
+    for (auto* v : engine_->inputVariables()) ranges.emplace_back(v->getMinimum(), v->getMaximum());
+    inputs_ = fuzzy_inputs(ranges);
+  }
+  double step(std::size_t i) override {
+    const auto& in = inputs_[i % kInputCount];
+    for (std::size_t v = 0; v < in.size(); ++v) engine_->getInputVariable(v)->setValue(in[v]);
+    engine_->process();
+    return engine_->getOutputVariable(0)->getValue();
+  }
+
+ private:
+  std::unique_ptr<fl::Engine> engine_;
+  std::vector<std::vector<double>> inputs_;
+};
+
+fl::Engine* fuzzylite_from_fcl(const std::string& fcl) {
+  return fl::FclImporter().fromString(fcl);
+}
+fl::Engine* fuzzylite_shipped() {
+  return fl::FisImporter().fromString(read_file(source_path("rules/ur5e_stability.fis")));
+}
+std::string shipped_fcl() {
+  return read_file(source_path("rules/ur5e_stability.fcl"));
+}
+
+// ---- Kinematics -----------------------------------------------------------------------------
+
+const kinematics::RobotModel& ur5e() {
+  return *kinematics::find_ur_preset("ur5e");
+}
+
+std::vector<kinematics::JointVector> postures() {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  std::vector<kinematics::JointVector> q(kInputCount);
+  for (auto& v : q)
+    for (int j = 0; j < 6; ++j) v[j] = angle(rng);
+  return q;
+}
+
+class StiffisKinematics : public Workload {
+ public:
+  explicit StiffisKinematics(bool with_jacobian) : with_jacobian_(with_jacobian), q_(postures()) {
+    if (kinematics::prepare_chain(ur5e(), chain_).error != kinematics::ModelError::kNone)
+      throw std::runtime_error("ur5e preset invalid");
+  }
+  double step(std::size_t i) override {
+    const auto& q = q_[i % kInputCount];
+    if (!with_jacobian_) return kinematics::forward_kinematics(chain_, q).translation_m.x();
+    kinematics::pose_and_jacobian(chain_, q, frames_, jacobian_);
+    return jacobian_(0, 0) + frames_.end.translation_m.x();
+  }
+
+ private:
+  bool with_jacobian_;
+  std::vector<kinematics::JointVector> q_;
+  kinematics::Chain chain_;
+  kinematics::JointFrames frames_;
+  kinematics::Jacobian jacobian_;
+};
+
+class KdlKinematics : public Workload {
+ public:
+  explicit KdlKinematics(bool with_jacobian) : with_jacobian_(with_jacobian) {
+    for (const auto& j : ur5e().joints)
+      chain_.addSegment(
+          KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
+                       KDL::Frame::DH(j.a_m, j.alpha_rad, j.d_m, j.theta_offset_rad)));
+    fk_ = std::make_unique<KDL::ChainFkSolverPos_recursive>(chain_);
+    jac_solver_ = std::make_unique<KDL::ChainJntToJacSolver>(chain_);
+    for (const auto& v : postures()) {
+      KDL::JntArray q(6);
+      for (unsigned j = 0; j < 6; ++j) q(j) = v[j];
+      q_.push_back(q);
+    }
+  }
+  double step(std::size_t i) override {
+    const auto& q = q_[i % kInputCount];
+    fk_->JntToCart(q, pose_);
+    if (!with_jacobian_) return pose_.p.x();
+    // KDL's Jacobian refers to the end frame origin, in base coordinates: the same J as ours.
+    jac_solver_->JntToJac(q, jacobian_);
+    return jacobian_(0, 0) + pose_.p.x();
+  }
+
+ private:
+  bool with_jacobian_;
+  KDL::Chain chain_;
+  std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk_;
+  std::unique_ptr<KDL::ChainJntToJacSolver> jac_solver_;
+  std::vector<KDL::JntArray> q_;
+  KDL::Frame pose_;
+  KDL::Jacobian jacobian_{6};
+};
+
+class StiffnessKernel : public Workload {
+ public:
+  StiffnessKernel() : q_(postures()) {
+    if (stiffness::prepare_model(ur5e(), stiffness::Settings{}, model_).robot.error !=
+        kinematics::ModelError::kNone)
+      throw std::runtime_error("ur5e preset invalid");
+  }
+  double step(std::size_t i) override {
+    (void)stiffness::compute(model_, workspace_, q_[i % kInputCount], out_);
+    return out_.working_stiffness_n_per_mm;
+  }
+
+ private:
+  std::vector<kinematics::JointVector> q_;
+  stiffness::Model model_;
+  stiffness::Workspace workspace_;
+  stiffness::Output out_;
+};
+
+template <class T, auto... Args>
+std::unique_ptr<Workload> make() {
+  return std::make_unique<T>(Args...);
+}
+
+}  // namespace
+
+const std::vector<WorkloadInfo>& workloads() {
+  using C = StiffisFuzzy::Centroid;
+  static const std::vector<WorkloadInfo> all = [] {
+    std::vector<WorkloadInfo> w;
+    const char* shipped = "fuzzy: shipped system, centroid (stiffis 101 points, fuzzylite 100)";
+    w.push_back({shipped, "stiffis", "fuzzy_shipped/stiffis", [] {
+                   return std::unique_ptr<Workload>(new StiffisFuzzy(shipped_fcl(), C::kSampled));
+                 }});
+    w.push_back({shipped, "fuzzylite", "fuzzy_shipped/fuzzylite", [] {
+                   return std::unique_ptr<Workload>(new FuzzyliteFuzzy(fuzzylite_shipped()));
+                 }});
+    const char* exact = "fuzzy: shipped system, exact centroid (fuzzylite: 100 points)";
+    w.push_back({exact, "stiffis", "fuzzy_shipped_exact/stiffis", [] {
+                   return std::unique_ptr<Workload>(new StiffisFuzzy(shipped_fcl(), C::kExact));
+                 }});
+    w.push_back({exact, "fuzzylite", "fuzzy_shipped_exact/fuzzylite", [] {
+                   return std::unique_ptr<Workload>(new FuzzyliteFuzzy(fuzzylite_shipped()));
+                 }});
+    const char* wide = "fuzzy: 4 inputs x 5 terms, 100 rules, 7 output terms, centroid";
+    w.push_back({wide, "stiffis", "fuzzy_wide/stiffis", [] {
+                   return std::unique_ptr<Workload>(
+                       new StiffisFuzzy(wide_system_fcl(), C::kSampled));
+                 }});
+    w.push_back({wide, "fuzzylite", "fuzzy_wide/fuzzylite", [] {
+                   return std::unique_ptr<Workload>(
+                       new FuzzyliteFuzzy(fuzzylite_from_fcl(wide_system_fcl())));
+                 }});
+    const char* singleton = "fuzzy: 2 inputs x 7 Gaussians, 49 rules, singleton weighted average";
+    w.push_back({singleton, "stiffis", "fuzzy_singleton/stiffis", [] {
+                   return std::unique_ptr<Workload>(
+                       new StiffisFuzzy(singleton_system_fcl(), C::kSampled));
+                 }});
+    w.push_back({singleton, "fuzzylite", "fuzzy_singleton/fuzzylite", [] {
+                   return std::unique_ptr<Workload>(
+                       new FuzzyliteFuzzy(fuzzylite_from_fcl(singleton_system_fcl())));
+                 }});
+    const char* fk = "kinematics: UR5e forward kinematics";
+    w.push_back({fk, "stiffis", "fk/stiffis", make<StiffisKinematics, false>});
+    w.push_back({fk, "KDL", "fk/kdl", make<KdlKinematics, false>});
+    const char* fkj = "kinematics: UR5e forward kinematics + Jacobian";
+    w.push_back({fkj, "stiffis", "fk_jacobian/stiffis", make<StiffisKinematics, true>});
+    w.push_back({fkj, "KDL", "fk_jacobian/kdl", make<KdlKinematics, true>});
+    w.push_back({"stiffness kernel: FK, J, compliance, deflection, all indices", "stiffis",
+                 "kernel/stiffis", make<StiffnessKernel>});
+    return w;
+  }();
+  return all;
+}
+
+std::vector<Footprint> footprints() {
+  return {
+      {"fuzzy::System (capacity-sized)", sizeof(fuzzy::System)},
+      {"fuzzy::Workspace", sizeof(fuzzy::Workspace)},
+      {"stiffness::Model", sizeof(stiffness::Model)},
+      {"stiffness::Workspace", sizeof(stiffness::Workspace)},
+      {"stiffness::Output", sizeof(stiffness::Output)},
+  };
+}
+
+}  // namespace stiffis::bench
