@@ -212,14 +212,12 @@ bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
     out.put("  METHOD : ");
     out.put(method_keyword(v.defuzzifier));
     out.put(";\n");
-    if (v.defuzzifier != fuzzy::Defuzzifier::kCentroidExact &&
-        v.defuzzifier != fuzzy::Defuzzifier::kWeightedAverage) {
-      out.put("  RESOLUTION := ");
-      out.integer(v.sample_count);
-      out.put(";\n  WEIGHTING := ");
-      out.put(weighting_keyword(v.weighting));
-      out.put(";\n");
-    }
+    // Always written, even where the method ignores them, so that nothing is lost on a trip.
+    out.put("  RESOLUTION := ");
+    out.integer(v.sample_count);
+    out.put(";\n  WEIGHTING := ");
+    out.put(weighting_keyword(v.weighting));
+    out.put(";\n");
     if (v.default_policy == fuzzy::DefaultPolicy::kValue) {
       out.put("  DEFAULT := ");
       out.number(v.default_value);

@@ -7,3 +7,4 @@ stiffis_add_test(ruleformat_fis_test fis_test.cpp LIBS stiffis_ruleformat)
 stiffis_add_test(ruleformat_malformed_test malformed_test.cpp LIBS stiffis_ruleformat)
 stiffis_add_test(ruleformat_fuzzylite_test fuzzylite_test.cpp LIBS stiffis_ruleformat
                  PkgConfig::FUZZYLITE)
+stiffis_add_test(ruleformat_property_test property_test.cpp LIBS stiffis_ruleformat)
