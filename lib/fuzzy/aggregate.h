@@ -10,22 +10,24 @@
 namespace stiffis::fuzzy::detail {
 
 /// One implied consequent: x -> implication(strength, shape(term(x))).
+/// No default initialisers: AggregatedSet lives on the stack of every evaluate() and zeroing
+/// kMaxRules of them would cost more than the inference; only [0, count) is ever read.
 struct Contribution {
-  const MembershipFunction* mf = nullptr;       ///< the output term's shape
-  Scalar strength = 0;                          ///< firing strength (or max over rules, see below)
-  Implication implication = Implication::kMin;  ///< clip or scale
-  Hedge hedge = Hedge::kNone;                   ///< power applied to the term membership
-  bool negated = false;                         ///< 1 - hedged membership
+  const MembershipFunction* mf;  ///< the output term's shape
+  Scalar strength;               ///< firing strength (or max over rules, see AggregatedSet)
+  Implication implication;       ///< clip or scale
+  Hedge hedge;                   ///< power applied to the term membership
+  bool negated;                  ///< 1 - hedged membership
 };
 
 /// The aggregated set of one output: aggregation over contributions[0 .. count) in rule order.
 /// For kMax aggregation of plain consequents, one contribution per term carries the greatest
 /// strength of its rules (exact: implication is monotone in the strength).
 struct AggregatedSet {
-  const System* system = nullptr;                       ///< for point lists
-  Aggregation aggregation = Aggregation::kMax;          ///< accumulation
-  std::array<Contribution, kMaxRules> contributions{};  ///< active ones (<= 1 per rule)
-  std::size_t count = 0;                                ///< contributions in use
+  const System* system = nullptr;                     ///< for point lists
+  Aggregation aggregation = Aggregation::kMax;        ///< accumulation
+  std::array<Contribution, kMaxRules> contributions;  ///< active ones (<= 1 per rule)
+  std::size_t count = 0;                              ///< contributions in use
 
   /// Membership of the aggregated set at x (on the fly, no cache).
   [[nodiscard]] Scalar at(Scalar x) const;

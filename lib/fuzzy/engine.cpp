@@ -6,6 +6,7 @@
 #include "fuzzy/engine.h"
 
 #include <cmath>
+#include <cstring>
 
 #include "fuzzy/aggregate.h"
 #include "fuzzy/membership.h"
@@ -94,12 +95,12 @@ struct SampledSet {
   std::size_t term_count = 0;
 
   // mu of samples [first, first + kBlock); zero beyond n.
-  void block(std::size_t first, Scalar* mu) const {
+  void block(std::size_t first, Scalar* __restrict mu) const {
     if (cached_fast) {
       for (std::size_t j = 0; j < kBlock; ++j) mu[j] = 0;
       for (std::size_t t = 0; t < term_count; ++t) {
         const Scalar a = activation[t];
-        const Scalar* row = rows + t * stride + first;
+        const Scalar* __restrict row = rows + t * stride + first;
         if (implication == Implication::kMin) {
           for (std::size_t j = 0; j < kBlock; ++j) mu[j] = max_of(mu[j], min_of(a, row[j]));
         } else {
@@ -158,6 +159,94 @@ Defuzzified centroid(const SampledSet& s, SampleWeighting weighting) {
   }
   if (!(area > 0)) return {};
   return {moment / area, false};
+}
+
+// 16-byte vectors of Scalar (GCC/Clang vector extension): the baseline SIMD width of x86-64
+// (SSE2) and AArch64 (NEON), plain scalar code elsewhere. 2 doubles or 4 floats.
+constexpr std::size_t kLanes = 16 / sizeof(Scalar);
+using Vec = Scalar __attribute__((vector_size(kLanes * sizeof(Scalar))));
+static_assert(kBlock % kLanes == 0);
+constexpr std::size_t kVecPerBlock = kBlock / kLanes;
+
+Vec load(const Scalar* p) {
+  Vec v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+Vec splat(Scalar a) {
+  return Vec{} + a;
+}
+constexpr Vec kZeroVec{};
+Vec vmax(Vec a, Vec b) {
+  return a < b ? b : a;
+}
+Vec vmin(Vec a, Vec b) {
+  return b < a ? b : a;
+}
+Scalar hsum(Vec v) {
+  Scalar s = 0;
+  for (std::size_t k = 0; k < kLanes; ++k) s += v[k];
+  return s;
+}
+
+// The default configuration's hot path: centroid of max-aggregated, per-term clipped (or
+// scaled) cached rows, skipping blocks outside every active term's support. Sums mu_i and
+// i mu_i; sum x_i mu_i / sum mu_i = lo + step (sum i mu_i / sum mu_i + offset).
+Defuzzified centroid_cached(const SampledSet& s, const Workspace& ws, std::size_t o,
+                            SampleWeighting weighting) {
+  const Grid& g = s.grid;
+  // The aggregated set over the union of the active terms' supports, term by term: long
+  // contiguous loops without per-sample branches. Stack: one row (<= kSampleCacheScalars).
+  alignas(16) std::array<Scalar, kSampleCacheScalars> mu;
+  std::size_t lo_block = ~std::size_t{0}, hi_block = 0;
+  for (std::size_t t = 0; t < s.term_count; ++t) {
+    if (!(s.activation[t] > 0) || ws.support_begin[o][t] >= ws.support_end[o][t]) continue;
+    lo_block = ws.support_begin[o][t] < lo_block ? ws.support_begin[o][t] : lo_block;
+    hi_block = ws.support_end[o][t] > hi_block ? ws.support_end[o][t] : hi_block;
+  }
+  if (lo_block >= hi_block) return {};
+  const std::size_t first = lo_block * kBlock, last = hi_block * kBlock;
+  for (std::size_t i = first; i < last; i += kLanes) std::memcpy(&mu[i], &kZeroVec, sizeof(Vec));
+  const bool clip = s.implication == Implication::kMin;
+  for (std::size_t t = 0; t < s.term_count; ++t) {
+    if (!(s.activation[t] > 0) || ws.support_begin[o][t] >= ws.support_end[o][t]) continue;
+    const Vec level = splat(s.activation[t]);
+    const Scalar* row = s.rows + t * s.stride;
+    const std::size_t end = ws.support_end[o][t] * kBlock;
+    for (std::size_t i = ws.support_begin[o][t] * kBlock; i < end; i += kLanes) {
+      const Vec m = load(row + i);
+      const Vec acc = load(&mu[i]);
+      const Vec out = vmax(acc, clip ? vmin(level, m) : level * m);
+      std::memcpy(&mu[i], &out, sizeof out);
+    }
+  }
+  std::array<Vec, kVecPerBlock> area{}, moment{}, index{};
+  for (std::size_t v = 0; v < kVecPerBlock; ++v) {
+    std::array<Scalar, kLanes> lanes{};
+    for (std::size_t k = 0; k < kLanes; ++k) lanes[k] = static_cast<Scalar>(first + v * kLanes + k);
+    std::memcpy(&index[v], lanes.data(), sizeof(Vec));
+  }
+  const Vec step = splat(static_cast<Scalar>(kBlock));
+  for (std::size_t b = first; b < last; b += kBlock) {
+    for (std::size_t v = 0; v < kVecPerBlock; ++v) {
+      const Vec m = load(&mu[b + v * kLanes]);
+      area[v] += m;
+      moment[v] += m * index[v];
+      index[v] += step;
+    }
+  }
+  Scalar a = 0, w = 0;
+  for (std::size_t v = 0; v < kVecPerBlock; ++v) {
+    a += hsum(area[v]);
+    w += hsum(moment[v]);
+  }
+  if (weighting == SampleWeighting::kTrapezoid) {
+    const Scalar first_mu = s.sample(0), last_mu = s.sample(g.n - 1);
+    a -= Scalar(0.5) * (first_mu + last_mu);
+    w -= Scalar(0.5) * static_cast<Scalar>(g.n - 1) * last_mu;
+  }
+  if (!(a > 0)) return {};
+  return {g.lo + g.step * (w / a + g.offset), false};
 }
 
 // Bisector. kPoint / kTrapezoid: first x_k whose cumulative (point or trapezoid) area reaches
@@ -271,6 +360,88 @@ void fill_cache(const System& system, const OutputVariable& out, Scalar* rows) {
   }
 }
 
+constexpr std::size_t kOneSlot = kMaxInputs * kMaxTermsPerVariable;  // fuzzified[] == 1
+constexpr std::size_t kZeroSlot = kOneSlot + 1;                      // fuzzified[] == 0
+
+// The folded form of a rule (see Workspace::rule_form), or 0 for the general RPN.
+std::uint8_t rule_form_of(const Rule& rule, const RuleBlock& block) {
+  if (rule.token_count == 0 || rule.token_count % 2 == 0) return 0;
+  if ((std::size_t{rule.token_count} + 1) / 2 > kMaxAntecedentsPerRule) return 0;
+  TokenKind op = TokenKind::kAnd;
+  for (std::size_t k = 0; k < rule.token_count; ++k) {
+    const RuleToken& tok = rule.tokens[k];
+    const bool want_term = k == 0 || k % 2 == 1;
+    if (want_term) {
+      if (tok.kind != TokenKind::kTerm || tok.hedge != Hedge::kNone) return 0;
+    } else {
+      if (tok.kind != TokenKind::kAnd && tok.kind != TokenKind::kOr) return 0;
+      if (k == 2) op = tok.kind;
+      if (tok.kind != op) return 0;
+    }
+  }
+  if (op == TokenKind::kAnd) {
+    // Padding with 1 is exact for min and product, not for the bounded difference.
+    if (block.and_operator == AndOperator::kMin) return 1;
+    if (block.and_operator == AndOperator::kProduct) return 2;
+    return 0;
+  }
+  switch (block.or_operator) {
+    case OrOperator::kMax:
+      return 3;
+    case OrOperator::kProbabilisticOr:
+      return 4;
+    case OrOperator::kBoundedSum:
+      return 5;
+  }
+  return 0;
+}
+
+static_assert(kMaxAntecedentsPerRule <= 8, "fold_rule unrolls the operands");
+
+Scalar fire_folded(const Workspace& ws, std::size_t r, std::uint8_t form) {
+  const Scalar* m = ws.fuzzified.data();
+  const auto& idx = ws.rule_operands[r];
+  Scalar v = m[idx[0]];
+  switch (form) {
+    case 1:
+      for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = min_of(v, m[idx[k]]);
+      return v;
+    case 2:
+      for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = v * m[idx[k]];
+      return v;
+    case 3:
+      for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = max_of(v, m[idx[k]]);
+      return v;
+    default: {
+      const OrOperator op = form == 4 ? OrOperator::kProbabilisticOr : OrOperator::kBoundedSum;
+      for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = apply_or(op, v, m[idx[k]]);
+      return v;
+    }
+  }
+}
+
+// Static properties of output o's rules (see Workspace::output_clip_per_term).
+bool clip_per_term(const System& system, std::size_t o, Implication& implication) {
+  bool first = true;
+  for (std::size_t r = 0; r < system.rule_count; ++r) {
+    const Rule& rule = system.rules[r];
+    const RuleBlock& block = system.blocks[rule.block];
+    for (std::size_t c = 0; c < rule.consequent_count; ++c) {
+      const Consequent& con = rule.consequents[c];
+      if (con.variable != o) continue;
+      if (first) {
+        implication = block.implication;
+        first = false;
+      }
+      if (block.aggregation != Aggregation::kMax || block.implication != implication ||
+          con.negated || con.hedge != Hedge::kNone) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 void reset(const System& system, Workspace& ws) {
@@ -282,21 +453,51 @@ void reset(const System& system, Workspace& ws) {
   ws.samples_count.fill(0);
   ws.samples_offset.fill(0);
   ws.output_inputs.fill(0);
+  ws.rule_form.fill(0);
+  ws.fuzzified.fill(0);
+  ws.fuzzified[kOneSlot] = 1;
+  ws.fuzzified[kZeroSlot] = 0;
+  ws.output_clip_per_term.fill(0);
   std::size_t used = 0;
   for (std::size_t o = 0; o < system.output_count && o < kMaxOutputs; ++o) {
     const OutputVariable& out = system.outputs[o];
     ws.last_output[o] = default_of(out);
     ws.samples_weighting[o] = out.weighting;
+    Implication implication = Implication::kMin;
+    ws.output_clip_per_term[o] = clip_per_term(system, o, implication) ? 1 : 0;
+    ws.output_implication[o] = implication;
     if (!is_sampled(out.defuzzifier) || out.sample_count < 2) continue;
     const std::size_t need = padded(out.sample_count) * out.term_count;
     if (used + need > kSampleCacheScalars) continue;
+    const Scalar* rows = ws.term_samples.data() + used;
     fill_cache(system, out, ws.term_samples.data() + used);
+    const std::size_t stride = padded(out.sample_count);
+    for (std::size_t t = 0; t < out.term_count; ++t) {
+      std::size_t begin = stride, end = 0;
+      for (std::size_t i = 0; i < stride; ++i) {
+        if (rows[t * stride + i] > 0) {
+          begin = i < begin ? i : begin;
+          end = i + 1;
+        }
+      }
+      ws.support_begin[o][t] = static_cast<std::uint16_t>(begin / kBlock);
+      ws.support_end[o][t] =
+          static_cast<std::uint16_t>(begin < end ? (end + kBlock - 1) / kBlock : 0);
+    }
     ws.samples_offset[o] = static_cast<std::uint16_t>(used);
     ws.samples_count[o] = out.sample_count;
     used += need;
   }
   for (std::size_t r = 0; r < system.rule_count && r < kMaxRules; ++r) {
     const Rule& rule = system.rules[r];
+    const std::uint8_t form =
+        rule.block < system.block_count ? rule_form_of(rule, system.blocks[rule.block]) : 0;
+    ws.rule_form[r] = form;
+    ws.rule_operands[r].fill(static_cast<std::uint8_t>(form <= 2 ? kOneSlot : kZeroSlot));
+    for (std::size_t k = 0; form != 0 && k < rule.token_count; k += (k == 0 ? 1 : 2)) {
+      ws.rule_operands[r][k == 0 ? 0 : (k + 1) / 2] = static_cast<std::uint8_t>(
+          rule.tokens[k].variable * kMaxTermsPerVariable + rule.tokens[k].term);
+    }
     std::uint32_t inputs = 0;
     for (std::size_t k = 0; k < rule.token_count && k < kMaxRuleTokens; ++k) {
       if (rule.tokens[k].kind == TokenKind::kTerm && rule.tokens[k].variable < 32) {
@@ -308,6 +509,10 @@ void reset(const System& system, Workspace& ws) {
         ws.output_inputs[rule.consequents[c].variable] |= inputs;
       }
     }
+  }
+  ws.rules_form = system.rule_count > 0 ? ws.rule_form[0] : std::uint8_t{0};
+  for (std::size_t r = 1; r < system.rule_count && r < kMaxRules; ++r) {
+    if (ws.rule_form[r] != ws.rules_form) ws.rules_form = 0;
   }
   ws.prepared = &system;
 }
@@ -339,16 +544,44 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
       clamped |= std::uint32_t{1} << i;
     }
     for (std::size_t t = 0; t < in.term_count; ++t) {
-      ws.input_membership[i][t] = membership(system, in.terms[t].mf, x);
+      const Scalar mu = membership(system, in.terms[t].mf, x);
+      ws.input_membership[i][t] = mu;
+      ws.fuzzified[i * kMaxTermsPerVariable + t] = mu;
     }
   }
 
-  for (std::size_t r = 0; r < system.rule_count; ++r) {
-    const Rule& rule = system.rules[r];
-    ws.rule_strength[r] = rule.weight * fire(rule, system.blocks[rule.block], ws);
+  // Term activations: the strongest rule per output term (exact for max aggregation because
+  // min(s, mu) and s * mu are monotone in s); also the introspection view.
+  const bool prepared = ws.prepared == &system;
+  for (std::size_t o = 0; o < system.output_count; ++o) ws.term_activation[o].fill(0);
+  auto activate = [&ws](const Rule& rule, Scalar strength) {
+    for (std::size_t c = 0; c < rule.consequent_count; ++c) {
+      Scalar& a = ws.term_activation[rule.consequents[c].variable][rule.consequents[c].term];
+      a = max_of(a, strength);
+    }
+  };
+  if (prepared && ws.rules_form == 1) {
+    // The common case (AND = min over plain terms, e.g. the shipped system): branch-free.
+    const Scalar* m = ws.fuzzified.data();
+    for (std::size_t r = 0; r < system.rule_count; ++r) {
+      const auto& idx = ws.rule_operands[r];
+      Scalar v = m[idx[0]];
+      for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = min_of(v, m[idx[k]]);
+      const Scalar strength = system.rules[r].weight * v;
+      ws.rule_strength[r] = strength;
+      activate(system.rules[r], strength);
+    }
+  } else {
+    for (std::size_t r = 0; r < system.rule_count; ++r) {
+      const Rule& rule = system.rules[r];
+      const std::uint8_t form = prepared ? ws.rule_form[r] : std::uint8_t{0};
+      const Scalar strength = rule.weight * (form != 0 ? fire_folded(ws, r, form)
+                                                       : fire(rule, system.blocks[rule.block], ws));
+      ws.rule_strength[r] = strength;
+      activate(rule, strength);
+    }
   }
 
-  const bool prepared = ws.prepared == &system;
   for (std::size_t o = 0; o < system.output_count; ++o) {
     const OutputVariable& out = system.outputs[o];
     // Without reset() the input-to-output map is unknown: any clamped input flags every output.
@@ -368,48 +601,45 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
       }
       if (weights > 0) result = {sum / weights, false};
     } else {
-      // Build the aggregated set: per-term activations for the max fast path, else one
-      // contribution per firing rule in rule order.
+      const auto& activation = ws.term_activation[o];
+      Implication implication = Implication::kMin;
+      const bool per_term =
+          prepared ? ws.output_clip_per_term[o] != 0 : clip_per_term(system, o, implication);
+      if (prepared) implication = ws.output_implication[o];
+      bool any = false;
+      for (std::size_t t = 0; t < out.term_count; ++t) any = any || activation[t] > 0;
+      const bool cached = per_term && prepared && ws.samples_count[o] == out.sample_count &&
+                          ws.samples_weighting[o] == out.weighting;
+      // The aggregated set as contributions, unless the cached per-term path needs none.
       detail::AggregatedSet set;
       set.system = &system;
-      auto& activation = ws.term_activation[o];
-      for (std::size_t t = 0; t < out.term_count; ++t) activation[t] = 0;
-      bool fast = true;
-      bool first = true;
-      Implication implication = Implication::kMin;
-      for (std::size_t r = 0; r < system.rule_count; ++r) {
-        const Rule& rule = system.rules[r];
-        const RuleBlock& block = system.blocks[rule.block];
-        for (std::size_t c = 0; c < rule.consequent_count; ++c) {
-          const Consequent& con = rule.consequents[c];
-          if (con.variable != o) continue;
-          if (first) {
-            set.aggregation = block.aggregation;
-            implication = block.implication;
-            first = false;
+      if (any && !(cached && is_sampled(out.defuzzifier))) {
+        if (per_term) {
+          set.aggregation = Aggregation::kMax;
+          for (std::size_t t = 0; t < out.term_count; ++t) {
+            if (activation[t] > 0) {
+              set.contributions[set.count++] = {&out.terms[t].mf, activation[t], implication,
+                                                Hedge::kNone, false};
+            }
           }
-          fast = fast && block.aggregation == Aggregation::kMax &&
-                 block.implication == implication && !con.negated && con.hedge == Hedge::kNone;
-          const Scalar strength = ws.rule_strength[r];
-          if (con.term < kMaxTermsPerVariable) {
-            activation[con.term] = max_of(activation[con.term], strength);
-          }
-          if (strength > 0) {
-            set.contributions[set.count++] = {&out.terms[con.term].mf, strength, block.implication,
-                                              con.hedge, con.negated};
+        } else {
+          for (std::size_t r = 0; r < system.rule_count; ++r) {
+            const Rule& rule = system.rules[r];
+            const RuleBlock& block = system.blocks[rule.block];
+            for (std::size_t c = 0; c < rule.consequent_count; ++c) {
+              const Consequent& con = rule.consequents[c];
+              if (con.variable != o) continue;
+              set.aggregation = block.aggregation;
+              const Scalar strength = ws.rule_strength[r];
+              if (strength > 0) {
+                set.contributions[set.count++] = {&out.terms[con.term].mf, strength,
+                                                  block.implication, con.hedge, con.negated};
+              }
+            }
           }
         }
       }
-      if (fast) {
-        set.count = 0;
-        for (std::size_t t = 0; t < out.term_count; ++t) {
-          if (activation[t] > 0) {
-            set.contributions[set.count++] = {&out.terms[t].mf, activation[t], implication,
-                                              Hedge::kNone, false};
-          }
-        }
-      }
-      if (set.count > 0) {
+      if (any) {
         if (out.defuzzifier == Defuzzifier::kCentroidExact) {
           const detail::Moments m = detail::exact_moments(set, out.range.min, out.range.max);
           if (m.area > 0) result = {m.moment / m.area, false};
@@ -417,8 +647,7 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
           SampledSet sampled;
           sampled.set = &set;
           sampled.grid = grid_of(out);
-          sampled.cached_fast = fast && prepared && ws.samples_count[o] == out.sample_count &&
-                                ws.samples_weighting[o] == out.weighting;
+          sampled.cached_fast = cached;
           sampled.implication = implication;
           sampled.rows = ws.term_samples.data() + ws.samples_offset[o];
           sampled.stride = padded(out.sample_count);
@@ -426,7 +655,8 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
           sampled.term_count = out.term_count;
           switch (out.defuzzifier) {
             case Defuzzifier::kCentroid:
-              result = centroid(sampled, out.weighting);
+              result = cached ? centroid_cached(sampled, ws, o, out.weighting)
+                              : centroid(sampled, out.weighting);
               break;
             case Defuzzifier::kBisector:
               result = bisector(sampled, out.weighting);

@@ -57,6 +57,24 @@ struct Workspace {
   std::array<std::uint32_t, kMaxOutputs> samples_count{};   ///< N cached for output o (0: none)
   std::array<SampleWeighting, kMaxOutputs> samples_weighting{};  ///< grid cached for output o
   std::array<std::uint32_t, kMaxOutputs> output_inputs{};        ///< bit i: input i feeds output o
+  /// Per rule: 0 = general RPN; else `t1 t2 OP t3 OP ...` of unhedged terms, one OP throughout,
+  /// folded over rule_operands without a stack (same order, same result): 1 AND min, 2 AND
+  /// product, 3 OR max, 4 OR probabilistic, 5 OR bounded sum.
+  std::array<std::uint8_t, kMaxRules> rule_form{};
+  std::uint8_t rules_form = 0;  ///< the rule_form shared by every rule, 0 when they differ
+  /// Folded rules' operands as indices into `fuzzified`, padded with the operator's identity.
+  std::array<std::array<std::uint8_t, kMaxAntecedentsPerRule>, kMaxRules> rule_operands{};
+  /// Memberships flat, [input * kMaxTermsPerVariable + term], then 1 and 0 (AND / OR identity).
+  std::array<Scalar, kMaxInputs * kMaxTermsPerVariable + 2> fuzzified{};
+  /// Per output: 1 when every rule concluding it uses max aggregation, one implication, and no
+  /// hedge or NOT in the conclusion, so one clip (or scale) per term by the strongest rule is
+  /// exact.
+  std::array<std::uint8_t, kMaxOutputs> output_clip_per_term{};
+  std::array<Implication, kMaxOutputs> output_implication{};  ///< that one implication
+  /// Per cached output term: blocks [begin, end) of kSampleBlock samples where its row is > 0.
+  std::array<std::array<std::uint16_t, kMaxTermsPerVariable>, kMaxOutputs> support_begin{};
+  std::array<std::array<std::uint16_t, kMaxTermsPerVariable>, kMaxOutputs>
+      support_end{};  ///< see above
 };
 
 /// Prepare `ws` for `system` (a validated one): clears flags; last_output = each output's default

@@ -1,2 +1,15 @@
 stiffis_add_test(fuzzy_membership_test membership_test.cpp LIBS stiffis_fuzzy)
 stiffis_add_test(fuzzy_engine_test engine_test.cpp LIBS stiffis_fuzzy)
+stiffis_add_test(fuzzy_validate_test validate_test.cpp LIBS stiffis_fuzzy)
+
+# Differential test against fuzzylite 6.0 (Debian libfuzzylite-dev); its headers are not ours.
+find_library(STIFFIS_FUZZYLITE_LIB fuzzylite)
+find_path(STIFFIS_FUZZYLITE_INCLUDE fl/Headers.h)
+if(STIFFIS_FUZZYLITE_LIB AND STIFFIS_FUZZYLITE_INCLUDE)
+  stiffis_add_test(fuzzy_differential_test differential_test.cpp LIBS stiffis_fuzzy
+                   ${STIFFIS_FUZZYLITE_LIB})
+  target_include_directories(fuzzy_differential_test SYSTEM PRIVATE ${STIFFIS_FUZZYLITE_INCLUDE})
+else()
+  message(WARNING "fuzzylite not found: fuzzy_differential_test not built (apt-get install libfuzzylite-dev)")
+endif()
+stiffis_add_test(fuzzy_property_test property_test.cpp LIBS stiffis_fuzzy)

@@ -342,7 +342,8 @@ TEST(Semantics, WorkspaceWithoutResetGivesTheSameResultOnTheFly) {
     std::array<Scalar, 1> a{}, b{};
     ASSERT_EQ(evaluate(s, prepared, x, a), EvalStatus::kOk);
     ASSERT_EQ(evaluate(s, cold, x, b), EvalStatus::kOk);
-    EXPECT_EQ(a[0], b[0]);  // cached samples are the same memberships: bit for bit
+    // Cached rows sum i mu_i, the on-the-fly path x_i mu_i: equal up to rounding.
+    EXPECT_NEAR(a[0], b[0], 1e-13 * 32.6);
   }
 }
 

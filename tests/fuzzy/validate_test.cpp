@@ -1,0 +1,189 @@
+// validate(): every refusal names the construct and where it is.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "fuzzy/system.h"
+#include "test_systems.h"
+
+namespace stiffis::fuzzy {
+namespace {
+
+System shipped() {
+  System s;
+  test::build_shipped(s);
+  return s;
+}
+
+// Expects validate() to fail with a message containing `needle`, at `line` (0: don't care).
+void expect_error(const System& s, const std::string& needle, std::uint32_t line = 0) {
+  Diagnostic error;
+  ASSERT_FALSE(validate(s, error)) << "expected: " << needle;
+  EXPECT_NE(std::string(error.message()).find(needle), std::string::npos)
+      << "message: " << error.message();
+  if (line != 0) {
+    EXPECT_EQ(error.where.line, line) << error.message();
+  }
+}
+
+TEST(Validate, ShippedSystemIsValid) {
+  Diagnostic error;
+  EXPECT_TRUE(validate(shipped(), error)) << error.message();
+}
+
+TEST(Validate, Ranges) {
+  System s = shipped();
+  s.inputs[1].range = {0.06, 0.0};
+  expect_error(
+      s, "input 'deformation': range (0.059999999999999998 .. 0) must be finite with min < max",
+      11);
+  s = shipped();
+  s.outputs[0].range.max = INFINITY;
+  expect_error(s, "output 'stability': range", 20);
+}
+
+TEST(Validate, MembershipParameters) {
+  System s = shipped();
+  s.inputs[0].terms[1].mf.params[1] = 0;
+  expect_error(s, "term 'medium' of input 'stiffness': gaussian sigma must be > 0, got 0", 31);
+  s = shipped();
+  s.outputs[0].terms[2].mf.params = {19, 32, 30, 0};
+  expect_error(s, "term 'high' of output 'stability': triangle needs a <= b <= c", 32);
+  s = shipped();
+  s.outputs[0].terms[0].mf.params[0] = NAN;
+  expect_error(s, "parameter 1 is not finite");
+  s = shipped();
+  s.inputs[2].terms[0].mf = {MembershipKind::kTrapezoid, {0, 2, 1, 3}, 0, 0};
+  expect_error(s, "trapezoid needs a <= b <= c <= d");
+  s = shipped();
+  s.inputs[2].terms[0].mf = {MembershipKind::kBell, {0, 2, 1, 0}, 0, 0};
+  expect_error(s, "bell width and slope must be > 0");
+  s = shipped();
+  s.inputs[2].terms[0].mf = {MembershipKind::kSigmoid, {0, 2, 0, 0}, 0, 0};
+  expect_error(s, "sigmoid slope must not be 0");
+  s = shipped();
+  s.inputs[2].terms[0].mf = {MembershipKind::kGaussian2, {0, 1, 2, -1}, 0, 0};
+  expect_error(s, "two-sided gaussian sigmas must be > 0");
+}
+
+TEST(Validate, PointLists) {
+  test::Builder b;
+  const int x = b.input("x", 0, 10);
+  b.points(false, x, "p", {{1, 0.2}, {3, 1.0}, {3, 0.4}});
+  const int z = b.output("z", 0, 1);
+  b.term(true, z, "t", MembershipKind::kTriangle, {0, 0.5, 1});
+  b.block();
+  Rule& r = b.rule();
+  test::Builder::is(r, x, 0);
+  test::Builder::then(r, z, 0);
+  expect_error(b.get(), "point 3 has x = 3, not above the previous point's 3");
+  b.get().points[2] = {4, 1.5};
+  expect_error(b.get(), "point 3 (4, 1.5) needs a finite x and y in [0, 1]");
+  b.get().points[2] = {4, 0.5};
+  b.get().inputs[0].terms[0].mf.point_count = 5;
+  expect_error(b.get(), "lie outside the point pool");
+  b.get().inputs[0].terms[0].mf.point_count = 1;
+  expect_error(b.get(), "point list needs at least 2 points");
+  b.get().inputs[0].terms[0].mf.point_count = 3;
+  Diagnostic ok;
+  EXPECT_TRUE(validate(b.get(), ok)) << ok.message();
+}
+
+TEST(Validate, RulesIndexBoundsAndRpn) {
+  System s = shipped();
+  s.rules[4].tokens[0].term = 3;
+  expect_error(s, "rule 5: input 'stiffness' has no term 3 (it has 3)", 104);
+  s = shipped();
+  s.rules[0].tokens[1].variable = 3;
+  expect_error(s, "rule 1: antecedent 2 names input 3, but there are 3 inputs");
+  s = shipped();
+  s.rules[2].tokens[2].kind = TokenKind::kTerm;  // S D S P AND: three values left
+  expect_error(s, "rule 3: antecedent leaves 3 values instead of 1 (missing AND/OR)");
+  s = shipped();
+  s.rules[2].tokens[1].kind = TokenKind::kAnd;  // AND with one operand
+  expect_error(s, "rule 3: AND at token 2 has fewer than two operands");
+  s = shipped();
+  s.rules[2].tokens[0].kind = TokenKind::kNot;
+  expect_error(s, "rule 3: NOT at token 1 has no operand");
+  s = shipped();
+  s.rules[7].consequents[0].term = 5;
+  expect_error(s, "rule 8: output 'stability' has no term 5");
+  s = shipped();
+  s.rules[7].consequent_count = 0;
+  expect_error(s, "rule 8: 0 conclusions");
+  s = shipped();
+  s.rules[26].weight = 1.5;
+  expect_error(s, "rule 27: weight 1.5 is outside [0, 1]");
+  s = shipped();
+  s.rules[26].block = 1;
+  expect_error(s, "rule 27: rule block 1 does not exist");
+  s = shipped();
+  s.rules[3].number = 0;  // unnumbered rules are named by position
+  s.rules[3].weight = -0.5;
+  expect_error(s, "rule 4: weight -0.5");
+  s = shipped();
+  s.rules[1].token_count = kMaxRuleTokens + 1;
+  expect_error(s, "rule 2: antecedent has 13 tokens, outside [1, kMaxRuleTokens = 12]");
+}
+
+TEST(Validate, SampleCountsAndDefuzzifierTermKinds) {
+  System s = shipped();
+  s.outputs[0].sample_count = 1;
+  expect_error(s, "output 'stability': 1 samples is outside [2, kMaxOutputSamples = 10001]");
+  s.outputs[0].sample_count = 20000;
+  expect_error(s, "20000 samples");
+  s = shipped();
+  s.outputs[0].defuzzifier = Defuzzifier::kWeightedAverage;
+  expect_error(s, "term 'less' of output 'stability' is a triangle, but the weighted-average");
+  s = shipped();
+  s.outputs[0].terms[0].mf = {MembershipKind::kSingleton, {3, 0, 0, 0}, 0, 0};
+  expect_error(s, "is a singleton, which has no area");
+  s = shipped();
+  s.outputs[0].default_policy = DefaultPolicy::kValue;
+  s.outputs[0].default_value = NAN;
+  expect_error(s, "DEFAULT value is not finite");
+}
+
+TEST(Validate, AggregationMustAgreePerOutput) {
+  System s = shipped();
+  s.blocks[1] = s.blocks[0];
+  s.blocks[1].name.assign("extra");
+  s.blocks[1].aggregation = Aggregation::kBoundedSum;
+  s.block_count = 2;
+  s.rules[5].block = 1;
+  expect_error(s,
+               "rule blocks 'first' and 'extra' accumulate output 'stability' with different ACCU");
+}
+
+TEST(Validate, CountsAndNames) {
+  System s = shipped();
+  s.input_count = 0;
+  expect_error(s, "system has 0 inputs, outside [1, kMaxInputs = 4]");
+  s = shipped();
+  s.inputs[2].name.assign("STIFFNESS");
+  expect_error(s, "variable 'STIFFNESS' is declared twice");
+  s = shipped();
+  s.inputs[0].terms[2].name.assign("LOW");
+  expect_error(s, "input 'stiffness' declares term 'LOW' twice");
+  s = shipped();
+  s.inputs[0].term_count = 0;
+  expect_error(s, "input 'stiffness' has no terms");
+}
+
+TEST(Validate, DiagnosticTruncatesLongMessagesVisibly) {
+  Diagnostic d;
+  d.set({3, 4}, "%0300d", 7);
+  EXPECT_EQ(d.length, Diagnostic::kMaxMessage);
+  EXPECT_EQ(d.message().substr(d.length - 3), "...");
+  EXPECT_EQ(d.where.line, 3u);
+  Name n;
+  EXPECT_FALSE(n.assign("a_name_that_is_far_too_long_for_it"));
+  EXPECT_TRUE(n.assign("Stiffness"));
+  EXPECT_TRUE(n.equals("STIFFNESS"));
+  EXPECT_FALSE(n.equals("stiffnes"));
+}
+
+}  // namespace
+}  // namespace stiffis::fuzzy
