@@ -1,4 +1,4 @@
-# stiffis_add_vcan_test(NAME COMMAND cmd args... [TIMEOUT seconds])
+# stiffis_add_vcan_test(NAME COMMAND cmd args... [TIMEOUT seconds] [MEMCHECK])
 #
 # Registers a CTest test (label `vcan`) that runs `cmd args...` through hostsim/vcan/vcan-sandbox,
 # i.e. on a real vcan interface: natively when the host kernel has vcan and we are root, else
@@ -11,7 +11,9 @@
 # and UML maps shared libraries inside that range: "Shadow memory range interleaves with an
 # existing memory mapping"). No ASAN_OPTIONS setting moves the shadow. So with
 # STIFFIS_SANITIZE=ON the vcan tests are registered only where the sandbox runs natively; on a
-# UML-only host (this machine, CI) they run in the release configuration.
+# UML-only host (this machine, CI) they run in the release configuration. There, MEMCHECK adds
+# a second test NAME_memcheck running the command under valgrind memcheck (which does work
+# inside UML), so the CAN paths still get invalid-access checking; it is ~3x slower.
 
 set(STIFFIS_VCAN_SANDBOX ${CMAKE_CURRENT_LIST_DIR}/vcan-sandbox)
 
@@ -27,7 +29,7 @@ if(NOT DEFINED STIFFIS_VCAN_MODE_DETECTED)
 endif()
 
 function(stiffis_add_vcan_test name)
-  cmake_parse_arguments(V "" "TIMEOUT" "COMMAND" ${ARGN})
+  cmake_parse_arguments(V "MEMCHECK" "TIMEOUT" "COMMAND" ${ARGN})
   if(NOT V_COMMAND)
     message(FATAL_ERROR "stiffis_add_vcan_test(${name}): COMMAND is required")
   endif()
@@ -43,4 +45,18 @@ function(stiffis_add_vcan_test name)
            COMMAND ${STIFFIS_VCAN_SANDBOX} --timeout ${V_TIMEOUT} -- ${V_COMMAND})
   math(EXPR ctest_timeout "${V_TIMEOUT} + 30")
   set_tests_properties(${name} PROPERTIES LABELS vcan TIMEOUT ${ctest_timeout})
+  if(V_MEMCHECK AND NOT STIFFIS_SANITIZE)
+    find_program(STIFFIS_VALGRIND valgrind)
+    if(STIFFIS_VALGRIND)
+      math(EXPR memcheck_timeout "${V_TIMEOUT} * 3")
+      math(EXPR memcheck_ctest_timeout "${memcheck_timeout} + 30")
+      add_test(NAME ${name}_memcheck
+               COMMAND ${STIFFIS_VCAN_SANDBOX} --timeout ${memcheck_timeout} --
+                       ${STIFFIS_VALGRIND} -q --error-exitcode=99 --leak-check=no ${V_COMMAND})
+      set_tests_properties(${name}_memcheck PROPERTIES LABELS "vcan;memcheck"
+                           TIMEOUT ${memcheck_ctest_timeout})
+    else()
+      message(STATUS "vcan test ${name}: valgrind not found, no memcheck run")
+    endif()
+  endif()
 endfunction()

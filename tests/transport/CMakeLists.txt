@@ -7,7 +7,7 @@ target_link_libraries(can_socket_vcan_test PRIVATE
                       "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_transport
                       GTest::gtest_main stiffis_warnings)
 if(COMMAND stiffis_add_vcan_test)
-  stiffis_add_vcan_test(transport_vcan COMMAND $<TARGET_FILE:can_socket_vcan_test> TIMEOUT 300)
+  stiffis_add_vcan_test(transport_vcan COMMAND $<TARGET_FILE:can_socket_vcan_test> TIMEOUT 300 MEMCHECK)
 endif()
 
 # The sandbox's own contract (exit codes, streams, env, timeout, isolation); no sanitizer
