@@ -7,7 +7,8 @@
 //
 // Contract (both functions): no heap, no exceptions, no OS calls, no globals; re-entrant (any
 // number of threads may load/write different Systems at once). Cost is linear in the text size
-// (reader) or the System size (writer). Stack use is under 2 KB.
+// (reader) or the System size (writer). Stack use is bounded (under 8 KB: conditions nest at
+// most 32 levels of parentheses and NOT).
 //
 // What is read (keywords case-insensitive; comments (* *), /* */ and //):
 //   FUNCTION_BLOCK [name] ... END_FUNCTION_BLOCK

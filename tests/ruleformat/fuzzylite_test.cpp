@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
@@ -167,7 +168,9 @@ TEST(FuzzyliteDifferential, ShippedSystemAgreesUnderFuzzylitesSampling) {
     // Same sample points, same weights: only the order of floating-point additions differs.
     ASSERT_NEAR(ours[0], theirs, 1e-9) << in[0] << " " << in[1] << " " << in[2];
   }
-  RecordProperty("worst_abs_difference", std::to_string(worst));
+  char worst_text[32];
+  std::snprintf(worst_text, sizeof worst_text, "%.3g", worst);
+  RecordProperty("worst_abs_difference", worst_text);
 }
 
 // fuzzylite's own FCL dialect (ACCU in DEFUZZIFY, no ';' after rules, `is not`, hedges, mixed
