@@ -28,6 +28,7 @@ struct DbcSignal {
   bool little_endian = false;
   bool is_signed = false;
   double factor = 0;
+  std::string factor_text;  // as written: some DBC readers refuse exponent notation
   double offset = 0;
   double min = 0;
   double max = 0;
@@ -73,6 +74,7 @@ std::map<std::string, DbcMessage> load_dbc() {
       s.little_endian = m[4] == "1";
       s.is_signed = m[5] == "-";
       s.factor = std::stod(m[6]);
+      s.factor_text = m[6];
       s.offset = std::stod(m[7]);
       s.min = std::stod(m[8]);
       s.max = std::stod(m[9]);
@@ -275,6 +277,9 @@ TEST(Dbc, SignalDefinitionsMatchTheCodecAndTileTheFrame) {
       EXPECT_EQ(s.is_signed, e.is_signed);
       EXPECT_EQ(s.length, e.length);
       EXPECT_DOUBLE_EQ(s.factor, e.factor);
+      EXPECT_TRUE(std::regex_match(s.factor_text, std::regex(R"([0-9]+(\.[0-9]+)?)")))
+          << "write the factor as a plain decimal (1e-06 is refused by some DBC tools): "
+          << s.factor_text;
       EXPECT_EQ(s.offset, 0.0);
       EXPECT_NEAR(s.min, e.min, 1e-9 * std::max(1.0, std::fabs(e.min)));
       EXPECT_NEAR(s.max, e.max, 1e-9 * std::max(1.0, std::fabs(e.max)));
