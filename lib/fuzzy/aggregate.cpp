@@ -22,7 +22,7 @@ Scalar contribution_at(const System& system, const Contribution& c, Scalar x) {
 constexpr std::size_t kMaxBreakpoints = 256;
 
 struct Breakpoints {
-  std::array<Scalar, kMaxBreakpoints> x{};
+  std::array<Scalar, kMaxBreakpoints> x;  // [0, count) in use; not zeroed (hot path)
   std::size_t count = 0;
   bool overflow = false;
   Scalar lo = 0, hi = 0;
@@ -213,46 +213,76 @@ void integrate_adaptive(const AggregatedSet& set, Scalar a, Scalar b, Scalar tol
   }
 }
 
-// One interval on which every contribution is linear: aggregate the lines exactly.
-void integrate_linear(const AggregatedSet& set, Scalar u, Scalar v, Moments& total) {
-  const System& system = *set.system;
+// Triangles and trapezoids inline (the engine's common output shapes), others via membership().
+Scalar linear_contribution_at(const System& system, const Contribution& c, Scalar x) {
+  const auto& p = c.mf->params;
+  Scalar m;
+  if (c.mf->kind == MembershipKind::kTriangle) {
+    m = x <= p[0] || x >= p[2] ? Scalar(0)
+        : x <= p[1]            ? (x - p[0]) / (p[1] - p[0])
+                               : (p[2] - x) / (p[2] - p[1]);
+  } else if (c.mf->kind == MembershipKind::kTrapezoid) {
+    m = x <= p[0] || x >= p[3] ? Scalar(0)
+        : x < p[1]             ? (x - p[0]) / (p[1] - p[0])
+        : x <= p[2]            ? Scalar(1)
+                               : (p[3] - x) / (p[3] - p[2]);
+  } else {
+    m = membership(system, *c.mf, x);
+  }
+  if (c.negated) m = Scalar(1) - m;
+  return c.implication == Implication::kMin ? min_of(c.strength, m) : c.strength * m;
+}
+
+// True when a contribution jumps somewhere (a vertical flank): its values at interval ends are
+// then not the limits of its lines, and the quarter-point evaluation is used instead.
+bool has_vertical_flank(const MembershipFunction& mf) {
+  const auto& p = mf.params;
+  if (mf.kind == MembershipKind::kTriangle) return p[0] == p[1] || p[1] == p[2];
+  if (mf.kind == MembershipKind::kTrapezoid) return p[0] == p[1] || p[2] == p[3];
+  return false;
+}
+
+// One interval [u, v] on which every contribution is linear, given each one's value at both
+// ends (fu, fv; n of them): aggregate the lines exactly.
+void integrate_lines(Aggregation aggregation, const Scalar* fu_all, const Scalar* fv_all,
+                     std::size_t count, Scalar u, Scalar v, Moments& total) {
   const Scalar h = v - u;
-  // Values of each contribution's line at u and v, from two interior points (robust to the
-  // vertical flank of a triangle with a == b sitting on an interval end).
-  std::array<Scalar, kMaxRules> fu{}, fv{};
+  std::array<Scalar, kMaxRules> fu, fv;
   std::size_t n = 0;
-  for (std::size_t c = 0; c < set.count; ++c) {
-    const Scalar qa = contribution_at(system, set.contributions[c], u + h / Scalar(4));
-    const Scalar qb = contribution_at(system, set.contributions[c], u + Scalar(3) * h / Scalar(4));
-    if (qa == 0 && qb == 0) continue;
-    fu[n] = (Scalar(3) * qa - qb) / Scalar(2);
-    fv[n] = (Scalar(3) * qb - qa) / Scalar(2);
+  for (std::size_t c = 0; c < count; ++c) {
+    if (fu_all[c] == 0 && fv_all[c] == 0) continue;
+    fu[n] = fu_all[c];
+    fv[n] = fv_all[c];
     ++n;
   }
   if (n == 0) return;
-  if (set.aggregation != Aggregation::kMax) {
+  if (aggregation != Aggregation::kMax) {
     Scalar su = 0, sv = 0;
     for (std::size_t i = 0; i < n; ++i) {
       su += fu[i];
       sv += fv[i];
     }
-    if (set.aggregation == Aggregation::kBoundedSum && (su > 1) != (sv > 1) && su != sv) {
+    if (aggregation == Aggregation::kBoundedSum && (su > 1) != (sv > 1) && su != sv) {
       const Scalar t = (Scalar(1) - su) / (sv - su);
       const Scalar xm = u + t * h;
       add_linear(total, u, min_of(su, Scalar(1)), xm, Scalar(1));
       add_linear(total, xm, Scalar(1), v, min_of(sv, Scalar(1)));
       return;
     }
-    if (set.aggregation == Aggregation::kBoundedSum) {
+    if (aggregation == Aggregation::kBoundedSum) {
       su = min_of(su, Scalar(1));
       sv = min_of(sv, Scalar(1));
     }
     add_linear(total, u, su, v, sv);
     return;
   }
+  if (n == 1) {
+    add_linear(total, u, fu[0], v, fv[0]);
+    return;
+  }
   // Upper envelope of n lines: piecewise linear with kinks only where two lines cross.
   constexpr std::size_t kMaxCrossings = 64;
-  std::array<Scalar, kMaxCrossings + 2> cuts{};
+  std::array<Scalar, kMaxCrossings + 2> cuts;
   std::size_t cut_count = 0;
   cuts[cut_count++] = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -279,11 +309,26 @@ void integrate_linear(const AggregatedSet& set, Scalar u, Scalar v, Moments& tot
   for (std::size_t i = 1; i < cut_count; ++i) {
     const Scalar t = cuts[i];
     if (t <= t_prev) continue;
-    const Scalar f = envelope(t);
+    const Scalar f = i + 1 == cut_count ? envelope(1) : envelope(t);
     add_linear(total, u + t_prev * h, f_prev, u + t * h, f);
     t_prev = t;
     f_prev = f;
   }
+}
+
+// Values of every contribution's line at both ends of [u, v], from two interior points (robust
+// to a vertical flank sitting on an interval end).
+void integrate_linear_quarters(const AggregatedSet& set, Scalar u, Scalar v, Moments& total) {
+  const Scalar h = v - u;
+  std::array<Scalar, kMaxRules> fu, fv;
+  for (std::size_t c = 0; c < set.count; ++c) {
+    const Scalar qa = linear_contribution_at(*set.system, set.contributions[c], u + h / Scalar(4));
+    const Scalar qb =
+        linear_contribution_at(*set.system, set.contributions[c], u + Scalar(3) * h / Scalar(4));
+    fu[c] = (Scalar(3) * qa - qb) / Scalar(2);
+    fv[c] = (Scalar(3) * qb - qa) / Scalar(2);
+  }
+  integrate_lines(set.aggregation, fu.data(), fv.data(), set.count, u, v, total);
 }
 
 }  // namespace
@@ -334,12 +379,39 @@ Moments exact_moments(const AggregatedSet& set, Scalar lo, Scalar hi) {
   const Scalar moment_scale = max_of(std::abs(lo), std::abs(hi));
   const Scalar tolerance_per_unit = Scalar(1e-14);
   std::size_t budget = kQuadratureBudget;
+  bool continuous = true;
+  for (std::size_t c = 0; c < set.count; ++c) {
+    continuous = continuous && !has_vertical_flank(*set.contributions[c].mf);
+  }
+  if (linear && continuous) {
+    // Continuous lines: each breakpoint's values serve the intervals on both sides.
+    std::array<Scalar, kMaxRules> values_a, values_b;
+    Scalar* fa = values_a.data();
+    Scalar* fb = values_b.data();
+    for (std::size_t c = 0; c < set.count; ++c) {
+      fa[c] = linear_contribution_at(*set.system, set.contributions[c], lo);
+    }
+    Scalar u = lo;
+    for (std::size_t i = 0; i <= bp.count; ++i) {
+      const Scalar v = i < bp.count ? bp.x[i] : hi;
+      if (!(v > u)) continue;
+      for (std::size_t c = 0; c < set.count; ++c) {
+        fb[c] = linear_contribution_at(*set.system, set.contributions[c], v);
+      }
+      integrate_lines(set.aggregation, fa, fb, set.count, u, v, total);
+      Scalar* swap = fa;
+      fa = fb;
+      fb = swap;
+      u = v;
+    }
+    return total;
+  }
   Scalar u = lo;
   for (std::size_t i = 0; i <= bp.count; ++i) {
     const Scalar v = i < bp.count ? bp.x[i] : hi;
     if (v > u) {
       if (linear) {
-        integrate_linear(set, u, v, total);
+        integrate_linear_quarters(set, u, v, total);
       } else {
         integrate_adaptive(set, u, v, tolerance_per_unit * (width > 1 ? Scalar(1) : width),
                            moment_scale > 0 ? moment_scale : Scalar(1), budget, total);

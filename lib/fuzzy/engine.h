@@ -84,7 +84,14 @@ struct Workspace {
 void reset(const System& system, Workspace& ws);
 
 /// Evaluate all outputs for `inputs` (in the System's input order, one per input). Writes
-/// outputs[0 .. output_count). See EvalStatus for failure semantics.
+/// outputs[0 .. output_count). See EvalStatus for failure semantics. MATLAB evalfis semantics:
+/// inputs outside a range are clamped (kInputClamped); NaN/inf inputs are refused before any
+/// arithmetic; an output whose aggregated set is empty (no rule fired, or no sample above 0)
+/// reads its DefaultPolicy value (kOutputNoRuleFired). Rule strength = weight x antecedent.
+/// Cost: fuzzify every input term once, fire every rule once, then per output O(active terms x
+/// samples) vector operations over the reset() cache (shipped system: about 3,400 instructions
+/// at -O3, g++ 12, x86-64); the exact centroid is O(breakpoints x active terms) for
+/// piecewise-linear terms, bounded Gauss-Kronrod otherwise. Stack: about 8 KiB at most.
 [[nodiscard]] EvalStatus evaluate(const System& system, Workspace& ws,
                                   std::span<const Scalar> inputs, std::span<Scalar> outputs);
 

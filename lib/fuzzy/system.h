@@ -69,13 +69,20 @@ struct InputVariable {
 };
 
 enum class Defuzzifier : std::uint8_t {
-  kCentroid,           ///< centroid over `sample_count` evenly spaced points incl. both ends
-  kCentroidExact,      ///< centroid by analytic integration of the aggregated set
-  kBisector,           ///< abscissa that halves the area (sampled)
-  kMeanOfMaximum,      ///< mean of the sampled points of greatest membership
-  kSmallestOfMaximum,  ///< smallest such point
-  kLargestOfMaximum,   ///< largest such point
-  kWeightedAverage,    ///< sum(w_r z_r) / sum(w_r) over singleton consequents (FCL COGS)
+  kCentroid,       ///< centroid over `sample_count` evenly spaced points incl. both ends
+  kCentroidExact,  ///< centroid by analytic integration of the aggregated set
+  /// First sample where the cumulative (point or trapezoid) area reaches half (MATLAB's
+  /// defuzz); SampleWeighting::kMidpoint: fuzzylite's two-sided sweep.
+  kBisector,
+  /// Mean of every sample of greatest membership (MATLAB); kMidpoint: fuzzylite's first plateau.
+  kMeanOfMaximum,
+  /// Smallest x among those samples (IEC 61131-7 LM; MATLAB's som takes the smallest |x|,
+  /// the same on a range with min >= 0).
+  kSmallestOfMaximum,
+  kLargestOfMaximum,  ///< largest x among them (IEC RM; MATLAB's lom: largest |x|, see above)
+  /// sum(w_r z_r) / sum(w_r) over the rules' singleton conclusions, w_r the firing strength:
+  /// per rule, as MATLAB's Sugeno wtaver and fuzzylite's WeightedAverage (FCL COGS).
+  kWeightedAverage,
 };
 
 /// How sampled centroid/bisector weigh the samples.
@@ -116,6 +123,8 @@ enum class OrOperator : std::uint8_t {
   kBoundedSum
 };                                                         ///< a+b-ab; min(1,a+b)
 enum class Implication : std::uint8_t { kMin, kProduct };  ///< clip or scale
+/// ACCU. kNormalizedSum is IEC 61131-7 NSUM, the sum divided by max(1, its supremum): that
+/// constant cancels in every defuzzifier, so the engine accumulates the plain sum.
 enum class Aggregation : std::uint8_t { kMax, kBoundedSum, kNormalizedSum, kProbabilisticOr };
 
 struct RuleBlock {
@@ -127,7 +136,8 @@ struct RuleBlock {
   SourceLocation where{};                        ///< declaration
 };
 
-/// Hedge on a term reference: membership raised to a power (Octave's .fis fractional codes).
+/// Hedge on a term reference: membership raised to a power (Octave's .fis fractional codes). In a
+/// conclusion it shapes the output term (MATLAB/Octave), not the firing strength (fuzzylite).
 enum class Hedge : std::uint8_t {
   kNone,       ///< mu
   kSomewhat,   ///< mu^0.5  (.fis x.05)

@@ -13,3 +13,12 @@ else()
   message(WARNING "fuzzylite not found: fuzzy_differential_test not built (apt-get install libfuzzylite-dev)")
 endif()
 stiffis_add_test(fuzzy_property_test property_test.cpp LIBS stiffis_fuzzy)
+
+# The engine compiled with Scalar = float (a separate copy of the library, never mixed with the
+# double one): proves the single-precision build compiles warning-free and works.
+get_target_property(STIFFIS_FUZZY_SOURCES stiffis_fuzzy SOURCES)
+get_target_property(STIFFIS_FUZZY_DIR stiffis_fuzzy SOURCE_DIR)
+list(TRANSFORM STIFFIS_FUZZY_SOURCES PREPEND ${STIFFIS_FUZZY_DIR}/)
+stiffis_add_core_library(stiffis_fuzzy_float ${STIFFIS_FUZZY_SOURCES})
+target_compile_definitions(stiffis_fuzzy_float PUBLIC STIFFIS_FUZZY_SCALAR=float)
+stiffis_add_test(fuzzy_float_test float_test.cpp LIBS stiffis_fuzzy_float)

@@ -6,6 +6,7 @@
 
 #include <initializer_list>
 #include <string_view>
+#include <utility>
 
 #include "fuzzy/engine.h"
 #include "fuzzy/system.h"
@@ -17,19 +18,19 @@ class Builder {
  public:
   Builder() { s_.name.assign("test"); }
 
-  int input(std::string_view name, Scalar lo, Scalar hi) {
+  int input(std::string_view name, double lo, double hi) {
     InputVariable& v = s_.inputs[s_.input_count];
     v.name.assign(name);
-    v.range = {lo, hi};
+    v.range = {static_cast<Scalar>(lo), static_cast<Scalar>(hi)};
     v.where = {static_cast<std::uint32_t>(10 + s_.input_count), 1};
     return s_.input_count++;
   }
-  int output(std::string_view name, Scalar lo, Scalar hi,
+  int output(std::string_view name, double lo, double hi,
              Defuzzifier method = Defuzzifier::kCentroid, std::uint32_t samples = 101,
              SampleWeighting weighting = SampleWeighting::kPoint) {
     OutputVariable& v = s_.outputs[s_.output_count];
     v.name.assign(name);
-    v.range = {lo, hi};
+    v.range = {static_cast<Scalar>(lo), static_cast<Scalar>(hi)};
     v.defuzzifier = method;
     v.sample_count = samples;
     v.weighting = weighting;
@@ -38,26 +39,29 @@ class Builder {
   }
   /// Term of input (is_output false) or output variable `var`.
   int term(bool is_output, int var, std::string_view name, MembershipKind kind,
-           std::initializer_list<Scalar> params) {
+           std::initializer_list<double> params) {
     auto add = [&](auto& v) {
       Term& t = v.terms[v.term_count];
       t.name.assign(name);
       t.mf.kind = kind;
       std::size_t i = 0;
-      for (Scalar p : params) t.mf.params[i++] = p;
+      for (double p : params) t.mf.params[i++] = static_cast<Scalar>(p);
       t.where = {static_cast<std::uint32_t>(30 + v.term_count), 5};
       return v.term_count++;
     };
     return is_output ? add(s_.outputs[static_cast<std::size_t>(var)])
                      : add(s_.inputs[static_cast<std::size_t>(var)]);
   }
-  int points(bool is_output, int var, std::string_view name, std::initializer_list<Point> pts) {
+  int points(bool is_output, int var, std::string_view name,
+             std::initializer_list<std::pair<double, double>> pts) {
     const int t = term(is_output, var, name, MembershipKind::kPointList, {});
     MembershipFunction& mf =
         is_output ? s_.outputs[static_cast<std::size_t>(var)].terms[static_cast<std::size_t>(t)].mf
                   : s_.inputs[static_cast<std::size_t>(var)].terms[static_cast<std::size_t>(t)].mf;
     mf.first_point = s_.point_count;
-    for (const Point& p : pts) s_.points[s_.point_count++] = p;
+    for (const auto& p : pts) {
+      s_.points[s_.point_count++] = {static_cast<Scalar>(p.first), static_cast<Scalar>(p.second)};
+    }
     mf.point_count = static_cast<std::uint16_t>(pts.size());
     return t;
   }
@@ -72,10 +76,10 @@ class Builder {
     return s_.block_count++;
   }
   /// Starts a rule in block `blk`; then push tokens and conclusions on the returned rule.
-  Rule& rule(int blk = 0, Scalar weight = 1) {
+  Rule& rule(int blk = 0, double weight = 1) {
     Rule& r = s_.rules[s_.rule_count];
     r.block = static_cast<std::uint8_t>(blk);
-    r.weight = weight;
+    r.weight = static_cast<Scalar>(weight);
     r.number = static_cast<std::uint16_t>(s_.rule_count + 1);
     r.where = {static_cast<std::uint32_t>(100 + s_.rule_count), 3};
     ++s_.rule_count;
@@ -105,7 +109,7 @@ inline void build_shipped(System& out) {
   const int p = b.input("damping", 0.027, 0.07);
   struct Spec {
     int var;
-    Scalar lo, hi, sigma;
+    double lo, hi, sigma;
   };
   for (const Spec& v :
        {Spec{s, 0, 1600, 271.78}, Spec{d, 0, 0.06, 0.010192}, Spec{p, 0.027, 0.07, 0.0073042}}) {
