@@ -3,3 +3,15 @@ set(cli_dir ${PROJECT_SOURCE_DIR}/hostsim/cli)
 
 stiffis_add_test(cli_args_csv_test args_csv_test.cpp ${cli_dir}/args.cpp ${cli_dir}/csv.cpp)
 target_include_directories(cli_args_csv_test PRIVATE ${cli_dir})
+
+# The checker, rule views and term shapes in-process, over Systems built in code.
+stiffis_add_test(cli_lint_test lint_test.cpp ${cli_dir}/args.cpp ${cli_dir}/lint/lint.cpp
+                 ${cli_dir}/lint/rule_view.cpp ${cli_dir}/lint/term_shape.cpp
+                 ${cli_dir}/lint/trend_spec.cpp LIBS stiffis_fuzzy)
+target_include_directories(cli_lint_test PRIVATE ${cli_dir})
+
+# The built binary end to end; compares with the engine in-process.
+stiffis_add_test(cli_binary_test cli_binary_test.cpp ${cli_dir}/args.cpp ${cli_dir}/csv.cpp
+                 LIBS stiffis_ruleformat stiffis_fuzzy)
+target_include_directories(cli_binary_test PRIVATE ${cli_dir})
+add_dependencies(cli_binary_test stiffis)

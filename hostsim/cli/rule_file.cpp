@@ -1,0 +1,107 @@
+#include "rule_file.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "args.h"
+
+namespace stiffis::cli {
+
+namespace {
+
+// The ruleformat writers' sink over a growing string (the host side may allocate).
+bool append_to_string(void* context, std::string_view text) {
+  static_cast<std::string*>(context)->append(text);
+  return true;
+}
+
+std::string_view source_line(std::string_view text, std::uint32_t line) {
+  std::size_t start = 0;
+  for (std::uint32_t l = 1; l < line; ++l) {
+    const std::size_t nl = text.find('\n', start);
+    if (nl == std::string_view::npos) return {};
+    start = nl + 1;
+  }
+  std::size_t end = text.find('\n', start);
+  if (end == std::string_view::npos) end = text.size();
+  std::string_view s = text.substr(start, end - start);
+  if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
+  return s;
+}
+
+}  // namespace
+
+ruleformat::RuleFormat rule_format_for(const std::string& path) {
+  const ruleformat::RuleFormat f = ruleformat::format_of(path);
+  if (f == ruleformat::RuleFormat::kUnknown) {
+    throw UsageError(path + ": unknown rule-file extension (expected .fcl or .fis)");
+  }
+  return f;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RuleFileError(path + ": error: cannot read: " + std::strerror(errno) + "\n");
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw RuleFileError(path + ": error: read failed\n");
+  return s.str();
+}
+
+std::string format_located(const std::string& path, std::string_view text,
+                           fuzzy::SourceLocation where, std::string_view severity,
+                           std::string_view message, bool excerpt) {
+  // Built with append() only: GCC 12 reports a false -Wrestrict on `"x" + std::string` chains.
+  std::string out = path;
+  if (where.line > 0) {
+    out.append(":").append(std::to_string(where.line));
+    if (where.column > 0) out.append(":").append(std::to_string(where.column));
+  }
+  out.append(": ").append(severity).append(": ").append(message).append("\n");
+  const std::string_view src =
+      excerpt && where.line > 0 ? source_line(text, where.line) : std::string_view{};
+  if (!src.empty()) {
+    const std::string number = std::to_string(where.line);
+    const std::size_t gutter = number.size() < 5 ? 5 - number.size() : 0;
+    out.append(gutter, ' ').append(number).append(" | ").append(src).append("\n");
+    out.append(gutter + number.size(), ' ').append(" | ");
+    if (where.column > 0) {
+      // Keep tabs so the caret lines up under the column in a terminal.
+      for (std::size_t i = 0; i + 1 < where.column && i < src.size(); ++i) {
+        out.push_back(src[i] == '\t' ? '\t' : ' ');
+      }
+      out.push_back('^');
+    }
+    out.append("\n");
+  }
+  return out;
+}
+
+RuleFile load_rule_file(const std::string& path) {
+  RuleFile file;
+  file.path = path;
+  file.format = rule_format_for(path);
+  file.text = read_file(path);
+  file.system = std::make_unique<fuzzy::System>();
+  fuzzy::Diagnostic error;
+  if (!ruleformat::load(file.format, file.text, *file.system, error)) {
+    throw RuleFileError(format_located(path, file.text, error.where, "error", error.message(),
+                                       /*excerpt=*/true));
+  }
+  return file;
+}
+
+std::string write_rules(const fuzzy::System& system, ruleformat::RuleFormat format,
+                        const std::string& path_for_messages) {
+  std::string text;
+  ruleformat::TextSink sink(append_to_string, &text);
+  fuzzy::Diagnostic error;
+  if (!ruleformat::write(format, system, sink, error)) {
+    throw RuleFileError(path_for_messages + ": error: " + std::string(error.message()) + "\n");
+  }
+  return text;
+}
+
+}  // namespace stiffis::cli
