@@ -35,6 +35,31 @@ bool invert_symmetric3(const Matrix3& m, Matrix3& inverse, Scalar relative_floor
   return true;
 }
 
+bool invert_compliance6(const Matrix6& compliance, const Matrix3& translational_inverse,
+                        Matrix6& stiffness, Scalar relative_floor) {
+  const Matrix3 upper_right = compliance.topRightCorner<3, 3>();
+  const Matrix3 lower_left = compliance.bottomLeftCorner<3, 3>();
+  Matrix3 a_inverse_b;
+  a_inverse_b.noalias() = translational_inverse * upper_right;
+  Matrix3 e_a_inverse;
+  e_a_inverse.noalias() = lower_left * translational_inverse;
+  Matrix3 schur = compliance.bottomRightCorner<3, 3>();
+  schur.noalias() -= lower_left * a_inverse_b;
+  Matrix3 schur_inverse;
+  if (!invert_symmetric3(schur, schur_inverse, relative_floor)) return false;
+  Matrix3 f;
+  f.noalias() = a_inverse_b * schur_inverse;
+  Matrix6 result;
+  result.topLeftCorner<3, 3>() = translational_inverse;
+  result.topLeftCorner<3, 3>().noalias() += f * e_a_inverse;
+  result.topRightCorner<3, 3>() = -f;
+  result.bottomLeftCorner<3, 3>().noalias() = -schur_inverse * e_a_inverse;
+  result.bottomRightCorner<3, 3>() = schur_inverse;
+  if (!result.allFinite()) return false;
+  stiffness = result;
+  return true;
+}
+
 Scalar frobenius_condition3(const Matrix3& a, const Matrix3& a_inverse) {
   return a.norm() * a_inverse.norm() / 3;
 }

@@ -1,6 +1,5 @@
 #include "stiffness/kernel.h"
 
-#include <Eigen/LU>
 #include <cmath>
 
 #include "stiffness/symmetric_eigen3.h"
@@ -90,37 +89,14 @@ Status compute(const Model& model, Workspace& ws, const JointVector& q_rad, Outp
   if (near_singular) flags |= kFlagNearSingular;
 
   out.compliance = cartesian_compliance(jacobian, joint_stiffness);
-  Matrix6 effective_stiffness = Matrix6::Zero();  // K_theta - K_C when the CCT applies
-  bool cct = false;
   if (settings.complementary_stiffness) {
     std::array<Jacobian, kinematics::kJointCount> derivative;
     kinematics::jacobian_derivative(ws.frames, derivative);
     const Matrix6 complementary = complementary_stiffness(derivative, settings.working_wrench);
     if (cct_compliance(jacobian, joint_stiffness, complementary, out.compliance)) {
-      cct = true;
       flags |= kFlagCctApplied;
-      effective_stiffness = -complementary;
-      effective_stiffness.diagonal() += joint_stiffness;
     } else {
       flags |= kFlagCctNotPositiveDefinite;
-    }
-  }
-
-  // K_X only away from singularities: there J^-1 grows as 1/det J and K_X is meaningless.
-  if (settings.cartesian_stiffness && !near_singular) {
-    const Eigen::PartialPivLU<Jacobian> lu(jacobian);
-    const Jacobian inverse = lu.inverse();
-    Matrix6 stiffness;
-    if (cct) {
-      stiffness.noalias() = inverse.transpose() * effective_stiffness * inverse;
-    } else {
-      Jacobian scaled;
-      scaled.noalias() = joint_stiffness.asDiagonal() * inverse;
-      stiffness.noalias() = inverse.transpose() * scaled;
-    }
-    if (stiffness.allFinite()) {
-      out.cartesian_stiffness = stiffness;
-      flags |= kFlagCartesianStiffnessValid;
     }
   }
 
@@ -150,6 +126,12 @@ Status compute(const Model& model, Workspace& ws, const JointVector& q_rad, Outp
   Matrix3 ct_inverse;
   if (invert_symmetric3(ct, ct_inverse)) {
     out.translational_stiffness = ct_inverse;
+    // K_X = C^-1 only away from singularities: there it grows as 1/det J and is meaningless.
+    // Inverting C by blocks reuses K_t; C = J K^-1 J^T is invertible exactly when J is.
+    if (settings.cartesian_stiffness && !near_singular &&
+        invert_compliance6(compliance, ct_inverse, out.cartesian_stiffness)) {
+      flags |= kFlagCartesianStiffnessValid;
+    }
     const Scalar condition = frobenius_condition3(ct, ct_inverse);
     out.condition_number =
         condition < kMaxReportedConditionNumber ? condition : kMaxReportedConditionNumber;
@@ -158,6 +140,7 @@ Status compute(const Model& model, Workspace& ws, const JointVector& q_rad, Outp
     out.translational_stiffness.setZero();
     out.condition_number = kMaxReportedConditionNumber;
   }
+  if (!(flags & kFlagCartesianStiffnessValid)) out.cartesian_stiffness.setZero();  // no stale K_X
   out.manipulability = translational_manipulability(jacobian);
   out.flags = flags;
 

@@ -35,7 +35,8 @@ struct Settings {
   /// study's load axis, so k_n equals k_F with the default load.
   Vector3 surface_normal = Vector3(0, 1, 0);
   kinematics::SingularityThresholds singularity{};  ///< see kinematics/ur_singularity.h
-  /// Compute K_X = J^-T K_theta J^-1 (6x6 LU of J, ~400 flops) when not near-singular.
+  /// Compute K_X = C^-1 = J^-T K_theta J^-1 (by 3x3 blocks of C reusing K_t, ~250 flops) when
+  /// not near-singular.
   bool cartesian_stiffness = true;
   /// Use the CCT compliance C = J (K_theta - K_C)^-1 J^T for the working wrench (~1500 flops).
   bool complementary_stiffness = false;

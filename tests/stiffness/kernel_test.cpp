@@ -150,6 +150,12 @@ TEST(Kernel, ComplianceIdentities) {
                             Eigen::JacobiSVD<Matrix6>(out.jacobian).singularValues()(5);
       ASSERT_LE((c * out.cartesian_stiffness - Matrix6::Identity()).cwiseAbs().maxCoeff(),
                 1e-14 * cond_j * cond_j * 100);
+      // ... and it is J^-T K_theta J^-1, computed here the textbook way.
+      const Matrix6 j_inverse = out.jacobian.inverse();
+      const Matrix6 k_x = j_inverse.transpose() *
+                          Matrix6(model.chain.model.joint_stiffness().asDiagonal()) * j_inverse;
+      ASSERT_LE((out.cartesian_stiffness - k_x).cwiseAbs().maxCoeff(),
+                1e-14 * cond_j * cond_j * 100 * k_x.cwiseAbs().maxCoeff());
       ++checked_kx;
     } else {
       ASSERT_EQ(status, Status::kNearSingular);

@@ -1,5 +1,10 @@
-// The bounded Jacobi eigen solver against Eigen's SelfAdjointEigenSolver, including the cases a
-// closed-form (trigonometric) solver gets wrong: repeated, zero and widely spread eigenvalues.
+// The closed-form eigen solver against Eigen's iterative SelfAdjointEigenSolver and against
+// matrices built from known eigenvalues: distinct, repeated, zero and widely spread.
+//
+// Tolerances: distinct eigenvalues 1e-14 x max|lambda| (a few ulps after ~80 flops). An
+// (almost) repeated pair puts cos(3 phi) within rounding of +-1, where acos amplifies an error
+// of eps to sqrt(eps) ~ 1.5e-8 in phi, so the pair is good to ~1e-8 x the spread
+// (lambda_max - lambda_min); the bound used is 3e-8 x spread + 1e-14 x max|lambda|.
 
 #include "stiffness/symmetric_eigen3.h"
 
@@ -50,7 +55,9 @@ TEST(SymmetricEigen3, RepeatedZeroAndSpreadEigenvalues) {
     for (int n = 0; n < 200; ++n) {
       const Matrix3 r = random_rotation(rng);
       const Matrix3 m = r * eigenvalues.asDiagonal() * r.transpose();
-      expect_eigenvalues(m, eigenvalues, 1e-14 * eigenvalues.cwiseAbs().maxCoeff() + 1e-300);
+      const double spread = eigenvalues.maxCoeff() - eigenvalues.minCoeff();
+      expect_eigenvalues(m, eigenvalues,
+                         1e-14 * eigenvalues.cwiseAbs().maxCoeff() + 3e-8 * spread + 1e-300);
     }
   }
 }
@@ -60,6 +67,16 @@ TEST(SymmetricEigen3, DiagonalIsExactAndNonSymmetricInputUsesTheSymmetricPart) {
   Matrix3 m;
   m << 2, 1, 0, -1, 2, 0, 0, 0, 5;  // symmetric part diag(2, 2, 5)
   expect_eigenvalues(m, Vector3(2, 2, 5), 0);
+}
+
+TEST(SymmetricEigen3, DistinctEigenvaluesAreAccurateToAFewUlps) {
+  std::mt19937_64 rng(4);
+  for (int n = 0; n < 2000; ++n) {
+    const Matrix3 r = random_rotation(rng);
+    const Vector3 eigenvalues(1e-3, 0.4, 1.0);  // a compliance with condition number 1000
+    const Matrix3 m = r * eigenvalues.asDiagonal() * r.transpose();
+    expect_eigenvalues(m, eigenvalues, 1e-14);
+  }
 }
 
 TEST(SymmetricEigen3, HugeAndTinyScalesStayFinite) {
