@@ -1,11 +1,32 @@
-# The real-time loop of `stiffis-firmware`: config, RT set-up, signals, log ring, the RX cycle,
-# the supervision thread and hot reload. Everything but main() is a library so that the tests
-# can run the real loop body.
+# The real-time loop of `stiffis-firmware`. Two libraries so that the tests can run the real
+# loop body without a CAN bus:
+#   stiffis_loop_base  config file, real-time set-up, signals, log ring (no kernel needed)
+#   stiffis_loop       rule loading and hand-over, set-up, the receive cycle, the supervision
+#                      tick, the summary
+# and the executable (process wiring: firmware.cpp, main.cpp) on top of the SocketCAN transport.
 find_package(Threads REQUIRED)
+add_library(stiffis_loop_base STATIC config.cpp realtime.cpp log_ring.cpp signals.cpp)
+target_include_directories(stiffis_loop_base PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
+target_link_libraries(stiffis_loop_base PUBLIC stiffis_cycle Threads::Threads
+                      PRIVATE stiffis_warnings)
+
+# The cycle needs the kernel, the rule readers and the codec (lib/ is added before firmware/).
+if(NOT (TARGET stiffis_stiffness AND TARGET stiffis_ruleformat AND TARGET stiffis_canproto))
+  message(STATUS "stiffis-firmware: kernel, ruleformat or canproto library missing: loop not built")
+  return()
+endif()
 add_library(stiffis_loop STATIC
-  config.cpp
-  realtime.cpp
-  log_ring.cpp
+  rule_loader.cpp
+  rule_exchange.cpp
+  setup.cpp
+  receive_cycle.cpp
+  supervisor.cpp
+  summary.cpp
 )
-target_include_directories(stiffis_loop PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
-target_link_libraries(stiffis_loop PUBLIC stiffis_cycle Threads::Threads PRIVATE stiffis_warnings)
+target_link_libraries(stiffis_loop PUBLIC stiffis_loop_base stiffis_cycle stiffis_ruleformat
+                      PRIVATE stiffis_warnings)
+
+if(TARGET stiffis_transport)
+  add_executable(stiffis-firmware main.cpp firmware.cpp)
+  target_link_libraries(stiffis-firmware PRIVATE stiffis_loop stiffis_transport stiffis_warnings)
+endif()

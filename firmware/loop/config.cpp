@@ -248,6 +248,13 @@ class Parser {
       config_.stale_timeout_us = static_cast<std::uint32_t>(integer);
       return true;
     }
+    if (key == "sample_span_us") {
+      if (!read_uint(key, value, 10, 1'000'000, "microseconds 10..1000000", integer)) {
+        return false;
+      }
+      config_.sample_span_us = static_cast<std::uint32_t>(integer);
+      return true;
+    }
     if (key == "supervision_period_us") {
       if (!read_uint(key, value, 100, 1'000'000, "microseconds 100..1000000", integer)) {
         return false;
@@ -391,6 +398,7 @@ const char* config_key_summary() {
          "  working_load_n = FX FY FZ            default load until a LOAD frame (0 -50 0)\n"
          "  damping_ratio = D                    default damping until a PROCESS frame (0.05)\n"
          "  surface_normal = NX NY NZ            normal for the normal stiffness (0 1 0)\n"
+         "  sample_span_us = US                  JOINTS frames of one sample within (1000)\n"
          "  stale_timeout_us = US                no sample for this long: stale (10000)\n"
          "  supervision_period_us = US           STATUS period (2000)\n"
          "  deadline_us = US                     compute time that flags an overrun (1000)\n"

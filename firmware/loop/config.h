@@ -45,7 +45,8 @@ struct FirmwareConfig {
   std::array<double, 3> surface_normal{0.0, 1.0, 0.0};  ///< for the normal stiffness index
                                                         ///< (normalised by the parser)
 
-  std::uint32_t stale_timeout_us = 10000;      ///< no complete sample for this long: "stale"
+  std::uint32_t sample_span_us = 1000;     ///< first to last JOINTS frame of one sample, at most
+  std::uint32_t stale_timeout_us = 10000;  ///< no complete sample for this long: "stale"
   std::uint32_t supervision_period_us = 2000;  ///< STATUS period (UR e-Series: 2 ms)
   std::uint32_t deadline_us = 1000;  ///< a cycle computing longer than this flags an overrun
 

@@ -45,6 +45,7 @@ TEST(FirmwareConfig, ShippedFileParsesToTheDocumentedDefaults) {
   EXPECT_EQ(c.surface_normal, (std::array<double, 3>{0.0, 1.0, 0.0}));
   EXPECT_EQ(c.supervision_period_us, 2000u);
   EXPECT_EQ(c.stale_timeout_us, 10000u);
+  EXPECT_EQ(c.sample_span_us, 1000u);
   EXPECT_EQ(c.deadline_us, 1000u);
   EXPECT_EQ(c.cpu, -1);
   EXPECT_EQ(c.priority, 80);
@@ -91,7 +92,8 @@ TEST(FirmwareConfig, EveryKeyIsRead) {
       "priority = 0\n"
       "stability_output = score\n"
       "input.k = normal_stiffness\n"
-      "input.Cond = condition_number\n");
+      "input.Cond = condition_number\n"
+      "sample_span_us = 2700\n");
   EXPECT_EQ(c.can_interface, "can1");
   EXPECT_EQ(c.input_base_id, 0x200);
   EXPECT_EQ(c.output_base_id, 768);
@@ -103,6 +105,7 @@ TEST(FirmwareConfig, EveryKeyIsRead) {
   EXPECT_DOUBLE_EQ(c.damping_ratio, 0.03);
   EXPECT_EQ(c.surface_normal, (std::array<double, 3>{0.0, 0.0, 1.0}));  // normalised
   EXPECT_EQ(c.stale_timeout_us, 5000u);
+  EXPECT_EQ(c.sample_span_us, 2700u);
   EXPECT_EQ(c.supervision_period_us, 1000u);
   EXPECT_EQ(c.deadline_us, 500u);
   EXPECT_EQ(c.cpu, 1);
@@ -191,6 +194,9 @@ const ErrorCase kErrorCases[] = {
     {"rule_file = a.fcl\nstale_timeout_us = 10ms\n",
      "test.conf:2: error: invalid value '10ms' for 'stale_timeout_us': expected microseconds "
      "100..60000000"},
+    {"rule_file = a.fcl\nsample_span_us = 5\n",
+     "test.conf:2: error: invalid value '5' for 'sample_span_us': expected microseconds "
+     "10..1000000"},
     {"rule_file = a.fcl\nsupervision_period_us = 50\n",
      "test.conf:2: error: invalid value '50' for 'supervision_period_us': expected microseconds "
      "100..1000000"},

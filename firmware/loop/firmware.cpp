@@ -1,0 +1,370 @@
+#include "loop/firmware.h"
+
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <thread>
+
+#include "canproto/protocol.h"
+#include "loop/config.h"
+#include "loop/log_ring.h"
+#include "loop/realtime.h"
+#include "loop/receive_cycle.h"
+#include "loop/rule_exchange.h"
+#include "loop/rule_loader.h"
+#include "loop/setup.h"
+#include "loop/shared_state.h"
+#include "loop/signals.h"
+#include "loop/summary.h"
+#include "loop/supervisor.h"
+#include "transport/can_socket.h"
+
+namespace stiffis::firmware {
+namespace {
+
+constexpr const char* kProgram = "stiffis-firmware";
+// Frames handled per wake-up before the thread looks at its stop flag again (keeps every pass
+// of the loop bounded even under a flood).
+constexpr int kMaxFramesPerWakeup = 64;
+// Stack touched by each real-time thread before its loop (the cycle uses a few KiB).
+constexpr std::size_t kPrefaultStackBytes = 256 * 1024;
+// How often the main thread drains the threads' log rings when no signal arrives.
+constexpr int kMainPollMs = 50;
+
+/// Queues frames on a CanSocket; a refused frame is counted by the socket itself.
+class SocketSink final : public FrameSink {
+ public:
+  explicit SocketSink(transport::CanSocket& socket) : socket_(socket) {}
+  bool send(const canproto::Frame& frame) override {
+    return socket_.send(frame) == transport::IoStatus::kOk;
+  }
+
+ private:
+  transport::CanSocket& socket_;
+};
+
+/// Everything the threads share; created at start-up, destroyed after they joined.
+struct Context {
+  const FirmwareConfig* config = nullptr;
+  SharedState shared;
+  transport::CanSocket rx_socket;  // owned by the receive thread once it runs
+  transport::CanSocket tx_socket;  // owned by the supervision thread once it runs
+  std::unique_ptr<RuleExchange> rules;
+  std::unique_ptr<ReceiveCycle> receive;
+  std::unique_ptr<Supervisor> supervisor;
+  LogRing receive_log;
+  LogRing supervision_log;
+  int stop_fd = -1;
+  std::int64_t period_ns = 0;
+};
+
+timespec to_timespec(std::int64_t ns) {
+  timespec t{};
+  t.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
+  t.tv_nsec = static_cast<long>(ns % 1'000'000'000);
+  return t;
+}
+
+void report_realtime(const RealtimeReport& report, LogRing& log, const char* thread) {
+  for (const std::string& warning : report.warnings) {
+    log.push("%s: warning: %s", kProgram, warning.c_str());
+  }
+  log.push("%s: %s thread: %s%s", kProgram, thread,
+           report.fifo ? "SCHED_FIFO" : "normal scheduling", report.pinned ? ", pinned" : "");
+}
+
+void receive_thread(Context& ctx) {
+  RealtimeReport rt;
+  configure_current_thread("stiffis-rx", ctx.config->priority, ctx.config->cpu, rt);
+  prefault_stack(kPrefaultStackBytes);
+  report_realtime(rt, ctx.receive_log, "receive");
+
+  transport::CanSocket& socket = ctx.rx_socket;
+  ReceiveCycle& cycle = *ctx.receive;
+  SocketSink sink(socket);
+  transport::RxFrame rx;
+  transport::LinkState last_state = socket.state();
+  bool backlog = false;  // the previous pass stopped at kMaxFramesPerWakeup
+  while (!ctx.shared.stop.load(std::memory_order_relaxed)) {
+    const bool up = socket.state() == transport::LinkState::kUp;
+    pollfd fds[2] = {{up ? socket.fd() : -1, POLLIN, 0}, {ctx.stop_fd, POLLIN, 0}};
+    // Down: wake often enough for the reopen backoff; up: the timeout only bounds how late a
+    // hot-reloaded rule set is adopted when no traffic arrives.
+    const int timeout_ms = backlog ? 0 : (up ? 100 : 10);
+    (void)poll(fds, 2, timeout_ms);
+    const std::int64_t wake_ns = monotonic_ns();
+    const std::int64_t realtime_offset_ns = realtime_ns() - wake_ns;
+    cycle.begin_wakeup();
+
+    bool first = !backlog;
+    int handled = 0;
+    for (; handled < kMaxFramesPerWakeup; ++handled) {
+      const transport::IoStatus status = socket.receive(rx);
+      if (status == transport::IoStatus::kOk) {
+        const std::int64_t rx_ns =
+            rx.kernel_time_ns != 0 ? rx.kernel_time_ns - realtime_offset_ns : wake_ns;
+        if (first) {
+          cycle.record_wake_latency(wake_ns - rx_ns);
+          first = false;
+        }
+        cycle.on_frame(rx.frame, rx_ns, sink);
+      } else if (status != transport::IoStatus::kErrorFrame &&
+                 status != transport::IoStatus::kRejected) {
+        break;  // queue empty, link down or an error (all counted by the socket)
+      }
+    }
+    backlog = handled == kMaxFramesPerWakeup;
+    socket.service(monotonic_ns());
+    if (socket.state() != last_state) {
+      last_state = socket.state();
+      ctx.receive_log.push("%s: %s: link %s", kProgram, socket.interface_name(),
+                           transport::to_string(last_state));
+    }
+  }
+}
+
+void supervision_thread(Context& ctx) {
+  RealtimeReport rt;
+  configure_current_thread("stiffis-sup", ctx.config->priority, ctx.config->cpu, rt);
+  prefault_stack(kPrefaultStackBytes);
+  report_realtime(rt, ctx.supervision_log, "supervision");
+
+  Supervisor& supervisor = *ctx.supervisor;
+  SocketSink sink(ctx.tx_socket);
+  bool was_stale = true;
+  bool seen_fresh = false;
+  std::uint64_t missed_reported = 0;
+  std::int64_t missed_logged_ns = 0;
+  std::int64_t deadline_ns = monotonic_ns() + ctx.period_ns;
+  while (!ctx.shared.stop.load(std::memory_order_relaxed)) {
+    const timespec wake = to_timespec(deadline_ns);
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) == EINTR) {
+    }
+    if (ctx.shared.stop.load(std::memory_order_relaxed)) break;
+    const std::int64_t now_ns = monotonic_ns();
+    const canproto::StatusMessage status = supervisor.tick(deadline_ns, now_ns, sink);
+    ctx.tx_socket.service(now_ns);
+
+    const bool stale = status.state == canproto::State::kStaleInput;
+    if (stale != was_stale && (seen_fresh || !stale)) {
+      ctx.supervision_log.push("%s: input %s", kProgram,
+                               stale ? "stale: no complete joint sample within the timeout"
+                                     : "fresh: joint samples arriving");
+      seen_fresh = true;
+    }
+    was_stale = stale;
+    deadline_ns = supervisor.next_deadline(deadline_ns, monotonic_ns());
+    // At most one line per second: a board that cannot keep the period would flood the log.
+    const std::uint64_t missed = supervisor.counters().missed_periods;
+    if (missed != missed_reported && now_ns - missed_logged_ns >= 1'000'000'000) {
+      missed_logged_ns = now_ns;
+      ctx.supervision_log.push("%s: warning: supervision missed %llu period(s) (total %llu)",
+                               kProgram, static_cast<unsigned long long>(missed - missed_reported),
+                               static_cast<unsigned long long>(missed));
+      missed_reported = missed;
+    }
+  }
+}
+
+void drain_logs(Context& ctx) {
+  ctx.receive_log.drain(stderr);
+  ctx.supervision_log.drain(stderr);
+}
+
+bool open_sockets(const FirmwareConfig& config, const canproto::ProtocolConfig& protocol,
+                  Context& ctx) {
+  transport::SocketOptions rx_options;
+  for (std::uint16_t i = 0; i < canproto::kInputMessageCount; ++i) {
+    rx_options.filter_ids[i] = static_cast<std::uint16_t>(protocol.input_base_id + i);
+  }
+  rx_options.filter_count = canproto::kInputMessageCount;
+  rx_options.receive_errors = true;
+  transport::OpenStatus status = ctx.rx_socket.open(config.can_interface, rx_options);
+  if (status == transport::OpenStatus::kOk) {
+    transport::SocketOptions tx_options;  // send-only: no data frames, no error frames
+    tx_options.filter_count = 0;
+    tx_options.receive_errors = false;
+    status = ctx.tx_socket.open(config.can_interface, tx_options);
+  }
+  if (status != transport::OpenStatus::kOk) {
+    std::fprintf(stderr, "%s: error: cannot open CAN interface '%s' (%s): %s%s\n",
+                 config.where("can_interface").c_str(), config.can_interface.c_str(),
+                 transport::to_string(status),
+                 std::strerror(ctx.rx_socket.last_errno() != 0 ? ctx.rx_socket.last_errno()
+                                                               : ctx.tx_socket.last_errno()),
+                 status == transport::OpenStatus::kNoCanSupport
+                     ? " (this kernel has no SocketCAN; use hostsim/vcan-sandbox)"
+                     : "");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_firmware(const FirmwareOptions& options) {
+  const ConfigResult loaded = load_config(options.config_path);
+  if (!loaded.config) {
+    std::fprintf(stderr, "%s\n", loaded.error.c_str());
+    return 1;
+  }
+  const FirmwareConfig& config = *loaded.config;
+
+  CycleSetup setup;
+  std::string error;
+  if (!build_cycle_setup(config, setup, error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  const auto model = std::make_unique<cycle::Model>();
+  if (cycle::prepare(setup.settings, *model) != cycle::SetupError::kNone) {
+    std::fprintf(stderr, "%s: error: the pipeline refused its settings\n",
+                 config.source_file.c_str());
+    return 1;
+  }
+  const RuleBindings bindings = rule_bindings(config, setup);
+  auto initial_rules = std::make_unique<cycle::RuleSet>();
+  if (!load_rule_set(config.rule_file, bindings, *initial_rules, error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  if (options.check_only) {
+    std::fprintf(stdout, "%s: ok: %s, rules %s (%u inputs, %u rules), interface %s\n",
+                 options.config_path.c_str(), setup.robot_description.c_str(),
+                 config.rule_file.c_str(), unsigned{initial_rules->system.input_count},
+                 unsigned{initial_rules->system.rule_count}, config.can_interface.c_str());
+    return 0;
+  }
+
+  // Signals first: every thread created below inherits the blocked mask.
+  ControlSignals signals;
+  if (!signals.open()) {
+    std::fprintf(stderr, "%s: error: cannot set up signal handling: %s\n", kProgram,
+                 std::strerror(errno));
+    return 1;
+  }
+  RealtimeReport memory;
+  lock_process_memory(memory);
+  for (const std::string& warning : memory.warnings) {
+    std::fprintf(stderr, "%s: warning: %s\n", kProgram, warning.c_str());
+  }
+
+  const auto ctx = std::make_unique<Context>();
+  ctx->config = &config;
+  ctx->period_ns = static_cast<std::int64_t>(config.supervision_period_us) * 1000;
+  if (!open_sockets(config, setup.assembler.protocol, *ctx)) return 1;
+  ctx->stop_fd = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+  if (ctx->stop_fd < 0) {
+    std::fprintf(stderr, "%s: error: eventfd: %s\n", kProgram, std::strerror(errno));
+    return 1;
+  }
+  ctx->rules = std::make_unique<RuleExchange>(*initial_rules);
+  initial_rules.reset();
+
+  ReceiveSetup receive_setup;
+  receive_setup.model = model.get();
+  receive_setup.assembler = setup.assembler;
+  receive_setup.deadline_ns = static_cast<std::int64_t>(config.deadline_us) * 1000;
+  ctx->receive = std::make_unique<ReceiveCycle>(receive_setup, *ctx->rules, ctx->shared);
+  SupervisorSetup supervisor_setup;
+  supervisor_setup.protocol = setup.assembler.protocol;
+  supervisor_setup.period_ns = ctx->period_ns;
+  supervisor_setup.stale_timeout_ns = static_cast<std::int64_t>(config.stale_timeout_us) * 1000;
+  ctx->supervisor = std::make_unique<Supervisor>(supervisor_setup, ctx->shared);
+
+  const std::int64_t start_ns = monotonic_ns();
+  ctx->shared.last_sample_ns.store(start_ns);
+  std::fprintf(stderr,
+               "%s: running on %s (inputs 0x%03X.., outputs 0x%03X..), %s, rules %s, STATUS "
+               "every %u us, stale after %u us\n",
+               kProgram, config.can_interface.c_str(), unsigned{config.input_base_id},
+               unsigned{config.output_base_id}, setup.robot_description.c_str(),
+               config.rule_file.c_str(), config.supervision_period_us, config.stale_timeout_us);
+  if (!ctx->rx_socket.has_kernel_timestamps()) {
+    std::fprintf(stderr,
+                 "%s: warning: no kernel receive timestamps; latencies are measured "
+                 "from the thread's wake-up\n",
+                 kProgram);
+  }
+
+  std::thread receive([&] { receive_thread(*ctx); });
+  std::thread supervision([&] { supervision_thread(*ctx); });
+
+  std::uint64_t reloads_accepted = 0;
+  std::uint64_t reloads_rejected = 0;
+  std::string reason = "stopped";
+  for (;;) {
+    const SignalEvent event = signals.wait(kMainPollMs);
+    drain_logs(*ctx);
+    if (event == SignalEvent::kStop) {
+      reason.assign("stopped by ").append(signals.last_signal_name());
+      break;
+    }
+    if (event == SignalEvent::kError) {
+      reason.assign("stopped: signalfd failed: ").append(std::strerror(errno));
+      break;
+    }
+    if (event == SignalEvent::kReload) {
+      cycle::RuleSet& spare = ctx->rules->spare();
+      if (load_rule_set(config.rule_file, bindings, spare, error)) {
+        ctx->rules->publish();
+        ++reloads_accepted;
+        std::fprintf(stderr, "%s: SIGHUP: rules reloaded from %s (generation %u, %u rules)\n",
+                     kProgram, config.rule_file.c_str(), ctx->rules->published_generation(),
+                     unsigned{spare.system.rule_count});
+      } else {
+        ++reloads_rejected;
+        ctx->shared.raise(canproto::kFlagReloadRejected);
+        std::fprintf(stderr,
+                     "%s\n%s: SIGHUP: reload rejected; rules of generation %u keep "
+                     "running\n",
+                     error.c_str(), kProgram, ctx->rules->published_generation());
+      }
+    }
+    if (options.run_for_ms > 0 && monotonic_ns() - start_ns >= options.run_for_ms * 1'000'000) {
+      reason = "stopped after --run-for-ms";
+      break;
+    }
+  }
+
+  ctx->shared.stop.store(true);
+  const std::uint64_t one = 1;
+  if (write(ctx->stop_fd, &one, sizeof one) < 0) {
+    std::fprintf(stderr, "%s: warning: eventfd write: %s\n", kProgram, std::strerror(errno));
+  }
+  receive.join();
+  supervision.join();
+  drain_logs(*ctx);
+  close(ctx->stop_fd);
+
+  SummaryInputs summary;
+  summary.reason = reason;
+  summary.run_seconds = static_cast<double>(monotonic_ns() - start_ns) * 1e-9;
+  summary.receive = ctx->receive.get();
+  summary.supervisor = ctx->supervisor.get();
+  summary.rx_socket = &ctx->rx_socket.counters();
+  summary.tx_socket = &ctx->tx_socket.counters();
+  summary.reloads_accepted = reloads_accepted;
+  summary.reloads_rejected = reloads_rejected;
+  summary.log_lines_dropped = ctx->receive_log.dropped() + ctx->supervision_log.dropped();
+  write_summary(summary, stderr);
+  if (!options.summary_path.empty()) {
+    std::FILE* file = std::fopen(options.summary_path.c_str(), "w");
+    if (file == nullptr) {
+      std::fprintf(stderr, "%s: error: cannot write summary to %s: %s\n", kProgram,
+                   options.summary_path.c_str(), std::strerror(errno));
+      return 1;
+    }
+    write_summary(summary, file);
+    std::fclose(file);
+  }
+  return 0;
+}
+
+}  // namespace stiffis::firmware

@@ -1,0 +1,109 @@
+#pragma once
+// The body of the real-time receive loop, separated from the socket and the thread so that a
+// test can run exactly this code under the counting allocator: each received frame goes
+// decode -> assemble -> (on a complete sample) pipeline -> encode -> send, in the same call.
+//
+//   ReceiveCycle cycle(setup, rules, shared);      // start-up
+//   ...per wake-up:  cycle.begin_wakeup();         // adopts a hot-reloaded rule set
+//   ...per frame:    cycle.on_frame(frame, rx_monotonic_ns, sink);
+//
+// Cost per frame: one assembler push; per complete sample additionally one pipeline run, two
+// encodes, two sends and two clock reads. No heap, no locks, no blocking (the sink must not
+// block either; CanSocket::send never does). Single-threaded: one thread owns a ReceiveCycle.
+
+#include <cstdint>
+
+#include "canproto/frame.h"
+#include "canproto/sample_assembler.h"
+#include "cycle/latency_histogram.h"
+#include "cycle/pipeline.h"
+#include "loop/rule_exchange.h"
+#include "loop/shared_state.h"
+
+namespace stiffis::firmware {
+
+/// Where the cycle's frames go: the CAN socket in the firmware, a buffer in tests.
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  /// Queue `frame` without blocking; false when it was dropped (the sink counts why).
+  virtual bool send(const canproto::Frame& frame) = 0;
+};
+
+/// Set-up of a ReceiveCycle (copied).
+struct ReceiveSetup {
+  const cycle::Model* model = nullptr;    ///< prepared pipeline model (outlives the cycle)
+  canproto::AssemblerConfig assembler{};  ///< protocol, defaults, span and resync times
+  std::int64_t deadline_ns = 1'000'000;   ///< compute time above this raises a deadline overrun
+};
+
+/// Counters of the receive cycle (64-bit: a firmware runs for months).
+struct ReceiveCounters {
+  std::uint64_t wakeups = 0;            ///< begin_wakeup() calls
+  std::uint64_t frames = 0;             ///< on_frame() calls
+  std::uint64_t samples = 0;            ///< complete joint samples processed (cycles)
+  std::uint64_t results_sent = 0;       ///< RESULT frames queued
+  std::uint64_t indices_sent = 0;       ///< INDICES frames queued
+  std::uint64_t send_dropped = 0;       ///< RESULT/INDICES the sink refused
+  std::uint64_t not_published = 0;      ///< samples without an answer (kernel/engine refused)
+  std::uint64_t output_saturated = 0;   ///< samples with a RESULT/INDICES value saturated
+  std::uint64_t deadline_overruns = 0;  ///< samples whose compute time exceeded the deadline
+  std::uint64_t rules_adopted = 0;      ///< hot-reloaded rule sets taken into use
+};
+
+class ReceiveCycle {
+ public:
+  ReceiveCycle(const ReceiveSetup& setup, RuleExchange& rules, SharedState& shared);
+
+  /// Call at the top of every wake-up, before any on_frame(): takes a newly published rule set
+  /// (between samples, never inside one) and raises the "rules reloaded" flag when it did.
+  void begin_wakeup();
+
+  /// Handle one received frame; `rx_ns` is its receive time on CLOCK_MONOTONIC.
+  void on_frame(const canproto::Frame& frame, std::int64_t rx_ns, FrameSink& sink);
+
+  /// Record a wake-up latency: first frame's kernel receive time to the thread running (ns).
+  void record_wake_latency(std::int64_t latency_ns);
+
+  [[nodiscard]] const ReceiveCounters& counters() const { return counters_; }  ///< own counters
+  /// Decode/assembly counters (bad CRC, DLC, gaps, duplicates, ...).
+  [[nodiscard]] const canproto::AssemblerCounters& assembler_counters() const {
+    return assembler_.counters();
+  }
+  /// Pipeline counters (singular, no rule fired, clamped, rejected, ...).
+  [[nodiscard]] const cycle::Counters& pipeline_counters() const { return workspace_.counters; }
+  /// Sample complete -> RESULT and INDICES queued (ns).
+  [[nodiscard]] const cycle::LatencyHistogram& compute_time() const { return compute_ns_; }
+  /// Kernel receive time of the first frame of a wake-up -> thread running (ns).
+  [[nodiscard]] const cycle::LatencyHistogram& wake_latency() const { return wake_ns_; }
+  /// Kernel receive time of a sample's completing frame -> RESULT queued (ns).
+  [[nodiscard]] const cycle::LatencyHistogram& answer_latency() const { return answer_ns_; }
+  /// The last result computed (for tests and diagnostics).
+  [[nodiscard]] const cycle::Result& last_result() const { return result_; }
+  /// The latched force and damping in use.
+  [[nodiscard]] const canproto::SampleAssembler& assembler() const { return assembler_; }
+
+ private:
+  void answer(const canproto::JointSample& sample, FrameSink& sink);
+
+  ReceiveSetup setup_;
+  RuleExchange& rules_;
+  SharedState& shared_;
+  const cycle::RuleSet* active_ = nullptr;
+  canproto::SampleAssembler assembler_;
+  cycle::Workspace workspace_;
+  cycle::Result result_;
+  cycle::ResultFrames frames_;
+  canproto::JointSample sample_;
+  ReceiveCounters counters_;
+  cycle::LatencyHistogram compute_ns_;
+  cycle::LatencyHistogram wake_ns_;
+  cycle::LatencyHistogram answer_ns_;
+};
+
+/// CLOCK_MONOTONIC now, ns.
+[[nodiscard]] std::int64_t monotonic_ns();
+/// CLOCK_REALTIME now, ns (the clock of SocketCAN's kernel timestamps).
+[[nodiscard]] std::int64_t realtime_ns();
+
+}  // namespace stiffis::firmware

@@ -1,0 +1,27 @@
+#pragma once
+// Loading a rule file for the cycle, off the cycle: read the file, parse it as FCL or .fis (by
+// extension), bind its inputs to kernel quantities and find the stability output. Runs at
+// start-up and on SIGHUP in the main (non-real-time) thread; it may allocate (the file text).
+
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "cycle/rule_set.h"
+
+namespace stiffis::firmware {
+
+/// Everything a rule file is bound with (from the config).
+struct RuleBindings {
+  std::span<const cycle::Binding> bindings;  ///< fuzzy input -> kernel quantity
+  std::string_view stability_output;         ///< output published as RESULT stability
+};
+
+/// Load `path` into `out` (its generation is left alone). On failure returns false and fills
+/// `error` with one compiler-style line: `FILE:LINE:COL: error: ...` for a parse or validation
+/// error (from ruleformat), `FILE[:LINE:COL]: error: ...` for a binding problem, `FILE: error:
+/// cannot read ...` for I/O. `out` is then unspecified: load into a spare, never the live set.
+[[nodiscard]] bool load_rule_set(const std::string& path, const RuleBindings& bindings,
+                                 cycle::RuleSet& out, std::string& error);
+
+}  // namespace stiffis::firmware

@@ -1,0 +1,54 @@
+#pragma once
+// What the receive cycle, the supervision thread and the main thread share: lock-free atomics
+// only (no mutex anywhere near the cycle). The receive cycle publishes a snapshot of its last
+// answer as one 64-bit word so that STATUS never mixes fields of two different samples.
+
+#include <atomic>
+#include <cstdint>
+
+#include "canproto/messages.h"
+
+namespace stiffis::firmware {
+
+/// The last answered sample as the supervision thread sees it (packed into one atomic word).
+struct CycleSnapshot {
+  canproto::State state = canproto::State::kOk;  ///< of the last sample
+  canproto::StabilityClass stability_class = canproto::StabilityClass::kLess;  ///< of it
+  std::uint8_t sequence = 0;          ///< its sequence counter
+  std::uint32_t compute_time_ns = 0;  ///< its compute time (saturated to 32 bits)
+  bool valid = false;                 ///< false until the first sample
+
+  [[nodiscard]] std::uint64_t pack() const {
+    return static_cast<std::uint64_t>(static_cast<std::uint8_t>(state)) |
+           static_cast<std::uint64_t>(static_cast<std::uint8_t>(stability_class)) << 8 |
+           static_cast<std::uint64_t>(sequence) << 16 |
+           static_cast<std::uint64_t>(valid ? 1 : 0) << 24 |
+           static_cast<std::uint64_t>(compute_time_ns) << 32;
+  }
+  [[nodiscard]] static CycleSnapshot unpack(std::uint64_t word) {
+    CycleSnapshot s;
+    s.state = static_cast<canproto::State>(word & 0xFF);
+    s.stability_class = static_cast<canproto::StabilityClass>((word >> 8) & 0xFF);
+    s.sequence = static_cast<std::uint8_t>((word >> 16) & 0xFF);
+    s.valid = ((word >> 24) & 0xFF) != 0;
+    s.compute_time_ns = static_cast<std::uint32_t>(word >> 32);
+    return s;
+  }
+};
+
+struct SharedState {
+  std::atomic<std::uint64_t> snapshot{0};  ///< CycleSnapshot::pack() of the last sample
+  /// CLOCK_MONOTONIC time (ns) of the last complete joint sample; start time until the first.
+  std::atomic<std::int64_t> last_sample_ns{0};
+  /// canproto::StatusFlag bits raised since the last STATUS (OR-ed in, taken by exchange).
+  std::atomic<std::uint8_t> pending_flags{0};
+  std::atomic<bool> stop{false};  ///< set by the main thread; every thread leaves its loop
+
+  /// Raise STATUS flag bits for the next STATUS (any thread).
+  void raise(std::uint8_t flags) { pending_flags.fetch_or(flags, std::memory_order_relaxed); }
+};
+
+static_assert(std::atomic<std::uint64_t>::is_always_lock_free, "snapshot must be lock-free");
+static_assert(std::atomic<std::int64_t>::is_always_lock_free, "timestamps must be lock-free");
+
+}  // namespace stiffis::firmware

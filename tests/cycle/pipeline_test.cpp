@@ -1,0 +1,517 @@
+// The cycle pipeline against its parts called directly: for the same sample, latched load and
+// damping, process() must give exactly (bit for bit: same code, same order, no tolerance) what
+// stiffness::compute() followed by fuzzy::evaluate() give; its states (ok / singular / no rule
+// fired / fault), flags and quantization follow the protocol; and the whole per-frame path
+// (decode -> assemble -> pipeline -> encode) allocates nothing.
+#include "cycle/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "allocation_counter.h"
+#include "canproto/crc8.h"
+#include "fuzzy/membership.h"
+#include "kinematics/ur_presets.h"
+#include "ruleformat/fcl.h"
+
+namespace stiffis::cycle {
+namespace {
+
+using canproto::StabilityClass;
+using canproto::State;
+
+// Rule consequent for levels s, d, p in {0, 1, 2}: stability rises with stiffness and falls with
+// deformation and damping (the study's stated trends).
+const char* consequent(int s, int d, int p) {
+  const int score = 2 * s - d - p;
+  if (score >= 2) return "high";
+  if (score >= 0) return "moderate";
+  return "less";
+}
+
+// A Mamdani system shaped like the shipped one (three Gaussian inputs over the study's
+// universes, triangular output, all 27 combinations), written here so the test does not depend
+// on the shipped file's exact content.
+std::string full_rules_fcl() {
+  const char* level[] = {"low", "medium", "high"};
+  std::string rules;
+  int n = 1;
+  for (int s = 0; s < 3; ++s) {
+    for (int d = 0; d < 3; ++d) {
+      for (int p = 0; p < 3; ++p) {
+        rules += "  RULE " + std::to_string(n++) + " : IF stiffness IS " + level[s] +
+                 " AND deformation IS " + level[d] + " AND damping IS " + level[p] +
+                 " THEN stability IS " + consequent(s, d, p) + ";\n";
+      }
+    }
+  }
+  return "FUNCTION_BLOCK test\n"
+         "VAR_INPUT stiffness : REAL; deformation : REAL; damping : REAL; END_VAR\n"
+         "VAR_OUTPUT stability : REAL; END_VAR\n"
+         "FUZZIFY stiffness RANGE := (0 .. 1600); TERM low := Gaussian 0 271.78;\n"
+         "  TERM medium := Gaussian 800 271.78; TERM high := Gaussian 1600 271.78; END_FUZZIFY\n"
+         "FUZZIFY deformation RANGE := (0 .. 0.06); TERM low := Gaussian 0 0.010192;\n"
+         "  TERM medium := Gaussian 0.03 0.010192; TERM high := Gaussian 0.06 0.010192;\n"
+         "END_FUZZIFY\n"
+         "FUZZIFY damping RANGE := (0.027 .. 0.07); TERM low := Gaussian 0.027 0.0073042;\n"
+         "  TERM medium := Gaussian 0.0485 0.0073042; TERM high := Gaussian 0.07 0.0073042;\n"
+         "END_FUZZIFY\n"
+         "DEFUZZIFY stability RANGE := (0.0361 .. 32.61);\n"
+         "  TERM less := Triangle -12.99346 0.0361 13.06566;\n"
+         "  TERM moderate := Triangle 3.29349 16.32305 29.35261;\n"
+         "  TERM high := Triangle 19.58044 32.61 45.63956;\n"
+         "  METHOD : COG; DEFAULT := 1.5;\n"
+         "END_DEFUZZIFY\n"
+         "RULEBLOCK main AND : MIN; ACT : MIN; ACCU : MAX;\n" +
+         rules + "END_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+}
+
+// Only "stiffness high" fires anything: below 9000 N/mm no rule fires.
+const char* kSparseRulesFcl =
+    "FUNCTION_BLOCK sparse\n"
+    "VAR_INPUT stiffness : REAL; END_VAR\n"
+    "VAR_OUTPUT score : REAL; END_VAR\n"
+    "FUZZIFY stiffness RANGE := (0 .. 10000); TERM high := Triangle 9000 10000 11000;\n"
+    "END_FUZZIFY\n"
+    "DEFUZZIFY score RANGE := (0 .. 30);\n"
+    "  TERM a := Triangle 0 5 10; TERM b := Triangle 10 15 20; TERM c := Triangle 20 25 30;\n"
+    "  METHOD : COG; DEFAULT := 2.5;\n"
+    "END_DEFUZZIFY\n"
+    "RULEBLOCK main AND : MIN; ACT : MIN; ACCU : MAX;\n"
+    "  RULE 1 : IF stiffness IS high THEN score IS c;\n"
+    "END_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+}
+
+const Binding kDefaultBindings[] = {
+    {"stiffness", Quantity::kWorkingStiffness},
+    {"deformation", Quantity::kDeformation},
+    {"damping", Quantity::kDamping},
+};
+
+std::unique_ptr<RuleSet> load_rules(const std::string& fcl, std::span<const Binding> bindings,
+                                    std::string_view output, std::uint32_t generation = 1) {
+  auto rules = std::make_unique<RuleSet>();
+  fuzzy::Diagnostic error;
+  EXPECT_TRUE(ruleformat::load_fcl(fcl, rules->system, error)) << error.message();
+  BindReport report;
+  EXPECT_TRUE(bind_rules(bindings, output, *rules, report)) << static_cast<int>(report.error);
+  rules->generation = generation;
+  return rules;
+}
+
+Settings ur5e_settings() {
+  Settings settings;
+  settings.robot = *kinematics::find_ur_preset("ur5e");
+  return settings;
+}
+
+std::unique_ptr<Model> prepared(const Settings& settings) {
+  auto model = std::make_unique<Model>();
+  EXPECT_EQ(prepare(settings, *model), SetupError::kNone);
+  return model;
+}
+
+canproto::JointSample sample_of(const std::array<double, 6>& q, std::uint8_t sequence = 7) {
+  canproto::JointSample s;
+  s.q_rad = q;
+  s.sequence = sequence;
+  return s;
+}
+
+constexpr double kDeg = M_PI / 180.0;
+// The study's posture 3 (degrees), a regular posture. (Posture 1, q3 = -2.26 deg, is within the
+// kernel's elbow-singularity band |sin q3| < 0.05.)
+const std::array<double, 6> kPosture = {-3.47 * kDeg, 38.67 * kDeg, 12.19 * kDeg,
+                                        48.79 * kDeg, 25.62 * kDeg, -5.29 * kDeg};
+
+class Pipeline : public ::testing::Test {
+ protected:
+  std::unique_ptr<Model> model = prepared(ur5e_settings());
+  std::unique_ptr<RuleSet> rules = load_rules(full_rules_fcl(), kDefaultBindings, "stability");
+  std::unique_ptr<Workspace> ws = std::make_unique<Workspace>();
+  Result result;
+};
+
+TEST_F(Pipeline, EqualsKernelAndEngineCalledDirectly) {
+  // The same parts, driven by hand, over random postures, loads and damping values.
+  auto direct_kernel = std::make_unique<stiffness::Model>();
+  auto direct_kernel_ws = std::make_unique<stiffness::Workspace>();
+  auto direct_out = std::make_unique<stiffness::Output>();
+  auto direct_fuzzy = std::make_unique<fuzzy::Workspace>();
+  fuzzy::reset(rules->system, *direct_fuzzy);
+
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> force(-80.0, 80.0);
+  std::uniform_real_distribution<double> damping(0.02, 0.08);
+  std::array<double, 3> load{0.0, -50.0, 0.0};
+  int published = 0;
+  int singular = 0;
+  for (int i = 0; i < 2000; ++i) {
+    if (i % 250 == 0 && i > 0) load = {force(random), force(random), force(random)};
+    const double zeta = damping(random);
+    std::array<double, 6> q{};
+    for (double& qi : q) qi = angle(random);
+    const auto status = process(*model, *rules, *ws, sample_of(q, static_cast<std::uint8_t>(i)),
+                                load, zeta, result);
+    ASSERT_EQ(status, CycleStatus::kPublished) << i;
+
+    stiffness::Settings settings = model->settings.kernel;
+    settings.working_wrench.head<3>() = kinematics::Vector3(load[0], load[1], load[2]);
+    ASSERT_EQ(stiffness::prepare_model(model->settings.robot, settings, *direct_kernel).robot.error,
+              kinematics::ModelError::kNone);
+    kinematics::JointVector qv;
+    for (int j = 0; j < 6; ++j) qv[j] = q[static_cast<std::size_t>(j)];
+    const stiffness::Status kernel_status =
+        stiffness::compute(*direct_kernel, *direct_kernel_ws, qv, *direct_out);
+    const std::array<fuzzy::Scalar, 3> inputs = {direct_out->working_stiffness_n_per_mm,
+                                                 direct_out->deflection_mm, zeta};
+    std::array<fuzzy::Scalar, 1> outputs{};
+    ASSERT_EQ(fuzzy::evaluate(rules->system, *direct_fuzzy, inputs, outputs),
+              fuzzy::EvalStatus::kOk);
+
+    EXPECT_EQ(result.sequence, static_cast<std::uint8_t>(i));
+    EXPECT_EQ(result.kernel_status, kernel_status);
+    EXPECT_EQ(result.working_stiffness_n_per_mm, direct_out->working_stiffness_n_per_mm);
+    EXPECT_EQ(result.deformation_um, direct_out->deflection_mm * 1000.0);
+    EXPECT_EQ(result.normal_stiffness_n_per_mm, direct_out->normal_stiffness_n_per_mm);
+    EXPECT_EQ(result.min_stiffness_n_per_mm, direct_out->min_stiffness_n_per_mm);
+    EXPECT_EQ(result.condition_number, direct_out->condition_number);
+    EXPECT_EQ(result.fuzzy_inputs[0], inputs[0]);
+    EXPECT_EQ(result.fuzzy_inputs[1], inputs[1]);
+    EXPECT_EQ(result.fuzzy_inputs[2], inputs[2]);
+    EXPECT_EQ(result.stability, outputs[0]);
+    const int dominant = fuzzy::dominant_term(rules->system.outputs[0], rules->system, outputs[0]);
+    EXPECT_EQ(static_cast<int>(result.stability_class), dominant);  // terms are less/moderate/high
+    const bool clamped = (direct_fuzzy->input_flags[0] | direct_fuzzy->input_flags[1] |
+                          direct_fuzzy->input_flags[2]) &
+                         fuzzy::kInputClamped;
+    EXPECT_EQ((result.status_flags & canproto::kFlagInputClamped) != 0, clamped);
+    const State expected_state =
+        kernel_status == stiffness::Status::kNearSingular             ? State::kSingular
+        : (direct_fuzzy->output_flags[0] & fuzzy::kOutputNoRuleFired) ? State::kNoRuleFired
+                                                                      : State::kOk;
+    EXPECT_EQ(result.state, expected_state);
+    ++published;
+    if (result.state == State::kSingular) ++singular;
+  }
+  EXPECT_EQ(ws->counters.published, static_cast<std::uint32_t>(published));
+  EXPECT_EQ(ws->counters.singular, static_cast<std::uint32_t>(singular));
+  EXPECT_EQ(ws->counters.load_changes, 7u);  // the load changed 7 times after the first
+}
+
+TEST_F(Pipeline, StudyPostureGivesTheDefaultLoadAnswer) {
+  ASSERT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+  EXPECT_EQ(result.state, State::kOk);
+  EXPECT_EQ(result.kernel_status, stiffness::Status::kOk);
+  // Working stiffness = |F| / |dp| with |F| = 50 N: the two RESULT fields agree.
+  EXPECT_NEAR(result.working_stiffness_n_per_mm * result.deformation_um / 1000.0, 50.0, 1e-9);
+  EXPECT_GT(result.working_stiffness_n_per_mm, 100.0);
+  EXPECT_GE(result.stability, 0.0361);
+  EXPECT_LE(result.stability, 32.61);
+  EXPECT_EQ(result.fuzzy_inputs[2], 0.05);
+}
+
+TEST_F(Pipeline, SingularPostureIsPublishedFiniteAndFlagged) {
+  // q3 = 0: the elbow is stretched (det J = 0).
+  const std::array<double, 6> q = {0.1, -1.0, 0.0, -1.2, 1.0, 0.3};
+  ASSERT_EQ(process(*model, *rules, *ws, sample_of(q), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+  EXPECT_EQ(result.kernel_status, stiffness::Status::kNearSingular);
+  EXPECT_EQ(result.state, State::kSingular);
+  EXPECT_TRUE(std::isfinite(result.working_stiffness_n_per_mm));
+  EXPECT_TRUE(std::isfinite(result.deformation_um));
+  EXPECT_TRUE(std::isfinite(result.stability));
+  EXPECT_TRUE(std::isfinite(result.condition_number));
+  EXPECT_EQ(ws->counters.singular, 1u);
+}
+
+TEST_F(Pipeline, NoRuleFiredStateAndDefaultValue) {
+  const Binding bindings[] = {{"stiffness", Quantity::kWorkingStiffness}};
+  const auto sparse = load_rules(kSparseRulesFcl, bindings, "score");
+  // A UR5e is of order 1e3 N/mm at the flange: far below the 9000 N/mm where "high" starts.
+  ASSERT_EQ(process(*model, *sparse, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+  ASSERT_LT(result.fuzzy_inputs[0], 9000.0);
+  EXPECT_EQ(result.state, State::kNoRuleFired);
+  EXPECT_EQ(result.stability, 2.5);                          // DEFAULT := 2.5
+  EXPECT_EQ(result.stability_class, StabilityClass::kLess);  // term a (first of three) at 2.5
+  EXPECT_EQ(ws->counters.no_rule_fired, 1u);
+}
+
+TEST_F(Pipeline, ClampedInputRaisesTheFlag) {
+  // Damping 0.2 is outside the rules' universe [0.027, 0.07].
+  ASSERT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.2, result),
+            CycleStatus::kPublished);
+  EXPECT_NE(result.status_flags & canproto::kFlagInputClamped, 0);
+  EXPECT_EQ(ws->counters.inputs_clamped, 1u);
+  ASSERT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+  EXPECT_EQ(result.status_flags & canproto::kFlagInputClamped, 0);
+}
+
+TEST_F(Pipeline, RejectedJointsPublishNothing) {
+  Settings limited = ur5e_settings();
+  limited.robot.joints[0].max_rad = 0.5;
+  const auto narrow = prepared(limited);
+  std::array<double, 6> q = kPosture;
+  q[0] = 1.0;
+  EXPECT_EQ(process(*narrow, *rules, *ws, sample_of(q), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kJointsRejected);
+  EXPECT_EQ(result.state, State::kFault);
+  EXPECT_EQ(result.kernel_status, stiffness::Status::kRejectedOutOfLimits);
+  q[0] = std::nan("");
+  EXPECT_EQ(process(*model, *rules, *ws, sample_of(q), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kJointsRejected);
+  EXPECT_EQ(result.kernel_status, stiffness::Status::kRejectedNotFinite);
+  EXPECT_EQ(ws->counters.joints_rejected, 2u);
+}
+
+TEST_F(Pipeline, NonFiniteLoadOrDampingIsAFault) {
+  EXPECT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, INFINITY, 0.0}, 0.05, result),
+            CycleStatus::kLoadRejected);
+  EXPECT_EQ(result.state, State::kFault);
+  EXPECT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, NAN, result),
+            CycleStatus::kLoadRejected);
+  EXPECT_EQ(ws->counters.load_rejected, 2u);
+}
+
+TEST_F(Pipeline, LatchedLoadChangesTheAnswer) {
+  ASSERT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+  const double deformation_50 = result.deformation_um;
+  ASSERT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -100.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+  // Linear model: twice the force, twice the deflection, the same working stiffness.
+  EXPECT_NEAR(result.deformation_um, 2.0 * deformation_50, 1e-9 * deformation_50);
+  EXPECT_EQ(ws->counters.load_changes, 1u);
+}
+
+TEST_F(Pipeline, NewRuleSetResetsTheEngineState) {
+  const auto second = load_rules(full_rules_fcl(), kDefaultBindings, "stability", 2);
+  ASSERT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+  const double first_answer = result.stability;
+  ASSERT_EQ(process(*model, *second, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+  EXPECT_EQ(result.stability, first_answer);  // same rules, same answer
+  EXPECT_EQ(ws->rules, second.get());
+  // The same slot reloaded in place (new generation) is noticed too.
+  second->generation = 3;
+  ASSERT_EQ(process(*model, *second, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+  EXPECT_EQ(ws->rules_generation, 3u);
+  EXPECT_EQ(ws->counters.rule_changes, 2u);
+}
+
+TEST_F(Pipeline, StabilityClassIsTheDominantTermAtTheCrispValue) {
+  EXPECT_EQ(stability_class(*rules, 0.0361), StabilityClass::kLess);
+  EXPECT_EQ(stability_class(*rules, 16.32305), StabilityClass::kModerate);
+  EXPECT_EQ(stability_class(*rules, 32.61), StabilityClass::kHigh);
+  // Where less and moderate cross (between their peaks), the nearer peak wins.
+  EXPECT_EQ(stability_class(*rules, 7.0), StabilityClass::kLess);
+  EXPECT_EQ(stability_class(*rules, 10.0), StabilityClass::kModerate);
+}
+
+TEST(PipelineEncode, QuantizesAndSaturatesIntoTheFrames) {
+  Result r;
+  r.sequence = 42;
+  r.working_stiffness_n_per_mm = 1234.56;  // -> 12346 x 0.1
+  r.deformation_um = 40.5;                 // -> 405 x 0.1
+  r.stability = 16.3234;                   // -> 16323 x 0.001
+  r.normal_stiffness_n_per_mm = 1e9;       // saturates at 6553.5
+  r.min_stiffness_n_per_mm = -3.0;         // saturates at 0
+  r.condition_number = 3.14159;            // -> 314 x 0.01
+  ResultFrames frames;
+  const canproto::ProtocolConfig protocol;
+  const std::uint8_t flags = encode(r, protocol, frames);
+  EXPECT_EQ(flags & canproto::kEncodeClamped, canproto::kEncodeClamped);
+
+  canproto::ResultMessage result;
+  ASSERT_EQ(canproto::decode(frames.result, protocol, result), canproto::DecodeStatus::kOk);
+  EXPECT_EQ(frames.result.id, 0x190);
+  EXPECT_EQ(result.sequence, 42);
+  EXPECT_NEAR(result.working_stiffness_n_per_mm, 1234.6, 1e-9);
+  EXPECT_NEAR(result.deformation_um, 40.5, 1e-9);
+  EXPECT_NEAR(result.stability, 16.323, 1e-9);
+  canproto::IndicesMessage indices;
+  ASSERT_EQ(canproto::decode(frames.indices, protocol, indices), canproto::DecodeStatus::kOk);
+  EXPECT_EQ(frames.indices.id, 0x192);
+  EXPECT_EQ(indices.sequence, 42);
+  EXPECT_NEAR(indices.normal_stiffness_n_per_mm, 6553.5, 1e-9);
+  EXPECT_EQ(indices.min_translational_stiffness_n_per_mm, 0.0);
+  EXPECT_NEAR(indices.condition_number, 3.14, 1e-9);
+  // Raw little-endian check of one field, independent of the decoder: 12346 = 0x303A.
+  EXPECT_EQ(frames.result.data[0], 0x3A);
+  EXPECT_EQ(frames.result.data[1], 0x30);
+  EXPECT_EQ(frames.result.data[7], canproto::frame_crc(frames.result));
+
+  r.normal_stiffness_n_per_mm = 100.0;
+  r.min_stiffness_n_per_mm = 50.0;
+  EXPECT_EQ(encode(r, protocol, frames), 0);  // all in range: no flag
+}
+
+TEST(PipelineEncode, StatusForCarriesStateClassFlagsAndSequence) {
+  Result r;
+  r.sequence = 9;
+  r.state = State::kSingular;
+  r.stability_class = StabilityClass::kHigh;
+  r.status_flags = canproto::kFlagInputClamped;
+  const canproto::StatusMessage status = status_for(r);
+  EXPECT_EQ(status.state, State::kSingular);
+  EXPECT_EQ(status.stability_class, StabilityClass::kHigh);
+  EXPECT_EQ(status.flags, canproto::kFlagInputClamped);
+  EXPECT_EQ(status.sequence, 9);
+}
+
+TEST(PipelineSetup, RefusesBadSettings) {
+  auto model = std::make_unique<Model>();
+  Settings settings = ur5e_settings();
+  settings.default_damping_ratio = -0.1;
+  EXPECT_EQ(prepare(settings, *model), SetupError::kDampingInvalid);
+  settings = ur5e_settings();
+  settings.robot.joints[2].stiffness_nm_per_rad = 0.0;
+  EXPECT_EQ(prepare(settings, *model), SetupError::kRobotInvalid);
+  EXPECT_EQ(model->robot_check.error, kinematics::ModelError::kStiffnessNotPositive);
+  EXPECT_EQ(model->robot_check.joint, 3);
+  settings = ur5e_settings();
+  settings.kernel.surface_normal.setZero();
+  EXPECT_EQ(prepare(settings, *model), SetupError::kSettingsInvalid);
+}
+
+TEST(RuleBinding, EachErrorNamesWhatIsWrong) {
+  char message[256];
+  auto rules = std::make_unique<RuleSet>();
+  fuzzy::Diagnostic error;
+  ASSERT_TRUE(ruleformat::load_fcl(full_rules_fcl(), rules->system, error));
+  BindReport report;
+
+  const Binding unknown[] = {{"stiffness", Quantity::kWorkingStiffness},
+                             {"deformation", Quantity::kDeformation},
+                             {"pressure", Quantity::kDamping}};
+  EXPECT_FALSE(bind_rules(unknown, "stability", *rules, report));
+  EXPECT_EQ(report.error, BindError::kUnknownInput);
+  format_bind_error(report, unknown, "stability", *rules, message, sizeof message);
+  EXPECT_STREQ(message, "input.pressure is bound, but the rule file has no input 'pressure'");
+
+  const Binding missing[] = {{"stiffness", Quantity::kWorkingStiffness},
+                             {"deformation", Quantity::kDeformation}};
+  EXPECT_FALSE(bind_rules(missing, "stability", *rules, report));
+  EXPECT_EQ(report.error, BindError::kUnboundInput);
+  format_bind_error(report, missing, "stability", *rules, message, sizeof message);
+  EXPECT_STREQ(message,
+               "rule file input 'damping' is not bound to a quantity (add input.damping = "
+               "QUANTITY to the config)");
+
+  const Binding twice[] = {{"stiffness", Quantity::kWorkingStiffness},
+                           {"STIFFNESS", Quantity::kNormalStiffness}};
+  EXPECT_FALSE(bind_rules(twice, "stability", *rules, report));
+  EXPECT_EQ(report.error, BindError::kDuplicateBinding);
+  format_bind_error(report, twice, "stability", *rules, message, sizeof message);
+  EXPECT_STREQ(message, "rule file input 'STIFFNESS' is bound twice");
+
+  EXPECT_FALSE(bind_rules(kDefaultBindings, "score", *rules, report));
+  EXPECT_EQ(report.error, BindError::kUnknownOutput);
+  format_bind_error(report, kDefaultBindings, "score", *rules, message, sizeof message);
+  EXPECT_STREQ(message, "the rule file has no output 'score' (set stability_output)");
+
+  // Four output terms with other names: no class mapping is possible.
+  std::string four = full_rules_fcl();
+  four.replace(four.find("METHOD : COG;"), 0, "TERM extra := Triangle 30 31 32; ");
+  replace_all(four, "TERM less", "TERM worst");
+  replace_all(four, "stability IS less", "stability IS worst");
+  ASSERT_TRUE(ruleformat::load_fcl(four, rules->system, error)) << error.message();
+  EXPECT_FALSE(bind_rules(kDefaultBindings, "stability", *rules, report));
+  EXPECT_EQ(report.error, BindError::kNoStabilityClasses);
+}
+
+TEST(RuleBinding, ClassesByNameOrByOrder) {
+  const Binding bindings[] = {{"stiffness", Quantity::kWorkingStiffness}};
+  // Terms named a/b/c: mapped by order, lowest first.
+  const auto sparse = load_rules(kSparseRulesFcl, bindings, "score");
+  EXPECT_EQ(sparse->term_class[0], StabilityClass::kLess);
+  EXPECT_EQ(sparse->term_class[1], StabilityClass::kModerate);
+  EXPECT_EQ(sparse->term_class[2], StabilityClass::kHigh);
+  // Named terms map by name whatever their order.
+  std::string swapped = kSparseRulesFcl;
+  swapped.replace(swapped.find("TERM a"), 6, "TERM high");
+  swapped.replace(swapped.find("TERM b"), 6, "TERM medium");
+  swapped.replace(swapped.find("TERM c"), 6, "TERM LOW");
+  swapped.replace(swapped.find("score IS c"), 10, "score IS LOW");
+  const auto named = load_rules(swapped, bindings, "score");
+  EXPECT_EQ(named->term_class[0], StabilityClass::kHigh);
+  EXPECT_EQ(named->term_class[1], StabilityClass::kModerate);
+  EXPECT_EQ(named->term_class[2], StabilityClass::kLess);
+}
+
+// The per-frame path of the firmware minus the socket: frames in, answers out, 10,000 samples
+// (with LOAD and PROCESS frames mixed in) without a single heap allocation.
+TEST_F(Pipeline, PerFramePathAllocatesNothing) {
+  const canproto::ProtocolConfig protocol;
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  std::vector<canproto::Frame> frames;
+  constexpr int kSamples = 10'000;
+  frames.reserve(kSamples * 3 + kSamples / 50 * 2);
+  for (int i = 0; i < kSamples; ++i) {
+    const auto sequence = static_cast<std::uint8_t>(i);
+    for (std::uint8_t pair = 0; pair < 3; ++pair) {
+      canproto::JointsMessage m;
+      m.pair = static_cast<canproto::JointPair>(pair);
+      m.q_rad = {angle(random), angle(random)};
+      m.sequence = sequence;
+      canproto::Frame f;
+      (void)canproto::encode(m, protocol, f);
+      frames.push_back(f);
+    }
+    if (i % 50 == 0) {
+      canproto::LoadMessage load;
+      load.force_n = {0.0, -50.0 - i % 7, 1.0};
+      canproto::Frame f;
+      (void)canproto::encode(load, protocol, f);
+      frames.push_back(f);
+      canproto::ProcessMessage process_message;
+      process_message.damping_ratio = 0.03 + 0.0001 * (i % 300);
+      (void)canproto::encode(process_message, protocol, f);
+      frames.push_back(f);
+    }
+  }
+  auto assembler = std::make_unique<canproto::SampleAssembler>();
+  canproto::JointSample sample;
+  ResultFrames out;
+  std::uint64_t answered = 0;
+  std::uint64_t checksum = 0;
+
+  test::AllocationScope scope;
+  std::int64_t now_ns = 0;
+  for (const canproto::Frame& frame : frames) {
+    now_ns += 100'000;
+    const canproto::PushResult pushed = assembler->push(frame, now_ns, sample);
+    if (pushed.status != canproto::AssembleStatus::kSampleReady) continue;
+    if (process(*model, *rules, *ws, sample, assembler->force_n(), assembler->damping_ratio(),
+                result) == CycleStatus::kPublished) {
+      (void)encode(result, protocol, out);
+      checksum += std::uint64_t{out.result.data[7]} + out.indices.data[7];
+      ++answered;
+    }
+  }
+  EXPECT_EQ(scope.count(), 0u);
+  EXPECT_EQ(answered, static_cast<std::uint64_t>(kSamples));
+  // Every LOAD frame differs from the previous force (-50 - i % 7 N with i stepping by 50).
+  EXPECT_EQ(ws->counters.load_changes, 200u);
+  EXPECT_GT(checksum, 0u);
+}
+
+}  // namespace
+}  // namespace stiffis::cycle

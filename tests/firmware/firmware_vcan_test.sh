@@ -1,0 +1,177 @@
+#!/usr/bin/env bash
+# stiffis-firmware on a real vcan, with can-utils as the independent client (no stiffis code on
+# the sending/receiving side): start the firmware with the shipped config and rules, send one
+# joint sample with cansend (CRC computed here), candump the answers and check them field by
+# field; then hot-reload a good and a bad rule file with SIGHUP and stop with SIGTERM, checking
+# the STATUS flags and the summary counters.
+#
+#   firmware_vcan_test.sh FIRMWARE SOURCE_DIR     (run inside hostsim/vcan/vcan-sandbox)
+set -uo pipefail
+
+firmware=${1:?firmware binary}
+source_dir=${2:?source dir}
+iface=${STIFFIS_CAN_IFACE:?run me inside hostsim/vcan/vcan-sandbox}
+work=$(mktemp -d)
+fw_pid=
+dump_pid=
+trap 'kill "$fw_pid" "$dump_pid" 2>/dev/null; rm -rf "$work"' EXIT
+failures=0
+check() {  # check DESCRIPTION CONDITION...
+  local what=$1
+  shift
+  if "$@"; then echo "ok: $what"; else echo "FAIL: $what" >&2; failures=$((failures + 1)); fi
+}
+
+# CRC-8 SAE J1850 over ID low, ID high, data bytes 0..6 (the protocol's frame CRC).
+crc8() {
+  local crc=0xFF b i
+  for b in "$@"; do
+    crc=$(((crc ^ b) & 0xFF))
+    for i in 1 2 3 4 5 6 7 8; do
+      if ((crc & 0x80)); then crc=$((((crc << 1) ^ 0x1D) & 0xFF)); else crc=$(((crc << 1) & 0xFF)); fi
+    done
+  done
+  echo $((crc ^ 0xFF))
+}
+check "crc8 check value of \"123456789\" is 0x4B" test "$(crc8 49 50 51 52 53 54 55 56 57)" = 75
+
+# One JOINTS frame for CAN ID $1, angles $2 $3 (urad), sequence $4, as cansend's ID#HEX.
+joints_frame() {
+  local id=$1 a=$(($2 & 0xFFFFFF)) b=$(($3 & 0xFFFFFF)) seq=$4
+  local bytes=($((a & 0xFF)) $(((a >> 8) & 0xFF)) $(((a >> 16) & 0xFF))
+               $((b & 0xFF)) $(((b >> 8) & 0xFF)) $(((b >> 16) & 0xFF)) "$seq")
+  local crc
+  crc=$(crc8 $((id & 0xFF)) $((id >> 8)) "${bytes[@]}")
+  printf '%03X#' "$id"
+  printf '%02X' "${bytes[@]}" "$crc"
+  echo
+}
+# Little-endian uint16 at byte offset $2 of the 16-hex-digit payload $1.
+u16() { echo $((16#${1:$(($2 * 2 + 2)):2}${1:$(($2 * 2)):2})); }
+u8() { echo $((16#${1:$(($2 * 2)):2})); }
+
+# The shipped config on this run's interface, with a private copy of the shipped rules. Normal
+# scheduling: user-mode Linux has one slow virtual CPU, where two SCHED_FIFO threads starve
+# canplayer/candump (the real-time set-up itself is exercised by every other run).
+cp "$source_dir/rules/ur5e_stability.fcl" "$work/rules.fcl"
+sed -e "s|^can_interface = .*|can_interface = $iface|" \
+    -e "s|^rule_file = .*|rule_file = $work/rules.fcl|" \
+    -e "s|^priority = .*|priority = 0|" \
+    "$source_dir/firmware/stiffis.conf" >"$work/stiffis.conf"
+
+candump -L "$iface,190:7FC" >"$work/dump.log" 2>"$work/candump.err" &
+dump_pid=$!
+"$firmware" --config "$work/stiffis.conf" --summary "$work/summary.txt" 2>"$work/firmware.err" &
+fw_pid=$!
+sleep 0.5
+check "firmware is running" kill -0 "$fw_pid"
+
+# The study's posture 3 in urad: -3.47 38.67 12.19 48.79 25.62 -5.29 deg.
+urad() { awk -v d="$1" 'BEGIN { printf "%d", (d < 0 ? -1 : 1) * int((d < 0 ? -d : d) * 3.141592653589793 / 180 * 1e6 + 0.5) }'; }
+q=($(urad -3.47) $(urad 38.67) $(urad 12.19) $(urad 48.79) $(urad 25.62) $(urad -5.29))
+seq=42
+# One process sends the three frames back to back, as a robot controller does (three cansend
+# processes would be milliseconds apart: longer than the sample span the firmware accepts).
+{
+  echo "(0.000000) $iface $(joints_frame 0x110 "${q[0]}" "${q[1]}" $seq)"
+  echo "(0.000000) $iface $(joints_frame 0x111 "${q[2]}" "${q[3]}" $seq)"
+  echo "(0.000000) $iface $(joints_frame 0x112 "${q[4]}" "${q[5]}" $seq)"
+} >"$work/sample.log"
+canplayer -t -g 0 -I "$work/sample.log"
+sleep 0.3
+
+# Hot reload: a good file (the same rules), then a broken one.
+kill -HUP "$fw_pid"
+sleep 0.3
+echo "FUNCTION_BLOCK broken VAR_INPUT x : REAL" >"$work/rules.fcl"
+kill -HUP "$fw_pid"
+sleep 0.3
+# After the stale timeout (10 ms) STATUS must say stale again.
+kill -TERM "$fw_pid"
+wait "$fw_pid"
+fw_rc=$?
+fw_pid=
+sleep 0.2
+kill "$dump_pid" 2>/dev/null
+wait "$dump_pid" 2>/dev/null
+dump_pid=
+
+echo "--- firmware stderr"; cat "$work/firmware.err"
+check "firmware exits 0 after SIGTERM" test "$fw_rc" -eq 0
+
+payload_of() { grep " $iface $1#" "$work/dump.log" | head -n 1 | sed 's/.*#//'; }
+result=$(payload_of 190)
+indices=$(payload_of 192)
+echo "RESULT  $result"
+echo "INDICES $indices"
+check "exactly one RESULT" test "$(grep -c " $iface 190#" "$work/dump.log")" -eq 1
+check "exactly one INDICES" test "$(grep -c " $iface 192#" "$work/dump.log")" -eq 1
+if [ -n "$result" ] && [ -n "$indices" ]; then
+  check "RESULT answers sequence 42" test "$(u8 "$result" 6)" -eq $seq
+  check "INDICES answers sequence 42" test "$(u8 "$indices" 6)" -eq $seq
+  check "RESULT CRC" test "$(u8 "$result" 7)" -eq "$(crc8 0x90 0x01 $(for i in 0 1 2 3 4 5 6; do u8 "$result" $i; done))"
+  check "INDICES CRC" test "$(u8 "$indices" 7)" -eq "$(crc8 0x92 0x01 $(for i in 0 1 2 3 4 5 6; do u8 "$indices" $i; done))"
+  k=$(u16 "$result" 0)      # 0.1 N/mm
+  dp=$(u16 "$result" 2)     # 0.1 um
+  stab=$(u16 "$result" 4)   # 0.001
+  # Hooke's law with |F| = 50 N: k [N/mm] x |dp| [mm] = 50, within the fields' quantization.
+  check "working stiffness x deformation = 50 N (k=$k dp=$dp)" \
+    awk -v k="$k" -v d="$dp" 'BEGIN { p = (k / 10) * (d / 1e4); exit !(p > 49.5 && p < 50.5) }'
+  check "stability in the rules' universe [0.0361, 32.61] ($stab)" test "$stab" -ge 36 -a "$stab" -le 32610
+  # Along the load axis k_n = 1 / (u^T C_t u) >= |F| / |dp| (|dp| also has off-axis parts).
+  check "normal stiffness along the load axis >= working stiffness" \
+    test "$(u16 "$indices" 0)" -ge $((k - 1))
+  check "condition number >= 1" test "$(u16 "$indices" 4)" -ge 100
+fi
+
+# STATUS: stale before the sample, ok with sequence 42 right after it, flags for both reloads.
+# One awk pass (forking per frame is far too slow inside user-mode Linux).
+status_report=$(awk -v iface="$iface" -v seq=$seq '
+  function byte(p, i,   h) {
+    h = toupper(substr(p, 2 * i + 1, 2))
+    return (index("0123456789ABCDEF", substr(h, 1, 1)) - 1) * 16 + index("0123456789ABCDEF", substr(h, 2, 1)) - 1
+  }
+  $2 == iface && $3 ~ /^191#/ {
+    p = substr($3, 5); n++
+    state = byte(p, 0); f = byte(p, 2)
+    for (b = 0; b < 6; b++) if (int(f / 2 ^ b) % 2) seen[b] = 1
+    if (n == 1) first = state
+    if (state == 0 && byte(p, 6) == seq && !answered) {
+      answered = 1; compute = byte(p, 4) + 256 * byte(p, 5)
+    }
+    last = state
+  }
+  END {
+    for (b = 0; b < 6; b++) if (seen[b]) flags += 2 ^ b
+    printf "count=%d first=%d answered=%d compute=%d last=%d flags=%d\n",
+           n, first, answered, compute, last, flags
+  }' "$work/dump.log")
+echo "STATUS: $status_report"
+field() { sed -n "s/.*\b$1=\([0-9]*\).*/\1/p" <<<"$status_report"; }
+check "STATUS every period" test "$(field count)" -ge 100
+check "first STATUS says stale input (no sample yet)" test "$(field first)" -eq 1
+check "a STATUS with state ok for sequence 42" test "$(field answered)" -eq 1
+check "its compute time is non-zero" test "$(field compute)" -gt 0
+check "last STATUS is stale again" test "$(field last)" -eq 1
+check "STATUS flag 'rules reloaded' seen" test $(($(field flags) & 1)) -ne 0
+check "STATUS flag 'reload rejected' seen" test $(($(field flags) & 2)) -ne 0
+
+echo "--- summary"; cat "$work/summary.txt"
+value() { awk -v k="$1" '$1 == k { print $2 }' "$work/summary.txt"; }
+check "summary: cycles 1" test "$(value cycles)" = 1
+check "summary: results 1" test "$(value results)" = 1
+check "summary: indices 1" test "$(value indices)" = 1
+check "summary: bad_crc 0" test "$(value bad_crc)" = 0
+check "summary: reloads_accepted 1" test "$(value reloads_accepted)" = 1
+check "summary: reloads_rejected 1" test "$(value reloads_rejected)" = 1
+check "summary: rules_reloaded 1" test "$(value rules_reloaded)" = 1
+check "summary: stale_events 1" test "$(value stale_events)" = 1
+check "summary lists compute time percentiles" grep -q '^compute_time_ns  *p50 [0-9]* p99 [0-9]* max [0-9]* count 1$' "$work/summary.txt"
+check "rejected reload logged as FILE:LINE:COL" grep -q "^$work/rules.fcl:[0-9]*:[0-9]*: error: " "$work/firmware.err"
+
+if [ "$failures" -ne 0 ]; then
+  echo "--- candump"; cat "$work/dump.log" | head -n 20
+  echo "$failures check(s) failed" >&2
+  exit 1
+fi
+echo "all checks passed"

@@ -1,0 +1,523 @@
+// The firmware's loop body without a bus: ReceiveCycle (decode -> assemble -> pipeline -> encode
+// -> send) against the pipeline called directly, with zero heap over 10,000 samples; the
+// supervision tick (STATUS content, stale detection, flags since the previous STATUS, missed
+// periods); the lock-free rule hand-over under a concurrent reloader; start-up set-up errors.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "allocation_counter.h"
+#include "canproto/crc8.h"
+#include "kinematics/ur_presets.h"
+#include "loop/config.h"
+#include "loop/log_ring.h"
+#include "loop/receive_cycle.h"
+#include "loop/rule_exchange.h"
+#include "loop/rule_loader.h"
+#include "loop/setup.h"
+#include "loop/supervisor.h"
+
+namespace stiffis::firmware {
+namespace {
+
+const std::string kSource = STIFFIS_SOURCE_DIR;
+const std::string kShippedConfig = kSource + "/firmware/stiffis.conf";
+
+// A sink with fixed capacity, so that sending allocates nothing.
+class BufferSink final : public FrameSink {
+ public:
+  explicit BufferSink(std::size_t capacity) { frames_.reserve(capacity); }
+  bool send(const canproto::Frame& frame) override {
+    if (refuse_ || frames_.size() == frames_.capacity()) return false;
+    frames_.push_back(frame);
+    return true;
+  }
+  std::vector<canproto::Frame>& frames() { return frames_; }
+  void refuse(bool on) { refuse_ = on; }
+
+ private:
+  std::vector<canproto::Frame> frames_;
+  bool refuse_ = false;
+};
+
+// The shipped config, robot and rules, set up as the firmware does at start-up.
+struct ShippedSetup {
+  FirmwareConfig config;
+  CycleSetup setup;
+  std::unique_ptr<cycle::Model> model = std::make_unique<cycle::Model>();
+  std::unique_ptr<cycle::RuleSet> rules = std::make_unique<cycle::RuleSet>();
+
+  ShippedSetup() {
+    const ConfigResult loaded = load_config(kShippedConfig);
+    EXPECT_TRUE(loaded.config.has_value()) << loaded.error;
+    config = loaded.config.value_or(FirmwareConfig{});
+    std::string error;
+    EXPECT_TRUE(build_cycle_setup(config, setup, error)) << error;
+    EXPECT_EQ(cycle::prepare(setup.settings, *model), cycle::SetupError::kNone);
+    EXPECT_TRUE(load_rule_set(config.rule_file, rule_bindings(config, setup), *rules, error))
+        << error;
+  }
+};
+
+std::vector<canproto::Frame> joint_frames(const std::array<double, 6>& q, std::uint8_t sequence,
+                                          const canproto::ProtocolConfig& protocol) {
+  std::vector<canproto::Frame> frames;
+  for (std::size_t pair = 0; pair < 3; ++pair) {
+    canproto::JointsMessage m;
+    m.pair = static_cast<canproto::JointPair>(pair);
+    m.q_rad = {q[2 * pair], q[2 * pair + 1]};
+    m.sequence = sequence;
+    canproto::Frame f;
+    (void)canproto::encode(m, protocol, f);
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+constexpr double kDeg = M_PI / 180.0;
+const std::array<double, 6> kPosture = {-3.47 * kDeg, 38.67 * kDeg, 12.19 * kDeg,
+                                        48.79 * kDeg, 25.62 * kDeg, -5.29 * kDeg};
+
+class Loop : public ::testing::Test {
+ protected:
+  ShippedSetup shipped;
+  SharedState shared;
+  std::unique_ptr<RuleExchange> exchange = std::make_unique<RuleExchange>(*shipped.rules);
+  std::unique_ptr<ReceiveCycle> cycle;
+
+  void SetUp() override {
+    ReceiveSetup setup;
+    setup.model = shipped.model.get();
+    setup.assembler = shipped.setup.assembler;
+    setup.deadline_ns = 1'000'000'000;  // no overrun from a slow (sanitizer) build
+    cycle = std::make_unique<ReceiveCycle>(setup, *exchange, shared);
+  }
+  const canproto::ProtocolConfig& protocol() const { return shipped.setup.assembler.protocol; }
+};
+
+TEST_F(Loop, ShippedConfigSetsUpTheStudyLoadAndBindings) {
+  EXPECT_EQ(shipped.setup.assembler.default_force_n, (std::array<double, 3>{0.0, -50.0, 0.0}));
+  EXPECT_EQ(shipped.setup.assembler.default_damping_ratio, 0.05);
+  EXPECT_EQ(shipped.setup.settings.kernel.working_wrench[1], -50.0);
+  EXPECT_EQ(shipped.setup.robot_description, "preset ur5e");
+  EXPECT_EQ(shipped.rules->system.input_count, 3);
+  EXPECT_EQ(shipped.rules->input_quantity[0], cycle::Quantity::kWorkingStiffness);
+  EXPECT_EQ(shipped.rules->input_quantity[1], cycle::Quantity::kDeformation);
+  EXPECT_EQ(shipped.rules->input_quantity[2], cycle::Quantity::kDamping);
+}
+
+TEST_F(Loop, AnswersOneSampleWithResultAndIndicesEqualToThePipeline) {
+  BufferSink sink(8);
+  cycle->begin_wakeup();
+  std::int64_t t = 1'000'000;
+  for (const canproto::Frame& f : joint_frames(kPosture, 5, protocol())) {
+    cycle->on_frame(f, t += 1000, sink);
+  }
+  ASSERT_EQ(sink.frames().size(), 2u);  // RESULT and INDICES, in the same wake-up
+
+  // Expected: the pipeline on the decoded (1 urad quantized) sample, encoded the same way.
+  canproto::JointSample sample;
+  for (std::size_t j = 0; j < 6; ++j) sample.q_rad[j] = std::round(kPosture[j] * 1e6) * 1e-6;
+  sample.sequence = 5;
+  auto ws = std::make_unique<cycle::Workspace>();
+  cycle::Result expected;
+  ASSERT_EQ(cycle::process(*shipped.model, *shipped.rules, *ws, sample, {0.0, -50.0, 0.0}, 0.05,
+                           expected),
+            cycle::CycleStatus::kPublished);
+  cycle::ResultFrames frames;
+  (void)cycle::encode(expected, protocol(), frames);
+  EXPECT_EQ(sink.frames()[0], frames.result);
+  EXPECT_EQ(sink.frames()[1], frames.indices);
+  EXPECT_EQ(sink.frames()[0].data[6], 5);  // the answered sample's sequence
+
+  const CycleSnapshot snapshot = CycleSnapshot::unpack(shared.snapshot.load());
+  EXPECT_TRUE(snapshot.valid);
+  EXPECT_EQ(snapshot.sequence, 5);
+  EXPECT_EQ(snapshot.state, expected.state);
+  EXPECT_EQ(snapshot.stability_class, expected.stability_class);
+  EXPECT_EQ(cycle->counters().samples, 1u);
+  EXPECT_EQ(cycle->counters().results_sent, 1u);
+  EXPECT_EQ(cycle->counters().indices_sent, 1u);
+  EXPECT_EQ(cycle->compute_time().count(), 1u);
+}
+
+TEST_F(Loop, PartialSampleNeverAnswersAndBadFramesAreCountedAndFlagged) {
+  BufferSink sink(16);
+  cycle->begin_wakeup();
+  auto frames = joint_frames(kPosture, 1, protocol());
+  cycle->on_frame(frames[0], 1000, sink);
+  cycle->on_frame(frames[1], 2000, sink);  // JOINTS_56 of sample 1 never comes
+  auto next = joint_frames(kPosture, 2, protocol());
+  canproto::Frame corrupt = next[0];
+  corrupt.data[7] ^= 0x55;  // CRC error
+  cycle->on_frame(corrupt, 3000, sink);
+  canproto::Frame short_frame = next[1];
+  short_frame.dlc = 7;
+  cycle->on_frame(short_frame, 4000, sink);
+  cycle->on_frame(next[1], 5000, sink);  // starts sample 2: sample 1 dropped as incomplete
+  EXPECT_TRUE(sink.frames().empty());
+  EXPECT_EQ(cycle->assembler_counters().bad_crc, 1u);
+  EXPECT_EQ(cycle->assembler_counters().wrong_dlc, 1u);
+  EXPECT_EQ(cycle->assembler_counters().incomplete_samples, 1u);
+  const std::uint8_t flags = shared.pending_flags.exchange(0);
+  EXPECT_NE(flags & canproto::kFlagCrcError, 0);
+  EXPECT_NE(flags & canproto::kFlagSequenceGap, 0);
+  EXPECT_EQ(cycle->counters().samples, 0u);
+}
+
+TEST_F(Loop, RefusedSendsAreCountedNotRetried) {
+  BufferSink sink(8);
+  sink.refuse(true);
+  cycle->begin_wakeup();
+  for (const canproto::Frame& f : joint_frames(kPosture, 1, protocol()))
+    cycle->on_frame(f, 1, sink);
+  EXPECT_EQ(cycle->counters().samples, 1u);
+  EXPECT_EQ(cycle->counters().results_sent, 0u);
+  EXPECT_EQ(cycle->counters().send_dropped, 2u);
+}
+
+TEST_F(Loop, ComputeTimeAboveTheDeadlineRaisesTheOverrunFlag) {
+  ReceiveSetup setup;
+  setup.model = shipped.model.get();
+  setup.assembler = shipped.setup.assembler;
+  setup.deadline_ns = 0;  // every cycle takes longer than 0 ns
+  ReceiveCycle strict(setup, *exchange, shared);
+  BufferSink sink(8);
+  strict.begin_wakeup();
+  for (const canproto::Frame& f : joint_frames(kPosture, 1, protocol()))
+    strict.on_frame(f, 1, sink);
+  EXPECT_EQ(strict.counters().deadline_overruns, 1u);
+  EXPECT_NE(shared.pending_flags.load() & canproto::kFlagDeadlineOverrun, 0);
+}
+
+// The zero-heap proof of the loop body: exactly the code the receive thread runs per wake-up and
+// per frame, over 10,000 samples with LOAD/PROCESS frames, faults, and a hot reload in between.
+TEST_F(Loop, LoopBodyAllocatesNothingOver10000Samples) {
+  constexpr int kSamples = 10'000;
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  std::vector<canproto::Frame> frames;
+  frames.reserve(kSamples * 3 + 1000);
+  for (int i = 0; i < kSamples; ++i) {
+    std::array<double, 6> q{};
+    for (double& qi : q) qi = angle(random);
+    for (const canproto::Frame& f : joint_frames(q, static_cast<std::uint8_t>(i), protocol())) {
+      frames.push_back(f);
+    }
+    if (i % 100 == 0) {
+      canproto::LoadMessage load;
+      load.force_n = {1.0 * (i % 3), -50.0, 0.0};
+      canproto::Frame f;
+      (void)canproto::encode(load, protocol(), f);
+      frames.push_back(f);
+      f.data[7] ^= 1;  // and a corrupted copy
+      frames.push_back(f);
+    }
+  }
+  BufferSink sink(2 * kSamples);
+  // A reload published before the run; adopted by the first begin_wakeup() inside the scope.
+  cycle::RuleSet& spare = exchange->spare();
+  spare = *shipped.rules;
+  exchange->publish();
+
+  test::AllocationScope scope;
+  std::int64_t t = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (i % 3 == 0) cycle->begin_wakeup();
+    t += 50'000;
+    cycle->on_frame(frames[i], t, sink);
+    if (i % 3 == 0) cycle->record_wake_latency(10'000);
+  }
+  const std::size_t allocations = scope.count();
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(cycle->counters().samples, static_cast<std::uint64_t>(kSamples));
+  EXPECT_EQ(cycle->counters().results_sent + cycle->counters().not_published,
+            static_cast<std::uint64_t>(kSamples));
+  EXPECT_EQ(sink.frames().size(), 2 * cycle->counters().results_sent);
+  EXPECT_EQ(cycle->counters().rules_adopted, 1u);
+  EXPECT_EQ(cycle->assembler_counters().bad_crc, 100u);
+  // Forces (i % 3, -50, 0) every 100 samples: the first equals the default, the 99 others are new.
+  EXPECT_EQ(cycle->pipeline_counters().load_changes, 99u);
+}
+
+class Supervision : public ::testing::Test {
+ protected:
+  SharedState shared;
+  SupervisorSetup setup{canproto::ProtocolConfig{}, 2'000'000, 10'000'000};
+  Supervisor supervisor{setup, shared};
+  BufferSink sink{64};
+
+  void answered(std::int64_t at_ns, canproto::State state, std::uint8_t sequence) {
+    CycleSnapshot s;
+    s.state = state;
+    s.stability_class = canproto::StabilityClass::kModerate;
+    s.sequence = sequence;
+    s.compute_time_ns = 12'340;
+    s.valid = true;
+    shared.snapshot.store(s.pack());
+    shared.last_sample_ns.store(at_ns);
+  }
+};
+
+TEST_F(Supervision, StaleUntilTheFirstSampleThenFreshThenStaleAfterTheTimeout) {
+  shared.last_sample_ns.store(0);
+  EXPECT_EQ(supervisor.tick(2'000'000, 2'000'000, sink).state, canproto::State::kStaleInput);
+  answered(3'000'000, canproto::State::kOk, 17);
+  const canproto::StatusMessage fresh = supervisor.tick(4'000'000, 4'000'100, sink);
+  EXPECT_EQ(fresh.state, canproto::State::kOk);
+  EXPECT_EQ(fresh.sequence, 17);
+  EXPECT_EQ(fresh.stability_class, canproto::StabilityClass::kModerate);
+  EXPECT_EQ(fresh.compute_time_ns, 12'340u);
+  // Exactly at the timeout still fresh; one period later stale.
+  EXPECT_EQ(supervisor.tick(13'000'000, 13'000'000, sink).state, canproto::State::kOk);
+  EXPECT_EQ(supervisor.tick(15'000'000, 15'000'000, sink).state, canproto::State::kStaleInput);
+  EXPECT_EQ(supervisor.counters().stale_events, 1u);
+  EXPECT_EQ(supervisor.tick(17'000'000, 17'000'000, sink).state, canproto::State::kStaleInput);
+  EXPECT_EQ(supervisor.counters().stale_events, 1u);  // one event, two stale STATUS after it
+  EXPECT_EQ(supervisor.counters().stale_ticks, 3u);   // incl. the one before the first sample
+  EXPECT_EQ(supervisor.counters().status_sent, 5u);
+
+  // The frames on the wire decode to the same STATUS.
+  canproto::StatusMessage decoded;
+  ASSERT_EQ(canproto::decode(sink.frames()[1], setup.protocol, decoded),
+            canproto::DecodeStatus::kOk);
+  EXPECT_EQ(sink.frames()[1].id, 0x191);
+  EXPECT_EQ(decoded.state, canproto::State::kOk);
+  EXPECT_EQ(decoded.sequence, 17);
+  EXPECT_EQ(decoded.compute_time_ns, 12'340u);
+}
+
+TEST_F(Supervision, StateOfTheLastSampleIsReported) {
+  answered(1'000'000, canproto::State::kSingular, 3);
+  EXPECT_EQ(supervisor.tick(2'000'000, 2'000'000, sink).state, canproto::State::kSingular);
+  answered(3'000'000, canproto::State::kFault, 4);
+  EXPECT_EQ(supervisor.tick(4'000'000, 4'000'000, sink).state, canproto::State::kFault);
+}
+
+TEST_F(Supervision, FlagsAreThoseSinceThePreviousStatus) {
+  answered(1'000'000, canproto::State::kOk, 1);
+  shared.raise(canproto::kFlagCrcError);
+  shared.raise(canproto::kFlagRulesReloaded);
+  EXPECT_EQ(supervisor.tick(2'000'000, 2'000'000, sink).flags,
+            canproto::kFlagCrcError | canproto::kFlagRulesReloaded);
+  EXPECT_EQ(supervisor.tick(4'000'000, 4'000'000, sink).flags, 0);
+}
+
+TEST_F(Supervision, LateWakeUpSkipsMissedPeriodsAndFlagsAnOverrun) {
+  EXPECT_EQ(supervisor.next_deadline(2'000'000, 2'100'000), 4'000'000);
+  EXPECT_EQ(supervisor.counters().missed_periods, 0u);
+  EXPECT_EQ(shared.pending_flags.load(), 0);
+  // Woke for the 4 ms tick only at 9.5 ms: the 6 and 8 ms grid points are gone.
+  EXPECT_EQ(supervisor.next_deadline(4'000'000, 9'500'000), 10'000'000);
+  EXPECT_EQ(supervisor.counters().missed_periods, 2u);
+  EXPECT_NE(shared.pending_flags.load() & canproto::kFlagDeadlineOverrun, 0);
+  supervisor.tick(10'000'000, 10'000'250, sink);
+  EXPECT_EQ(supervisor.wake_latency().max(), 250u);
+}
+
+TEST_F(Supervision, TickAllocatesNothing) {
+  answered(1'000'000, canproto::State::kOk, 1);
+  test::AllocationScope scope;
+  for (int i = 0; i < 60; ++i) {
+    (void)supervisor.tick(2'000'000 * i, 2'000'000 * i + 100, sink);
+    (void)supervisor.next_deadline(2'000'000 * i, 2'000'000 * i + 100);
+  }
+  EXPECT_EQ(scope.count(), 0u);
+}
+
+TEST(RuleExchangeTest, PublishedRulesAreAdoptedOnceAndTheSpareIsNeverTheLiveSlot) {
+  auto initial = std::make_unique<cycle::RuleSet>();
+  initial->system.rule_count = 1;
+  RuleExchange exchange(*initial);
+  bool changed = true;
+  const cycle::RuleSet* live = exchange.adopt(changed);
+  EXPECT_FALSE(changed);
+  EXPECT_EQ(live->system.rule_count, 1);
+  EXPECT_EQ(live->generation, 1u);
+
+  cycle::RuleSet& a = exchange.spare();
+  EXPECT_NE(&a, live);
+  a.system.rule_count = 2;
+  exchange.publish();
+  EXPECT_EQ(exchange.published_generation(), 2u);
+  live = exchange.adopt(changed);
+  EXPECT_TRUE(changed);
+  EXPECT_EQ(live, &a);
+  EXPECT_EQ(live->generation, 2u);
+  EXPECT_EQ(exchange.adopt(changed), &a);
+  EXPECT_FALSE(changed);
+
+  // Publish twice before the cycle looks: the second replaces the first in the same spare slot.
+  cycle::RuleSet& b = exchange.spare();
+  EXPECT_NE(&b, live);
+  exchange.publish();
+  cycle::RuleSet& c = exchange.spare();
+  EXPECT_EQ(&c, &b);  // reclaimed: the cycle never saw it
+  c.system.rule_count = 4;
+  exchange.publish();
+  live = exchange.adopt(changed);
+  EXPECT_TRUE(changed);
+  EXPECT_EQ(live->system.rule_count, 4);
+  EXPECT_EQ(live->generation, 4u);
+}
+
+// A cycle thread adopting and reading the live rule set while the reloader keeps writing the
+// spare: the cycle must never see a rule set change under it (each slot is filled with one
+// value throughout; a torn or in-use write shows up as a mixed slot).
+TEST(RuleExchangeTest, ConcurrentReloadsNeverTouchTheLiveSlot) {
+  auto initial = std::make_unique<cycle::RuleSet>();
+  initial->system.rule_count = 0;
+  initial->input_quantity.fill(static_cast<cycle::Quantity>(0));
+  RuleExchange exchange(*initial);
+  std::atomic<bool> done{false};
+  std::atomic<int> torn{0};
+  std::atomic<int> adoptions{0};
+  std::thread cycle_thread([&] {
+    bool changed = false;
+    while (!done.load(std::memory_order_relaxed)) {
+      const cycle::RuleSet* live = exchange.adopt(changed);
+      if (changed) adoptions.fetch_add(1);
+      const auto mark = live->system.rule_count;
+      for (int repeat = 0; repeat < 50; ++repeat) {
+        for (const cycle::Quantity q : live->input_quantity) {
+          if (static_cast<std::uint16_t>(q) != mark % 7) torn.fetch_add(1);
+        }
+        if (live->system.rule_count != mark) torn.fetch_add(1);
+      }
+    }
+  });
+  for (std::uint16_t round = 1; round < 3000; ++round) {
+    cycle::RuleSet& spare = exchange.spare();
+    spare.system.rule_count = round;
+    for (auto& q : spare.input_quantity) q = static_cast<cycle::Quantity>(round % 7);
+    exchange.publish();
+    if (round % 64 == 0) std::this_thread::yield();
+  }
+  done.store(true);
+  cycle_thread.join();
+  EXPECT_EQ(torn.load(), 0);
+  EXPECT_GT(adoptions.load(), 0);
+}
+
+TEST(LogRingTest, KeepsLinesInOrderAndCountsWhatDidNotFit) {
+  auto ring = std::make_unique<LogRing>();
+  for (std::size_t i = 0; i < LogRing::kSlots + 5; ++i) {
+    const bool queued = ring->push("line %zu", i);
+    EXPECT_EQ(queued, i < LogRing::kSlots);
+  }
+  EXPECT_EQ(ring->dropped(), 5u);
+  std::FILE* out = std::tmpfile();
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(ring->drain(out), LogRing::kSlots);
+  std::rewind(out);
+  char line[64];
+  ASSERT_NE(std::fgets(line, sizeof line, out), nullptr);
+  EXPECT_STREQ(line, "line 0\n");
+  std::fclose(out);
+  test::AllocationScope scope;
+  EXPECT_TRUE(ring->push("after drain %d %s", 42, "ok"));
+  EXPECT_EQ(scope.count(), 0u);
+}
+
+class SetupErrors : public ::testing::Test {
+ protected:
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("stiffis_setup_" + std::to_string(::getpid()));
+  void SetUp() override { std::filesystem::create_directories(dir); }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) {
+    const auto path = dir / name;
+    std::ofstream(path) << text;
+    return path.string();
+  }
+  std::string setup_error(const std::string& config_text) {
+    const std::string path = write("x.conf", config_text);
+    const ConfigResult parsed = load_config(path);
+    EXPECT_TRUE(parsed.config.has_value()) << parsed.error;
+    if (!parsed.config) return parsed.error;
+    CycleSetup setup;
+    std::string error;
+    EXPECT_FALSE(build_cycle_setup(*parsed.config, setup, error));
+    const std::string prefix = dir.string() + "/";
+    return error.starts_with(prefix) ? error.substr(prefix.size()) : error;
+  }
+};
+
+TEST_F(SetupErrors, UnknownPresetNamesTheLineAndTheChoices) {
+  EXPECT_EQ(setup_error("rule_file = r.fcl\nrobot_model = ur7\n"),
+            std::string("x.conf:2: error: unknown robot_model 'ur7': expected one of ") +
+                kinematics::ur_preset_names());
+}
+
+TEST_F(SetupErrors, UnreadableRobotFile) {
+  EXPECT_EQ(setup_error("rule_file = r.fcl\nrobot_file = none.robot\n"),
+            "x.conf:2: error: cannot read robot file '" + (dir / "none.robot").string() +
+                "': No such file or directory");
+}
+
+TEST_F(SetupErrors, RobotFileErrorsKeepTheirOwnFileAndLine) {
+  write("bad.robot", "stiffis-robot 1\nname arm\nlength-unit m\nangle-unit deg\njoint 1 0 x\n");
+  const std::string error = setup_error("rule_file = r.fcl\nrobot_file = bad.robot\n");
+  EXPECT_TRUE(error.starts_with("bad.robot:5:")) << error;
+}
+
+TEST_F(SetupErrors, JointStiffnessOverrideIsApplied) {
+  const std::string path =
+      write("ok.conf", "rule_file = r.fcl\njoint_stiffness_nm_per_rad = 1 2 3 4 5 6\n");
+  const ConfigResult parsed = load_config(path);
+  ASSERT_TRUE(parsed.config.has_value()) << parsed.error;
+  CycleSetup setup;
+  std::string error;
+  ASSERT_TRUE(build_cycle_setup(*parsed.config, setup, error)) << error;
+  EXPECT_EQ(setup.settings.robot.joints[5].stiffness_nm_per_rad, 6.0);
+  EXPECT_EQ(setup.settings.robot.joints[0].stiffness_nm_per_rad, 1.0);
+}
+
+TEST_F(SetupErrors, RuleFileProblemsAreReportedCompilerStyle) {
+  ShippedSetup shipped;
+  const RuleBindings bindings = rule_bindings(shipped.config, shipped.setup);
+  auto rules = std::make_unique<cycle::RuleSet>();
+  std::string error;
+
+  const std::string missing = (dir / "missing.fcl").string();
+  EXPECT_FALSE(load_rule_set(missing, bindings, *rules, error));
+  EXPECT_EQ(error, missing + ": error: cannot read rule file: No such file or directory");
+
+  const std::string broken = write("broken.fcl", "FUNCTION_BLOCK x\nVAR_INPUT\n  a : REAL\n");
+  EXPECT_FALSE(load_rule_set(broken, bindings, *rules, error));
+  EXPECT_TRUE(error.starts_with(broken + ":")) << error;
+  EXPECT_NE(error.find(": error: "), std::string::npos) << error;
+  // FILE:LINE:COL: the line and the column are numbers.
+  const std::string rest = error.substr(broken.size() + 1);
+  EXPECT_GT(std::stoi(rest), 0) << error;
+  EXPECT_GT(std::stoi(rest.substr(rest.find(':') + 1)), 0) << error;
+
+  // Loads, but an input has no binding: reported at that input's declaration.
+  std::ostringstream contents;
+  contents << std::ifstream(shipped.config.rule_file).rdbuf();
+  const std::string text = contents.str();
+  const std::string renamed_text = [&] {
+    std::string t = text;
+    for (auto at = t.find("damping"); at != std::string::npos; at = t.find("damping", at + 8)) {
+      t.replace(at, 7, "dampin2");
+    }
+    return t;
+  }();
+  const std::string renamed = write("renamed.fcl", renamed_text);
+  EXPECT_FALSE(load_rule_set(renamed, bindings, *rules, error));
+  EXPECT_NE(error.find("error: input.damping is bound, but the rule file has no input 'damping'"),
+            std::string::npos)
+      << error;
+}
+
+}  // namespace
+}  // namespace stiffis::firmware
