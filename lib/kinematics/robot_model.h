@@ -4,7 +4,7 @@
 // optionally followed by a constant tool transform (TCP) on the flange. This is the same
 // convention as KDL::Frame::DH(a, alpha, d, theta) and Universal Robots' published tables.
 //
-// A RobotModel is a plain value (no heap, ~600 bytes). Build one from a preset
+// A RobotModel is a plain value (no heap, 472 bytes). Build one from a preset
 // (kinematics/ur_presets.h) or a robot file (kinematics/robot_file.h), check it with
 // validate_robot_model(), and turn it into a Chain (kinematics/chain.h) for computation.
 

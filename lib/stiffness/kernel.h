@@ -14,7 +14,7 @@
 // Output is the caller's and is written only when the input is accepted, so a rejected cycle
 // keeps the last good output. Cost: bounded, no data-dependent loop beyond the fixed Jacobi cap;
 // no heap, no exceptions, no OS calls; re-entrant (one Workspace per thread). See README for
-// measured cost. Memory: Model ~900 bytes, Workspace ~350 bytes, Output ~1.5 KiB.
+// measured cost. Memory (x86-64): Model 880 bytes, Workspace 512 bytes, Output 1296 bytes.
 //
 // Units: inputs and matrices SI (rad, m, N, N m; compliance m/N); the scalar indices the rules
 // consume are in the study's units: deflection mm, stiffness N/mm.
