@@ -12,7 +12,7 @@
 //
 // Model (read-only: chain + settings) vs Workspace (per-instance counters and the last frames);
 // Output is the caller's and is written only when the input is accepted, so a rejected cycle
-// keeps the last good output. Cost: bounded, no data-dependent loop beyond the fixed Jacobi cap;
+// keeps the last good output. Cost: fixed, no data-dependent loop (closed-form 3x3 eigenvalues);
 // no heap, no exceptions, no OS calls; re-entrant (one Workspace per thread). See README for
 // measured cost. Memory (x86-64): Model 880 bytes, Workspace 512 bytes, Output 1296 bytes.
 //
