@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "allocation_counter.h"
@@ -227,6 +229,18 @@ const ErrorCase kErrorCases[] = {
      "test.conf:4: error: 'input.a' is set twice (first on line 2)"},
     {"priority = 1\n", "test.conf: error: required key 'rule_file' is missing"},
 };
+
+// Stable, readable CTest names (by default gtest prints the struct's bytes, i.e. pointers):
+// the message after "error: ", cut, with everything but letters and digits as '_'.
+void PrintTo(const ErrorCase& c, std::ostream* out) {
+  std::string name = c.message;
+  const auto at = name.find("error: ");
+  name = name.substr(at == std::string::npos ? 0 : at + 7, 48);
+  for (char& ch : name) {
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  }
+  *out << name;
+}
 
 INSTANTIATE_TEST_SUITE_P(EachError, FirmwareConfigError, ::testing::ValuesIn(kErrorCases));
 

@@ -51,12 +51,16 @@ u16() { echo $((16#${1:$(($2 * 2 + 2)):2}${1:$(($2 * 2)):2})); }
 u8() { echo $((16#${1:$(($2 * 2)):2})); }
 
 # The shipped config on this run's interface, with a private copy of the shipped rules. Normal
-# scheduling: user-mode Linux has one slow virtual CPU, where two SCHED_FIFO threads starve
-# canplayer/candump (the real-time set-up itself is exercised by every other run).
+# scheduling, a 100 ms sample span and a 200 ms stale timeout: user-mode Linux has one slow
+# virtual CPU, where two SCHED_FIFO threads starve canplayer/candump, and on a loaded host
+# canplayer's back-to-back frames arrive milliseconds apart and a 2 ms tick can wake tens of
+# ms late (the span and stale rules themselves are unit-tested).
 cp "$source_dir/rules/ur5e_stability.fcl" "$work/rules.fcl"
 sed -e "s|^can_interface = .*|can_interface = $iface|" \
     -e "s|^rule_file = .*|rule_file = $work/rules.fcl|" \
     -e "s|^priority = .*|priority = 0|" \
+    -e "s|^sample_span_us = .*|sample_span_us = 100000|" \
+    -e "s|^stale_timeout_us = .*|stale_timeout_us = 200000|" \
     "$source_dir/firmware/stiffis.conf" >"$work/stiffis.conf"
 
 candump -L "$iface,190:7FC" >"$work/dump.log" 2>"$work/candump.err" &
@@ -86,7 +90,7 @@ sleep 0.3
 echo "FUNCTION_BLOCK broken VAR_INPUT x : REAL" >"$work/rules.fcl"
 kill -HUP "$fw_pid"
 sleep 0.3
-# After the stale timeout (10 ms) STATUS must say stale again.
+# Well after the stale timeout STATUS must say stale again.
 kill -TERM "$fw_pid"
 wait "$fw_pid"
 fw_rc=$?
