@@ -16,7 +16,8 @@ foreach(lib ${_hostsim_needs})
 endforeach()
 if(_hostsim_ready)
   find_package(Threads REQUIRED)
-  add_executable(stiffis-hostsim main.cpp simulator.cpp expected_pipeline.cpp bus_log.cpp)
+  add_executable(stiffis-hostsim main.cpp simulator.cpp expected_pipeline.cpp bus_log.cpp
+    bus_listener.cpp)
   target_link_libraries(stiffis-hostsim PRIVATE stiffis_hostsim_core ${_hostsim_needs} Threads::Threads
                         stiffis_warnings)
 else()

@@ -94,10 +94,12 @@ beyond --max-loss (1 on failure, 2 on bad usage or set-up).
   --rate HZ                joint samples per second (default 500)
   --trajectory LIST        comma-separated, played in order (default postures):
                              postures  the study's five postures, each held --hold seconds
-                             polish    raster on the horizontal plane through the flange of
-                                       posture 5 (DLS inverse kinematics), --segment-seconds
-                             sweep     joint-space sweep about posture 5, --segment-seconds
-                             random    uniform in +-random-limit-deg per joint, --segment-seconds
+                             polish    raster (+-100 mm x, +-50 mm y) on a horizontal plane at
+                                       posture 3's flange height, 150 mm toward the base,
+                                       orientation held (DLS inverse kinematics)
+                             sweep     joint-space sweep about posture 3
+                             random    uniform in +-random-limit-deg per joint
+                           polish, sweep and random last --segment-seconds each
                              csv:FILE  header q1..q6 (deg) [,fx_n,fy_n,fz_n,damping]
   --hold S                 seconds per posture (default 1)
   --segment-seconds S      length of polish/sweep/random (default 4)
@@ -114,9 +116,11 @@ beyond --max-loss (1 on failure, 2 on bad usage or set-up).
   --csv FILE               per-sample CSV (sent, expected, received, latency)
   --plot FILE.svg          stability and stiffness over time
   --table                  per-segment table (posture, stiffness, deformation, stability, class)
-  --replay FILE            send the frames of a candump -l log, paced by its timestamps
+  --replay FILE            send the input frames of a candump -l log, paced by its
+                           timestamps (silences over 200 ms shortened), and check answers
   --record FILE            write every frame seen on the interface as a candump -l log
-  --drain-ms N             wait for answers after the last sample (default 300)
+  --drain-ms N             longest wait for the last answers (default 3000; ends early
+                           once every sample complete on the bus is answered)
   --max-loss N             lost answers tolerated (default 0)
   --wait-firmware-ms N     wait for the firmware's first STATUS before sending (default 3000)
   --allow-mismatch         report mismatches but exit 0

@@ -39,11 +39,11 @@ struct Options {
   bool table = false;                           ///< --table: per-segment table at the end
   std::string replay_path;                      ///< --replay FILE: candump -l log to play
   std::string record_path;                      ///< --record FILE: log every frame seen
-  std::uint32_t drain_ms = 300;        ///< --drain-ms: wait for answers after the last send
-  std::uint64_t max_loss = 0;          ///< --max-loss N: lost answers tolerated
-  std::uint32_t start_wait_ms = 3000;  ///< --wait-firmware-ms: wait for the first STATUS
-  bool progress = true;                ///< --no-progress turns the stderr line off
-  bool allow_mismatch = false;         ///< --allow-mismatch: report but exit 0
+  std::uint32_t drain_ms = 3000;                ///< --drain-ms: longest wait for the last answers
+  std::uint64_t max_loss = 0;                   ///< --max-loss N: lost answers tolerated
+  std::uint32_t start_wait_ms = 3000;           ///< --wait-firmware-ms: wait for the first STATUS
+  bool progress = true;                         ///< --no-progress turns the stderr line off
+  bool allow_mismatch = false;                  ///< --allow-mismatch: report but exit 0
 };
 
 /// Parse argv; on failure returns nullopt with `error` set. `--help` sets `help`.

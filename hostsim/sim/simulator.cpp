@@ -1,6 +1,9 @@
 #include "sim/simulator.h"
 
+#include <linux/can.h>
 #include <poll.h>
+#include <sys/socket.h>
+#include <sys/uio.h>
 
 #include <algorithm>
 #include <atomic>
@@ -22,6 +25,7 @@
 #include "cycle/pipeline.h"
 #include "kinematics/chain.h"
 #include "kinematics/forward_kinematics.h"
+#include "sim/bus_listener.h"
 #include "sim/bus_log.h"
 #include "sim/fault_plan.h"
 #include "sim/latency_stats.h"
@@ -46,17 +50,22 @@ std::int64_t realtime_ns() {
 
 // What the sender knows about one sample (written by the sending thread only).
 struct SentSample {
-  bool complete = false;  // the local assembler produced it from the frames sent: must be answered
-  canproto::JointSample sample{};
-  std::array<double, 3> force_n{};
-  double damping_ratio = 0;
-  std::int64_t sent_mono_ns = 0;
+  bool all_frames_sent = false;  // every frame the plan had for this sample left (kernel took it)
+  bool breaks_sample = false;    // a fault that must keep it from completing (drop, crc, ...)
+  std::uint8_t sequence = 0;     // its counter
   std::uint16_t segment = 0;
   double time_s = 0;  // since the first sample
 };
 
 // What came back for one sample (written by the receiving thread only).
 struct ReceivedAnswer {
+  // The bus mirror: our own frames as the kernel delivered them (same order and timestamps as
+  // every other socket, the firmware's included) went through a SampleAssembler configured like
+  // the firmware's. A sample it completed must be answered; one it did not must not be.
+  bool complete = false;
+  canproto::JointSample sample{};
+  std::array<double, 3> force_n{};
+  double damping_ratio = 0;
   std::uint8_t result_copies = 0;
   std::uint8_t indices_copies = 0;
   Frame result{};
@@ -68,7 +77,8 @@ struct ReceivedAnswer {
 };
 
 // State shared by the two threads. The sequence table maps a counter to the newest record that
-// carries it; it is written before the completing frame goes out, so an answer always finds it.
+// carries it; the sender writes it before the sample's frames go out, so the receiver always
+// finds the record of a frame it sees.
 struct Shared {
   std::vector<SentSample> sent;
   std::vector<ReceivedAnswer> received;
@@ -77,6 +87,9 @@ struct Shared {
   std::atomic<bool> sending{false};  // between the first and the last sample
   std::atomic<std::uint64_t> results_seen{0};
   std::atomic<std::uint64_t> status_seen{0};
+  std::atomic<std::uint64_t> complete_on_bus{0};  // samples the bus mirror completed
+  std::atomic<std::uint64_t> frames_sent{0};      // input frames the kernel took from us
+  std::atomic<std::uint64_t> frames_echoed{0};    // of those, seen back on the bus
 };
 
 // Receiver-side statistics (owned by the receiver thread until it is joined).
@@ -92,31 +105,30 @@ struct ReceiverStats {
   std::int64_t stale_detect_min_ns = std::numeric_limits<std::int64_t>::max();
   std::array<std::uint64_t, 6> flag_count{};  // STATUS byte 2 bits
   std::uint64_t fault_status = 0;
-  transport::TransportCounters transport{};
+  std::uint32_t rx_overflow_drops = 0;  // frames our own socket lost: the mirror is void then
+  std::uint32_t rx_errors = 0;
 };
 
 std::uint8_t sequence_of(const Frame& f) {
   return f.data[canproto::kSequenceByte];
 }
 
-void receive_loop(transport::CanSocket& rx, const canproto::ProtocolConfig& protocol,
-                  Shared& shared, ReceiverStats& stats, CandumpWriter* record,
-                  const char* interface) {
+void receive_loop(BusListener& rx, const canproto::AssemblerConfig& assembler_config,
+                  Shared& shared, ReceiverStats& stats, canproto::SampleAssembler& mirror,
+                  CandumpWriter* record, const char* interface) {
+  const canproto::ProtocolConfig& protocol = assembler_config.protocol;
   std::array<std::int64_t, 256> joints_time_ns{};  // kernel time of our own last JOINTS frame
   std::int64_t last_joints_ns = 0;
   bool in_stale = true;  // before the first sample the firmware reports stale input
-  pollfd pfd{rx.fd(), POLLIN, 0};
+  std::vector<BusFrame> batch(512);
   while (!shared.stop.load(std::memory_order_relaxed)) {
-    pfd.fd = rx.fd();
-    pfd.revents = 0;
-    ::poll(&pfd, 1, 10);
-    rx.service(monotonic_ns());
-    transport::RxFrame in;
-    for (int burst = 0; burst < 256; ++burst) {
-      const auto status = rx.receive(in);
-      if (status == transport::IoStatus::kErrorFrame || status == transport::IoStatus::kRejected)
-        continue;
-      if (status != transport::IoStatus::kOk) break;
+    const std::size_t n = rx.read(batch, 10);
+    // Every time that matters comes from the kernel's timestamps, so reading late costs no
+    // accuracy: pausing 1 ms after each batch keeps this thread from waking per frame (under
+    // user-mode Linux a wake-up costs more than the frame's whole processing).
+    if (n > 0) sleep_for_ns(1'000'000);
+    for (std::size_t k = 0; k < n; ++k) {
+      const BusFrame& in = batch[k];
       const std::int64_t t_ns = in.kernel_time_ns != 0 ? in.kernel_time_ns : realtime_ns();
       if (record != nullptr) record->write(t_ns / 1000, interface, in.frame);
       const MessageKind kind = canproto::classify(in.frame.id, protocol);
@@ -125,9 +137,26 @@ void receive_loop(transport::CanSocket& rx, const canproto::ProtocolConfig& prot
         case MessageKind::kJoints12:
         case MessageKind::kJoints34:
         case MessageKind::kJoints56:
+        case MessageKind::kLoad:
+        case MessageKind::kProcess: {
+          shared.frames_echoed.fetch_add(1, std::memory_order_release);
+          canproto::JointSample sample;
+          const auto pushed = mirror.push(in.frame, t_ns, sample);
+          if (kind == MessageKind::kLoad || kind == MessageKind::kProcess) break;
           joints_time_ns[seq] = t_ns;
           last_joints_ns = t_ns;
+          if (pushed.status != canproto::AssembleStatus::kSampleReady) break;
+          const std::int64_t index =
+              shared.record_of_sequence[sample.sequence].load(std::memory_order_acquire);
+          if (index < 0 || static_cast<std::size_t>(index) >= shared.received.size()) break;
+          ReceivedAnswer& answer = shared.received[static_cast<std::size_t>(index)];
+          answer.complete = true;
+          answer.sample = sample;
+          answer.force_n = mirror.force_n();
+          answer.damping_ratio = mirror.damping_ratio();
+          shared.complete_on_bus.fetch_add(1, std::memory_order_release);
           break;
+        }
         case MessageKind::kResult:
         case MessageKind::kIndices: {
           bool ok = false;
@@ -171,7 +200,7 @@ void receive_loop(transport::CanSocket& rx, const canproto::ProtocolConfig& prot
           ++stats.status_frames;
           shared.status_seen.fetch_add(1, std::memory_order_release);
           for (std::size_t bit = 0; bit < stats.flag_count.size(); ++bit)
-            if ((m.flags >> bit) & 1u) ++stats.flag_count[bit];
+            if ((static_cast<unsigned>(m.flags) >> bit) & 1u) ++stats.flag_count[bit];
           if (m.state == canproto::State::kStaleInput) {
             ++stats.stale_status;
             if (!in_stale && shared.sending.load(std::memory_order_acquire)) {
@@ -202,7 +231,8 @@ void receive_loop(transport::CanSocket& rx, const canproto::ProtocolConfig& prot
       }
     }
   }
-  stats.transport = rx.counters();
+  stats.rx_overflow_drops = rx.overflow_drops();
+  stats.rx_errors = rx.errors();
 }
 
 // --- building the trajectory ---------------------------------------------------------------
@@ -232,9 +262,10 @@ std::optional<Trajectory> build_trajectory(const Options& o, const ExpectedPipel
                                            std::string& error) {
   Trajectory all;
   const auto segment_samples = static_cast<std::size_t>(std::llround(o.segment_s * o.rate_hz));
-  const auto& posture5 = study_postures()[4];
+  // Polishing starts from posture 3, the study's least stretched posture (see PolishParams).
+  const auto& posture3 = study_postures()[2];
   JointAngles start{};
-  for (std::size_t j = 0; j < 6; ++j) start[j] = posture5.q_deg[j] / kRadToDeg;
+  for (std::size_t j = 0; j < 6; ++j) start[j] = posture3.q_deg[j] / kRadToDeg;
   for (const auto& spec : o.trajectory) {
     switch (spec.kind) {
       case TrajectoryKind::kPostures:
@@ -286,58 +317,110 @@ struct SenderStats {
   std::uint64_t frames_sent = 0;
   std::uint64_t tx_failed = 0;  // queue full or interface down: frame not on the bus
   std::uint64_t samples_attempted = 0;
-  std::uint64_t complete = 0;  // samples the local assembler produced
   std::int64_t elapsed_ns = 0;
   std::uint64_t pacing_overruns = 0;
   std::array<std::uint32_t, kFaultKindCount> injected{};
   transport::TransportCounters transport{};
 };
 
-// Sends frames, mirroring each one into a local assembler so that the simulator knows exactly
-// which samples the firmware can have completed (a frame the kernel refused never reached it).
+// Sends frames in batches: the frames of one sample are queued and leave in ONE sendmmsg()
+// call, so they reach the bus back to back however this process is scheduled. Which samples the
+// firmware can complete is not decided here but by the bus mirror in the receiver, from what the
+// kernel actually delivered.
 class FrameSender {
  public:
-  FrameSender(transport::CanSocket& tx, canproto::SampleAssembler& local, Shared& shared,
-              SenderStats& stats)
-      : tx_(tx), local_(local), shared_(shared), stats_(stats) {}
+  FrameSender(transport::CanSocket& tx, Shared& shared, SenderStats& stats)
+      : tx_(tx), shared_(shared), stats_(stats) {}
 
-  /// Send `frame`; if it completes a sample, that sample becomes record `record`.
-  void send(const Frame& frame, std::size_t record, std::uint16_t segment, double time_s) {
-    canproto::SampleAssembler trial = local_;
-    canproto::JointSample sample;
-    const std::int64_t now = monotonic_ns();
-    const auto r = trial.push(frame, now, sample);
-    const bool completes = r.status == canproto::AssembleStatus::kSampleReady;
-    if (completes) {
+  /// `record` for queue(): a new record whenever the JOINTS sequence changes (replay, where
+  /// samples are found in a log, not planned).
+  static constexpr std::size_t kBySequence = SIZE_MAX;
+  /// Records assigned through kBySequence so far.
+  [[nodiscard]] std::size_t records_used() const { return next_record_; }
+
+  /// Queue `frame` as part of sample `record` (JOINTS frames publish the sequence -> record
+  /// mapping before they are sent).
+  void queue(const Frame& frame, std::size_t record, std::uint16_t segment, double time_s) {
+    if (batch_.size() == kMaxBatch) flush();
+    const auto kind = canproto::classify(frame.id, shared_protocol_);
+    const bool joints = kind == MessageKind::kJoints12 || kind == MessageKind::kJoints34 ||
+                        kind == MessageKind::kJoints56;
+    const std::uint8_t seq = frame.data[canproto::kSequenceByte];
+    if (record == kBySequence) {
+      if (!joints) {
+        record = next_record_ == 0 ? 0 : next_record_ - 1;
+      } else if (next_record_ == 0 || seq != last_sequence_) {
+        record = next_record_++;
+        last_sequence_ = seq;
+      } else {
+        record = next_record_ - 1;
+      }
+    }
+    if (record >= shared_.sent.size()) return;
+    if (joints) {
       SentSample& s = shared_.sent[record];
-      s.sample = sample;
-      s.force_n = trial.force_n();
-      s.damping_ratio = trial.damping_ratio();
-      s.segment = segment;
-      s.time_s = time_s;
-      shared_.record_of_sequence[sample.sequence].store(static_cast<std::int64_t>(record),
-                                                        std::memory_order_release);
+      if (shared_.record_of_sequence[seq].load(std::memory_order_relaxed) !=
+          static_cast<std::int64_t>(record)) {
+        s.sequence = seq;
+        s.segment = segment;
+        s.time_s = time_s;
+        s.all_frames_sent = true;
+        shared_.record_of_sequence[seq].store(static_cast<std::int64_t>(record),
+                                              std::memory_order_release);
+      }
     }
-    const auto status = tx_.send(frame);
-    if (status != transport::IoStatus::kOk) {
-      ++stats_.tx_failed;
-      return;
-    }
-    ++stats_.frames_sent;
-    local_ = trial;
-    if (completes) {
-      SentSample& s = shared_.sent[record];
-      s.complete = true;
-      s.sent_mono_ns = monotonic_ns();
-      ++stats_.complete;
-    }
+    batch_.push_back({frame, record, joints});
   }
 
+  /// Send everything queued (one syscall when the kernel takes it all).
+  void flush() {
+    if (batch_.empty()) return;
+    std::array<can_frame, kMaxBatch> frames{};
+    std::array<iovec, kMaxBatch> iov{};
+    std::array<mmsghdr, kMaxBatch> msgs{};
+    for (std::size_t k = 0; k < batch_.size(); ++k) {
+      frames[k].can_id = batch_[k].frame.id;
+      frames[k].len = batch_[k].frame.dlc;
+      std::memcpy(frames[k].data, batch_[k].frame.data.data(), 8);
+      iov[k] = {&frames[k], sizeof(can_frame)};
+      msgs[k].msg_hdr.msg_iov = &iov[k];
+      msgs[k].msg_hdr.msg_iovlen = 1;
+    }
+    const int n =
+        ::sendmmsg(tx_.fd(), msgs.data(), static_cast<unsigned>(batch_.size()), MSG_DONTWAIT);
+    const std::size_t sent_in_one = n > 0 ? static_cast<std::size_t>(n) : 0;
+    // Whatever the kernel refused goes through CanSocket one by one: it counts the cause and
+    // notices a link that went down (then service() reopens it).
+    for (std::size_t k = 0; k < batch_.size(); ++k) {
+      if (k < sent_in_one || tx_.send(batch_[k].frame) == transport::IoStatus::kOk) {
+        ++stats_.frames_sent;
+        shared_.frames_sent.fetch_add(1, std::memory_order_release);
+      } else {
+        ++stats_.tx_failed;
+        if (batch_[k].joints) shared_.sent[batch_[k].record].all_frames_sent = false;
+      }
+    }
+    batch_.clear();
+  }
+
+  /// The protocol (to classify frames).
+  void set_protocol(const canproto::ProtocolConfig& protocol) { shared_protocol_ = protocol; }
+
  private:
+  static constexpr std::size_t kMaxBatch = 16;
+  struct Entry {
+    Frame frame;
+    std::size_t record;
+    bool joints;
+  };
+
   transport::CanSocket& tx_;
-  canproto::SampleAssembler& local_;
   Shared& shared_;
   SenderStats& stats_;
+  canproto::ProtocolConfig shared_protocol_{};
+  std::vector<Entry> batch_;
+  std::size_t next_record_ = 0;
+  std::uint8_t last_sequence_ = 0;
 };
 
 Frame joints_frame(const JointAngles& q, std::size_t pair, std::uint8_t seq,
@@ -362,8 +445,8 @@ class Progress {
     std::fprintf(stderr,
                  "\rstiffis-hostsim: %zu/%zu samples sent, %" PRIu64 " complete, %" PRIu64
                  " answered, %" PRIu64 " STATUS, %" PRIu64 " tx failed   ",
-                 done, total_, s.complete, shared.results_seen.load(), shared.status_seen.load(),
-                 s.tx_failed);
+                 done, total_, shared.complete_on_bus.load(), shared.results_seen.load(),
+                 shared.status_seen.load(), s.tx_failed);
     std::fflush(stderr);
   }
   void finish() {
@@ -409,14 +492,14 @@ void send_trajectory(const Options& o, const Trajectory& trajectory, const Fault
       canproto::LoadMessage m{*force, seq};
       Frame f;
       (void)canproto::encode(m, protocol, f);
-      sender.send(f, i, segment, time_s);
+      sender.queue(f, i, segment, time_s);
       last_force = force;
     }
     if (damping && (refresh || damping != last_damping)) {
       canproto::ProcessMessage m{*damping, seq};
       Frame f;
       (void)canproto::encode(m, protocol, f);
-      sender.send(f, i, segment, time_s);
+      sender.queue(f, i, segment, time_s);
       last_damping = damping;
     }
 
@@ -425,13 +508,15 @@ void send_trajectory(const Options& o, const Trajectory& trajectory, const Fault
       frames[p] = joints_frame(trajectory.q_rad[i], p, seq, protocol);
     const auto fault = plan.at(i);
     if (fault) ++stats.injected[static_cast<std::size_t>(*fault)];
-    const auto send = [&](const Frame& f) { sender.send(f, i, segment, time_s); };
+    shared.sent[i].breaks_sample = fault && *fault != FaultKind::kDuplicate &&
+                                   *fault != FaultKind::kBurst && *fault != FaultKind::kStall;
+    const auto send = [&](const Frame& f) { sender.queue(f, i, segment, time_s); };
     const bool normal = !fault || *fault == FaultKind::kBurst || *fault == FaultKind::kStall;
     if (normal) {
       if (fault == FaultKind::kBurst) burst_left = plan.counts().burst_length;
       send(frames[0]);
       if (late_frame) {  // the previous sample was "reorder": its JOINTS_56 goes out now
-        sender.send(*late_frame, i - 1, trajectory.segment[i - 1], time_s);
+        sender.queue(*late_frame, i - 1, trajectory.segment[i - 1], time_s);
         late_frame.reset();
       }
       send(frames[1]);
@@ -476,6 +561,7 @@ void send_trajectory(const Options& o, const Trajectory& trajectory, const Fault
           break;
       }
     }
+    sender.flush();
     if (fault == FaultKind::kStall) {
       sleep_for_ns(static_cast<std::int64_t>(plan.counts().stall_ms) * 1'000'000);
       clock.restart();
@@ -495,21 +581,30 @@ void send_replay(const Options& o, const std::vector<transport::CandumpRecord>& 
   Progress progress(o.progress, log.size());
   const std::int64_t start_ns = monotonic_ns();
   const std::int64_t first_us = log.front().time_us;
-  std::size_t record = 0;
+  // Frames logged within this much of each other leave together (one sendmmsg), as the three
+  // JOINTS frames of one sample must (the assembler's span limit is 1 ms).
+  constexpr std::int64_t kGroupUs = 500;
   shared.sending.store(true, std::memory_order_release);
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    const std::int64_t due_ns = start_ns + (log[i].time_us - first_us) * 1000;
-    const std::int64_t wait_ns = due_ns - monotonic_ns();
+  // Silences longer than this in the log (a person typing cansend commands) are shortened.
+  constexpr std::int64_t kMaxGapUs = 200'000;
+  std::int64_t skipped_us = 0;
+  for (std::size_t i = 0; i < log.size();) {
+    const std::int64_t group_us = log[i].time_us;
+    if (i > 0 && group_us - log[i - 1].time_us > kMaxGapUs)
+      skipped_us += group_us - log[i - 1].time_us - kMaxGapUs;
+    const std::int64_t wait_ns =
+        start_ns + (group_us - first_us - skipped_us) * 1000 - monotonic_ns();
     if (wait_ns > 0) sleep_for_ns(wait_ns);
     tx.service(monotonic_ns());
-    // Only input frames are replayed: a recorded log also holds the firmware's answers.
-    if (!canproto::is_input(canproto::classify(log[i].frame.id, protocol))) continue;
-    ++stats.samples_attempted;
-    const std::uint64_t before = stats.complete;
-    sender.send(log[i].frame, record, 0, static_cast<double>(log[i].time_us - first_us) * 1e-6);
-    if (stats.complete != before) ++record;
-    if (record >= shared.sent.size()) break;
-    progress.update(i + 1, shared, stats);
+    for (; i < log.size() && log[i].time_us - group_us <= kGroupUs; ++i) {
+      // Only input frames are replayed: a recorded log also holds the firmware's answers.
+      if (!canproto::is_input(canproto::classify(log[i].frame.id, protocol))) continue;
+      ++stats.samples_attempted;
+      sender.queue(log[i].frame, FrameSender::kBySequence, 0,
+                   static_cast<double>(log[i].time_us - first_us) * 1e-6);
+    }
+    sender.flush();
+    progress.update(i, shared, stats);
   }
   shared.sending.store(false, std::memory_order_release);
   stats.elapsed_ns = monotonic_ns() - start_ns;
@@ -561,6 +656,7 @@ struct CheckTotals {
   std::uint64_t complete = 0, expected_answers = 0, answered = 0, lost = 0;
   std::uint64_t result_mismatch = 0, indices_mismatch = 0, status_mismatch = 0;
   std::uint64_t unexpected = 0;  // answers to samples that must not be answered, or extra copies
+  std::uint64_t bus_spread = 0;  // clean samples the bus mirror could not complete (timing)
   std::uint64_t mismatches = 0;  // samples with any of the above
   std::int64_t last_lost_record = -1;
   LatencyStats host_compute;
@@ -582,7 +678,7 @@ std::vector<Verdict> check_answers(const ExpectedPipeline& pipeline, const Share
   const auto report = [&](std::size_t i, const char* what, const std::string& detail) {
     if (reported++ < 10) {
       std::fprintf(stderr, "stiffis-hostsim: MISMATCH sample %zu (seq %u): %s: %s\n", i,
-                   shared.sent[i].sample.sequence, what, detail.c_str());
+                   shared.sent[i].sequence, what, detail.c_str());
     }
   };
   for (std::size_t i = 0; i < records; ++i) {
@@ -590,7 +686,13 @@ std::vector<Verdict> check_answers(const ExpectedPipeline& pipeline, const Share
     const ReceivedAnswer& r = shared.received[i];
     Verdict& v = verdicts[i];
     v.answered = r.result_copies > 0;
-    if (!s.complete) {
+    if (!r.complete && s.all_frames_sent && !s.breaks_sample) {
+      // Sent whole and clean, yet not a sample on the bus: its frames were spread wider than
+      // the assembler's span (a starved sender or kernel). Not the firmware's fault, but the
+      // fault-count comparison is off by it: reported as bus_spread_samples.
+      ++totals.bus_spread;
+    }
+    if (!r.complete) {
       if (r.result_copies > 0 || r.indices_copies > 0) {
         v.extra_ok = false;
         ++totals.unexpected;
@@ -600,8 +702,8 @@ std::vector<Verdict> check_answers(const ExpectedPipeline& pipeline, const Share
     } else {
       ++totals.complete;
       const std::int64_t t0 = monotonic_ns();
-      const auto status = cycle::process(pipeline.model, *pipeline.rules, *ws, s.sample, s.force_n,
-                                         s.damping_ratio, v.expected);
+      const auto status = cycle::process(pipeline.model, *pipeline.rules, *ws, r.sample, r.force_n,
+                                         r.damping_ratio, v.expected);
       totals.host_compute.add(monotonic_ns() - t0);
       v.expected_answer = status == cycle::CycleStatus::kPublished;
       if (v.expected_answer) {
@@ -756,10 +858,10 @@ bool write_csv(const std::string& path, const Trajectory* t, const Shared& share
     }
     const std::string segment =
         t != nullptr ? t->segment_names[t->segment[i]] : std::string("replay");
-    std::fprintf(f, "%zu,%.6f,%s,%u", i, s.time_s, segment.c_str(), s.sample.sequence);
-    for (const double q : s.sample.q_rad) std::fprintf(f, ",%.6f", q * kRadToDeg);
-    std::fprintf(f, ",%.2f,%.2f,%.2f,%.5f,%d,%d,%d,%d,", s.force_n[0], s.force_n[1], s.force_n[2],
-                 s.damping_ratio, s.complete, v.expected_answer, v.answered, v.ok());
+    std::fprintf(f, "%zu,%.6f,%s,%u", i, s.time_s, segment.c_str(), s.sequence);
+    for (const double q : r.sample.q_rad) std::fprintf(f, ",%.6f", q * kRadToDeg);
+    std::fprintf(f, ",%.2f,%.2f,%.2f,%.5f,%d,%d,%d,%d,", r.force_n[0], r.force_n[1], r.force_n[2],
+                 r.damping_ratio, r.complete, v.expected_answer, v.answered, v.ok());
     if (r.latency_ns >= 0) std::fprintf(f, "%.1f", us(r.latency_ns));
     std::fprintf(f, ",%s,%s", r.have_status ? state_name(r.status.state) : "",
                  r.have_status ? class_name(r.status.stability_class) : "");
@@ -880,28 +982,23 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
   transport::SocketOptions tx_options;
   tx_options.receive_errors = false;
   tx_options.reopen_max_backoff_ns = 100'000'000;
-  transport::SocketOptions rx_options;
-  rx_options.reopen_max_backoff_ns = 100'000'000;
-  rx_options.receive_buffer_bytes = 1 << 20;
-  if (!o.record_path.empty()) {
-    rx_options.receive_all = true;
-  } else {
+  std::vector<std::uint16_t> rx_ids;
+  if (o.record_path.empty()) {  // a record wants every frame on the bus
     for (std::uint16_t k = 0; k < canproto::kInputMessageCount; ++k)
-      rx_options.filter_ids[static_cast<std::size_t>(rx_options.filter_count++)] =
-          static_cast<std::uint16_t>(protocol.input_base_id + k);
+      rx_ids.push_back(static_cast<std::uint16_t>(protocol.input_base_id + k));
     for (std::uint16_t k = 0; k < canproto::kOutputMessageCount; ++k)
-      rx_options.filter_ids[static_cast<std::size_t>(rx_options.filter_count++)] =
-          static_cast<std::uint16_t>(protocol.output_base_id + k);
+      rx_ids.push_back(static_cast<std::uint16_t>(protocol.output_base_id + k));
+  }
+  BusListener rx;
+  if (!rx.open(interface, rx_ids, error)) {
+    std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+    return kExitSetup;
   }
   transport::CanSocket tx;
-  transport::CanSocket rx;
-  for (auto* s : {&rx, &tx}) {
-    const auto status = s->open(interface, s == &tx ? tx_options : rx_options);
-    if (status != transport::OpenStatus::kOk) {
-      std::fprintf(stderr, "stiffis-hostsim: cannot open CAN interface '%s': %s (%s)\n",
-                   interface.c_str(), transport::to_string(status), std::strerror(s->last_errno()));
-      return kExitSetup;
-    }
+  if (const auto status = tx.open(interface, tx_options); status != transport::OpenStatus::kOk) {
+    std::fprintf(stderr, "stiffis-hostsim: cannot open CAN interface '%s': %s (%s)\n",
+                 interface.c_str(), transport::to_string(status), std::strerror(tx.last_errno()));
+    return kExitSetup;
   }
   CandumpWriter record;
   if (!o.record_path.empty() && !record.open(o.record_path, error)) {
@@ -916,8 +1013,11 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
   ReceiverStats rx_stats;
   rx_stats.latency.reserve(records);
   rx_stats.compute.reserve(records * 2);
-  std::thread receiver(receive_loop, std::ref(rx), std::cref(protocol), std::ref(shared),
-                       std::ref(rx_stats), record.is_open() ? &record : nullptr, interface.c_str());
+  canproto::SampleAssembler mirror;
+  mirror.configure(pipeline.assembler);
+  std::thread receiver(receive_loop, std::ref(rx), std::cref(pipeline.assembler), std::ref(shared),
+                       std::ref(rx_stats), std::ref(mirror), record.is_open() ? &record : nullptr,
+                       interface.c_str());
 
   // The firmware is alive when it publishes STATUS (every supervision period).
   const std::int64_t wait_until =
@@ -929,23 +1029,24 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
                  interface.c_str(), o.start_wait_ms);
   }
 
-  canproto::SampleAssembler local;
-  local.configure(pipeline.assembler);
   SenderStats tx_stats;
-  FrameSender sender(tx, local, shared, tx_stats);
+  FrameSender sender(tx, shared, tx_stats);
+  sender.set_protocol(protocol);
   if (trajectory) {
     send_trajectory(o, *trajectory, *plan, protocol, sender, tx, shared, tx_stats);
   } else {
     send_replay(o, log, protocol, sender, tx, shared, tx_stats);
-    records = std::min<std::size_t>(records, tx_stats.complete);
+    records = std::min<std::size_t>(records, sender.records_used());
   }
   tx_stats.transport = tx.counters();
 
-  // Drain: until every complete sample has a RESULT (or the time is up), then one more
-  // supervision period so the last STATUS arrives too.
+  // Drain: until the receiver has seen all our frames back and every sample complete on the bus
+  // has its RESULT, or --drain-ms is up (a slow host only makes this wait longer).
   const std::int64_t drain_until =
       monotonic_ns() + static_cast<std::int64_t>(o.drain_ms) * 1'000'000;
-  while (shared.results_seen.load() < tx_stats.complete && monotonic_ns() < drain_until)
+  while ((shared.frames_echoed.load() < shared.frames_sent.load() ||
+          shared.results_seen.load() < shared.complete_on_bus.load()) &&
+         monotonic_ns() < drain_until)
     sleep_for_ns(1'000'000);
   sleep_for_ns(static_cast<std::int64_t>(pipeline.config.supervision_period_us) * 2000);
   shared.stop.store(true);
@@ -955,23 +1056,38 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
   CheckTotals totals;
   const auto verdicts = check_answers(pipeline, shared, records, totals);
 
-  // The local assembler saw exactly what went on the bus: if the faults did not produce what
-  // their definitions promise, the simulator itself is wrong and the comparison is meaningless.
+  // The bus mirror saw exactly what the firmware saw: if the faults did not produce what their
+  // definitions promise, the simulator (or the bus timing) is off and the comparison is void.
   const FaultExpectation expect = expectation_of(tx_stats.injected);
-  const auto& lc = local.counters();
-  const bool injection_consistent =
-      !trajectory || tx_stats.tx_failed > 0 ||
-      (lc.incomplete_samples == expect.incomplete_samples && lc.bad_crc == expect.bad_crc &&
-       lc.wrong_dlc == expect.wrong_dlc && lc.duplicates == expect.duplicates &&
-       lc.out_of_order == expect.out_of_order && lc.sequence_gaps == expect.sequence_gaps &&
-       lc.samples_missed == expect.samples_missed);
-  if (!injection_consistent) {
+  const auto& lc = mirror.counters();
+  // 1: the mirror's counters are exactly what the faults imply; 2: not comparable (frames the
+  // kernel refused, or clean samples spread beyond the assembler's span by scheduling); 0: the
+  // fault injection itself is wrong.
+  const bool mirror_matches =
+      lc.incomplete_samples == expect.incomplete_samples && lc.bad_crc == expect.bad_crc &&
+      lc.wrong_dlc == expect.wrong_dlc && lc.duplicates == expect.duplicates &&
+      lc.out_of_order == expect.out_of_order && lc.sequence_gaps == expect.sequence_gaps &&
+      lc.samples_missed == expect.samples_missed;
+  const int injection_consistent = !trajectory                                         ? 2
+                                   : mirror_matches                                    ? 1
+                                   : (tx_stats.tx_failed > 0 || totals.bus_spread > 0) ? 2
+                                                                                       : 0;
+  if (injection_consistent == 0) {
+    std::fprintf(
+        stderr,
+        "stiffis-hostsim: error: fault injection inconsistent with its definition: the bus "
+        "mirror counted incomplete=%u bad_crc=%u wrong_dlc=%u duplicates=%u "
+        "out_of_order=%u gaps=%u\n",
+        lc.incomplete_samples, lc.bad_crc, lc.wrong_dlc, lc.duplicates, lc.out_of_order,
+        lc.sequence_gaps);
+  }
+  if (totals.bus_spread > 0) {
     std::fprintf(stderr,
-                 "stiffis-hostsim: error: fault injection inconsistent with its definition: local "
-                 "assembler counted incomplete=%u bad_crc=%u wrong_dlc=%u duplicates=%u "
-                 "out_of_order=%u gaps=%u\n",
-                 lc.incomplete_samples, lc.bad_crc, lc.wrong_dlc, lc.duplicates, lc.out_of_order,
-                 lc.sequence_gaps);
+                 "stiffis-hostsim: warning: %" PRIu64
+                 " clean samples did not arrive as samples "
+                 "(frames spread wider than the assembler's span: a starved host); their frames "
+                 "are counted as incomplete/out of order by both the firmware and the mirror\n",
+                 totals.bus_spread);
   }
 
   if (o.table && trajectory) print_table(*trajectory, shared, verdicts, pipeline);
@@ -986,12 +1102,13 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
   const auto& lat = rx_stats.latency;
   const auto& fw = rx_stats.compute;
   const auto& host = totals.host_compute;
-  std::printf("\nrun: %zu samples in %.2f s (%.0f Hz asked, %.0f Hz achieved) on %s; %" PRIu64
-              " frames sent, %" PRIu64 " refused by the kernel\n",
-              trajectory ? trajectory->size() : static_cast<std::size_t>(tx_stats.complete),
-              seconds, trajectory ? o.rate_hz : 0.0,
-              seconds > 0 ? static_cast<double>(tx_stats.samples_attempted) / seconds : 0.0,
-              interface.c_str(), tx_stats.frames_sent, tx_stats.tx_failed);
+  std::printf(
+      "\nrun: %zu samples in %.2f s (%.0f Hz asked, %.0f Hz achieved) on %s; %" PRIu64
+      " frames sent, %" PRIu64 " refused by the kernel\n",
+      trajectory ? trajectory->size() : static_cast<std::size_t>(shared.complete_on_bus.load()),
+      seconds, trajectory ? o.rate_hz : 0.0,
+      seconds > 0 ? static_cast<double>(tx_stats.samples_attempted) / seconds : 0.0,
+      interface.c_str(), tx_stats.frames_sent, tx_stats.tx_failed);
   std::printf("answers: %" PRIu64 " expected, %" PRIu64 " received, %" PRIu64
               " lost (%.3f %%), %" PRIu64 " mismatched (RESULT %" PRIu64 ", INDICES %" PRIu64
               ", STATUS %" PRIu64 ", unexpected %" PRIu64 ")\n",
@@ -1027,22 +1144,22 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       "hostsim-summary samples=%zu complete=%" PRIu64 " expected_answers=%" PRIu64
       " answered=%" PRIu64 " lost=%" PRIu64 " last_lost_sample=%" PRId64 " mismatches=%" PRIu64
       " result_mismatch=%" PRIu64 " indices_mismatch=%" PRIu64 " status_mismatch=%" PRIu64
-      " unexpected=%" PRIu64 " stray_answers=%" PRIu64 " bad_answer_frames=%" PRIu64
-      " frames_sent=%" PRIu64 " tx_failed=%" PRIu64
+      " unexpected=%" PRIu64 " rx_overflow_drops=%u stray_answers=%" PRIu64
+      " bad_answer_frames=%" PRIu64 " frames_sent=%" PRIu64 " tx_failed=%" PRIu64
       " latency_p50_us=%.1f latency_p99_us=%.1f latency_max_us=%.1f fw_compute_p50_us=%.2f"
       " fw_compute_p99_us=%.2f fw_compute_max_us=%.2f status_frames=%" PRIu64
       " stale_episodes=%" PRIu64
       " stale_detect_min_us=%.0f stale_detect_max_us=%.0f flag_reloaded=%" PRIu64
       " flag_reload_rejected=%" PRIu64 " flag_crc=%" PRIu64 " flag_gap=%" PRIu64
       " rate_hz=%.1f elapsed_s=%.3f",
-      trajectory ? trajectory->size() : static_cast<std::size_t>(tx_stats.complete),
+      trajectory ? trajectory->size() : static_cast<std::size_t>(shared.complete_on_bus.load()),
       totals.complete, totals.expected_answers, totals.answered, totals.lost,
       totals.last_lost_record, totals.mismatches, totals.result_mismatch, totals.indices_mismatch,
-      totals.status_mismatch, totals.unexpected, rx_stats.stray_answers, rx_stats.bad_answer_frames,
-      tx_stats.frames_sent, tx_stats.tx_failed, us(lat.percentile_ns(50)),
-      us(lat.percentile_ns(99)), us(lat.max_ns()), us(fw.percentile_ns(50)),
-      us(fw.percentile_ns(99)), us(fw.max_ns()), rx_stats.status_frames, rx_stats.stale_episodes,
-      rx_stats.stale_episodes ? us(rx_stats.stale_detect_min_ns) : 0.0,
+      totals.status_mismatch, totals.unexpected, rx_stats.rx_overflow_drops, rx_stats.stray_answers,
+      rx_stats.bad_answer_frames, tx_stats.frames_sent, tx_stats.tx_failed,
+      us(lat.percentile_ns(50)), us(lat.percentile_ns(99)), us(lat.max_ns()),
+      us(fw.percentile_ns(50)), us(fw.percentile_ns(99)), us(fw.max_ns()), rx_stats.status_frames,
+      rx_stats.stale_episodes, rx_stats.stale_episodes ? us(rx_stats.stale_detect_min_ns) : 0.0,
       us(rx_stats.stale_detect_max_ns), rx_stats.flag_count[0], rx_stats.flag_count[1],
       rx_stats.flag_count[3], rx_stats.flag_count[4], trajectory ? o.rate_hz : 0.0, seconds);
   for (std::size_t k = 0; k < kFaultKindCount; ++k)
@@ -1051,13 +1168,26 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
               " expect_wrong_dlc=%" PRIu64 " expect_duplicates=%" PRIu64
               " expect_out_of_order=%" PRIu64 " expect_sequence_gaps=%" PRIu64
               " expect_samples_missed=%" PRIu64 " expect_stale_episodes=%" PRIu64
-              " expect_unanswered=%" PRIu64 " injection_consistent=%d\n",
+              " expect_unanswered=%" PRIu64 " injection_consistent=%d bus_spread_samples=%" PRIu64
+              " bus_incomplete_samples=%u bus_bad_crc=%u bus_wrong_dlc=%u bus_duplicates=%u"
+              " bus_out_of_order=%u bus_sequence_gaps=%u bus_samples_missed=%u bus_resyncs=%u"
+              " bus_samples_complete=%u\n",
               expect.incomplete_samples, expect.bad_crc, expect.wrong_dlc, expect.duplicates,
               expect.out_of_order, expect.sequence_gaps, expect.samples_missed,
-              expect.stale_episodes, expect.unanswered, injection_consistent ? 1 : 0);
+              expect.stale_episodes, expect.unanswered, injection_consistent, totals.bus_spread,
+              lc.incomplete_samples, lc.bad_crc, lc.wrong_dlc, lc.duplicates, lc.out_of_order,
+              lc.sequence_gaps, lc.samples_missed, lc.resyncs, lc.samples_complete);
   std::fflush(stdout);
 
-  const bool mismatch = totals.mismatches > 0 || !injection_consistent;
+  const bool mismatch = totals.mismatches > 0 || injection_consistent == 0;
+  if (rx_stats.rx_overflow_drops > 0) {
+    std::fprintf(
+        stderr,
+        "stiffis-hostsim: FAILED: the simulator's own socket dropped %u frames: its mirror "
+        "of the firmware's view is incomplete, so the check is void\n",
+        rx_stats.rx_overflow_drops);
+    return kExitFailed;
+  }
   const bool loss = totals.lost > o.max_loss;
   if (mismatch)
     std::fprintf(stderr, "stiffis-hostsim: FAILED: %" PRIu64 " mismatched samples\n",

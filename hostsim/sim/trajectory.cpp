@@ -103,7 +103,10 @@ std::optional<Trajectory> make_polish_sweep(const JointAngles& start, std::size_
     return m;
   };
   const FlangeKinematics home = kinematics(start);
-  const Eigen::Vector3d centre(home.position_m[0], home.position_m[1], home.position_m[2]);
+  const Eigen::Vector3d centre =
+      Eigen::Vector3d(home.position_m[0], home.position_m[1], home.position_m[2]) +
+      Eigen::Vector3d(params.centre_offset_m[0], params.centre_offset_m[1],
+                      params.centre_offset_m[2]);
   const Mat3 rotation_goal = to_mat3(home.rotation);
 
   Trajectory t;
@@ -112,8 +115,12 @@ std::optional<Trajectory> make_polish_sweep(const JointAngles& start, std::size_
   Vec6 q = Eigen::Map<const Vec6>(start.data());
   constexpr double kTolerance = 1e-6;  // 1 um and 1 urad: below the wire's 1 urad resolution
   constexpr int kMaxIterations = 100;
+  constexpr int kLeadInIterations = 2000;  // start posture -> raster centre (may be far)
+  constexpr double kMaxStepRad = 0.05;     // per iteration: keeps the lead-in on one IK branch
   constexpr double kDamping = 1e-3;
-  for (std::size_t i = 0; i < samples; ++i) {
+  // Pass k = 0 reaches the raster centre from `start`; pass k >= 1 is sample i = k - 1.
+  for (std::size_t k = 0; k <= samples; ++k) {
+    const std::size_t i = k == 0 ? 0 : k - 1;
     const double time_s = static_cast<double>(i) / rate_hz;
     const Eigen::Vector3d goal =
         centre +
@@ -122,7 +129,8 @@ std::optional<Trajectory> make_polish_sweep(const JointAngles& start, std::size_
             params.half_width_y_m * std::sin(2.0 * std::numbers::pi * time_s / params.period_y_s),
             0.0);
     bool converged = false;
-    for (int it = 0; it < kMaxIterations && !converged; ++it) {
+    const int iterations = k == 0 ? kLeadInIterations : kMaxIterations;
+    for (int it = 0; it < iterations && !converged; ++it) {
       JointAngles qa{};
       for (std::size_t j = 0; j < 6; ++j) qa[j] = q(static_cast<Eigen::Index>(j));
       const FlangeKinematics now = kinematics(qa);
@@ -142,17 +150,22 @@ std::optional<Trajectory> make_polish_sweep(const JointAngles& start, std::size_
         for (Eigen::Index b = 0; b < 6; ++b)
           jac(a, b) = now.jacobian[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
       const Mat6 jjt = jac * jac.transpose() + kDamping * kDamping * Mat6::Identity();
-      q += jac.transpose() * jjt.ldlt().solve(e);
+      Vec6 step = jac.transpose() * jjt.ldlt().solve(e);
+      const double largest = step.cwiseAbs().maxCoeff();
+      if (largest > kMaxStepRad) step *= kMaxStepRad / largest;
+      q += step;
     }
     if (!converged) {
-      char buffer[160];
+      char buffer[256];
       std::snprintf(buffer, sizeof buffer,
-                    "polishing sweep: inverse kinematics did not converge at sample %zu "
+                    "polishing sweep: inverse kinematics did not converge %s %zu "
                     "(t = %.3f s): the plane is out of reach from the start posture",
-                    i, time_s);
+                    k == 0 ? "on the way to the raster centre, before sample" : "at sample", i,
+                    time_s);
       error = buffer;
       return std::nullopt;
     }
+    if (k == 0) continue;
     JointAngles qa{};
     for (std::size_t j = 0; j < 6; ++j) qa[j] = q(static_cast<Eigen::Index>(j));
     t.q_rad.push_back(qa);

@@ -57,13 +57,19 @@ struct FlangeKinematics {
 /// Forward kinematics callback (the robot model's; the simulator passes lib/kinematics).
 using KinematicsFn = std::function<FlangeKinematics(const JointAngles&)>;
 
-/// Polishing raster on a horizontal plane: the flange keeps the height and orientation it has at
-/// `start` and its position follows x = x0 + a sin(2 pi t / period_x), y = y0 + b sin(2 pi t /
-/// period_y) (a smooth sinusoidal raster: fast strokes along x, a slow sweep along y). Joint
-/// angles come from damped-least-squares inverse kinematics started at the previous sample, so
-/// the joint trajectory is as smooth as the path. Returns nullopt (and sets `error`) if the IK
-/// does not converge to 1 um / 1 urad at some sample (the plane is out of reach).
+/// Polishing raster on a horizontal plane: the flange keeps the orientation it has at `start`
+/// and the height of its position there, moved by `centre_offset_m`; its position follows
+/// x = x0 + a sin(2 pi t / period_x), y = y0 + b sin(2 pi t / period_y) (a smooth sinusoidal
+/// raster: fast strokes along x, a slow sweep along y). Joint angles come from damped-least-
+/// squares inverse kinematics (first from `start` to the raster centre, then each sample from
+/// the previous one), so the joint trajectory is as smooth as the path. Returns nullopt (and
+/// sets `error`) if the IK does not converge to 1 um / 1 urad at some sample (plane out of reach).
 struct PolishParams {
+  /// From the start posture's flange to the raster centre, base frame, m. The study's postures
+  /// all reach out along base -x with the elbow nearly straight (q3 ~ 0, close to the elbow
+  /// singularity): the default pulls the plane 0.15 m toward the base so the strokes stay well
+  /// inside the workspace.
+  std::array<double, 3> centre_offset_m{0.15, 0.0, 0.0};
   double half_length_x_m = 0.10;  ///< stroke amplitude along base x, m
   double half_width_y_m = 0.05;   ///< sweep amplitude along base y, m
   double period_x_s = 2.0;        ///< one back-and-forth stroke, s

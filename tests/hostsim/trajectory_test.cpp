@@ -84,8 +84,9 @@ TEST(PolishSweep, FollowsTheRasterWithTheGivenKinematics) {
     return k;
   };
   PolishParams params;
+  params.centre_offset_m = {0.05, 0.0, 0.0};  // the lead-in moves the flange 5 cm first
   std::string error;
-  const JointAngles start{0.4, 0.1, 0.3, 0, 0, 0};
+  const JointAngles start{0.35, 0.1, 0.3, 0, 0, 0};
   const auto t = make_polish_sweep(start, 1000, 100.0, params, identity_robot, error);
   ASSERT_TRUE(t.has_value()) << error;
   ASSERT_EQ(t->size(), 1000u);
@@ -109,7 +110,8 @@ TEST(PolishSweep, ReportsAnUnreachablePlane) {
   std::string error;
   const auto t = make_polish_sweep({}, 100, 100.0, PolishParams{}, stuck, error);
   EXPECT_FALSE(t.has_value());
-  EXPECT_NE(error.find("did not converge at sample 1"), std::string::npos) << error;
+  EXPECT_NE(error.find("did not converge on the way to the raster centre"), std::string::npos)
+      << error;
 }
 
 TEST(CsvTrajectory, ReadsDegreesAndOptionalProcessColumns) {

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The main job's run on a CAN bus (called by hostsim/demo, natively or inside the vcan sandbox):
+# starts the firmware with the shipped config and rules, plays the study's five postures and a
+# polishing sweep at 500 Hz with stiffis-hostsim, stops the firmware with SIGINT and prints both
+# summaries. Exit code: non-zero if the simulator found a mismatch or loss, or the firmware did
+# not stop cleanly. Usage: demo_on_vcan.sh SOURCE_DIR BIN_DIR OUT_DIR
+set -uo pipefail
+src=${1:?usage: demo_on_vcan.sh SOURCE_DIR BIN_DIR OUT_DIR}
+bin=${2:?}
+out=${3:?}
+mkdir -p "$out"
+config="$src/firmware/stiffis.conf"
+iface=${STIFFIS_CAN_IFACE:-vcan0}
+if [ "$iface" != vcan0 ]; then  # a native sandbox names its private bus: same config, that bus
+  sed -e "s|^can_interface *=.*|can_interface = $iface|" \
+    -e "s|^rule_file *=.*|rule_file = $src/rules/ur5e_stability.fcl|" "$config" >"$out/stiffis.conf"
+  config="$out/stiffis.conf"
+fi
+
+"$bin/stiffis-firmware" --config "$config" --summary "$out/firmware-summary.txt" \
+  >"$out/firmware.log" 2>&1 &
+fw=$!
+sleep 0.3
+if ! kill -0 "$fw" 2>/dev/null; then
+  echo "demo: the firmware did not start:" >&2
+  cat "$out/firmware.log" >&2
+  exit 1
+fi
+
+echo "== stiffis-hostsim: the study's five postures (1 s each) and a polishing sweep (4 s) at 500 Hz"
+hs_rc=0
+"$bin/stiffis-hostsim" --config "$config" --rate 500 --trajectory postures,polish --hold 1 \
+  --segment-seconds 4 --table --csv "$out/samples.csv" --plot "$out/stability.svg" || hs_rc=$?
+
+kill -INT "$fw"
+fw_rc=0
+wait "$fw" || fw_rc=$?
+echo
+echo "== stiffis-firmware summary (SIGINT)"
+if [ -s "$out/firmware-summary.txt" ]; then cat "$out/firmware-summary.txt"; else tail -30 "$out/firmware.log"; fi
+echo
+echo "files: $out/samples.csv (per sample), $out/stability.svg (plot), $out/firmware.log"
+if [ "$hs_rc" -ne 0 ]; then echo "demo: FAILED (stiffis-hostsim exit $hs_rc)" >&2; exit 1; fi
+if [ "$fw_rc" -ne 0 ]; then echo "demo: FAILED (stiffis-firmware exit $fw_rc)" >&2; exit 1; fi
+echo "demo: OK"

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Every fault type injected a known number of times; the firmware's counters must equal the
+# counts the fault definitions imply (hostsim/sim/fault_plan.h), every clean sample must still be
+# answered exactly, and no faulted sample may be answered.
+source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
+conf=$(e2e_config faults)
+e2e_start_firmware "$conf"
+e2e_hostsim --config "$conf" --rate 500 --trajectory postures,polish --hold 0.4 \
+  --segment-seconds 2 --faults drop=4,crc=5,duplicate=6,reorder=3,truncate=4,gap=3,burst=3,stall=2 \
+  --burst-length 16 --stall-ms 40 || e2e_fail "stiffis-hostsim reported a failure"
+e2e_stop_firmware
+
+expect_eq "injection consistent" "$(hs injection_consistent)" 1
+expect_eq "injected drop" "$(hs injected_drop)" 4
+expect_eq "injected crc" "$(hs injected_crc)" 5
+expect_eq "injected duplicate" "$(hs injected_duplicate)" 6
+expect_eq "injected reorder" "$(hs injected_reorder)" 3
+expect_eq "injected truncate" "$(hs injected_truncate)" 4
+expect_eq "injected gap" "$(hs injected_gap)" 3
+expect_eq "injected burst" "$(hs injected_burst)" 3
+expect_eq "injected stall" "$(hs injected_stall)" 2
+expect_eq "mismatched samples" "$(hs mismatches)" 0
+expect_eq "lost answers" "$(hs lost)" 0
+expect_eq "firmware: incomplete_samples" "$(fw incomplete_samples)" "$(hs expect_incomplete_samples)"
+expect_eq "firmware: bad_crc" "$(fw bad_crc)" "$(hs expect_bad_crc)"
+expect_eq "firmware: wrong_dlc" "$(fw wrong_dlc)" "$(hs expect_wrong_dlc)"
+expect_eq "firmware: duplicates" "$(fw duplicates)" "$(hs expect_duplicates)"
+expect_eq "firmware: out_of_order" "$(fw out_of_order)" "$(hs expect_out_of_order)"
+expect_eq "firmware: sequence_gaps" "$(fw sequence_gaps)" "$(hs expect_sequence_gaps)"
+expect_eq "firmware: samples_missed" "$(fw samples_missed)" "$(hs expect_samples_missed)"
+expect_eq "firmware: samples_complete" "$(fw cycles)" "$(hs complete)"
+expect_eq "stale episodes seen on the bus" "$(hs stale_episodes)" "$(hs expect_stale_episodes)"
+# The firmware also counts the silence before the first sample and after the last one.
+expect_eq "firmware: stale_events" "$(fw stale_events)" "$(($(hs expect_stale_episodes) + 2))"
+expect_eq "firmware: results" "$(fw results)" "$(hs answered)"
+expect_ge "STATUS crc flags" "$(hs flag_crc)" 1
+expect_ge "STATUS gap flags" "$(hs flag_gap)" 1
+echo "e2e_faults: PASS"

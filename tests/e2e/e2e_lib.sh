@@ -1,0 +1,121 @@
+# Shared helpers of the end-to-end tests (sourced). Each test runs on a host with a real vcan0
+# (natively or inside hostsim/vcan/vcan-sandbox), starts the firmware in the background with a
+# test config, drives it with stiffis-hostsim, stops it with SIGINT and compares the two
+# summaries. Usage from a test: source e2e_lib.sh BIN_DIR SOURCE_DIR; then the functions below.
+set -euo pipefail
+
+E2E_BIN=${1:?usage: source e2e_lib.sh BIN_DIR SOURCE_DIR}
+E2E_SRC=${2:?usage: source e2e_lib.sh BIN_DIR SOURCE_DIR}
+E2E_TMP=$(mktemp -d "${TMPDIR:-/tmp}/stiffis-e2e.XXXXXX")
+# The bus: hostsim/vcan/vcan-sandbox names it (vcan0 inside UML, a private name natively).
+E2E_IFACE=${STIFFIS_CAN_IFACE:-vcan0}
+E2E_FW_PID=""
+E2E_FW_LOG="$E2E_TMP/firmware.log"
+E2E_HS_LOG="$E2E_TMP/hostsim.log"
+E2E_FW_SUMMARY="$E2E_TMP/firmware-summary.txt"
+export E2E_BIN E2E_SRC E2E_TMP E2E_IFACE
+
+e2e_cleanup() {
+  if [ -n "$E2E_FW_PID" ] && kill -0 "$E2E_FW_PID" 2>/dev/null; then
+    kill -KILL "$E2E_FW_PID" 2>/dev/null || true
+  fi
+  if [ "${E2E_KEEP:-0}" = 1 ]; then echo "e2e: kept $E2E_TMP"; else rm -rf "$E2E_TMP"; fi
+}
+trap e2e_cleanup EXIT
+
+e2e_fail() {
+  echo "E2E FAILED: $*" >&2
+  if [ -f "$E2E_FW_LOG" ]; then echo "--- firmware log (tail)" >&2; tail -20 "$E2E_FW_LOG" >&2; fi
+  if [ -f "$E2E_FW_SUMMARY" ]; then echo "--- firmware summary" >&2; cat "$E2E_FW_SUMMARY" >&2; fi
+  if [ -f "$E2E_HS_LOG" ]; then echo "--- hostsim log (tail)" >&2; tail -25 "$E2E_HS_LOG" >&2; fi
+  exit 1
+}
+
+# e2e_config NAME [key=value ...]: writes $E2E_TMP/NAME.conf, the shipped config with the rule
+# file made absolute, the sandbox's interface, and the given keys replaced (or added). Prints
+# the path. sample_span_us is raised to 20 ms: inside user-mode Linux on a busy host the
+# emulated kernel is preempted between the frames of one sendmmsg(), spreading a sample's three
+# frames over milliseconds; the tests check exact counts, so the bus must not add its own.
+# The shipped 1 ms span is exercised by the demo and by the firmware's own tests.
+e2e_config() {
+  local name=$1; shift
+  local out="$E2E_TMP/$name.conf"
+  local rules=${E2E_RULES:-$E2E_SRC/rules/ur5e_stability.fcl}
+  sed -e "s|^rule_file *=.*|rule_file = $rules|" -e "s|^can_interface *=.*|can_interface = $E2E_IFACE|" \
+    "$E2E_SRC/firmware/stiffis.conf" >"$out"
+  local kv key
+  for kv in sample_span_us=20000 "$@"; do
+    key=${kv%%=*}
+    if grep -q "^$key *=" "$out"; then
+      sed -i "s|^$key *=.*|$key = ${kv#*=}|" "$out"
+    else
+      echo "$key = ${kv#*=}" >>"$out"
+    fi
+  done
+  echo "$out"
+}
+
+# e2e_start_firmware CONFIG: starts stiffis-firmware in the background, waits until it runs.
+e2e_start_firmware() {
+  "$E2E_BIN/stiffis-firmware" --config "$1" --summary "$E2E_FW_SUMMARY" >"$E2E_FW_LOG" 2>&1 &
+  E2E_FW_PID=$!
+  # The firmware is up when it publishes STATUS; stiffis-hostsim waits for that itself
+  # (--wait-firmware-ms). Here only make sure it did not die at start-up.
+  sleep 0.3
+  kill -0 "$E2E_FW_PID" 2>/dev/null || e2e_fail "firmware exited at start-up"
+}
+
+# e2e_stop_firmware: SIGINT, wait for the clean stop and its summary; fails on a non-zero exit.
+# Waits 100 ms first, so the firmware has always flagged the end of traffic as stale input
+# (stale_events then counts exactly: the start, every stall, the end).
+e2e_stop_firmware() {
+  sleep 0.1
+  kill -INT "$E2E_FW_PID"
+  local rc=0
+  wait "$E2E_FW_PID" || rc=$?
+  E2E_FW_PID=""
+  [ "$rc" -eq 0 ] || e2e_fail "firmware exited with $rc after SIGINT"
+  [ -s "$E2E_FW_SUMMARY" ] || e2e_fail "firmware wrote no summary"
+}
+
+# e2e_hostsim ARGS...: runs stiffis-hostsim (output to the log and to stdout); returns its code.
+e2e_hostsim() {
+  local rc=0
+  "$E2E_BIN/stiffis-hostsim" --no-progress "$@" >"$E2E_HS_LOG" 2>&1 || rc=$?
+  cat "$E2E_HS_LOG"
+  return "$rc"
+}
+
+# hs KEY: a value of the last hostsim-summary line.
+hs() {
+  local v
+  v=$(grep '^hostsim-summary ' "$E2E_HS_LOG" | tail -1 | tr ' ' '\n' | sed -n "s/^$1=//p")
+  [ -n "$v" ] || e2e_fail "hostsim summary has no '$1'"
+  echo "$v"
+}
+
+# fw KEY: a counter of the firmware's stop summary (`KEY VALUE` lines, firmware/loop/summary.h).
+fw() {
+  local v
+  v=$(awk -v k="$1" '$1 == k { print $2 }' "$E2E_FW_SUMMARY")
+  [ -n "$v" ] || e2e_fail "firmware summary has no '$1'"
+  echo "$v"
+}
+
+# expect_eq WHAT ACTUAL EXPECTED
+expect_eq() {
+  if [ "$2" != "$3" ]; then e2e_fail "$1: got $2, expected $3"; fi
+  echo "ok: $1 = $2"
+}
+
+# expect_le WHAT ACTUAL LIMIT (numbers, decimals allowed)
+expect_le() {
+  if ! awk -v a="$2" -v b="$3" 'BEGIN { exit !(a <= b) }'; then e2e_fail "$1: $2 > $3"; fi
+  echo "ok: $1 = $2 (<= $3)"
+}
+
+# expect_ge WHAT ACTUAL LIMIT
+expect_ge() {
+  if ! awk -v a="$2" -v b="$3" 'BEGIN { exit !(a >= b) }'; then e2e_fail "$1: $2 < $3"; fi
+  echo "ok: $1 = $2 (>= $3)"
+}

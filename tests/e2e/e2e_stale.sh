@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Stale input: three stalls of 80 ms against a 20 ms stale timeout and a 2 ms supervision
+# period. Each must be reported on the bus (STATUS state 1) no earlier than the timeout and no
+# later than one supervision period after it, measured on the bus (kernel timestamps of our last
+# JOINTS frame and of the first stale STATUS).
+source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
+timeout_us=20000
+period_us=2000
+conf=$(e2e_config stale stale_timeout_us=$timeout_us supervision_period_us=$period_us)
+e2e_start_firmware "$conf"
+e2e_hostsim --config "$conf" --rate 500 --trajectory postures --hold 0.3 --faults stall=3 \
+  --stall-ms 80 || e2e_fail "stiffis-hostsim reported a failure"
+e2e_stop_firmware
+
+expect_eq "stale episodes" "$(hs stale_episodes)" 3
+expect_ge "earliest detection (us)" "$(hs stale_detect_min_us)" "$timeout_us"
+expect_le "latest detection (us)" "$(hs stale_detect_max_us)" "$((timeout_us + period_us))"
+expect_eq "firmware: stale_events (start + 3 stalls + end)" "$(fw stale_events)" 5
+expect_eq "mismatched samples" "$(hs mismatches)" 0
+expect_eq "lost answers" "$(hs lost)" 0
+echo "e2e_stale: PASS"
