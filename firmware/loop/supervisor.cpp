@@ -17,10 +17,7 @@ canproto::StatusMessage Supervisor::tick(std::int64_t scheduled_ns, std::int64_t
       CycleSnapshot::unpack(shared_.snapshot.load(std::memory_order_relaxed));
   // Until the first sample the input counts as stale: nothing has been answered yet.
   const bool stale = !snapshot.valid || now_ns - last_sample_ns > setup_.stale_timeout_ns;
-  if (snapshot.valid) {
-    if (stale && !was_stale_ && seen_sample_) ++counters_.stale_events;
-    seen_sample_ = true;
-  }
+  if (stale && !was_stale_) ++counters_.stale_events;
   was_stale_ = stale;
 
   canproto::StatusMessage status;

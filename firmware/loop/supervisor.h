@@ -30,8 +30,9 @@ struct SupervisorCounters {
   std::uint64_t status_sent = 0;     ///< STATUS frames queued
   std::uint64_t status_dropped = 0;  ///< STATUS frames the sink refused
   std::uint64_t missed_periods = 0;  ///< grid points skipped because a tick woke too late
-  std::uint64_t stale_events = 0;    ///< transitions from fresh input to stale input
-  std::uint64_t stale_ticks = 0;     ///< STATUS frames sent with state stale input
+  /// Entries into "stale input": the start (no sample yet), then every fresh -> stale change.
+  std::uint64_t stale_events = 0;
+  std::uint64_t stale_ticks = 0;  ///< STATUS frames sent with state stale input
 };
 
 class Supervisor {
@@ -55,8 +56,7 @@ class Supervisor {
   SharedState& shared_;
   SupervisorCounters counters_;
   cycle::LatencyHistogram wake_ns_;
-  bool was_stale_ = true;  // no sample yet counts as stale, but not as a stale *event*
-  bool seen_sample_ = false;
+  bool was_stale_ = false;  // so that the stale start (no sample yet) is the first event
 };
 
 }  // namespace stiffis::firmware

@@ -169,7 +169,7 @@ check "summary: bad_crc 0" test "$(value bad_crc)" = 0
 check "summary: reloads_accepted 1" test "$(value reloads_accepted)" = 1
 check "summary: reloads_rejected 1" test "$(value reloads_rejected)" = 1
 check "summary: rules_reloaded 1" test "$(value rules_reloaded)" = 1
-check "summary: stale_events 1" test "$(value stale_events)" = 1
+check "summary: stale_events 2 (the start, the end)" test "$(value stale_events)" = 2
 check "summary lists compute time percentiles" grep -q '^compute_time_ns  *p50 [0-9]* p99 [0-9]* max [0-9]* count 1$' "$work/summary.txt"
 check "rejected reload logged as FILE:LINE:COL" grep -q "^$work/rules.fcl:[0-9]*:[0-9]*: error: " "$work/firmware.err"
 

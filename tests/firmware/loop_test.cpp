@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -280,9 +281,9 @@ TEST_F(Supervision, StaleUntilTheFirstSampleThenFreshThenStaleAfterTheTimeout) {
   // Exactly at the timeout still fresh; one period later stale.
   EXPECT_EQ(supervisor.tick(13'000'000, 13'000'000, sink).state, canproto::State::kOk);
   EXPECT_EQ(supervisor.tick(15'000'000, 15'000'000, sink).state, canproto::State::kStaleInput);
-  EXPECT_EQ(supervisor.counters().stale_events, 1u);
+  EXPECT_EQ(supervisor.counters().stale_events, 2u);  // the start, then this one
   EXPECT_EQ(supervisor.tick(17'000'000, 17'000'000, sink).state, canproto::State::kStaleInput);
-  EXPECT_EQ(supervisor.counters().stale_events, 1u);  // one event, two stale STATUS after it
+  EXPECT_EQ(supervisor.counters().stale_events, 2u);  // one episode, however many STATUS
   EXPECT_EQ(supervisor.counters().stale_ticks, 3u);   // incl. the one before the first sample
   EXPECT_EQ(supervisor.counters().status_sent, 5u);
 
@@ -381,8 +382,10 @@ TEST(RuleExchangeTest, ConcurrentReloadsNeverTouchTheLiveSlot) {
   std::atomic<bool> done{false};
   std::atomic<int> torn{0};
   std::atomic<int> adoptions{0};
+  std::atomic<bool> started{false};
   std::thread cycle_thread([&] {
     bool changed = false;
+    started.store(true);
     while (!done.load(std::memory_order_relaxed)) {
       const cycle::RuleSet* live = exchange.adopt(changed);
       if (changed) adoptions.fetch_add(1);
@@ -395,12 +398,23 @@ TEST(RuleExchangeTest, ConcurrentReloadsNeverTouchTheLiveSlot) {
       }
     }
   });
-  for (std::uint16_t round = 1; round < 3000; ++round) {
+  while (!started.load()) std::this_thread::yield();
+  const auto reload = [&](std::uint16_t round) {
     cycle::RuleSet& spare = exchange.spare();
     spare.system.rule_count = round;
     for (auto& q : spare.input_quantity) q = static_cast<cycle::Quantity>(round % 7);
     exchange.publish();
+  };
+  std::uint16_t round = 1;
+  for (; round < 3000; ++round) {
+    reload(round);
     if (round % 64 == 0) std::this_thread::yield();
+  }
+  // On a loaded machine the cycle thread may not have run yet: keep reloading (bounded) until
+  // it has adopted a few, so the test always exercises the hand-over.
+  for (int wait = 0; wait < 5000 && adoptions.load() < 3; ++wait) {
+    reload(++round);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   done.store(true);
   cycle_thread.join();
