@@ -11,10 +11,23 @@ out=${3:?}
 mkdir -p "$out"
 config="$src/firmware/stiffis.conf"
 iface=${STIFFIS_CAN_IFACE:-vcan0}
-if [ "$iface" != vcan0 ]; then  # a native sandbox names its private bus: same config, that bus
-  sed -e "s|^can_interface *=.*|can_interface = $iface|" \
-    -e "s|^rule_file *=.*|rule_file = $src/rules/ur5e_stability.fcl|" "$config" >"$out/stiffis.conf"
-  config="$out/stiffis.conf"
+overrides=()
+[ "$iface" != vcan0 ] && overrides+=("can_interface = $iface")  # a native sandbox's private bus
+if [ "${STIFFIS_VCAN_MODE_USED:-}" = uml ]; then
+  # Inside user-mode Linux the emulated kernel is preempted by the host between the frames of
+  # one send, spreading a sample's three frames over milliseconds: the shipped 1 ms sample span
+  # would then drop samples that a real bus delivers whole. Everything else stays as shipped.
+  overrides+=("sample_span_us = 20000")
+fi
+if [ ${#overrides[@]} -gt 0 ]; then
+  derived="$out/stiffis.conf"
+  sed -e "s|^rule_file *=.*|rule_file = $src/rules/ur5e_stability.fcl|" "$config" >"$derived"
+  for line in "${overrides[@]}"; do
+    key=${line%% =*}
+    sed -i "s|^$key *=.*|$line|" "$derived"
+    echo "demo: $line (instead of firmware/stiffis.conf's value)"
+  done
+  config=$derived
 fi
 
 "$bin/stiffis-firmware" --config "$config" --summary "$out/firmware-summary.txt" \

@@ -82,7 +82,9 @@ struct ReceivedAnswer {
 struct Shared {
   std::vector<SentSample> sent;
   std::vector<ReceivedAnswer> received;
-  std::array<std::atomic<std::int64_t>, 256> record_of_sequence{};
+  /// Records [0, published) have their `sequence` set (trajectories: all, before the start;
+  /// replay: as the sender finds new samples). The receiver maps frames to records from it.
+  std::atomic<std::size_t> published{0};
   std::atomic<bool> stop{false};
   std::atomic<bool> sending{false};  // between the first and the last sample
   std::atomic<std::uint64_t> results_seen{0};
@@ -121,6 +123,30 @@ void receive_loop(BusListener& rx, const canproto::AssemblerConfig& assembler_co
   std::int64_t last_joints_ns = 0;
   bool in_stale = true;  // before the first sample the firmware reports stale input
   std::vector<BusFrame> batch(512);
+  // Which record a sequence counter means, built from our own frames in bus order (not from
+  // the sender's progress: this thread may lag hundreds of samples behind on a starved host,
+  // and the counter wraps every 256 samples). `cursor` is the record of the newest sample seen.
+  std::array<std::int64_t, 256> record_of_sequence{};
+  record_of_sequence.fill(-1);
+  std::size_t cursor = 0;
+  bool started = false;
+  const auto locate = [&](std::uint8_t seq) {
+    const std::size_t published = shared.published.load(std::memory_order_acquire);
+    if (started && cursor < published && shared.sent[cursor].sequence == seq) return;
+    if (started && cursor > 0 && shared.sent[cursor - 1].sequence == seq) {  // a late frame
+      record_of_sequence[seq] = static_cast<std::int64_t>(cursor - 1);
+      return;
+    }
+    const std::size_t from = started ? cursor + 1 : 0;
+    for (std::size_t k = from; k < published && k < from + 256; ++k) {
+      if (shared.sent[k].sequence == seq) {
+        cursor = k;
+        started = true;
+        record_of_sequence[seq] = static_cast<std::int64_t>(k);
+        return;
+      }
+    }
+  };
   while (!shared.stop.load(std::memory_order_relaxed)) {
     const std::size_t n = rx.read(batch, 10);
     // Every time that matters comes from the kernel's timestamps, so reading late costs no
@@ -145,9 +171,9 @@ void receive_loop(BusListener& rx, const canproto::AssemblerConfig& assembler_co
           if (kind == MessageKind::kLoad || kind == MessageKind::kProcess) break;
           joints_time_ns[seq] = t_ns;
           last_joints_ns = t_ns;
+          locate(seq);
           if (pushed.status != canproto::AssembleStatus::kSampleReady) break;
-          const std::int64_t index =
-              shared.record_of_sequence[sample.sequence].load(std::memory_order_acquire);
+          const std::int64_t index = record_of_sequence[sample.sequence];
           if (index < 0 || static_cast<std::size_t>(index) >= shared.received.size()) break;
           ReceivedAnswer& answer = shared.received[static_cast<std::size_t>(index)];
           answer.complete = true;
@@ -171,7 +197,7 @@ void receive_loop(BusListener& rx, const canproto::AssemblerConfig& assembler_co
             ++stats.bad_answer_frames;
             break;
           }
-          const std::int64_t index = shared.record_of_sequence[seq].load(std::memory_order_acquire);
+          const std::int64_t index = record_of_sequence[seq];
           if (index < 0) {
             ++stats.stray_answers;
             break;
@@ -215,7 +241,7 @@ void receive_loop(BusListener& rx, const canproto::AssemblerConfig& assembler_co
           in_stale = false;
           if (m.state == canproto::State::kFault) ++stats.fault_status;
           if (m.compute_time_ns > 0) stats.compute.add(m.compute_time_ns);
-          const std::int64_t index = shared.record_of_sequence[seq].load(std::memory_order_acquire);
+          const std::int64_t index = record_of_sequence[seq];
           if (index < 0) break;
           ReceivedAnswer& answer = shared.received[static_cast<std::size_t>(index)];
           if (answer.have_status && (answer.status.state != m.state ||
@@ -346,7 +372,8 @@ class FrameSender {
     const bool joints = kind == MessageKind::kJoints12 || kind == MessageKind::kJoints34 ||
                         kind == MessageKind::kJoints56;
     const std::uint8_t seq = frame.data[canproto::kSequenceByte];
-    if (record == kBySequence) {
+    const bool by_sequence = record == kBySequence;
+    if (by_sequence) {
       if (!joints) {
         record = next_record_ == 0 ? 0 : next_record_ - 1;
       } else if (next_record_ == 0 || seq != last_sequence_) {
@@ -357,17 +384,17 @@ class FrameSender {
       }
     }
     if (record >= shared_.sent.size()) return;
-    if (joints) {
+    if (joints && (record != last_record_ || !have_last_record_)) {
       SentSample& s = shared_.sent[record];
-      if (shared_.record_of_sequence[seq].load(std::memory_order_relaxed) !=
-          static_cast<std::int64_t>(record)) {
+      s.segment = segment;
+      s.time_s = time_s;
+      s.all_frames_sent = true;
+      if (by_sequence) {  // a new record found in the log: publish its counter before sending
         s.sequence = seq;
-        s.segment = segment;
-        s.time_s = time_s;
-        s.all_frames_sent = true;
-        shared_.record_of_sequence[seq].store(static_cast<std::int64_t>(record),
-                                              std::memory_order_release);
+        shared_.published.store(record + 1, std::memory_order_release);
       }
+      last_record_ = record;
+      have_last_record_ = true;
     }
     batch_.push_back({frame, record, joints});
   }
@@ -421,6 +448,8 @@ class FrameSender {
   std::vector<Entry> batch_;
   std::size_t next_record_ = 0;
   std::uint8_t last_sequence_ = 0;
+  std::size_t last_record_ = 0;
+  bool have_last_record_ = false;
 };
 
 Frame joints_frame(const JointAngles& q, std::size_t pair, std::uint8_t seq,
@@ -1009,7 +1038,11 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
   Shared shared;
   shared.sent.resize(records);
   shared.received.resize(records);
-  for (auto& slot : shared.record_of_sequence) slot.store(-1);
+  if (trajectory) {  // every record's counter is known before the start
+    for (std::size_t i = 0; i < records; ++i)
+      shared.sent[i].sequence = static_cast<std::uint8_t>(i & 0xFF);
+    shared.published.store(records, std::memory_order_release);
+  }
   ReceiverStats rx_stats;
   rx_stats.latency.reserve(records);
   rx_stats.compute.reserve(records * 2);
