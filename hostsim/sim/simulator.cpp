@@ -102,9 +102,10 @@ struct ReceiverStats {
   std::uint64_t bad_answer_frames = 0;  // output frames that failed to decode (CRC, DLC, ...)
   std::uint64_t status_frames = 0;
   std::uint64_t stale_status = 0;
-  std::uint64_t stale_episodes = 0;  // stale episodes that began while we were sending
-  std::int64_t stale_detect_max_ns = 0;
-  std::int64_t stale_detect_min_ns = std::numeric_limits<std::int64_t>::max();
+  /// Each stale episode seen: (kernel time of its first stale STATUS, kernel time of the last
+  /// sample completed on the bus before it; 0 = none yet). Classified after the run.
+  std::vector<std::pair<std::int64_t, std::int64_t>> stale_starts;
+  std::int64_t last_complete_ns = 0;          // kernel time of the last sample completed on the bus
   std::array<std::uint64_t, 6> flag_count{};  // STATUS byte 2 bits
   std::uint64_t fault_status = 0;
   std::uint32_t rx_overflow_drops = 0;  // frames our own socket lost: the mirror is void then
@@ -120,7 +121,6 @@ void receive_loop(BusListener& rx, const canproto::AssemblerConfig& assembler_co
                   CandumpWriter* record, const char* interface) {
   const canproto::ProtocolConfig& protocol = assembler_config.protocol;
   std::array<std::int64_t, 256> joints_time_ns{};  // kernel time of our own last JOINTS frame
-  std::int64_t last_joints_ns = 0;
   bool in_stale = true;  // before the first sample the firmware reports stale input
   std::vector<BusFrame> batch(512);
   // Which record a sequence counter means, built from our own frames in bus order (not from
@@ -170,7 +170,6 @@ void receive_loop(BusListener& rx, const canproto::AssemblerConfig& assembler_co
           const auto pushed = mirror.push(in.frame, t_ns, sample);
           if (kind == MessageKind::kLoad || kind == MessageKind::kProcess) break;
           joints_time_ns[seq] = t_ns;
-          last_joints_ns = t_ns;
           locate(seq);
           if (pushed.status != canproto::AssembleStatus::kSampleReady) break;
           const std::int64_t index = record_of_sequence[sample.sequence];
@@ -180,6 +179,7 @@ void receive_loop(BusListener& rx, const canproto::AssemblerConfig& assembler_co
           answer.sample = sample;
           answer.force_n = mirror.force_n();
           answer.damping_ratio = mirror.damping_ratio();
+          stats.last_complete_ns = t_ns;
           shared.complete_on_bus.fetch_add(1, std::memory_order_release);
           break;
         }
@@ -229,12 +229,7 @@ void receive_loop(BusListener& rx, const canproto::AssemblerConfig& assembler_co
             if ((static_cast<unsigned>(m.flags) >> bit) & 1u) ++stats.flag_count[bit];
           if (m.state == canproto::State::kStaleInput) {
             ++stats.stale_status;
-            if (!in_stale && shared.sending.load(std::memory_order_acquire)) {
-              ++stats.stale_episodes;
-              const std::int64_t delay = t_ns - last_joints_ns;
-              stats.stale_detect_max_ns = std::max(stats.stale_detect_max_ns, delay);
-              stats.stale_detect_min_ns = std::min(stats.stale_detect_min_ns, delay);
-            }
+            if (!in_stale) stats.stale_starts.emplace_back(t_ns, stats.last_complete_ns);
             in_stale = true;
             break;
           }
@@ -347,6 +342,7 @@ struct SenderStats {
   std::uint64_t pacing_overruns = 0;
   std::array<std::uint32_t, kFaultKindCount> injected{};
   transport::TransportCounters transport{};
+  std::vector<std::pair<std::int64_t, std::int64_t>> stall_windows;  // CLOCK_REALTIME ns
 };
 
 // Sends frames in batches: the frames of one sample are queued and leave in ONE sendmmsg()
@@ -592,7 +588,9 @@ void send_trajectory(const Options& o, const Trajectory& trajectory, const Fault
     }
     sender.flush();
     if (fault == FaultKind::kStall) {
+      const std::int64_t begin = realtime_ns();
       sleep_for_ns(static_cast<std::int64_t>(plan.counts().stall_ms) * 1'000'000);
+      stats.stall_windows.emplace_back(begin, realtime_ns());
       clock.restart();
     }
     progress.update(i + 1, shared, stats);
@@ -1131,6 +1129,29 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
                                          records, protocol, error))
     std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
 
+  // Stale episodes: one per injected stall (its last sample went out just before the stall),
+  // spontaneous ones (the sender itself starved longer than the timeout), and the end of the
+  // run (after the last sample completed), which is not counted here.
+  struct StaleSummary {
+    std::uint64_t in_stalls = 0, spontaneous = 0;
+    std::int64_t detect_min_ns = 0, detect_max_ns = 0;
+  } stale;
+  for (const auto& [start_ns, last_ns] : rx_stats.stale_starts) {
+    if (last_ns == 0 || last_ns >= rx_stats.last_complete_ns) continue;  // before / after the run
+    bool in_stall = false;
+    for (const auto& [begin, end] : tx_stats.stall_windows)
+      in_stall = in_stall || (last_ns >= begin - 100'000'000 && last_ns <= begin + 1'000'000 &&
+                              start_ns <= end + 100'000'000);
+    if (!in_stall) {
+      ++stale.spontaneous;
+      continue;
+    }
+    const std::int64_t delay = start_ns - last_ns;
+    stale.detect_min_ns = stale.in_stalls == 0 ? delay : std::min(stale.detect_min_ns, delay);
+    stale.detect_max_ns = stale.in_stalls == 0 ? delay : std::max(stale.detect_max_ns, delay);
+    ++stale.in_stalls;
+  }
+
   const double seconds = static_cast<double>(tx_stats.elapsed_ns) * 1e-9;
   const auto& lat = rx_stats.latency;
   const auto& fw = rx_stats.compute;
@@ -1161,14 +1182,13 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       us(fw.percentile_ns(50)), us(fw.percentile_ns(99)), us(fw.max_ns()),
       us(host.percentile_ns(50)), us(host.percentile_ns(99)), us(host.max_ns()));
   std::printf("STATUS: %" PRIu64 " frames, %" PRIu64
-              " stale episodes while sending (detected after %.1f..%.1f ms), "
+              " stale episodes while sending (stalls detected after %.1f..%.1f ms), "
               "flags: reloaded %" PRIu64 ", reload rejected %" PRIu64 ", overrun %" PRIu64
               ", crc %" PRIu64 ", gap %" PRIu64 ", clamped %" PRIu64 "\n",
-              rx_stats.status_frames, rx_stats.stale_episodes,
-              rx_stats.stale_episodes ? us(rx_stats.stale_detect_min_ns) / 1000.0 : 0.0,
-              us(rx_stats.stale_detect_max_ns) / 1000.0, rx_stats.flag_count[0],
-              rx_stats.flag_count[1], rx_stats.flag_count[2], rx_stats.flag_count[3],
-              rx_stats.flag_count[4], rx_stats.flag_count[5]);
+              rx_stats.status_frames, stale.in_stalls + stale.spontaneous,
+              us(stale.detect_min_ns) / 1000.0, us(stale.detect_max_ns) / 1000.0,
+              rx_stats.flag_count[0], rx_stats.flag_count[1], rx_stats.flag_count[2],
+              rx_stats.flag_count[3], rx_stats.flag_count[4], rx_stats.flag_count[5]);
   if (record.lines() > 0)
     std::printf("recorded %zu frames to %s\n", record.lines(), o.record_path.c_str());
 
@@ -1181,7 +1201,7 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       " bad_answer_frames=%" PRIu64 " frames_sent=%" PRIu64 " tx_failed=%" PRIu64
       " latency_p50_us=%.1f latency_p99_us=%.1f latency_max_us=%.1f fw_compute_p50_us=%.2f"
       " fw_compute_p99_us=%.2f fw_compute_max_us=%.2f status_frames=%" PRIu64
-      " stale_episodes=%" PRIu64
+      " stale_episodes=%" PRIu64 " stale_in_stalls=%" PRIu64
       " stale_detect_min_us=%.0f stale_detect_max_us=%.0f flag_reloaded=%" PRIu64
       " flag_reload_rejected=%" PRIu64 " flag_crc=%" PRIu64 " flag_gap=%" PRIu64
       " rate_hz=%.1f elapsed_s=%.3f",
@@ -1192,8 +1212,8 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       rx_stats.bad_answer_frames, tx_stats.frames_sent, tx_stats.tx_failed,
       us(lat.percentile_ns(50)), us(lat.percentile_ns(99)), us(lat.max_ns()),
       us(fw.percentile_ns(50)), us(fw.percentile_ns(99)), us(fw.max_ns()), rx_stats.status_frames,
-      rx_stats.stale_episodes, rx_stats.stale_episodes ? us(rx_stats.stale_detect_min_ns) : 0.0,
-      us(rx_stats.stale_detect_max_ns), rx_stats.flag_count[0], rx_stats.flag_count[1],
+      stale.spontaneous + stale.in_stalls, stale.in_stalls, us(stale.detect_min_ns),
+      us(stale.detect_max_ns), rx_stats.flag_count[0], rx_stats.flag_count[1],
       rx_stats.flag_count[3], rx_stats.flag_count[4], trajectory ? o.rate_hz : 0.0, seconds);
   for (std::size_t k = 0; k < kFaultKindCount; ++k)
     std::printf(" injected_%s=%u", fault_name(static_cast<FaultKind>(k)), tx_stats.injected[k]);

@@ -29,9 +29,9 @@ expect_eq "firmware: out_of_order" "$(fw out_of_order)" "$(hs expect_out_of_orde
 expect_eq "firmware: sequence_gaps" "$(fw sequence_gaps)" "$(hs expect_sequence_gaps)"
 expect_eq "firmware: samples_missed" "$(fw samples_missed)" "$(hs expect_samples_missed)"
 expect_eq "firmware: samples_complete" "$(fw cycles)" "$(hs complete)"
-expect_eq "stale episodes seen on the bus" "$(hs stale_episodes)" "$(hs expect_stale_episodes)"
+expect_eq "stale episodes caused by the stalls" "$(hs stale_in_stalls)" "$(hs expect_stale_episodes)"
 # The firmware also counts the silence before the first sample and after the last one.
-expect_eq "firmware: stale_events" "$(fw stale_events)" "$(($(hs expect_stale_episodes) + 2))"
+expect_eq "firmware: stale_events" "$(fw stale_events)" "$(($(hs stale_episodes) + 2))"
 expect_eq "firmware: results" "$(fw results)" "$(hs answered)"
 expect_ge "STATUS crc flags" "$(hs flag_crc)" 1
 expect_ge "STATUS gap flags" "$(hs flag_gap)" 1
