@@ -1136,20 +1136,27 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
     std::uint64_t in_stalls = 0, spontaneous = 0;
     std::int64_t detect_min_ns = 0, detect_max_ns = 0;
   } stale;
-  for (const auto& [start_ns, last_ns] : rx_stats.stale_starts) {
-    if (last_ns == 0 || last_ns >= rx_stats.last_complete_ns) continue;  // before / after the run
-    bool in_stall = false;
-    for (const auto& [begin, end] : tx_stats.stall_windows)
-      in_stall = in_stall || (last_ns >= begin - 100'000'000 && last_ns <= begin + 1'000'000 &&
-                              start_ns <= end + 100'000'000);
-    if (!in_stall) {
-      ++stale.spontaneous;
-      continue;
+  // An injected stall owns the first episode whose last completed sample went out just before
+  // the stall began (within 20 ms) and which started before the stall ended (+100 ms).
+  std::vector<bool> owned(rx_stats.stale_starts.size(), false);
+  for (const auto& [begin, end] : tx_stats.stall_windows) {
+    for (std::size_t k = 0; k < rx_stats.stale_starts.size(); ++k) {
+      const auto [start_ns, last_ns] = rx_stats.stale_starts[k];
+      if (owned[k] || last_ns < begin - 20'000'000 || last_ns > begin + 1'000'000 ||
+          start_ns < begin || start_ns > end + 100'000'000)
+        continue;
+      owned[k] = true;
+      const std::int64_t delay = start_ns - last_ns;
+      stale.detect_min_ns = stale.in_stalls == 0 ? delay : std::min(stale.detect_min_ns, delay);
+      stale.detect_max_ns = stale.in_stalls == 0 ? delay : std::max(stale.detect_max_ns, delay);
+      ++stale.in_stalls;
+      break;
     }
-    const std::int64_t delay = start_ns - last_ns;
-    stale.detect_min_ns = stale.in_stalls == 0 ? delay : std::min(stale.detect_min_ns, delay);
-    stale.detect_max_ns = stale.in_stalls == 0 ? delay : std::max(stale.detect_max_ns, delay);
-    ++stale.in_stalls;
+  }
+  for (std::size_t k = 0; k < rx_stats.stale_starts.size(); ++k) {
+    const auto [start_ns, last_ns] = rx_stats.stale_starts[k];
+    if (owned[k] || last_ns == 0 || last_ns >= rx_stats.last_complete_ns) continue;  // start/end
+    ++stale.spontaneous;
   }
 
   const double seconds = static_cast<double>(tx_stats.elapsed_ns) * 1e-9;
