@@ -6,5 +6,6 @@ stiffis_add_core_library(stiffis_fuzzy
   validate.cpp
   membership.cpp
   aggregate.cpp
+  linear_envelope.cpp
   engine.cpp
 )

@@ -235,10 +235,17 @@ Scalar linear_contribution_at(const System& system, const Contribution& c, Scala
 
 // True when a contribution jumps somewhere (a vertical flank): its values at interval ends are
 // then not the limits of its lines, and the quarter-point evaluation is used instead.
-bool has_vertical_flank(const MembershipFunction& mf) {
+bool has_vertical_flank(const System& system, const MembershipFunction& mf) {
   const auto& p = mf.params;
   if (mf.kind == MembershipKind::kTriangle) return p[0] == p[1] || p[1] == p[2];
   if (mf.kind == MembershipKind::kTrapezoid) return p[0] == p[1] || p[2] == p[3];
+  if (mf.kind == MembershipKind::kPointList) {
+    // Two vertices at one abscissa: a step.
+    const Point* pts = system.points.data() + mf.first_point;
+    for (std::size_t i = 0; i + 1 < mf.point_count; ++i) {
+      if (pts[i].x == pts[i + 1].x) return true;
+    }
+  }
   return false;
 }
 
@@ -381,7 +388,7 @@ Moments exact_moments(const AggregatedSet& set, Scalar lo, Scalar hi) {
   std::size_t budget = kQuadratureBudget;
   bool continuous = true;
   for (std::size_t c = 0; c < set.count; ++c) {
-    continuous = continuous && !has_vertical_flank(*set.contributions[c].mf);
+    continuous = continuous && !has_vertical_flank(*set.system, *set.contributions[c].mf);
   }
   if (linear && continuous) {
     // Continuous lines: each breakpoint's values serve the intervals on both sides.

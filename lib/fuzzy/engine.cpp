@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "fuzzy/aggregate.h"
+#include "fuzzy/linear_envelope.h"
 #include "fuzzy/membership.h"
 #include "fuzzy/operators.h"
 
@@ -16,6 +17,9 @@ namespace stiffis::fuzzy {
 namespace {
 
 constexpr std::size_t kBlock = kSampleBlock;
+// Cached sample counts from which the closed-form sampled centroid beats the vector loop
+// (measured with callgrind on the shipped system: the loop costs ~15 instructions a sample).
+constexpr std::uint32_t kClosedFormMinSamples = 256;
 
 std::size_t padded(std::size_t n) {
   return (n + kBlock - 1) / kBlock * kBlock;
@@ -195,9 +199,7 @@ Scalar hsum(Vec v) {
 Defuzzified centroid_cached(const SampledSet& s, const Workspace& ws, std::size_t o,
                             SampleWeighting weighting) {
   const Grid& g = s.grid;
-  // The aggregated set over the union of the active terms' supports, term by term: long
-  // contiguous loops without per-sample branches. Stack: one row (<= kSampleCacheScalars).
-  alignas(16) std::array<Scalar, kSampleCacheScalars> mu;
+  // Only the blocks in the union of the active terms' supports can hold mass.
   std::size_t lo_block = ~std::size_t{0}, hi_block = 0;
   for (std::size_t t = 0; t < s.term_count; ++t) {
     if (!(s.activation[t] > 0) || ws.support_begin[o][t] >= ws.support_end[o][t]) continue;
@@ -205,41 +207,39 @@ Defuzzified centroid_cached(const SampledSet& s, const Workspace& ws, std::size_
     hi_block = ws.support_end[o][t] > hi_block ? ws.support_end[o][t] : hi_block;
   }
   if (lo_block >= hi_block) return {};
-  const std::size_t first = lo_block * kBlock, last = hi_block * kBlock;
-  for (std::size_t i = first; i < last; i += kLanes) std::memcpy(&mu[i], &kZeroVec, sizeof(Vec));
+  // Block by block, the block's mu in registers: each active term whose support touches the
+  // block folds in with one min (or product) and one max per vector, then the block's sums.
+  // sum i mu_i = sum over blocks of (base sum mu_j + sum j mu_j), j the index in the block.
   const bool clip = s.implication == Implication::kMin;
-  for (std::size_t t = 0; t < s.term_count; ++t) {
-    if (!(s.activation[t] > 0) || ws.support_begin[o][t] >= ws.support_end[o][t]) continue;
-    const Vec level = splat(s.activation[t]);
-    const Scalar* row = s.rows + t * s.stride;
-    const std::size_t end = ws.support_end[o][t] * kBlock;
-    for (std::size_t i = ws.support_begin[o][t] * kBlock; i < end; i += kLanes) {
-      const Vec m = load(row + i);
-      const Vec acc = load(&mu[i]);
-      const Vec out = vmax(acc, clip ? vmin(level, m) : level * m);
-      std::memcpy(&mu[i], &out, sizeof out);
-    }
-  }
-  std::array<Vec, kVecPerBlock> area{}, moment{}, index{};
+  std::array<Vec, kVecPerBlock> in_block{};
   for (std::size_t v = 0; v < kVecPerBlock; ++v) {
     std::array<Scalar, kLanes> lanes{};
-    for (std::size_t k = 0; k < kLanes; ++k) lanes[k] = static_cast<Scalar>(first + v * kLanes + k);
-    std::memcpy(&index[v], lanes.data(), sizeof(Vec));
+    for (std::size_t k = 0; k < kLanes; ++k) lanes[k] = static_cast<Scalar>(v * kLanes + k);
+    std::memcpy(&in_block[v], lanes.data(), sizeof(Vec));
   }
-  const Vec step = splat(static_cast<Scalar>(kBlock));
-  for (std::size_t b = first; b < last; b += kBlock) {
-    for (std::size_t v = 0; v < kVecPerBlock; ++v) {
-      const Vec m = load(&mu[b + v * kLanes]);
-      area[v] += m;
-      moment[v] += m * index[v];
-      index[v] += step;
+  Vec area_sum = kZeroVec, moment_sum = kZeroVec;
+  for (std::size_t b = lo_block; b < hi_block; ++b) {
+    std::array<Vec, kVecPerBlock> mu{};
+    for (std::size_t t = 0; t < s.term_count; ++t) {
+      if (!(s.activation[t] > 0) || b < ws.support_begin[o][t] || b >= ws.support_end[o][t]) {
+        continue;
+      }
+      const Vec level = splat(s.activation[t]);
+      const Scalar* row = s.rows + t * s.stride + b * kBlock;
+      for (std::size_t v = 0; v < kVecPerBlock; ++v) {
+        const Vec m = load(row + v * kLanes);
+        mu[v] = vmax(mu[v], clip ? vmin(level, m) : level * m);
+      }
     }
+    Vec block_area = kZeroVec, block_moment = kZeroVec;
+    for (std::size_t v = 0; v < kVecPerBlock; ++v) {
+      block_area += mu[v];
+      block_moment += mu[v] * in_block[v];
+    }
+    area_sum += block_area;
+    moment_sum += block_moment + splat(static_cast<Scalar>(b * kBlock)) * block_area;
   }
-  Scalar a = 0, w = 0;
-  for (std::size_t v = 0; v < kVecPerBlock; ++v) {
-    a += hsum(area[v]);
-    w += hsum(moment[v]);
-  }
+  Scalar a = hsum(area_sum), w = hsum(moment_sum);
   if (weighting == SampleWeighting::kTrapezoid) {
     const Scalar first_mu = s.sample(0), last_mu = s.sample(g.n - 1);
     a -= Scalar(0.5) * (first_mu + last_mu);
@@ -514,6 +514,21 @@ void reset(const System& system, Workspace& ws) {
   for (std::size_t r = 1; r < system.rule_count && r < kMaxRules; ++r) {
     if (ws.rule_form[r] != ws.rules_form) ws.rules_form = 0;
   }
+  ws.rules_single_consequent = 1;
+  std::size_t operands = 1;
+  for (std::size_t r = 0; r < system.rule_count && r < kMaxRules; ++r) {
+    const Rule& rule = system.rules[r];
+    const std::size_t terms = (std::size_t{rule.token_count} + 1) / 2;
+    operands = terms > operands ? terms : operands;
+    if (rule.consequent_count != 1) {
+      ws.rules_single_consequent = 0;
+      continue;
+    }
+    ws.rule_slot[r] =
+        static_cast<std::uint8_t>(rule.consequents[0].variable << 4 | rule.consequents[0].term);
+  }
+  ws.rules_operand_count = static_cast<std::uint8_t>(
+      operands < kMaxAntecedentsPerRule ? operands : kMaxAntecedentsPerRule);
   ws.prepared = &system;
 }
 
@@ -544,7 +559,12 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
       clamped |= std::uint32_t{1} << i;
     }
     for (std::size_t t = 0; t < in.term_count; ++t) {
-      const Scalar mu = membership(system, in.terms[t].mf, x);
+      const MembershipFunction& mf = in.terms[t].mf;
+      // Gaussians (MATLAB's default input shape) inline, the same expression as membership().
+      const Scalar d = x - mf.params[0];
+      const Scalar mu = mf.kind == MembershipKind::kGaussian
+                            ? std::exp((-d * d) / (Scalar(2) * mf.params[1] * mf.params[1]))
+                            : membership(system, mf, x);
       ws.input_membership[i][t] = mu;
       ws.fuzzified[i * kMaxTermsPerVariable + t] = mu;
     }
@@ -560,7 +580,24 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
       a = max_of(a, strength);
     }
   };
-  if (prepared && ws.rules_form == 1) {
+  static_assert(kMaxOutputs <= 16 && kMaxTermsPerVariable <= 16, "rule_slot packs two nibbles");
+  constexpr std::size_t kSecond = kMaxAntecedentsPerRule > 1 ? 1 : 0;
+  constexpr std::size_t kThird = kMaxAntecedentsPerRule > 2 ? 2 : kSecond;
+  if (prepared && ws.rules_form == 1 && ws.rules_single_consequent != 0 &&
+      ws.rules_operand_count <= 3) {
+    // The shipped shape (AND = min of up to three plain terms, one conclusion per rule): one
+    // branch-free pass, activations written through the precomputed slot.
+    const Scalar* m = ws.fuzzified.data();
+    for (std::size_t r = 0; r < system.rule_count; ++r) {
+      const auto& idx = ws.rule_operands[r];
+      const Scalar v = min_of(min_of(m[idx[0]], m[idx[kSecond]]), m[idx[kThird]]);
+      const Scalar strength = system.rules[r].weight * v;
+      ws.rule_strength[r] = strength;
+      const std::uint8_t slot = ws.rule_slot[r];
+      Scalar& a = ws.term_activation[slot >> 4][slot & 15u];
+      a = max_of(a, strength);
+    }
+  } else if (prepared && ws.rules_form == 1) {
     // The common case (AND = min over plain terms, e.g. the shipped system): branch-free.
     const Scalar* m = ws.fuzzified.data();
     for (std::size_t r = 0; r < system.rule_count; ++r) {
@@ -610,10 +647,46 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
       for (std::size_t t = 0; t < out.term_count; ++t) any = any || activation[t] > 0;
       const bool cached = per_term && prepared && ws.samples_count[o] == out.sample_count &&
                           ws.samples_weighting[o] == out.weighting;
+      // Max aggregation of clipped / scaled piecewise-linear terms: both centroids in closed
+      // form, piece by piece (linear_envelope.h), instead of sample by sample.
+      std::array<detail::LinearTerm, kMaxTermsPerVariable> linear_terms;
+      std::size_t linear_count = 0;
+      // The sampled centroid takes it when the samples are not cached or so many that the
+      // piece walk (a fixed ~2,500 instructions for three clipped triangles) is the cheaper.
+      const bool sampled_closed_form = out.defuzzifier == Defuzzifier::kCentroid &&
+                                       (!cached || out.sample_count >= kClosedFormMinSamples);
+      bool closed_form = any && per_term &&
+                         (sampled_closed_form || out.defuzzifier == Defuzzifier::kCentroidExact);
+      for (std::size_t t = 0; closed_form && t < out.term_count; ++t) {
+        if (!(activation[t] > 0)) continue;
+        closed_form = is_piecewise_linear(out.terms[t].mf.kind);
+        linear_terms[linear_count++] = {
+            &out.terms[t].mf, activation[t],
+            cached ? ws.term_samples.data() + ws.samples_offset[o] + t * padded(out.sample_count)
+                   : nullptr};
+      }
+      if (closed_form) {
+        if (out.defuzzifier == Defuzzifier::kCentroidExact) {
+          const detail::Moments m = detail::linear_exact_moments(
+              system, linear_terms.data(), linear_count, implication, out.range.min, out.range.max);
+          if (m.area > 0) result = {m.moment / m.area, false};
+        } else {
+          const Grid g = grid_of(out);
+          detail::SampleGrid grid;
+          grid.lo = g.lo;
+          grid.step = g.step;
+          grid.offset = g.offset;
+          grid.n = g.n;
+          grid.trapezoid = out.weighting == SampleWeighting::kTrapezoid;
+          const detail::SampleSums sums = detail::linear_sample_sums(
+              system, linear_terms.data(), linear_count, implication, grid, out.range.max);
+          if (sums.area > 0) result = {g.lo + g.step * (sums.moment / sums.area + g.offset), false};
+        }
+      }
       // The aggregated set as contributions, unless the cached per-term path needs none.
       detail::AggregatedSet set;
       set.system = &system;
-      if (any && !(cached && is_sampled(out.defuzzifier))) {
+      if (any && !closed_form && !(cached && is_sampled(out.defuzzifier))) {
         if (per_term) {
           set.aggregation = Aggregation::kMax;
           for (std::size_t t = 0; t < out.term_count; ++t) {
@@ -639,7 +712,7 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
           }
         }
       }
-      if (any) {
+      if (any && !closed_form) {
         if (out.defuzzifier == Defuzzifier::kCentroidExact) {
           const detail::Moments m = detail::exact_moments(set, out.range.min, out.range.max);
           if (m.area > 0) result = {m.moment / m.area, false};

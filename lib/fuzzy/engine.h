@@ -62,6 +62,12 @@ struct Workspace {
   /// product, 3 OR max, 4 OR probabilistic, 5 OR bounded sum.
   std::array<std::uint8_t, kMaxRules> rule_form{};
   std::uint8_t rules_form = 0;  ///< the rule_form shared by every rule, 0 when they differ
+  /// 1 when every rule has exactly one consequent: rule_slot then names its term_activation
+  /// entry (output << 4 | term), so the firing loop needs no inner loop.
+  std::uint8_t rules_single_consequent = 0;
+  std::array<std::uint8_t, kMaxRules> rule_slot{};  ///< see rules_single_consequent
+  /// Antecedent operands the folded rules actually use (<= kMaxAntecedentsPerRule).
+  std::uint8_t rules_operand_count = kMaxAntecedentsPerRule;
   /// Folded rules' operands as indices into `fuzzified`, padded with the operator's identity.
   std::array<std::array<std::uint8_t, kMaxAntecedentsPerRule>, kMaxRules> rule_operands{};
   /// Memberships flat, [input * kMaxTermsPerVariable + term], then 1 and 0 (AND / OR identity).
@@ -88,10 +94,13 @@ void reset(const System& system, Workspace& ws);
 /// inputs outside a range are clamped (kInputClamped); NaN/inf inputs are refused before any
 /// arithmetic; an output whose aggregated set is empty (no rule fired, or no sample above 0)
 /// reads its DefaultPolicy value (kOutputNoRuleFired). Rule strength = weight x antecedent.
-/// Cost: fuzzify every input term once, fire every rule once, then per output O(active terms x
-/// samples) vector operations over the reset() cache (shipped system: about 3,400 instructions
-/// at -O3, g++ 12, x86-64); the exact centroid is O(breakpoints x active terms) for
-/// piecewise-linear terms, bounded Gauss-Kronrod otherwise. Stack: about 8 KiB at most.
+/// Cost: fuzzify every input term once, fire every rule once, then per output either the
+/// closed-form piece walk (max aggregation of clipped or scaled piecewise-linear terms: exact
+/// centroid always, sampled centroid when N >= 256 or the samples are not cached; O(vertices x
+/// active terms), independent of N, same sums as sample by sample up to rounding) or O(active
+/// terms x samples) vector operations over the reset() cache. Shipped system at -O3, g++ 12,
+/// x86-64: about 2,980 instructions (101 points), 3,950 (exact). Other shapes: bounded
+/// Gauss-Kronrod for curved terms in the exact centroid. Stack: about 8 KiB at most.
 [[nodiscard]] EvalStatus evaluate(const System& system, Workspace& ws,
                                   std::span<const Scalar> inputs, std::span<Scalar> outputs);
 

@@ -13,6 +13,7 @@ else()
   message(WARNING "fuzzylite not found: fuzzy_differential_test not built (apt-get install libfuzzylite-dev)")
 endif()
 stiffis_add_test(fuzzy_property_test property_test.cpp LIBS stiffis_fuzzy)
+stiffis_add_test(fuzzy_closed_form_test closed_form_test.cpp LIBS stiffis_fuzzy)
 
 # The engine compiled with Scalar = float (a separate copy of the library, never mixed with the
 # double one): proves the single-precision build compiles warning-free and works.

@@ -1,0 +1,305 @@
+// The closed-form centroid of max-aggregated piecewise-linear terms (fuzzy/linear_envelope.h)
+// against straightforward references: the sampled sums against summing every one of the N
+// samples (the MATLAB definition itself), the exact integrals against the engine's independent
+// breakpoint integrator (aggregate.h). Random systems of triangles (degenerate ones included),
+// trapezoids and point lists, partly outside the range, on grids whose points hit vertices.
+//
+// Tolerance 1e-12 relative: both sides compute the same definition and differ only in the
+// order of rounding (~1e-16 per operation, N <= 10001 terms in the reference sum).
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "allocation_counter.h"
+#include "fuzzy/aggregate.h"
+#include "fuzzy/engine.h"
+#include "fuzzy/linear_envelope.h"
+#include "fuzzy/membership.h"
+#include "fuzzy/operators.h"
+#include "test_systems.h"
+
+namespace stiffis::fuzzy {
+namespace {
+
+using detail::LinearTerm;
+using detail::SampleGrid;
+
+struct Case {
+  System system{};
+  std::array<LinearTerm, kMaxTermsPerVariable> terms{};
+  std::size_t count = 0;
+  Implication implication = Implication::kMin;
+  Scalar lo = 0, hi = 1;
+};
+
+// A random output over [lo, hi] = [0, 1] or [-2, 3]: vertices on a coarse lattice (so that
+// they coincide with sample points and with each other), some outside the range.
+void random_case(std::mt19937_64& rng, Case& c) {
+  std::uniform_int_distribution<int> pick(0, 99);
+  const bool unit = pick(rng) < 50;
+  c.lo = unit ? 0 : -2;
+  c.hi = unit ? 1 : 3;
+  const Scalar width = c.hi - c.lo;
+  auto vertex = [&]() {
+    // Quarter steps of a tenth of the range, from 0.2 below to 0.2 above it.
+    const int k = std::uniform_int_distribution<int>(-8, 48)(rng);
+    return c.lo + width * static_cast<Scalar>(k) / Scalar(40);
+  };
+  auto sorted = [&](std::size_t n, std::array<Scalar, 4>& v) {
+    for (std::size_t i = 0; i < n; ++i) v[i] = vertex();
+    // One in four vertex pairs collapses: vertical flanks.
+    for (std::size_t i = 1; i < n; ++i) {
+      if (pick(rng) < 25) v[i] = v[i - 1];
+    }
+    for (std::size_t i = 1; i < n; ++i) {
+      for (std::size_t j = i; j > 0 && v[j - 1] > v[j]; --j) std::swap(v[j - 1], v[j]);
+    }
+  };
+  c.implication = pick(rng) < 70 ? Implication::kMin : Implication::kProduct;
+  c.count = 1 + static_cast<std::size_t>(pick(rng)) % kMaxTermsPerVariable;
+  OutputVariable& out = c.system.outputs[0];
+  out.range = {c.lo, c.hi};
+  out.term_count = static_cast<std::uint8_t>(c.count);
+  for (std::size_t t = 0; t < c.count; ++t) {
+    MembershipFunction& mf = out.terms[t].mf;
+    const int kind = pick(rng);
+    if (kind < 50) {
+      mf.kind = MembershipKind::kTriangle;
+      sorted(3, mf.params);
+      if (mf.params[0] == mf.params[2]) mf.params[2] += width / 40;  // never empty
+    } else if (kind < 80) {
+      mf.kind = MembershipKind::kTrapezoid;
+      sorted(4, mf.params);
+      if (mf.params[0] == mf.params[3]) mf.params[3] += width / 40;
+    } else {
+      mf.kind = MembershipKind::kPointList;
+      const std::size_t n = 2 + static_cast<std::size_t>(pick(rng)) % 4;
+      if (c.system.point_count + n > kMaxPoints) {
+        mf.kind = MembershipKind::kTriangle;
+        mf.params = {c.lo, c.lo + width / 2, c.hi, 0};
+      } else {
+        mf.first_point = c.system.point_count;
+        mf.point_count = static_cast<std::uint16_t>(n);
+        std::array<Scalar, 4> xs{};
+        sorted(n < 4 ? n : 4, xs);
+        for (std::size_t i = 0; i < n; ++i) {
+          const Scalar x = i < 4 ? xs[i] : xs[3] + width / 8;
+          const Scalar y = static_cast<Scalar>(pick(rng) % 5) / Scalar(4);
+          c.system.points[c.system.point_count++] = {x, y};
+        }
+      }
+    }
+    // Levels on a lattice too (so clip crossings hit samples), 1 included.
+    const int level = pick(rng) % 9;
+    c.terms[t] = {&mf, level == 8 ? Scalar(1) : Scalar(level + 1) / Scalar(8), nullptr};
+  }
+}
+
+Scalar implied_at(const Case& c, Scalar x) {
+  Scalar mu = 0;
+  for (std::size_t t = 0; t < c.count; ++t) {
+    mu = max_of(mu, apply_implication(c.implication, c.terms[t].level,
+                                      membership(c.system, *c.terms[t].mf, x)));
+  }
+  return mu;
+}
+
+SampleGrid grid_of(const Case& c, std::size_t n, SampleWeighting weighting) {
+  SampleGrid g;
+  g.lo = c.lo;
+  g.n = n;
+  g.trapezoid = weighting == SampleWeighting::kTrapezoid;
+  if (weighting == SampleWeighting::kMidpoint) {
+    g.step = (c.hi - c.lo) / static_cast<Scalar>(n);
+    g.offset = Scalar(0.5);
+  } else {
+    g.step = (c.hi - c.lo) / static_cast<Scalar>(n - 1);
+  }
+  return g;
+}
+
+// The definition: every sample, in order, with the same grid expression as the engine.
+detail::SampleSums reference_sums(const Case& c, const SampleGrid& g) {
+  detail::SampleSums s;
+  for (std::size_t i = 0; i < g.n; ++i) {
+    const Scalar x = g.lo + (static_cast<Scalar>(i) + g.offset) * g.step;
+    Scalar mu = implied_at(c, x);
+    if (g.trapezoid && (i == 0 || i + 1 == g.n)) mu *= Scalar(0.5);
+    s.area += mu;
+    s.moment += static_cast<Scalar>(i) * mu;
+  }
+  return s;
+}
+
+void expect_close(Scalar got, Scalar want, Scalar scale, const char* what, int seed,
+                  std::size_t n) {
+  EXPECT_LE(std::abs(got - want), Scalar(1e-12) * scale)
+      << what << ": closed form " << got << " vs reference " << want << " (case " << seed
+      << ", N = " << n << ")";
+}
+
+TEST(ClosedForm, SampledSumsAgreeWithEverySampleSummed) {
+  std::mt19937_64 rng(20261213);
+  const std::array<std::size_t, 5> counts = {2, 3, 101, 1000, 10001};
+  int checked = 0, empty = 0;
+  for (int k = 0; k < 400; ++k) {
+    Case c;
+    random_case(rng, c);
+    for (std::size_t n : counts) {
+      for (SampleWeighting w :
+           {SampleWeighting::kPoint, SampleWeighting::kTrapezoid, SampleWeighting::kMidpoint}) {
+        const SampleGrid g = grid_of(c, n, w);
+        const detail::SampleSums want = reference_sums(c, g);
+        stiffis::test::AllocationScope scope;
+        const detail::SampleSums got =
+            detail::linear_sample_sums(c.system, c.terms.data(), c.count, c.implication, g, c.hi);
+        EXPECT_EQ(scope.count(), 0u);
+        // Scale: the total mass (every sample is at most 1, so also N when it is tiny).
+        const Scalar scale = max_of(want.area, Scalar(1));
+        expect_close(got.area, want.area, scale, "area", k, n);
+        expect_close(got.moment, want.moment, scale * static_cast<Scalar>(n), "moment", k, n);
+        if (want.area == 0) {
+          EXPECT_EQ(got.area, 0) << "an empty aggregated set must stay empty (case " << k << ")";
+          ++empty;
+        } else {
+          EXPECT_NEAR(got.moment / got.area, want.moment / want.area,
+                      1e-12 * static_cast<double>(n))
+              << "centroid index, case " << k << ", N = " << n;
+        }
+        ++checked;
+      }
+    }
+  }
+  std::printf("closed form: %d sampled cases checked, %d with an empty aggregated set\n", checked,
+              empty);
+  EXPECT_GT(empty, 0) << "the generator should produce some all-zero sample sets";
+}
+
+TEST(ClosedForm, ExactMomentsAgreeWithTheBreakpointIntegrator) {
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 400; ++k) {
+    Case c;
+    random_case(rng, c);
+    detail::AggregatedSet set;
+    set.system = &c.system;
+    set.aggregation = Aggregation::kMax;
+    for (std::size_t t = 0; t < c.count; ++t) {
+      set.contributions[set.count++] = {c.terms[t].mf, c.terms[t].level, c.implication,
+                                        Hedge::kNone, false};
+    }
+    const detail::Moments want = detail::exact_moments(set, c.lo, c.hi);
+    const detail::Moments got =
+        detail::linear_exact_moments(c.system, c.terms.data(), c.count, c.implication, c.lo, c.hi);
+    const Scalar scale = c.hi - c.lo;
+    if (std::abs(got.area - want.area) > 1e-9) {
+      const SampleGrid g = grid_of(c, 200000, SampleWeighting::kMidpoint);
+      const detail::SampleSums fine = reference_sums(c, g);
+      std::printf("case %d: closed %.9g integrator %.9g midpoint-sum %.9g\n", k, got.area,
+                  want.area, fine.area * g.step);
+      for (std::size_t t = 0; t < c.count; ++t) {
+        const MembershipFunction& mf = *c.terms[t].mf;
+        std::printf("  kind %d level %g params %g %g %g %g pts", static_cast<int>(mf.kind),
+                    c.terms[t].level, mf.params[0], mf.params[1], mf.params[2], mf.params[3]);
+        for (std::size_t i = 0; mf.kind == MembershipKind::kPointList && i < mf.point_count; ++i)
+          std::printf(" (%g,%g)", c.system.points[mf.first_point + i].x,
+                      c.system.points[mf.first_point + i].y);
+        std::printf("\n");
+      }
+    }
+    EXPECT_NEAR(got.area, want.area, 1e-12 * scale) << "case " << k;
+    EXPECT_NEAR(got.moment, want.moment, 1e-12 * scale * 3) << "case " << k;
+  }
+}
+
+// A grid whose samples sit exactly on vertical flanks: the formula's own value must be taken
+// there (a == b: 1 at a; b == c: 1 at c), not the line's limit.
+TEST(ClosedForm, SamplesOnVerticalFlanksTakeTheFormulaValue) {
+  Case c;
+  c.lo = 0;
+  c.hi = 1;
+  OutputVariable& out = c.system.outputs[0];
+  out.range = {0, 1};
+  out.term_count = 3;
+  out.terms[0].mf = {MembershipKind::kTriangle, {0.25, 0.25, 0.5, 0}, 0, 0};
+  out.terms[1].mf = {MembershipKind::kTriangle, {0.5, 0.75, 0.75, 0}, 0, 0};
+  out.terms[2].mf = {MembershipKind::kTrapezoid, {0.75, 0.75, 1, 1}, 0, 0};
+  c.count = 3;
+  for (Implication imp : {Implication::kMin, Implication::kProduct}) {
+    c.implication = imp;
+    for (Scalar level : {Scalar(1), Scalar(0.5)}) {
+      for (std::size_t t = 0; t < 3; ++t) c.terms[t] = {&out.terms[t].mf, level, nullptr};
+      for (std::size_t n : {std::size_t{5}, std::size_t{101}, std::size_t{1001}}) {
+        const SampleGrid g = grid_of(c, n, SampleWeighting::kPoint);
+        const detail::SampleSums want = reference_sums(c, g);
+        const detail::SampleSums got =
+            detail::linear_sample_sums(c.system, c.terms.data(), 3, imp, g, c.hi);
+        expect_close(got.area, want.area, want.area, "area", 0, n);
+        expect_close(got.moment, want.moment, want.moment, "moment", 0, n);
+      }
+    }
+  }
+}
+
+// Through evaluate(): sample counts that the cache cannot hold (closed form) against the same
+// centroid computed from the implied terms sample by sample; no rule firing reads the default.
+TEST(ClosedForm, EngineCentroidMatchesPerSampleDefinition) {
+  System s;
+  test::build_shipped(s);
+  Diagnostic error;
+  ASSERT_TRUE(validate(s, error)) << error.message();
+  Workspace ws;
+  const OutputVariable& out = s.outputs[0];
+  std::mt19937_64 rng(3);
+  for (std::uint32_t n : {2u, 3u, 101u, 1000u, 10001u}) {
+    s.outputs[0].sample_count = n;
+    reset(s, ws);
+    for (int k = 0; k < 50; ++k) {
+      std::array<Scalar, 3> x{};
+      for (std::size_t i = 0; i < 3; ++i) {
+        const Range& r = s.inputs[i].range;
+        x[i] = r.min + (r.max - r.min) * std::uniform_real_distribution<Scalar>(0, 1)(rng);
+      }
+      std::array<Scalar, 1> y{};
+      stiffis::test::AllocationScope scope;
+      ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
+      EXPECT_EQ(scope.count(), 0u);
+      const Scalar step = (out.range.max - out.range.min) / static_cast<Scalar>(n - 1);
+      Scalar area = 0, moment = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Scalar xi = out.range.min + static_cast<Scalar>(i) * step;
+        Scalar mu = 0;
+        for (std::size_t t = 0; t < out.term_count; ++t) {
+          mu = max_of(mu, min_of(ws.term_activation[0][t], membership(s, out.terms[t].mf, xi)));
+        }
+        area += mu;
+        moment += xi * mu;
+      }
+      ASSERT_GT(area, 0);
+      EXPECT_NEAR(y[0], moment / area, 1e-12 * out.range.max) << "N = " << n;
+    }
+  }
+  // No rule fires (all memberships 0): the default, flagged.
+  test::Builder b;
+  const int in = b.input("x", 0, 1);
+  b.term(false, in, "near_one", MembershipKind::kTriangle, {0.9, 1, 1});
+  const int o = b.output("y", 0, 10, Defuzzifier::kCentroid, 1000);
+  b.term(true, o, "t", MembershipKind::kTriangle, {2, 5, 8});
+  b.block();
+  Rule& r = b.rule();
+  test::Builder::is(r, in, 0);
+  test::Builder::then(r, o, 0);
+  System& z = b.get();
+  ASSERT_TRUE(validate(z, error)) << error.message();
+  reset(z, ws);
+  std::array<Scalar, 1> x{0.2}, y{};
+  ASSERT_EQ(evaluate(z, ws, x, y), EvalStatus::kOk);
+  EXPECT_EQ(y[0], 5);
+  EXPECT_NE(ws.output_flags[0] & kOutputNoRuleFired, 0);
+}
+
+}  // namespace
+}  // namespace stiffis::fuzzy
