@@ -1206,6 +1206,7 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       " result_mismatch=%" PRIu64 " indices_mismatch=%" PRIu64 " status_mismatch=%" PRIu64
       " unexpected=%" PRIu64 " rx_overflow_drops=%u stray_answers=%" PRIu64
       " bad_answer_frames=%" PRIu64 " frames_sent=%" PRIu64 " tx_failed=%" PRIu64
+      " tx_queue_full=%u tx_while_down=%u tx_reopens=%u"
       " latency_p50_us=%.1f latency_p99_us=%.1f latency_max_us=%.1f fw_compute_p50_us=%.2f"
       " fw_compute_p99_us=%.2f fw_compute_max_us=%.2f status_frames=%" PRIu64
       " stale_episodes=%" PRIu64 " stale_in_stalls=%" PRIu64
@@ -1217,11 +1218,13 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       totals.last_lost_record, totals.mismatches, totals.result_mismatch, totals.indices_mismatch,
       totals.status_mismatch, totals.unexpected, rx_stats.rx_overflow_drops, rx_stats.stray_answers,
       rx_stats.bad_answer_frames, tx_stats.frames_sent, tx_stats.tx_failed,
-      us(lat.percentile_ns(50)), us(lat.percentile_ns(99)), us(lat.max_ns()),
-      us(fw.percentile_ns(50)), us(fw.percentile_ns(99)), us(fw.max_ns()), rx_stats.status_frames,
-      stale.spontaneous + stale.in_stalls, stale.in_stalls, us(stale.detect_min_ns),
-      us(stale.detect_max_ns), rx_stats.flag_count[0], rx_stats.flag_count[1],
-      rx_stats.flag_count[3], rx_stats.flag_count[4], trajectory ? o.rate_hz : 0.0, seconds);
+      tx_stats.transport.tx_queue_full, tx_stats.transport.tx_while_down,
+      tx_stats.transport.reopens, us(lat.percentile_ns(50)), us(lat.percentile_ns(99)),
+      us(lat.max_ns()), us(fw.percentile_ns(50)), us(fw.percentile_ns(99)), us(fw.max_ns()),
+      rx_stats.status_frames, stale.spontaneous + stale.in_stalls, stale.in_stalls,
+      us(stale.detect_min_ns), us(stale.detect_max_ns), rx_stats.flag_count[0],
+      rx_stats.flag_count[1], rx_stats.flag_count[3], rx_stats.flag_count[4],
+      trajectory ? o.rate_hz : 0.0, seconds);
   for (std::size_t k = 0; k < kFaultKindCount; ++k)
     std::printf(" injected_%s=%u", fault_name(static_cast<FaultKind>(k)), tx_stats.injected[k]);
   std::printf(" expect_incomplete_samples=%" PRIu64 " expect_bad_crc=%" PRIu64
