@@ -652,7 +652,7 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
       std::array<detail::LinearTerm, kMaxTermsPerVariable> linear_terms;
       std::size_t linear_count = 0;
       // The sampled centroid takes it when the samples are not cached or so many that the
-      // piece walk (a fixed ~2,500 instructions for three clipped triangles) is the cheaper.
+      // piece walk (about 2,000 instructions for three clipped triangles, whatever N) is cheaper.
       const bool sampled_closed_form = out.defuzzifier == Defuzzifier::kCentroid &&
                                        (!cached || out.sample_count >= kClosedFormMinSamples);
       bool closed_form = any && per_term &&

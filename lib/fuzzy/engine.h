@@ -99,7 +99,7 @@ void reset(const System& system, Workspace& ws);
 /// centroid always, sampled centroid when N >= 256 or the samples are not cached; O(vertices x
 /// active terms), independent of N, same sums as sample by sample up to rounding) or O(active
 /// terms x samples) vector operations over the reset() cache. Shipped system at -O3, g++ 12,
-/// x86-64: about 2,980 instructions (101 points), 3,950 (exact). Other shapes: bounded
+/// x86-64: about 2,980 instructions (101 points), 3,870 (exact). Other shapes: bounded
 /// Gauss-Kronrod for curved terms in the exact centroid. Stack: about 8 KiB at most.
 [[nodiscard]] EvalStatus evaluate(const System& system, Workspace& ws,
                                   std::span<const Scalar> inputs, std::span<Scalar> outputs);

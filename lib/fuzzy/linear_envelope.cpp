@@ -25,7 +25,8 @@ struct Breakpoints {
   }
 };
 
-void add_breakpoints(const System& system, const LinearTerm& term, bool clip, Breakpoints& bp) {
+[[gnu::always_inline]] inline void add_breakpoints(const System& system, const LinearTerm& term,
+                                                   bool clip, Breakpoints& bp) {
   const auto& p = term.mf->params;
   const Scalar s = term.level;
   switch (term.mf->kind) {
@@ -89,8 +90,8 @@ void sort_unique(Breakpoints& bp) {
 // values at both ends. The piece is chosen at the midpoint, so a vertical flank at u or v is
 // never read: the values are the one-sided limits. The strict comparisons keep every divisor
 // positive (a degenerate flank has no interior, so its branch is never taken).
-void term_line(const System& system, const MembershipFunction& mf, Scalar u, Scalar v, Scalar& fu,
-               Scalar& fv) {
+[[gnu::always_inline]] inline void term_line(const System& system, const MembershipFunction& mf,
+                                             Scalar u, Scalar v, Scalar& fu, Scalar& fv) {
   const auto& p = mf.params;
   const Scalar m = u + (v - u) / Scalar(2);
   fu = 0;
