@@ -5,7 +5,8 @@
 if(STIFFIS_SANITIZE)
   return()  # timings and instruction counts of sanitized code would measure the sanitizer
 endif()
-foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness)
+foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_canproto
+            stiffis_cycle)
   if(NOT TARGET ${lib})
     message(WARNING "benchmarks not built: ${lib} is missing")
     return()
@@ -20,7 +21,8 @@ add_library(stiffis_bench_workloads STATIC workloads.cpp)
 target_compile_definitions(stiffis_bench_workloads PRIVATE STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(stiffis_bench_workloads SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(stiffis_bench_workloads
-  PUBLIC stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness
+  PUBLIC stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_canproto
+         stiffis_cycle
          PkgConfig::FUZZYLITE ${orocos_kdl_LIBRARIES}
   PRIVATE stiffis_warnings)
 # fuzzylite's and KDL's headers are not -Wconversion/-Wshadow clean.

@@ -13,6 +13,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "canproto/messages.h"
+#include "canproto/sample_assembler.h"
+#include "cycle/pipeline.h"
+#include "cycle/rule_set.h"
 #include "fuzzy/engine.h"
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/ur_presets.h"
@@ -267,6 +271,76 @@ class StiffnessKernel : public Workload {
   stiffness::Output out_;
 };
 
+// The whole control cycle as the firmware runs it on one sample: decode and assemble the three
+// JOINTS frames, kernel, engine, encode RESULT, INDICES and STATUS (sockets excluded).
+class WholeCycle : public Workload {
+ public:
+  WholeCycle() : rules_(std::make_unique<cycle::RuleSet>()) {
+    cycle::Settings settings;
+    settings.robot = ur5e();
+    if (cycle::prepare(settings, model_) != cycle::SetupError::kNone)
+      throw std::runtime_error("cycle set-up refused");
+    fuzzy::Diagnostic error;
+    if (!ruleformat::load_fcl(shipped_fcl(), rules_->system, error))
+      throw std::runtime_error("shipped rules refused: " + std::string(error.message()));
+    const cycle::Binding bindings[] = {{"stiffness", cycle::Quantity::kWorkingStiffness},
+                                       {"deformation", cycle::Quantity::kDeformation},
+                                       {"damping", cycle::Quantity::kDamping}};
+    cycle::BindReport report;
+    if (!cycle::bind_rules(bindings, "stability", *rules_, report))
+      throw std::runtime_error("shipped rules do not bind");
+    const auto q = postures();
+    for (std::size_t i = 0; i < kInputCount; ++i) {
+      for (std::size_t pair = 0; pair < 3; ++pair) {
+        canproto::JointsMessage m;
+        m.pair = static_cast<canproto::JointPair>(pair);
+        m.q_rad = {q[i][static_cast<Eigen::Index>(2 * pair)],
+                   q[i][static_cast<Eigen::Index>(2 * pair + 1)]};
+        m.sequence = static_cast<std::uint8_t>(i);
+        (void)canproto::encode(m, protocol_, frames_[i][pair]);
+      }
+    }
+    // Every sample must be answered, or the benchmark would time an early exit.
+    for (std::size_t i = 0; i < kInputCount; ++i)
+      if (step(i) < 0)
+        throw std::runtime_error("whole cycle did not publish sample " + std::to_string(i));
+    assembler_.reset();
+  }
+  double step(std::size_t i) override {
+    canproto::JointSample sample;
+    bool ready = false;
+    for (const canproto::Frame& f : frames_[i % kInputCount]) {
+      now_ns_ += 10'000;
+      ready = assembler_.push(f, now_ns_, sample).status == canproto::AssembleStatus::kSampleReady;
+    }
+    now_ns_ += 2'000'000;
+    if (!ready) return -1;
+    cycle::Result result;
+    if (cycle::process(model_, *rules_, workspace_, sample, assembler_.force_n(),
+                       assembler_.damping_ratio(), result) != cycle::CycleStatus::kPublished)
+      return -2;
+    cycle::ResultFrames out;
+    (void)cycle::encode(result, protocol_, out);
+    canproto::StatusMessage status;
+    status.state = result.state;
+    status.stability_class = result.stability_class;
+    status.sequence = result.sequence;
+    (void)canproto::encode(status, protocol_, status_frame_);
+    return result.stability + out.result.data[0] + status_frame_.data[7];
+  }
+
+ private:
+  cycle::Model model_;
+  std::unique_ptr<cycle::RuleSet> rules_;
+  cycle::Workspace workspace_;
+  canproto::ProtocolConfig protocol_;
+  canproto::SampleAssembler assembler_;
+  std::vector<std::array<canproto::Frame, 3>> frames_ =
+      std::vector<std::array<canproto::Frame, 3>>(kInputCount);
+  canproto::Frame status_frame_;
+  std::int64_t now_ns_ = 0;
+};
+
 template <class T, auto... Args>
 std::unique_ptr<Workload> make() {
   return std::make_unique<T>(Args...);
@@ -318,6 +392,9 @@ const std::vector<WorkloadInfo>& workloads() {
     w.push_back({fkj, "KDL", "fk_jacobian/kdl", make<KdlKinematics, true>});
     w.push_back({"stiffness kernel: FK, J, compliance, deflection, all indices", "stiffis",
                  "kernel/stiffis", make<StiffnessKernel>});
+    w.push_back(
+        {"whole cycle: decode 3 JOINTS frames, kernel, engine, encode RESULT/INDICES/STATUS",
+         "stiffis", "cycle/stiffis", make<WholeCycle>});
     return w;
   }();
   return all;
@@ -330,6 +407,8 @@ std::vector<Footprint> footprints() {
       {"stiffness::Model", sizeof(stiffness::Model)},
       {"stiffness::Workspace", sizeof(stiffness::Workspace)},
       {"stiffness::Output", sizeof(stiffness::Output)},
+      {"cycle::Workspace (kernel + engine workspaces)", sizeof(cycle::Workspace)},
+      {"canproto::SampleAssembler", sizeof(canproto::SampleAssembler)},
   };
 }
 
