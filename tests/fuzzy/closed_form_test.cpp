@@ -282,11 +282,12 @@ TEST(ClosedForm, EngineCentroidMatchesPerSampleDefinition) {
       EXPECT_NEAR(y[0], moment / area, 1e-12 * out.range.max) << "N = " << n;
     }
   }
-  // No rule fires (all memberships 0): the default, flagged.
+  // 256 samples of one term fit the cache: the closed form reads its end samples from there.
+  // Then no rule fires (all memberships 0): the default, flagged.
   test::Builder b;
   const int in = b.input("x", 0, 1);
   b.term(false, in, "near_one", MembershipKind::kTriangle, {0.9, 1, 1});
-  const int o = b.output("y", 0, 10, Defuzzifier::kCentroid, 1000);
+  const int o = b.output("y", 0, 10, Defuzzifier::kCentroid, 256);
   b.term(true, o, "t", MembershipKind::kTriangle, {2, 5, 8});
   b.block();
   Rule& r = b.rule();
@@ -295,7 +296,23 @@ TEST(ClosedForm, EngineCentroidMatchesPerSampleDefinition) {
   System& z = b.get();
   ASSERT_TRUE(validate(z, error)) << error.message();
   reset(z, ws);
-  std::array<Scalar, 1> x{0.2}, y{};
+  ASSERT_EQ(ws.samples_count[0], 256u) << "expected the cached grid";
+  std::array<Scalar, 1> x{0.95}, y{};
+  ASSERT_EQ(evaluate(z, ws, x, y), EvalStatus::kOk);
+  {
+    const OutputVariable& zo = z.outputs[0];
+    const Scalar level = ws.term_activation[0][0];
+    EXPECT_NEAR(level, 0.5, 1e-12);
+    Scalar area = 0, moment = 0;
+    for (std::size_t i = 0; i < 256; ++i) {
+      const Scalar xi = static_cast<Scalar>(i) * (Scalar(10) / Scalar(255));
+      const Scalar mu = min_of(level, membership(z, zo.terms[0].mf, xi));
+      area += mu;
+      moment += xi * mu;
+    }
+    EXPECT_NEAR(y[0], moment / area, 1e-12 * 10);
+  }
+  x[0] = 0.2;
   ASSERT_EQ(evaluate(z, ws, x, y), EvalStatus::kOk);
   EXPECT_EQ(y[0], 5);
   EXPECT_NE(ws.output_flags[0] & kOutputNoRuleFired, 0);
