@@ -41,6 +41,11 @@ std::string source_path(const char* relative) {
 
 // ---- Fuzzy systems ------------------------------------------------------------------------
 
+// 100 rules, or as many as the engine's capacity holds (64 by default).
+std::size_t wide_rule_count() {
+  return std::min<std::size_t>(100, fuzzy::kMaxRules);
+}
+
 // A shape with more inputs and terms than the shipped one: 4 inputs x 5 triangles, 7 output
 // triangles, rules ANDing four terms. Rule keywords are lower case because fuzzylite's FCL
 // importer drops upper-case rules (while reporting success).
@@ -65,7 +70,7 @@ std::string wide_system_fcl() {
   }
   f << "  METHOD : COG;\n  ACCU : MAX;\n  DEFAULT := 0.5;\nEND_DEFUZZIFY\n";
   f << "RULEBLOCK rules\n  AND : MIN;\n  OR : MAX;\n  ACT : MIN;\n";
-  const std::size_t rule_count = std::min<std::size_t>(100, fuzzy::kMaxRules);
+  const std::size_t rule_count = wide_rule_count();
   std::mt19937 rng(7);
   for (std::size_t r = 0; r < rule_count; ++r) {
     int sum = 0;
@@ -366,7 +371,9 @@ const std::vector<WorkloadInfo>& workloads() {
     w.push_back({exact, "fuzzylite", "fuzzy_shipped_exact/fuzzylite", [] {
                    return std::unique_ptr<Workload>(new FuzzyliteFuzzy(fuzzylite_shipped()));
                  }});
-    const char* wide = "fuzzy: 4 inputs x 5 terms, 100 rules, 7 output terms, centroid";
+    static const std::string wide = "fuzzy: 4 inputs x 5 terms, " +
+                                    std::to_string(wide_rule_count()) +
+                                    " rules, 7 output terms, centroid";
     w.push_back({wide, "stiffis", "fuzzy_wide/stiffis", [] {
                    return std::unique_ptr<Workload>(
                        new StiffisFuzzy(wide_system_fcl(), C::kSampled));
