@@ -91,6 +91,8 @@ void receive_thread(Context& ctx) {
   transport::RxFrame rx;
   transport::LinkState last_state = socket.state();
   bool backlog = false;  // the previous pass stopped at kMaxFramesPerWakeup
+  KernelTimeMapper kernel_time;
+  kernel_time.calibrate();
   while (!ctx.shared.stop.load(std::memory_order_relaxed)) {
     const bool up = socket.state() == transport::LinkState::kUp;
     pollfd fds[2] = {{up ? socket.fd() : -1, POLLIN, 0}, {ctx.stop_fd, POLLIN, 0}};
@@ -99,7 +101,7 @@ void receive_thread(Context& ctx) {
     const int timeout_ms = backlog ? 0 : (up ? 100 : 10);
     (void)poll(fds, 2, timeout_ms);
     const std::int64_t wake_ns = monotonic_ns();
-    const std::int64_t realtime_offset_ns = realtime_ns() - wake_ns;
+    kernel_time.recheck(wake_ns);
     cycle.begin_wakeup();
 
     bool first = !backlog;
@@ -108,7 +110,7 @@ void receive_thread(Context& ctx) {
       const transport::IoStatus status = socket.receive(rx);
       if (status == transport::IoStatus::kOk) {
         const std::int64_t rx_ns =
-            rx.kernel_time_ns != 0 ? rx.kernel_time_ns - realtime_offset_ns : wake_ns;
+            rx.kernel_time_ns != 0 ? kernel_time.to_monotonic(rx.kernel_time_ns) : wake_ns;
         if (first) {
           cycle.record_wake_latency(wake_ns - rx_ns);
           first = false;
