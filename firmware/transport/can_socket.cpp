@@ -15,6 +15,7 @@
 #include <sys/uio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <limits>
@@ -316,6 +317,74 @@ IoStatus CanSocket::send(const canproto::Frame& frame) {
   }
   ++counters_.tx_frames;
   return IoStatus::kOk;
+}
+
+BatchResult CanSocket::send_batch(std::span<const canproto::Frame> frames) {
+  BatchResult result;
+  if (state_ == LinkState::kClosed) {
+    result.status = IoStatus::kClosed;
+    return result;
+  }
+  if (state_ == LinkState::kDown) {
+    counters_.tx_while_down += static_cast<std::uint32_t>(frames.size());
+    result.status = IoStatus::kDown;
+    return result;
+  }
+  for (const canproto::Frame& frame : frames) {
+    if (frame.id > CAN_SFF_MASK || frame.dlc > CAN_MAX_DLEN) {
+      last_errno_ = EINVAL;
+      counters_.tx_errors += static_cast<std::uint32_t>(frames.size());
+      result.status = IoStatus::kError;
+      return result;
+    }
+  }
+  std::array<can_frame, kMaxBatchFrames> cf{};
+  std::array<iovec, kMaxBatchFrames> iov{};
+  std::array<mmsghdr, kMaxBatchFrames> msgs{};
+  std::size_t done = 0;
+  bool retried_eintr = false;
+  // Bounded: every pass queues at least one frame or ends the call (one EINTR retry allowed).
+  while (done < frames.size()) {
+    const std::size_t count = std::min(kMaxBatchFrames, frames.size() - done);
+    for (std::size_t k = 0; k < count; ++k) {
+      const canproto::Frame& frame = frames[done + k];
+      cf[k] = can_frame{};
+      cf[k].can_id = frame.id;
+      cf[k].len = frame.dlc;
+      std::memcpy(cf[k].data, frame.data.data(), frame.dlc);
+      iov[k] = {&cf[k], sizeof(can_frame)};
+      msgs[k] = mmsghdr{};
+      msgs[k].msg_hdr.msg_iov = &iov[k];
+      msgs[k].msg_hdr.msg_iovlen = 1;
+    }
+    const int n = ::sendmmsg(fd_, msgs.data(), static_cast<unsigned>(count), MSG_DONTWAIT);
+    if (n > 0) {
+      done += static_cast<std::size_t>(n);
+      counters_.tx_frames += static_cast<std::uint32_t>(n);
+      continue;  // a short count: the next call reports why the rest was refused
+    }
+    const int err = n < 0 ? errno : EIO;
+    if (err == EINTR && !retried_eintr) {
+      retried_eintr = true;
+      continue;
+    }
+    last_errno_ = err;
+    const auto rest = static_cast<std::uint32_t>(frames.size() - done);
+    if (err == ENOBUFS || err == EAGAIN || err == EWOULDBLOCK) {
+      counters_.tx_queue_full += rest;
+      result.status = IoStatus::kWouldBlock;
+    } else if (is_link_gone(err)) {
+      go_down(err);
+      counters_.tx_while_down += rest;
+      result.status = IoStatus::kDown;
+    } else {
+      counters_.tx_errors += rest;
+      result.status = IoStatus::kError;
+    }
+    break;
+  }
+  result.queued = done;
+  return result;
 }
 
 void CanSocket::service(std::int64_t now_ns) {

@@ -26,12 +26,15 @@
 // close(), so poll() sets need no update (epoll users re-register when generation() changes).
 // Every call is a bounded number of non-blocking syscalls.
 //
-// Cost: receive() = one recvmsg (+ cmsg walk), send() = one send; no heap after open() (and
+// Cost: receive() = one recvmsg (+ cmsg walk), send() = one send, send_batch() = one sendmmsg per
+// kMaxBatchFrames frames (+ one to learn why a partial batch stopped); no heap after open() (and
 // open() itself allocates nothing either). Memory: sizeof(CanSocket) < 512 bytes.
 // Re-entrancy: not thread-safe; one owner thread (the loop). Linux only.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string_view>
 
 #include "canproto/frame.h"
@@ -79,6 +82,17 @@ enum class IoStatus : std::uint8_t {
   kErrorFrame,  ///< receive: an error frame arrived (counted per class in the counters)
   kError,       ///< any other errno (counted; errno in last_errno())
   kClosed,      ///< open() was never called or close() was
+};
+
+/// Largest number of frames send_batch() hands to one sendmmsg() call (longer spans go in
+/// chunks of this size).
+inline constexpr std::size_t kMaxBatchFrames = 16;
+
+/// Result of send_batch(): the first `queued` frames left; `status` says why the rest did not
+/// (kOk when all were queued).
+struct BatchResult {
+  std::size_t queued = 0;           ///< frames queued, always a prefix of the span
+  IoStatus status = IoStatus::kOk;  ///< kOk, kWouldBlock, kDown, kError or kClosed
 };
 
 /// Link state as the socket sees it.
@@ -134,6 +148,13 @@ class CanSocket {
   [[nodiscard]] IoStatus receive(RxFrame& out);
   /// Queue one frame without blocking. dlc must be <= 8 and id <= 0x7FF (else kError).
   [[nodiscard]] IoStatus send(const canproto::Frame& frame);
+  /// Queue `frames` in order with sendmmsg() (one syscall per kMaxBatchFrames when the kernel
+  /// takes them all), never blocking, so that the frames of one sample leave back to back. Each
+  /// frame is counted exactly as send() counts it: tx_frames for the queued prefix, the cause
+  /// (tx_queue_full, tx_while_down, tx_errors) once for every frame of the refused rest; a link
+  /// found gone moves the socket to kDown as send() does. A frame with dlc > 8 or id > 0x7FF
+  /// refuses the whole span before any syscall (kError, tx_errors per frame).
+  [[nodiscard]] BatchResult send_batch(std::span<const canproto::Frame> frames);
   /// Housekeeping, call every loop wake-up: after POLLERR reads SO_ERROR; while kDown, retries
   /// the reopen when the backoff has expired. `now_ns`: CLOCK_MONOTONIC. Never blocks.
   void service(std::int64_t now_ns);

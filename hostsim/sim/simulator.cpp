@@ -6,6 +6,7 @@
 #include <sys/uio.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cinttypes>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
@@ -395,27 +397,17 @@ class FrameSender {
     batch_.push_back({frame, record, joints});
   }
 
-  /// Send everything queued (one syscall when the kernel takes it all).
+  /// Send everything queued (one syscall when the kernel takes it all). CanSocket::send_batch
+  /// counts every refused frame by cause and notices a link that went down (service() then
+  /// reopens it).
   void flush() {
     if (batch_.empty()) return;
-    std::array<can_frame, kMaxBatch> frames{};
-    std::array<iovec, kMaxBatch> iov{};
-    std::array<mmsghdr, kMaxBatch> msgs{};
+    std::array<Frame, kMaxBatch> frames{};
+    for (std::size_t k = 0; k < batch_.size(); ++k) frames[k] = batch_[k].frame;
+    const transport::BatchResult sent =
+        tx_.send_batch(std::span<const Frame>(frames.data(), batch_.size()));
     for (std::size_t k = 0; k < batch_.size(); ++k) {
-      frames[k].can_id = batch_[k].frame.id;
-      frames[k].len = batch_[k].frame.dlc;
-      std::memcpy(frames[k].data, batch_[k].frame.data.data(), 8);
-      iov[k] = {&frames[k], sizeof(can_frame)};
-      msgs[k].msg_hdr.msg_iov = &iov[k];
-      msgs[k].msg_hdr.msg_iovlen = 1;
-    }
-    const int n =
-        ::sendmmsg(tx_.fd(), msgs.data(), static_cast<unsigned>(batch_.size()), MSG_DONTWAIT);
-    const std::size_t sent_in_one = n > 0 ? static_cast<std::size_t>(n) : 0;
-    // Whatever the kernel refused goes through CanSocket one by one: it counts the cause and
-    // notices a link that went down (then service() reopens it).
-    for (std::size_t k = 0; k < batch_.size(); ++k) {
-      if (k < sent_in_one || tx_.send(batch_[k].frame) == transport::IoStatus::kOk) {
+      if (k < sent.queued) {
         ++stats_.frames_sent;
         shared_.frames_sent.fetch_add(1, std::memory_order_release);
       } else {

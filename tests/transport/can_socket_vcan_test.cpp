@@ -13,11 +13,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <span>
 #include <string>
 #include <thread>
 
@@ -397,6 +399,65 @@ TEST(CanSocketVcan, SurvivesInterfaceDownUpAndRecreation) {
   EXPECT_EQ(s.counters().link_down_events, 2u);
 }
 
+TEST(CanSocketVcan, SendBatchQueuesInOrderAndSurvivesTwoDownUpCycles) {
+  const std::string dev = iface();
+  SocketOptions o;
+  o.reopen_min_backoff_ns = 2'000'000;
+  o.reopen_max_backoff_ns = 50'000'000;
+  CanSocket s;
+  ASSERT_EQ(s.open(dev, o), OpenStatus::kOk);
+  std::array<canproto::Frame, 20> frames{};  // more than kMaxBatchFrames: two sendmmsg calls
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    frames[i] = frame(0x110, 8, static_cast<std::uint8_t>(i));
+  }
+  std::uint32_t expected_sent = 0;
+  std::uint32_t expected_down = 0;
+  for (int cycle = 0; cycle < 2; ++cycle) {
+    SCOPED_TRACE(cycle);
+    {
+      RawPeer listener;
+      const BatchResult sent = s.send_batch(frames);
+      EXPECT_EQ(sent.status, IoStatus::kOk);
+      EXPECT_EQ(sent.queued, frames.size());
+      expected_sent += static_cast<std::uint32_t>(frames.size());
+      EXPECT_EQ(s.counters().tx_frames, expected_sent);
+      can_frame f;
+      for (std::size_t i = 0; i < frames.size(); ++i) {
+        ASSERT_TRUE(listener.receive(f)) << i;
+        EXPECT_EQ(f.data[0], i);
+      }
+    }
+    ASSERT_EQ(sh("ip link set " + dev + " down"), 0);
+    // The first batch while down finds the link gone (kernel ENETDOWN), later ones are refused
+    // without a syscall; every frame is counted once as sent while down.
+    const BatchResult refused = s.send_batch(frames);
+    EXPECT_EQ(refused.status, IoStatus::kDown);
+    EXPECT_EQ(refused.queued, 0u);
+    EXPECT_EQ(s.state(), LinkState::kDown);
+    EXPECT_EQ(s.send_batch(frames).status, IoStatus::kDown);
+    expected_down += 2 * static_cast<std::uint32_t>(frames.size());
+    EXPECT_EQ(s.counters().tx_while_down, expected_down);
+    EXPECT_FALSE(service_until_up(s, 50));
+    ASSERT_EQ(sh("ip link set " + dev + " up"), 0);
+    ASSERT_TRUE(service_until_up(s, 2000));
+    EXPECT_EQ(s.counters().link_down_events, static_cast<std::uint32_t>(cycle + 1));
+    EXPECT_EQ(s.counters().reopens, static_cast<std::uint32_t>(cycle + 1));
+  }
+  // After the second reopen the socket sends again, and nothing was counted twice.
+  RawPeer listener;
+  EXPECT_EQ(s.send_batch(std::span<const canproto::Frame>(frames.data(), 3)).queued, 3u);
+  EXPECT_EQ(s.counters().tx_frames, expected_sent + 3);
+  EXPECT_EQ(s.counters().tx_while_down, expected_down);
+  EXPECT_EQ(s.counters().tx_errors, 0u);
+  canproto::Frame bad = frame(0x110, 8, 0);
+  bad.dlc = 9;
+  const std::array<canproto::Frame, 2> with_bad{frames[0], bad};
+  const BatchResult refused = s.send_batch(with_bad);
+  EXPECT_EQ(refused.status, IoStatus::kError);
+  EXPECT_EQ(refused.queued, 0u);
+  EXPECT_EQ(s.counters().tx_errors, 2u);
+}
+
 TEST(CanSocketVcan, CanUtilsRoundTrip) {
   const std::string dev = iface();
   CanSocket s;
@@ -446,6 +507,8 @@ TEST(CanSocketVcan, SendAndReceiveDoNotAllocate) {
     stiffis::test::AllocationScope scope;
     for (int i = 0; i < 1000; ++i) {
       ASSERT_EQ(tx_socket.send(frame(0x110, 8, static_cast<std::uint8_t>(i))), IoStatus::kOk);
+      const std::array<canproto::Frame, 2> pair{frame(0x111, 8, 0), frame(0x112, 8, 0)};
+      ASSERT_EQ(tx_socket.send_batch(pair).queued, 2u);
       RxFrame rx;
       while (rx_socket.receive(rx) == IoStatus::kOk) ++received;
       tx_socket.service(monotonic_ns());
@@ -455,7 +518,7 @@ TEST(CanSocketVcan, SendAndReceiveDoNotAllocate) {
   }
   RxFrame rx;
   while (receive_wait(rx_socket, rx, 100) == IoStatus::kOk) ++received;
-  EXPECT_EQ(received, 1000);
+  EXPECT_EQ(received, 3000);
 }
 
 }  // namespace
