@@ -2,7 +2,7 @@
 # (`stiffis-hostsim`) and the vcan sandbox.
 add_executable(stiffis
   cli/main.cpp cli/cmd_check.cpp cli/cmd_eval.cpp cli/cmd_convert.cpp cli/cmd_surface.cpp
-  cli/cmd_kin.cpp cli/cmd_stiffness.cpp cli/cmd_calibrate.cpp
+  cli/cmd_kin.cpp cli/cmd_stiffness.cpp cli/cmd_calibrate.cpp cli/robot_input.cpp
   cli/args.cpp cli/csv.cpp cli/rule_file.cpp
   cli/lint/lint.cpp cli/lint/rule_view.cpp cli/lint/term_shape.cpp cli/lint/trend_spec.cpp
   cli/plot/axis_ticks.cpp cli/plot/colormap.cpp cli/plot/figure_frame.cpp cli/plot/mf_plot.cpp
@@ -13,7 +13,7 @@ target_link_libraries(stiffis PRIVATE stiffis_warnings)
 # .ci/deps already), small, and keeps zlib/CRC details out of this project.
 find_package(PNG REQUIRED)
 target_link_libraries(stiffis PRIVATE PNG::PNG)
-foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness)
+foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_calibration)
   if(TARGET ${lib})
     target_link_libraries(stiffis PRIVATE ${lib})
   endif()
