@@ -22,11 +22,9 @@ endfunction()
 stiffis_add_test(allocation_counter_test support/allocation_counter_test.cpp)
 
 # Tests that need a CAN bus: stiffis_add_vcan_test() runs them on a real vcan0 (native or sandbox).
-include(${PROJECT_SOURCE_DIR}/hostsim/vcan/vcan_test.cmake OPTIONAL)
+include(${PROJECT_SOURCE_DIR}/hostsim/vcan/vcan_test.cmake)
 
 foreach(component fuzzy ruleformat kinematics stiffness calibration canproto transport cycle cli
                   cli_robot firmware hostsim portability e2e benchmarks)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
-    add_subdirectory(${component})
-  endif()
+  add_subdirectory(${component})
 endforeach()

@@ -5,13 +5,6 @@
 if(STIFFIS_SANITIZE)
   return()  # timings and instruction counts of sanitized code would measure the sanitizer
 endif()
-foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_canproto
-            stiffis_cycle)
-  if(NOT TARGET ${lib})
-    message(WARNING "benchmarks not built: ${lib} is missing")
-    return()
-  endif()
-endforeach()
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -2,9 +2,7 @@
 set(core_archives "")
 foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness
             stiffis_calibration stiffis_canproto stiffis_cycle)
-  if(TARGET ${lib})
-    list(APPEND core_archives $<TARGET_FILE:${lib}>)
-  endif()
+  list(APPEND core_archives $<TARGET_FILE:${lib}>)
 endforeach()
 add_test(NAME core_portability
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-core-symbols ${core_archives})
