@@ -3,11 +3,16 @@
 # counts the fault definitions imply (hostsim/sim/fault_plan.h), every clean sample must still be
 # answered exactly, and no faulted sample may be answered.
 source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
-conf=$(e2e_config faults)
+# Stale timeout 50 ms (shipped: 10 ms): the counters must be exact, so only the injected stalls
+# may go stale. The user-mode Linux sandbox on a loaded 2-core machine reaches as little as
+# ~180 Hz of the 500 Hz asked (5.5 ms between samples, with single gaps above 10 ms when the
+# guest is descheduled), which a 10 ms timeout reports as stale input of its own. 50 ms is ten
+# achieved periods; each injected stall (150 ms) is three timeouts, so it is always detected.
+conf=$(e2e_config faults stale_timeout_us=50000)
 e2e_start_firmware "$conf"
 e2e_hostsim --config "$conf" --rate 500 --trajectory postures,polish --hold 0.4 \
   --segment-seconds 2 --faults drop=4,crc=5,duplicate=6,reorder=3,truncate=4,gap=3,burst=3,stall=2 \
-  --burst-length 16 --stall-ms 40 || e2e_fail "stiffis-hostsim reported a failure"
+  --burst-length 16 --stall-ms 150 || e2e_fail "stiffis-hostsim reported a failure"
 e2e_stop_firmware
 
 expect_eq "injection consistent" "$(hs injection_consistent)" 1

@@ -15,9 +15,11 @@ e2e_stop_firmware
 expect_eq "stale episodes caused by the stalls" "$(hs stale_in_stalls)" 3
 expect_ge "earliest detection (us)" "$(hs stale_detect_min_us)" "$timeout_us"
 # Tolerance: the tick that sees the timeout is at most one period late; the STATUS it sends then
-# reaches the bus after the supervision thread's own wake-up and send (0.2..1 ms under
-# user-mode Linux), which is allowed on top: 1 ms.
-expect_le "latest detection (us)" "$(hs stale_detect_max_us)" "$((timeout_us + period_us + 1000))"
+# reaches the bus after the supervision thread's own wake-up and send, which under user-mode
+# Linux on a loaded 2-core host took 0.2..2.4 ms (measured; a native kernel: tens of us). That
+# scheduling allowance, 2 ms, is stated and added on top: bound = timeout + period + 2 ms.
+sched_allowance_us=2000
+expect_le "latest detection (us)" "$(hs stale_detect_max_us)" "$((timeout_us + period_us + sched_allowance_us))"
 # The firmware also counts the silence before the first sample and after the last, and any
 # episode of its own (hostsim reports those as spontaneous: a starved sender).
 expect_eq "firmware: stale_events (start + episodes + end)" "$(fw stale_events)" "$(($(hs stale_episodes) + 2))"
