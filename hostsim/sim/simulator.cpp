@@ -488,10 +488,17 @@ void send_trajectory(const Options& o, const Trajectory& trajectory, const Fault
   std::optional<double> last_damping;
   const std::int64_t start_ns = monotonic_ns();
   shared.sending.store(true, std::memory_order_release);
+  transport::LinkState link = tx.state();
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
     if (i > 0 && burst_left == 0) clock.wait();
     if (burst_left > 0 && --burst_left == 0) clock.restart();
     tx.service(monotonic_ns());
+    if (tx.state() != link) {  // a down/up is rare and worth one line each way
+      link = tx.state();
+      std::fprintf(stderr, "stiffis-hostsim: send socket: link %s at sample %zu (%.3f s)\n",
+                   transport::to_string(link), i,
+                   static_cast<double>(monotonic_ns() - start_ns) * 1e-9);
+    }
     ++stats.samples_attempted;
     const auto seq = static_cast<std::uint8_t>(i & 0xFF);
     const auto segment = trajectory.segment[i];
@@ -1198,7 +1205,8 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       " result_mismatch=%" PRIu64 " indices_mismatch=%" PRIu64 " status_mismatch=%" PRIu64
       " unexpected=%" PRIu64 " rx_overflow_drops=%u stray_answers=%" PRIu64
       " bad_answer_frames=%" PRIu64 " frames_sent=%" PRIu64 " tx_failed=%" PRIu64
-      " tx_queue_full=%u tx_while_down=%u tx_reopens=%u"
+      " tx_queue_full=%u tx_while_down=%u tx_reopens=%u tx_link_down_events=%u"
+      " tx_reopen_attempts=%u"
       " latency_p50_us=%.1f latency_p99_us=%.1f latency_max_us=%.1f fw_compute_p50_us=%.2f"
       " fw_compute_p99_us=%.2f fw_compute_max_us=%.2f status_frames=%" PRIu64
       " stale_episodes=%" PRIu64 " stale_in_stalls=%" PRIu64
@@ -1211,7 +1219,8 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       totals.status_mismatch, totals.unexpected, rx_stats.rx_overflow_drops, rx_stats.stray_answers,
       rx_stats.bad_answer_frames, tx_stats.frames_sent, tx_stats.tx_failed,
       tx_stats.transport.tx_queue_full, tx_stats.transport.tx_while_down,
-      tx_stats.transport.reopens, us(lat.percentile_ns(50)), us(lat.percentile_ns(99)),
+      tx_stats.transport.reopens, tx_stats.transport.link_down_events,
+      tx_stats.transport.reopen_attempts, us(lat.percentile_ns(50)), us(lat.percentile_ns(99)),
       us(lat.max_ns()), us(fw.percentile_ns(50)), us(fw.percentile_ns(99)), us(fw.max_ns()),
       rx_stats.status_frames, stale.spontaneous + stale.in_stalls, stale.in_stalls,
       us(stale.detect_min_ns), us(stale.detect_max_ns), rx_stats.flag_count[0],
