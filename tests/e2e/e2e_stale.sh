@@ -16,9 +16,10 @@ expect_eq "stale episodes caused by the stalls" "$(hs stale_in_stalls)" 3
 expect_ge "earliest detection (us)" "$(hs stale_detect_min_us)" "$timeout_us"
 # Tolerance: the tick that sees the timeout is at most one period late; the STATUS it sends then
 # reaches the bus after the supervision thread's own wake-up and send, which under user-mode
-# Linux on a loaded 2-core host took 0.2..2.4 ms (measured; a native kernel: tens of us). That
-# scheduling allowance, 2 ms, is stated and added on top: bound = timeout + period + 2 ms.
-sched_allowance_us=2000
+# Linux on a loaded 2-core host took up to 2.4 ms beyond the period (measured at load 3.3; a
+# native kernel: tens of us). That scheduling allowance is stated and added on top, with
+# margin: bound = timeout + period + 3 ms.
+sched_allowance_us=3000
 expect_le "latest detection (us)" "$(hs stale_detect_max_us)" "$((timeout_us + period_us + sched_allowance_us))"
 # The firmware also counts the silence before the first sample and after the last, and any
 # episode of its own (hostsim reports those as spontaneous: a starved sender).
