@@ -44,7 +44,9 @@ function(stiffis_add_vcan_test name)
   add_test(NAME ${name}
            COMMAND ${STIFFIS_VCAN_SANDBOX} --timeout ${V_TIMEOUT} -- ${V_COMMAND})
   math(EXPR ctest_timeout "${V_TIMEOUT} + 30")
-  set_tests_properties(${name} PROPERTIES LABELS vcan TIMEOUT ${ctest_timeout})
+  # One user-mode Linux guest at a time: two guests (or a guest and a parallel build of tests)
+  # on a 2-core machine starve each other's timers, and these tests check timing bounds.
+  set_tests_properties(${name} PROPERTIES LABELS vcan TIMEOUT ${ctest_timeout} RUN_SERIAL TRUE)
   if(V_MEMCHECK AND NOT STIFFIS_SANITIZE)
     find_program(STIFFIS_VALGRIND valgrind)
     if(STIFFIS_VALGRIND)
@@ -54,7 +56,7 @@ function(stiffis_add_vcan_test name)
                COMMAND ${STIFFIS_VCAN_SANDBOX} --timeout ${memcheck_timeout} --
                        ${STIFFIS_VALGRIND} -q --error-exitcode=99 --leak-check=no ${V_COMMAND})
       set_tests_properties(${name}_memcheck PROPERTIES LABELS "vcan;memcheck"
-                           TIMEOUT ${memcheck_ctest_timeout})
+                           TIMEOUT ${memcheck_ctest_timeout} RUN_SERIAL TRUE)
     else()
       message(STATUS "vcan test ${name}: valgrind not found, no memcheck run")
     endif()
