@@ -29,7 +29,8 @@ Tokens tokenize(std::string_view line) {
     if (i >= line.size() || line[i] == '#') break;
     const std::size_t start = i;
     while (i < line.size() && !is_space(line[i]) && line[i] != '#') ++i;
-    if (tokens.count < kMaxTokens) tokens.items[tokens.count] = line.substr(start, i - start);
+    if (tokens.count < kMaxTokens)
+      tokens.items[tokens.count] = std::string_view(line.data() + start, i - start);
     ++tokens.count;
   }
   return tokens;
@@ -77,11 +78,13 @@ class Parser {
     while (position < text.size()) {
       std::size_t end = text.find('\n', position);
       if (end == std::string_view::npos) end = text.size();
-      const std::string_view line = text.substr(position, end - position);
+      // Views built directly: substr() would pull in its out_of_range path (no exceptions here).
+      const std::string_view line(text.data() + position, end - position);
       position = end + 1;
       ++line_number;
       if (line.size() > kMaxRobotFileLineLength) {
-        return fail(RobotFileErrorCode::kLineTooLong, line_number, line.substr(0, 20));
+        return fail(RobotFileErrorCode::kLineTooLong, line_number,
+                    std::string_view(line.data(), 20));
       }
       const Tokens tokens = tokenize(line);
       if (tokens.count == 0) continue;

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "ruleformat/text.h"
+
 namespace stiffis::ruleformat::fcl_detail {
 namespace {
 
@@ -86,7 +88,7 @@ Token Lexer::next() {
   const char c = peek();
   auto finish = [&](TokenKind kind) {
     token.kind = kind;
-    token.text = text_.substr(start, position_ - start);
+    token.text = slice(text_, start, position_ - start);
     return token;
   };
   if (is_ident_start(c)) {

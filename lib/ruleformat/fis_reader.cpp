@@ -110,7 +110,7 @@ bool Reader::read_quoted(Cursor& c, std::string_view& value) {
   const std::size_t start = ++c.at;
   while (!c.done() && c.peek() != '\'') ++c.at;
   if (c.done()) return fail(c.where(start - 1), "unterminated quoted value");
-  value = c.line.substr(start, c.at - start);
+  value = slice(c.line, start, c.at - start);
   ++c.at;
   return true;
 }
@@ -119,7 +119,7 @@ bool Reader::read_number(Cursor& c, Scalar& value, const char* what) {
   c.skip_space();
   const std::size_t start = c.at;
   while (!c.done() && is_number_char(c.peek())) ++c.at;
-  const std::string_view text = c.line.substr(start, c.at - start);
+  const std::string_view text = slice(c.line, start, c.at - start);
   if (text.empty()) {
     error_.set(c.where(start), "expected %s", what);
     return false;
@@ -182,7 +182,7 @@ bool Reader::read_name(Cursor& c, fuzzy::Name& name, bool allow_empty) {
 bool Reader::header(Cursor& c) {
   const std::size_t close = c.line.find(']');
   if (close == std::string_view::npos) return fail(c.where(), "unterminated section header");
-  const std::string_view name = c.line.substr(c.at + 1, close - c.at - 1);
+  const std::string_view name = slice(c.line, c.at + 1, close - c.at - 1);
   const SourceLocation at = c.where();
   c.at = close + 1;
   if (!end_of_line(c)) return false;
@@ -199,15 +199,15 @@ bool Reader::header(Cursor& c) {
     section_ = Section::kRules;
     return finish_variables(at);
   }
-  const bool input = name.size() > 5 && iequals(name.substr(0, 5), "Input");
-  const bool output = name.size() > 6 && iequals(name.substr(0, 6), "Output");
+  const bool input = name.size() > 5 && iequals(slice(name, 0, 5), "Input");
+  const bool output = name.size() > 6 && iequals(slice(name, 0, 6), "Output");
   if (!input && !output) {
     error_.set(at, "unknown section [%.*s] (expected [System], [InputN], [OutputN] or [Rules])",
                static_cast<int>(name.size() > 24 ? 24 : name.size()), name.data());
     return false;
   }
   Scalar number = 0;
-  const std::string_view digits = name.substr(input ? 5 : 6);
+  const std::string_view digits = slice(name, input ? 5 : 6);
   if (!parse_scalar(digits, number) || number < 1 || number != std::floor(number) ||
       digits.find_first_not_of("0123456789") != std::string_view::npos) {
     return fail(at, "section number must be a whole number from 1");
@@ -498,8 +498,8 @@ bool Reader::variable_key(Cursor& c, std::string_view key, std::size_t value_at)
     return read_count(c, keys.declared_mfs, fuzzy::kMaxTermsPerVariable, "terms per variable",
                       detail::kTermsLimit);
   }
-  if (key.size() > 2 && iequals(key.substr(0, 2), "MF")) {
-    const std::string_view digits = key.substr(2);
+  if (key.size() > 2 && iequals(slice(key, 0, 2), "MF")) {
+    const std::string_view digits = slice(key, 2);
     Scalar number = 0;
     if (digits.find_first_not_of("0123456789") != std::string_view::npos ||
         !parse_scalar(digits, number) || number < 1) {
@@ -671,7 +671,7 @@ bool Reader::read() {
     std::size_t end = text_.find('\n', position);
     if (end == std::string_view::npos) end = text_.size();
     ++line_number;
-    std::string_view line = text_.substr(position, end - position);
+    std::string_view line = slice(text_, position, end - position);
     position = end + 1;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     Cursor c{line, line_number, 0};
@@ -698,7 +698,7 @@ bool Reader::read() {
     }
     const std::size_t equals = line.find('=');
     if (equals == std::string_view::npos) return fail(c.where(), "expected Key=Value");
-    std::string_view key = line.substr(c.at, equals - c.at);
+    std::string_view key = slice(line, c.at, equals - c.at);
     while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.remove_suffix(1);
     c.at = equals + 1;
     c.skip_space();

@@ -9,7 +9,7 @@ namespace stiffis::ruleformat {
 RuleFormat format_of(std::string_view file_name) {
   const std::size_t dot = file_name.rfind('.');
   if (dot == std::string_view::npos) return RuleFormat::kUnknown;
-  const std::string_view extension = file_name.substr(dot + 1);
+  const std::string_view extension = slice(file_name, dot + 1);
   if (iequals(extension, "fcl")) return RuleFormat::kFcl;
   if (iequals(extension, "fis")) return RuleFormat::kFis;
   return RuleFormat::kUnknown;

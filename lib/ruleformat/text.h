@@ -12,6 +12,15 @@ namespace stiffis::ruleformat {
 /// Case-insensitive ASCII equality (FCL keywords and .fis keys are case-insensitive).
 [[nodiscard]] bool iequals(std::string_view a, std::string_view b);
 
+/// text[start, start + length), clamped to `text`: std::string_view::substr without its
+/// out_of_range path, which the core (built without exceptions) must not pull in.
+[[nodiscard]] constexpr std::string_view slice(std::string_view text, std::size_t start,
+                                               std::size_t length = std::string_view::npos) {
+  if (start > text.size()) start = text.size();
+  const std::size_t rest = text.size() - start;
+  return {text.data() + start, length < rest ? length : rest};
+}
+
 /// Parse all of `text` as a decimal number (optional sign, fraction, exponent; no hex, no
 /// inf/nan). False when `text` is not exactly one finite number.
 [[nodiscard]] bool parse_scalar(std::string_view text, fuzzy::Scalar& value);

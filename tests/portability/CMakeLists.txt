@@ -1,4 +1,10 @@
 # The core (lib/) must build for a microcontroller later: check what its archives really call.
+# Checked in the optimized build, the one a target would use: at -O0 (the sanitizer build)
+# Eigen also emits its aligned_malloc for dynamic-size branches of PartialPivLU that fixed-size
+# matrices never take (the zero-heap tests, incl. EIGEN_RUNTIME_NO_MALLOC, prove they are not).
+if(STIFFIS_SANITIZE)
+  return()
+endif()
 set(core_archives "")
 foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness
             stiffis_calibration stiffis_canproto stiffis_cycle)
