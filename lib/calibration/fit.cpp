@@ -619,7 +619,13 @@ int describe_fit(const FitResult& result, char* buffer, std::size_t size) {
   int used = 0;
   auto put = [&](const char* format, auto... values) {
     const std::size_t offset = at(used) < size ? at(used) : size - 1;
-    used += std::snprintf(buffer + offset, size - offset, format, values...);
+    // Every call passes a literal; without arguments it goes through "%s" so that clang's
+    // -Wformat-security can see that too.
+    if constexpr (sizeof...(values) == 0) {
+      used += std::snprintf(buffer + offset, size - offset, "%s", format);
+    } else {
+      used += std::snprintf(buffer + offset, size - offset, format, values...);
+    }
   };
   switch (result.status) {
     case FitStatus::kOk:
