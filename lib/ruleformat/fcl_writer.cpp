@@ -79,28 +79,12 @@ void write_terms(WriterOutput& out, const fuzzy::System& system, const Variable&
   }
 }
 
-const char* hedge_text(fuzzy::Hedge h) {
-  switch (h) {
-    case fuzzy::Hedge::kNone:
-      return "";
-    case fuzzy::Hedge::kSomewhat:
-      return "somewhat ";
-    case fuzzy::Hedge::kVery:
-      return "very ";
-    case fuzzy::Hedge::kExtremely:
-      return "extremely ";
-    case fuzzy::Hedge::kVeryVery:
-      return "very very ";
-  }
-  return "";
-}
-
 void write_condition(WriterOutput& out, const fuzzy::System& system, const fuzzy::RuleToken& t,
                      bool negated) {
   const auto& input = system.inputs[t.variable];
   out.put(input.name);
   out.put(negated ? " IS NOT " : " IS ");
-  out.put(hedge_text(t.hedge));
+  out.put(hedge_keyword(t.hedge));
   out.put(input.terms[t.term].name);
 }
 
@@ -266,7 +250,7 @@ bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
         if (c != 0) out.put(", ");
         out.put(output.name);
         out.put(k.negated ? " IS NOT " : " IS ");
-        out.put(hedge_text(k.hedge));
+        out.put(hedge_keyword(k.hedge));
         out.put(output.terms[k.term].name);
       }
       if (rule.weight != 1) {

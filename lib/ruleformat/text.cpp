@@ -44,4 +44,20 @@ std::string_view format_scalar(fuzzy::Scalar value, char (&buffer)[kMaxScalarCha
   return {buffer, length};
 }
 
+const char* hedge_keyword(fuzzy::Hedge h) {
+  switch (h) {
+    case fuzzy::Hedge::kNone:
+      return "";
+    case fuzzy::Hedge::kSomewhat:
+      return "somewhat ";
+    case fuzzy::Hedge::kVery:
+      return "very ";
+    case fuzzy::Hedge::kExtremely:
+      return "extremely ";
+    case fuzzy::Hedge::kVeryVery:
+      return "very very ";
+  }
+  return "";
+}
+
 }  // namespace stiffis::ruleformat

@@ -6,11 +6,15 @@
 #include <string_view>
 
 #include "fuzzy/capacity.h"
+#include "fuzzy/system.h"
 
 namespace stiffis::ruleformat {
 
 /// Case-insensitive ASCII equality (FCL keywords and .fis keys are case-insensitive).
 [[nodiscard]] bool iequals(std::string_view a, std::string_view b);
+
+/// The FCL words of a hedge followed by a blank ("very very "), or "" for none.
+[[nodiscard]] const char* hedge_keyword(fuzzy::Hedge h);
 
 /// text[start, start + length), clamped to `text`: std::string_view::substr without its
 /// out_of_range path, which the core (built without exceptions) must not pull in.

@@ -7,7 +7,7 @@ target_include_directories(cli_args_csv_test PRIVATE ${cli_dir})
 # The checker, rule views and term shapes in-process, over Systems built in code.
 stiffis_add_test(cli_lint_test lint_test.cpp ${cli_dir}/args.cpp ${cli_dir}/lint/lint.cpp
                  ${cli_dir}/lint/rule_view.cpp ${cli_dir}/lint/term_shape.cpp
-                 ${cli_dir}/lint/trend_spec.cpp LIBS stiffis_fuzzy)
+                 ${cli_dir}/lint/trend_spec.cpp LIBS stiffis_ruleformat)
 target_include_directories(cli_lint_test PRIVATE ${cli_dir})
 
 # The built binary end to end; compares with the engine in-process.

@@ -2,25 +2,11 @@
 
 #include <cstdio>
 
+#include "ruleformat/text.h"
+
 namespace stiffis::cli {
 
 namespace {
-
-std::string hedge_word(fuzzy::Hedge h) {
-  switch (h) {
-    case fuzzy::Hedge::kNone:
-      return "";
-    case fuzzy::Hedge::kSomewhat:
-      return "somewhat ";
-    case fuzzy::Hedge::kVery:
-      return "very ";
-    case fuzzy::Hedge::kExtremely:
-      return "extremely ";
-    case fuzzy::Hedge::kVeryVery:
-      return "very very ";
-  }
-  return "";
-}
 
 std::string name_of(const fuzzy::Name& n) {
   return std::string(n.view());
@@ -58,8 +44,9 @@ std::string antecedent_text(const fuzzy::System& system, const fuzzy::Rule& rule
     switch (t.kind) {
       case fuzzy::TokenKind::kTerm: {
         const auto& in = system.inputs[t.variable];
-        stack.push_back(
-            {name_of(in.name) + " IS " + hedge_word(t.hedge) + name_of(in.terms[t.term].name), 3});
+        stack.push_back({name_of(in.name) + " IS " + ruleformat::hedge_keyword(t.hedge) +
+                             name_of(in.terms[t.term].name),
+                         3});
         break;
       }
       case fuzzy::TokenKind::kNot: {
@@ -100,8 +87,8 @@ std::string consequent_text(const fuzzy::System& system, const fuzzy::Rule& rule
     const fuzzy::Consequent& c = rule.consequents[k];
     const auto& out = system.outputs[c.variable];
     if (!s.empty()) s += ", ";
-    s += name_of(out.name) + " IS " + (c.negated ? "NOT " : "") + hedge_word(c.hedge) +
-         name_of(out.terms[c.term].name);
+    s += name_of(out.name) + " IS " + (c.negated ? "NOT " : "") +
+         ruleformat::hedge_keyword(c.hedge) + name_of(out.terms[c.term].name);
   }
   if (rule.weight < 1) {
     char w[32];
