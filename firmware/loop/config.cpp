@@ -187,6 +187,14 @@ class Parser {
       config_.output_base_id = static_cast<std::uint16_t>(integer);
       return true;
     }
+    if (key == "can_receive_buffer_bytes") {
+      if (!read_uint(key, value, 0, 1 << 28, "bytes 0..268435456 (0 = the kernel's default)",
+                     integer)) {
+        return false;
+      }
+      config_.can_receive_buffer_bytes = static_cast<std::uint32_t>(integer);
+      return true;
+    }
     if (key == "robot_model") {
       if (!is_identifier(value)) return bad_value(key, value, "a preset name such as ur5e");
       config_.robot_model = std::string(value);
@@ -390,6 +398,7 @@ const char* config_key_summary() {
   return "  can_interface = NAME                 SocketCAN interface (default vcan0)\n"
          "  input_base_id = ID                   JOINTS_12 ID, 4 more follow (default 0x110)\n"
          "  output_base_id = ID                  RESULT ID, 2 more follow (default 0x190)\n"
+         "  can_receive_buffer_bytes = BYTES     receive socket buffer (1048576; 0 = kernel's)\n"
          "  robot_model = PRESET                 ur3 ur5 ur10 ur3e ur5e ur10e ur16e (default "
          "ur5e)\n"
          "  robot_file = PATH                    6R robot file instead of a preset\n"

@@ -5,10 +5,12 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <span>
 #include <thread>
 
 #include "canproto/protocol.h"
@@ -41,8 +43,8 @@ constexpr int kMainPollMs = 50;
 class SocketSink final : public FrameSink {
  public:
   explicit SocketSink(transport::CanSocket& socket) : socket_(socket) {}
-  bool send(const canproto::Frame& frame) override {
-    return socket_.send(frame) == transport::IoStatus::kOk;
+  std::size_t send(std::span<const canproto::Frame> frames) override {
+    return socket_.send_batch(frames).queued;
   }
 
  private:
@@ -88,7 +90,7 @@ void receive_thread(Context& ctx) {
   transport::CanSocket& socket = ctx.rx_socket;
   ReceiveCycle& cycle = *ctx.receive;
   SocketSink sink(socket);
-  transport::RxFrame rx;
+  std::array<transport::RxFrame, transport::kMaxBatchFrames> batch;
   transport::LinkState last_state = socket.state();
   bool backlog = false;  // the previous pass stopped at kMaxFramesPerWakeup
   KernelTimeMapper kernel_time;
@@ -99,16 +101,22 @@ void receive_thread(Context& ctx) {
     // Down: wake often enough for the reopen backoff; up: the timeout only bounds how late a
     // hot-reloaded rule set is adopted when no traffic arrives.
     const int timeout_ms = backlog ? 0 : (up ? 100 : 10);
-    (void)poll(fds, 2, timeout_ms);
+    const int ready = poll(fds, 2, timeout_ms);
     const std::int64_t wake_ns = monotonic_ns();
     kernel_time.recheck(wake_ns);
     cycle.begin_wakeup();
 
+    // One recvmmsg per kMaxBatchFrames frames: a backlog (a preempted thread, a burst) costs
+    // fewer syscalls per frame the longer it is.
     bool first = !backlog;
     int handled = 0;
-    for (; handled < kMaxFramesPerWakeup; ++handled) {
-      const transport::IoStatus status = socket.receive(rx);
-      if (status == transport::IoStatus::kOk) {
+    bool drained = false;
+    while (!drained && handled < kMaxFramesPerWakeup) {
+      const transport::ReceiveBatch got = socket.receive_batch(batch);
+      drained = got.drained || got.status != transport::IoStatus::kOk;
+      handled += static_cast<int>(got.consumed);
+      for (std::size_t k = 0; k < got.frames; ++k) {
+        const transport::RxFrame& rx = batch[k];
         const std::int64_t rx_ns =
             rx.kernel_time_ns != 0 ? kernel_time.to_monotonic(rx.kernel_time_ns) : wake_ns;
         if (first) {
@@ -116,13 +124,10 @@ void receive_thread(Context& ctx) {
           first = false;
         }
         cycle.on_frame(rx.frame, rx_ns, sink);
-      } else if (status != transport::IoStatus::kErrorFrame &&
-                 status != transport::IoStatus::kRejected) {
-        break;  // queue empty, link down or an error (all counted by the socket)
       }
     }
-    backlog = handled == kMaxFramesPerWakeup;
-    socket.service(monotonic_ns());
+    backlog = !drained;
+    socket.service(wake_ns, ready >= 0 ? fds[0].revents : transport::kReventsUnknown);
     if (socket.state() != last_state) {
       last_state = socket.state();
       ctx.receive_log.push("%s: %s: link %s", kProgram, socket.interface_name(),
@@ -187,6 +192,7 @@ bool open_sockets(const FirmwareConfig& config, const canproto::ProtocolConfig& 
   }
   rx_options.filter_count = canproto::kInputMessageCount;
   rx_options.receive_errors = true;
+  rx_options.receive_buffer_bytes = static_cast<int>(config.can_receive_buffer_bytes);
   transport::OpenStatus status = ctx.rx_socket.open(config.can_interface, rx_options);
   if (status == transport::OpenStatus::kOk) {
     transport::SocketOptions tx_options;  // send-only: no data frames, no error frames
@@ -204,6 +210,16 @@ bool open_sockets(const FirmwareConfig& config, const canproto::ProtocolConfig& 
                      ? " (this kernel has no SocketCAN; use hostsim/vcan-sandbox)"
                      : "");
     return false;
+  }
+  // The kernel reports twice the payload it grants (its bookkeeping share); without
+  // CAP_NET_ADMIN the request is capped at net.core.rmem_max.
+  const auto asked = static_cast<long long>(config.can_receive_buffer_bytes);
+  if (asked > 0 && ctx.rx_socket.receive_buffer_bytes() < asked) {
+    std::fprintf(stderr,
+                 "%s: warning: CAN receive buffer is %d bytes, not the %lld asked (raise "
+                 "net.core.rmem_max or grant CAP_NET_ADMIN)\n",
+                 config.where("can_receive_buffer_bytes").c_str(),
+                 ctx.rx_socket.receive_buffer_bytes(), asked);
   }
   return true;
 }

@@ -2,6 +2,8 @@
 
 #include <time.h>
 
+#include <array>
+
 namespace stiffis::firmware {
 
 std::int64_t monotonic_ns() {
@@ -103,16 +105,12 @@ void ReceiveCycle::answer(const canproto::JointSample& sample, FrameSink& sink) 
          (canproto::kEncodeClamped | canproto::kEncodeNotFinite)) != 0) {
       ++counters_.output_saturated;
     }
-    if (sink.send(frames_.result)) {
-      ++counters_.results_sent;
-    } else {
-      ++counters_.send_dropped;
-    }
-    if (sink.send(frames_.indices)) {
-      ++counters_.indices_sent;
-    } else {
-      ++counters_.send_dropped;
-    }
+    // Both in one call: on a bus the pair leaves back to back, and a loop pays one syscall.
+    const std::array<canproto::Frame, 2> answer{frames_.result, frames_.indices};
+    const std::size_t queued = sink.send(answer);
+    if (queued >= 1) ++counters_.results_sent;
+    if (queued >= 2) ++counters_.indices_sent;
+    counters_.send_dropped += answer.size() - queued;
     queued_ns = monotonic_ns();
     answer_ns_.record(non_negative(queued_ns - sample.last_frame_ns));
   } else {

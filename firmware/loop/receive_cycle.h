@@ -8,10 +8,13 @@
 //   ...per frame:    cycle.on_frame(frame, rx_monotonic_ns, sink);
 //
 // Cost per frame: one assembler push; per complete sample additionally one pipeline run, two
-// encodes, two sends and two clock reads. No heap, no locks, no blocking (the sink must not
-// block either; CanSocket::send never does). Single-threaded: one thread owns a ReceiveCycle.
+// encodes, one send of RESULT + INDICES together and two clock reads. No heap, no locks, no
+// blocking (the sink must not block either; CanSocket::send never does). Single-threaded: one
+// thread owns a ReceiveCycle.
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "canproto/frame.h"
 #include "canproto/sample_assembler.h"
@@ -26,8 +29,9 @@ namespace stiffis::firmware {
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
-  /// Queue `frame` without blocking; false when it was dropped (the sink counts why).
-  virtual bool send(const canproto::Frame& frame) = 0;
+  /// Queue `frames` in order without blocking; returns how many were queued (always a prefix;
+  /// the sink counts why the rest was dropped). The firmware's sink is one sendmmsg().
+  virtual std::size_t send(std::span<const canproto::Frame> frames) = 0;
 };
 
 /// Set-up of a ReceiveCycle (copied).

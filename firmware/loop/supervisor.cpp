@@ -31,7 +31,7 @@ canproto::StatusMessage Supervisor::tick(std::int64_t scheduled_ns, std::int64_t
 
   canproto::Frame frame;
   (void)canproto::encode(status, setup_.protocol, frame);  // fields are in range by construction
-  if (sink.send(frame)) {
+  if (sink.send({&frame, 1}) == 1) {
     ++counters_.status_sent;
   } else {
     ++counters_.status_dropped;

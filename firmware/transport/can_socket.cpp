@@ -41,6 +41,39 @@ void set_name(ifreq& ifr, const std::array<char, kMaxInterfaceName + 1>& name) {
   std::memcpy(ifr.ifr_name, name.data(), name.size());
 }
 
+// Asks for a socket buffer of `bytes` (0: keep the kernel default). The FORCE variant (needs
+// CAP_NET_ADMIN) may exceed net.core.[rw]mem_max; without the capability the plain option is
+// capped there, which is reported through the effective size, not as a failure.
+bool request_buffer(int fd, int force_option, int option, int bytes) {
+  if (bytes <= 0) return true;
+  if (::setsockopt(fd, SOL_SOCKET, force_option, &bytes, sizeof bytes) == 0) return true;
+  return ::setsockopt(fd, SOL_SOCKET, option, &bytes, sizeof bytes) == 0;
+}
+
+int socket_buffer_bytes(int fd, int option) {
+  int bytes = 0;
+  socklen_t length = sizeof bytes;
+  return ::getsockopt(fd, SOL_SOCKET, option, &bytes, &length) == 0 ? bytes : 0;
+}
+
+// One receive slot: the frame (FD-sized, so that an FD frame is seen whole and refused) and the
+// control buffer for its timestamp and drop-count messages.
+struct ReceiveSlot {
+  canfd_frame frame;
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(scm_timestamping)) +
+                                CMSG_SPACE(sizeof(std::uint32_t)) + CMSG_SPACE(sizeof(timespec))];
+  iovec iov;
+
+  void prepare(msghdr& msg) {
+    iov = {&frame, sizeof frame};
+    msg = msghdr{};
+    msg.msg_iov = &iov;
+    msg.msg_iovlen = 1;
+    msg.msg_control = control;
+    msg.msg_controllen = sizeof control;
+  }
+};
+
 }  // namespace
 
 CanSocket::~CanSocket() {
@@ -69,6 +102,8 @@ OpenStatus CanSocket::open(std::string_view interface, const SocketOptions& opti
   state_ = LinkState::kUp;
   ++generation_;
   backoff_ns_ = options_.reopen_min_backoff_ns;
+  receive_buffer_bytes_ = socket_buffer_bytes(fd, SO_RCVBUF);
+  send_buffer_bytes_ = socket_buffer_bytes(fd, SO_SNDBUF);
   return OpenStatus::kOk;
 }
 
@@ -136,12 +171,8 @@ int CanSocket::open_socket(int& out_fd) {
   if (::setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one) < 0) {
     return fail(OpenStatus::kSocketOptionFailed);
   }
-  if (options_.send_buffer_bytes > 0 &&
-      ::setsockopt(fd, SOL_SOCKET, SO_SNDBUF, &options_.send_buffer_bytes, sizeof(int)) < 0) {
-    return fail(OpenStatus::kSocketOptionFailed);
-  }
-  if (options_.receive_buffer_bytes > 0 &&
-      ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &options_.receive_buffer_bytes, sizeof(int)) < 0) {
+  if (!request_buffer(fd, SO_SNDBUFFORCE, SO_SNDBUF, options_.send_buffer_bytes) ||
+      !request_buffer(fd, SO_RCVBUFFORCE, SO_RCVBUF, options_.receive_buffer_bytes)) {
     return fail(OpenStatus::kSocketOptionFailed);
   }
   // Kernel receive timestamps: SO_TIMESTAMPING (software, plus raw hardware where the driver
@@ -204,31 +235,61 @@ void CanSocket::count_error_frame(std::uint32_t can_id) {
 IoStatus CanSocket::receive(RxFrame& out) {
   if (state_ == LinkState::kClosed) return IoStatus::kClosed;
   if (state_ == LinkState::kDown) return IoStatus::kDown;
-
-  canfd_frame frame;  // large enough for either MTU, so an FD frame is seen whole and refused
-  iovec iov{&frame, sizeof frame};
-  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(scm_timestamping)) +
-                                CMSG_SPACE(sizeof(std::uint32_t)) + CMSG_SPACE(sizeof(timespec))];
-  msghdr msg{};
-  msg.msg_iov = &iov;
-  msg.msg_iovlen = 1;
-  msg.msg_control = control;
-  msg.msg_controllen = sizeof control;
-
+  ReceiveSlot slot;
+  msghdr msg;
+  slot.prepare(msg);
   ssize_t n = ::recvmsg(fd_, &msg, MSG_DONTWAIT);
   if (n < 0 && errno == EINTR) n = ::recvmsg(fd_, &msg, MSG_DONTWAIT);
-  if (n < 0) {
-    const int err = errno;
-    if (err == EAGAIN || err == EWOULDBLOCK || err == EINTR) return IoStatus::kWouldBlock;
-    if (is_link_gone(err)) {
-      go_down(err);
-      return IoStatus::kDown;
-    }
-    last_errno_ = err;
-    ++counters_.rx_errors;
-    return IoStatus::kError;
-  }
+  if (n < 0) return receive_failed(errno);
+  return take(msg, slot.frame, n, out);
+}
 
+ReceiveBatch CanSocket::receive_batch(std::span<RxFrame> out) {
+  ReceiveBatch result;
+  if (state_ == LinkState::kClosed || state_ == LinkState::kDown) {
+    result.status = state_ == LinkState::kClosed ? IoStatus::kClosed : IoStatus::kDown;
+    return result;
+  }
+  const std::size_t asked = std::min(out.size(), kMaxBatchFrames);
+  if (asked == 0) return result;
+  std::array<ReceiveSlot, kMaxBatchFrames> slots;
+  std::array<mmsghdr, kMaxBatchFrames> msgs;
+  for (std::size_t k = 0; k < asked; ++k) {
+    slots[k].prepare(msgs[k].msg_hdr);
+    msgs[k].msg_len = 0;
+  }
+  int n = ::recvmmsg(fd_, msgs.data(), static_cast<unsigned>(asked), MSG_DONTWAIT, nullptr);
+  if (n < 0 && errno == EINTR)
+    n = ::recvmmsg(fd_, msgs.data(), static_cast<unsigned>(asked), MSG_DONTWAIT, nullptr);
+  if (n < 0) {
+    result.status = receive_failed(errno);
+    result.drained = result.status == IoStatus::kWouldBlock;
+    return result;
+  }
+  const auto taken = static_cast<std::size_t>(n);
+  for (std::size_t k = 0; k < taken; ++k) {
+    const auto bytes = static_cast<ssize_t>(msgs[k].msg_len);
+    if (take(msgs[k].msg_hdr, slots[k].frame, bytes, out[result.frames]) == IoStatus::kOk) {
+      ++result.frames;
+    }
+  }
+  result.consumed = taken;
+  result.drained = taken < asked;
+  return result;
+}
+
+IoStatus CanSocket::receive_failed(int err) {
+  if (err == EAGAIN || err == EWOULDBLOCK || err == EINTR) return IoStatus::kWouldBlock;
+  if (is_link_gone(err)) {
+    go_down(err);
+    return IoStatus::kDown;
+  }
+  last_errno_ = err;
+  ++counters_.rx_errors;
+  return IoStatus::kError;
+}
+
+IoStatus CanSocket::take(msghdr& msg, const canfd_frame& frame, ssize_t n, RxFrame& out) {
   std::int64_t software_ns = 0;
   std::int64_t hardware_ns = 0;
   for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
@@ -387,12 +448,18 @@ BatchResult CanSocket::send_batch(std::span<const canproto::Frame> frames) {
   return result;
 }
 
-void CanSocket::service(std::int64_t now_ns) {
+void CanSocket::service(std::int64_t now_ns, int poll_revents) {
   if (state_ == LinkState::kClosed) return;
   if (state_ == LinkState::kUp) {
     // A link that went down while no I/O happened shows as a pending socket error (POLLERR).
+    // The caller's own poll() result saves a syscall per wake-up when it has one.
     pollfd p{fd_, 0, 0};
-    if (::poll(&p, 1, 0) > 0 && (p.revents & POLLERR) != 0) {
+    if (poll_revents == kReventsUnknown) {
+      if (::poll(&p, 1, 0) <= 0) p.revents = 0;
+    } else {
+      p.revents = static_cast<short>(poll_revents);
+    }
+    if ((p.revents & POLLERR) != 0) {
       int err = 0;
       socklen_t len = sizeof err;
       if (::getsockopt(fd_, SOL_SOCKET, SO_ERROR, &err, &len) == 0 && is_link_gone(err)) {
@@ -431,6 +498,8 @@ void CanSocket::service(std::int64_t now_ns) {
   }
   ::close(fresh);
   last_overflow_total_ = 0;  // the new socket's drop total starts at zero
+  receive_buffer_bytes_ = socket_buffer_bytes(fd_, SO_RCVBUF);
+  send_buffer_bytes_ = socket_buffer_bytes(fd_, SO_SNDBUF);
   state_ = LinkState::kUp;
   ++generation_;
   ++counters_.reopens;

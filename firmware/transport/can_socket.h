@@ -7,8 +7,9 @@
 //   if (can.open("vcan0", options) != transport::OpenStatus::kOk) ...   // start-up
 //   ...loop: poll(can.fd(), POLLIN) with a timeout, then
 //   while (can.receive(rx) == transport::IoStatus::kOk) handle(rx.frame, rx.kernel_time_ns);
+//   (or receive_batch(span) until .drained: up to kMaxBatchFrames frames per syscall)
 //   can.send(frame);                            // never blocks
-//   can.service(now_monotonic_ns);              // every wake-up: reopens after down/up
+//   can.service(now_monotonic_ns, revents);     // every wake-up: reopens after down/up
 //
 // What it does: socket(PF_CAN, SOCK_RAW, CAN_RAW), bound to one interface by name; CAN_RAW_FILTER
 // with exact-match standard-ID data-frame filters (extended and remote frames never pass);
@@ -26,10 +27,15 @@
 // close(), so poll() sets need no update (epoll users re-register when generation() changes).
 // Every call is a bounded number of non-blocking syscalls.
 //
-// Cost: receive() = one recvmsg (+ cmsg walk), send() = one send, send_batch() = one sendmmsg per
-// kMaxBatchFrames frames (+ one to learn why a partial batch stopped); no heap after open() (and
-// open() itself allocates nothing either). Memory: sizeof(CanSocket) < 512 bytes.
+// Cost: receive() = one recvmsg (+ cmsg walk), receive_batch() = one recvmmsg for up to
+// kMaxBatchFrames frames, send() = one send, send_batch() = one sendmmsg per kMaxBatchFrames
+// frames (+ one to learn why a partial batch stopped), service() = nothing while up when given
+// the caller's poll() revents (one poll otherwise); no heap after open() (and open() itself
+// allocates nothing either). Stack: receive_batch() about 4.5 KiB. Memory: sizeof(CanSocket) <
+// 512 bytes.
 // Re-entrancy: not thread-safe; one owner thread (the loop). Linux only.
+
+#include <sys/types.h>
 
 #include <array>
 #include <cstddef>
@@ -38,6 +44,9 @@
 #include <string_view>
 
 #include "canproto/frame.h"
+
+struct msghdr;
+struct canfd_frame;
 
 namespace stiffis::transport {
 
@@ -49,13 +58,18 @@ inline constexpr int kMaxInterfaceName = 15;
 /// Set-up of a socket (copied by open()).
 struct SocketOptions {
   std::array<std::uint16_t, kMaxFilters> filter_ids{};  ///< standard IDs to receive
-  int filter_count = 0;          ///< used entries of filter_ids; 0 = receive no data frames at all
-  bool receive_all = false;      ///< ignore the filter list: receive every standard data frame
-  bool receive_errors = true;    ///< enable error frames (CAN_ERR_MASK) and count them
-  bool loopback = true;          ///< CAN_RAW_LOOPBACK: other sockets on this host see our frames
-  bool receive_own = false;      ///< CAN_RAW_RECV_OWN_MSGS (only for tests)
-  int send_buffer_bytes = 0;     ///< SO_SNDBUF request; 0 = kernel default
-  int receive_buffer_bytes = 0;  ///< SO_RCVBUF request; 0 = kernel default
+  int filter_count = 0;        ///< used entries of filter_ids; 0 = receive no data frames at all
+  bool receive_all = false;    ///< ignore the filter list: receive every standard data frame
+  bool receive_errors = true;  ///< enable error frames (CAN_ERR_MASK) and count them
+  bool loopback = true;        ///< CAN_RAW_LOOPBACK: other sockets on this host see our frames
+  bool receive_own = false;    ///< CAN_RAW_RECV_OWN_MSGS (only for tests)
+  /// Socket send buffer request, bytes; 0 = kernel default. SO_SNDBUFFORCE when permitted
+  /// (CAP_NET_ADMIN), else SO_SNDBUF, which the kernel caps at net.core.wmem_max; the size
+  /// granted is send_buffer_bytes() after open().
+  int send_buffer_bytes = 0;
+  /// Socket receive buffer request, bytes; 0 = kernel default. SO_RCVBUFFORCE when permitted,
+  /// else SO_RCVBUF (capped at net.core.rmem_max); granted: receive_buffer_bytes().
+  int receive_buffer_bytes = 0;
   std::int64_t reopen_min_backoff_ns = 10'000'000;     ///< first retry after going down
   std::int64_t reopen_max_backoff_ns = 1'000'000'000;  ///< backoff ceiling
 };
@@ -94,6 +108,17 @@ struct BatchResult {
   std::size_t queued = 0;           ///< frames queued, always a prefix of the span
   IoStatus status = IoStatus::kOk;  ///< kOk, kWouldBlock, kDown, kError or kClosed
 };
+
+/// Result of receive_batch(): `frames` data frames were written to the front of the span.
+struct ReceiveBatch {
+  std::size_t frames = 0;    ///< classic data frames delivered (a prefix of the span)
+  std::size_t consumed = 0;  ///< frames taken from the queue, incl. rejected and error frames
+  bool drained = false;      ///< the kernel had fewer than asked: the queue was empty
+  IoStatus status = IoStatus::kOk;  ///< kOk, or why nothing was read (kWouldBlock = empty)
+};
+
+/// poll() revents value for service() meaning "not polled": service() then polls itself.
+inline constexpr int kReventsUnknown = -1;
 
 /// Link state as the socket sees it.
 enum class LinkState : std::uint8_t { kClosed, kUp, kDown };
@@ -146,6 +171,10 @@ class CanSocket {
   /// Receive one pending frame without blocking. kOk fills `out`; kErrorFrame/kRejected mean a
   /// frame was consumed and counted (call again); kWouldBlock: queue empty.
   [[nodiscard]] IoStatus receive(RxFrame& out);
+  /// Receive up to min(out.size(), kMaxBatchFrames) pending frames with one recvmmsg(), without
+  /// blocking. Rejected and error frames are counted (as by receive()) and skipped; the data
+  /// frames fill the front of `out` in arrival order.
+  [[nodiscard]] ReceiveBatch receive_batch(std::span<RxFrame> out);
   /// Queue one frame without blocking. dlc must be <= 8 and id <= 0x7FF (else kError).
   [[nodiscard]] IoStatus send(const canproto::Frame& frame);
   /// Queue `frames` in order with sendmmsg() (one syscall per kMaxBatchFrames when the kernel
@@ -156,8 +185,9 @@ class CanSocket {
   /// refuses the whole span before any syscall (kError, tx_errors per frame).
   [[nodiscard]] BatchResult send_batch(std::span<const canproto::Frame> frames);
   /// Housekeeping, call every loop wake-up: after POLLERR reads SO_ERROR; while kDown, retries
-  /// the reopen when the backoff has expired. `now_ns`: CLOCK_MONOTONIC. Never blocks.
-  void service(std::int64_t now_ns);
+  /// the reopen when the backoff has expired. `now_ns`: CLOCK_MONOTONIC; `poll_revents`: the
+  /// caller's poll() revents for fd() this wake-up (kReventsUnknown: polls itself). Never blocks.
+  void service(std::int64_t now_ns, int poll_revents = kReventsUnknown);
 
   /// The descriptor to poll for POLLIN/POLLERR; stable from open() to close(); -1 when closed.
   [[nodiscard]] int fd() const { return fd_; }
@@ -173,11 +203,18 @@ class CanSocket {
   [[nodiscard]] int last_errno() const { return last_errno_; }
   /// True when kernel software receive timestamps are active (SO_TIMESTAMPING or NS fallback).
   [[nodiscard]] bool has_kernel_timestamps() const { return timestamps_; }
+  /// Receive buffer the kernel granted (getsockopt SO_RCVBUF: twice the payload asked, as the
+  /// kernel books its own overhead), bytes; refreshed on every (re)open.
+  [[nodiscard]] int receive_buffer_bytes() const { return receive_buffer_bytes_; }
+  /// Send buffer the kernel granted (SO_SNDBUF), bytes.
+  [[nodiscard]] int send_buffer_bytes() const { return send_buffer_bytes_; }
   /// The interface name given to open() (NUL-terminated).
   [[nodiscard]] const char* interface_name() const { return name_.data(); }
 
  private:
   int open_socket(int& out_fd);
+  IoStatus receive_failed(int err);
+  IoStatus take(msghdr& msg, const canfd_frame& frame, ssize_t bytes, RxFrame& out);
   void go_down(int err);
   void note_overflow(std::uint32_t dropped_total);
   void count_error_frame(std::uint32_t can_id);
@@ -191,6 +228,8 @@ class CanSocket {
   std::uint32_t last_overflow_total_ = 0;
   int fd_ = -1;
   int last_errno_ = 0;
+  int receive_buffer_bytes_ = 0;
+  int send_buffer_bytes_ = 0;
   LinkState state_ = LinkState::kClosed;
   bool timestamps_ = false;
   bool timestamping_api_ = false;  // SO_TIMESTAMPING (true) or SO_TIMESTAMPNS (false)

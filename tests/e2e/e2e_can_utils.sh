@@ -36,18 +36,11 @@ frame() {  # frame ID SEQ QA_DEG QB_DEG -> ID#DATA with sequence and CRC
   echo
 }
 
-conf=$(e2e_config canutils)
-e2e_start_firmware "$conf"
-sleep 0.2
-capture="$E2E_TMP/cansend-session.log"
-candump -L "$E2E_IFACE" >"$capture" &
-dump_pid=$!
-sleep 0.2
+# Every frame is built before the bus session starts: bash and its forks are slow inside
+# user-mode Linux, and the session's capture (replayed in real time below) should be short.
 # PROCESS: damping ratio 0.03 = 3000 x 1e-5 (uint16 LE), bytes 2..5 zero, sequence 0.
 process=(184 11 0 0 0 0 0)
 process_frame=$(printf '114#'; for b in "${process[@]}" "$(crc8 $((0x114 & 255)) $((0x114 >> 8)) "${process[@]}")"; do printf '%02X' "$b"; done)
-cansend "$E2E_IFACE" "$process_frame"
-sleep 0.1
 # Posture 3 of the study, then posture 5, then posture 1 (deg): a canplayer log, the three
 # frames of a sample at one timestamp, samples 50 ms apart.
 postures=("-3.47 38.67 12.19 48.79 25.62 -5.29" "0.7 40.52 5.49 3.71 70.41 5.6"
@@ -63,6 +56,16 @@ for p in "${postures[@]}"; do
   echo "($t) $E2E_IFACE $(frame 0x112 $seq "${q[4]}" "${q[5]}")" >>"$player"
   seq=$((seq + 1))
 done
+
+conf=$(e2e_config canutils)
+e2e_start_firmware "$conf"
+sleep 0.2
+capture="$E2E_TMP/cansend-session.log"
+candump -L "$E2E_IFACE" >"$capture" &
+dump_pid=$!
+sleep 0.2
+cansend "$E2E_IFACE" "$process_frame"
+sleep 0.1
 canplayer -I "$player" "$E2E_IFACE=$E2E_IFACE"
 sleep 0.2
 kill -INT "$dump_pid"; wait "$dump_pid" || true

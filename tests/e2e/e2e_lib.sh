@@ -25,8 +25,21 @@ trap e2e_cleanup EXIT
 
 e2e_fail() {
   echo "E2E FAILED: $*" >&2
+  # A firmware still running is stopped the normal way first, so that its counters (where a
+  # lost frame went) are in the report, not lost to the cleanup's SIGKILL.
+  if [ -n "$E2E_FW_PID" ] && kill -0 "$E2E_FW_PID" 2>/dev/null; then
+    kill -INT "$E2E_FW_PID" 2>/dev/null || true
+    local waited=0
+    while kill -0 "$E2E_FW_PID" 2>/dev/null && [ $waited -lt 50 ]; do
+      sleep 0.1
+      waited=$((waited + 1))
+    done
+  fi
   if [ -f "$E2E_FW_LOG" ]; then echo "--- firmware log (tail)" >&2; tail -20 "$E2E_FW_LOG" >&2; fi
-  if [ -f "$E2E_FW_SUMMARY" ]; then echo "--- firmware summary" >&2; cat "$E2E_FW_SUMMARY" >&2; fi
+  if [ -f "$E2E_FW_SUMMARY" ]; then
+    echo "--- firmware summary (non-zero counters)" >&2
+    awk '$2 != "0"' "$E2E_FW_SUMMARY" >&2
+  fi
   if [ -f "$E2E_HS_LOG" ]; then echo "--- hostsim log (tail)" >&2; tail -25 "$E2E_HS_LOG" >&2; fi
   exit 1
 }

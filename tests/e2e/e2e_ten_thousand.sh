@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# At least 10,000 joint samples end to end at 1 kHz: the firmware must answer every one, and every
-# RESULT/INDICES frame must equal, bit for bit, the in-process pipeline's after quantization.
+# At least 10,000 joint samples end to end at 500 Hz (the UR e-Series rate): the firmware must
+# answer every one, and every RESULT/INDICES frame must equal, bit for bit, the in-process
+# pipeline's after quantization. Not 1 kHz: inside user-mode Linux every syscall is a ptrace
+# round trip and the guest tops out near 600 samples/s, so a faster rate only measures how the
+# simulator's catch-up flood shares one emulated CPU with the firmware.
 # The trajectory mixes the study's postures with LOAD/PROCESS changes (CSV), random postures
 # over the whole joint range (saturated fields, singular postures) and the polishing raster.
 #
@@ -14,9 +17,23 @@ source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
 sent=10050
 conf=$(e2e_config run)
 e2e_start_firmware "$conf"
-e2e_hostsim --config "$conf" --rate 1000 --samples $sent --segment-seconds 4.9 \
+# Twice during the run the firmware is held off the CPU for 0.3 s (SIGSTOP/SIGCONT: what a
+# higher-priority task or RT throttling does to it): ~450 input frames pile up, more than the
+# kernel's default receive buffer keeps (~280), fewer than the configured 1 MiB does. Every
+# one of them must still be answered, late but exactly.
+(
+  for delay_s in 6 7; do
+    sleep $delay_s
+    kill -STOP "$E2E_FW_PID" 2>/dev/null || exit 0
+    sleep 0.3
+    kill -CONT "$E2E_FW_PID" 2>/dev/null || exit 0
+  done
+) &
+pauses_pid=$!
+e2e_hostsim --config "$conf" --rate 500 --samples $sent --segment-seconds 4.9 \
   --trajectory "csv:$E2E_SRC/hostsim/trajectories/study_postures.csv,random,polish" \
   || e2e_fail "stiffis-hostsim reported a failure"
+wait "$pauses_pid" || true
 e2e_stop_firmware
 
 expect_eq "samples sent" "$(hs samples)" "$sent"
@@ -35,6 +52,8 @@ expect_eq "firmware: results" "$(fw results)" "$(hs answered)"
 for c in incomplete_samples out_of_order sequence_gaps; do
   expect_eq "firmware: $c (as the bus mirror)" "$(fw $c)" "$(hs bus_$c)"
 done
+# The pauses happened (each is 150 supervision periods of 2 ms) and cost no frame.
+expect_ge "firmware: supervision periods missed (the two pauses)" "$(fw missed_periods)" 290
 for c in bad_crc wrong_dlc duplicates rx_overflow_drops answer_send_dropped; do
   expect_eq "firmware: $c" "$(fw $c)" 0
 done

@@ -36,6 +36,7 @@ TEST(FirmwareConfig, ShippedFileParsesToTheDocumentedDefaults) {
   EXPECT_EQ(c.can_interface, "vcan0");
   EXPECT_EQ(c.input_base_id, 0x110);
   EXPECT_EQ(c.output_base_id, 0x190);
+  EXPECT_EQ(c.can_receive_buffer_bytes, 1048576u);
   EXPECT_EQ(c.robot_model, "ur5e");
   EXPECT_TRUE(c.robot_file.empty());
   EXPECT_FALSE(c.joint_stiffness_nm_per_rad.has_value());
@@ -81,6 +82,7 @@ TEST(FirmwareConfig, EveryKeyIsRead) {
       "   can_interface   =   can1   # trailing comment\n"
       "input_base_id = 0x200\n"
       "output_base_id = 768\n"
+      "can_receive_buffer_bytes = 0\n"
       "robot_file = arms/my.robot\n"
       "joint_stiffness_nm_per_rad = 1e5, 2e5, 3e5, 4e5, 5e5, 6e5\n"
       "rule_file = r/x.fis\r\n"
@@ -99,6 +101,7 @@ TEST(FirmwareConfig, EveryKeyIsRead) {
   EXPECT_EQ(c.can_interface, "can1");
   EXPECT_EQ(c.input_base_id, 0x200);
   EXPECT_EQ(c.output_base_id, 768);
+  EXPECT_EQ(c.can_receive_buffer_bytes, 0u);
   EXPECT_EQ(c.robot_file, "arms/my.robot");  // relative to the config's directory (".")
   ASSERT_TRUE(c.joint_stiffness_nm_per_rad.has_value());
   EXPECT_EQ(*c.joint_stiffness_nm_per_rad, (std::array<double, 6>{1e5, 2e5, 3e5, 4e5, 5e5, 6e5}));
@@ -116,10 +119,10 @@ TEST(FirmwareConfig, EveryKeyIsRead) {
   ASSERT_EQ(c.bindings.size(), 2u);  // explicit bindings replace the defaults
   EXPECT_EQ(c.bindings[0].input_name, "k");
   EXPECT_EQ(c.bindings[0].quantity, cycle::Quantity::kNormalStiffness);
-  EXPECT_EQ(c.bindings[0].line, 18u);
+  EXPECT_EQ(c.bindings[0].line, 19u);
   EXPECT_EQ(c.bindings[1].input_name, "Cond");
   EXPECT_EQ(c.bindings[1].quantity, cycle::Quantity::kConditionNumber);
-  EXPECT_EQ(c.where("cpu"), "test.conf:15");
+  EXPECT_EQ(c.where("cpu"), "test.conf:16");
 }
 
 TEST(FirmwareConfig, RelativePathsAreResolvedAgainstTheConfigDirectory) {
@@ -165,6 +168,9 @@ const ErrorCase kErrorCases[] = {
     {"rule_file = a.fcl\noutput_base_id = -1\n",
      "test.conf:2: error: invalid value '-1' for 'output_base_id': expected an 11-bit CAN ID "
      "0x000..0x7FD (the 3 output IDs start here)"},
+    {"rule_file = a.fcl\ncan_receive_buffer_bytes = 1e6\n",
+     "test.conf:2: error: invalid value '1e6' for 'can_receive_buffer_bytes': expected bytes "
+     "0..268435456 (0 = the kernel's default)"},
     {"rule_file = a.fcl\ninput_base_id = 0x18E\n",
      "test.conf:2: error: input IDs 0x18E..0x192 and output IDs 0x190..0x192 overlap"},
     {"rule_file = a.fcl\nrobot_model = ur5e!\n",

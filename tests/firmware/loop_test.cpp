@@ -37,10 +37,14 @@ const std::string kShippedConfig = kSource + "/firmware/stiffis.conf";
 class BufferSink final : public FrameSink {
  public:
   explicit BufferSink(std::size_t capacity) { frames_.reserve(capacity); }
-  bool send(const canproto::Frame& frame) override {
-    if (refuse_ || frames_.size() == frames_.capacity()) return false;
-    frames_.push_back(frame);
-    return true;
+  std::size_t send(std::span<const canproto::Frame> frames) override {
+    std::size_t queued = 0;
+    for (const canproto::Frame& frame : frames) {
+      if (refuse_ || frames_.size() == frames_.capacity()) break;
+      frames_.push_back(frame);
+      ++queued;
+    }
+    return queued;
   }
   std::vector<canproto::Frame>& frames() { return frames_; }
   void refuse(bool on) { refuse_ = on; }
@@ -184,6 +188,18 @@ TEST_F(Loop, RefusedSendsAreCountedNotRetried) {
   EXPECT_EQ(cycle->counters().samples, 1u);
   EXPECT_EQ(cycle->counters().results_sent, 0u);
   EXPECT_EQ(cycle->counters().send_dropped, 2u);
+}
+
+TEST_F(Loop, APartlyQueuedAnswerCountsEachFrame) {
+  BufferSink sink(1);  // room for RESULT only: INDICES is refused
+  cycle->begin_wakeup();
+  for (const canproto::Frame& f : joint_frames(kPosture, 1, protocol()))
+    cycle->on_frame(f, 1, sink);
+  ASSERT_EQ(sink.frames().size(), 1u);
+  EXPECT_EQ(sink.frames()[0].id, protocol().output_base_id);
+  EXPECT_EQ(cycle->counters().results_sent, 1u);
+  EXPECT_EQ(cycle->counters().indices_sent, 0u);
+  EXPECT_EQ(cycle->counters().send_dropped, 1u);
 }
 
 // The kernel timestamps' offset is measured once and kept: frames stamped a known interval apart

@@ -268,6 +268,86 @@ TEST(CanSocketVcan, CanFdFramesAreRefusedAndCounted) {
   EXPECT_EQ(s.counters().rx_frames, 1u);
 }
 
+TEST(CanSocketVcan, ReceiveBatchKeepsOrderSkipsRefusedFramesAndSaysWhenDrained) {
+  CanSocket s;
+  ASSERT_EQ(s.open(iface(), input_filter()), OpenStatus::kOk);
+  RawPeer peer(true);
+  // 20 frames in: 19 classic (data byte 0 = their order) and one FD frame at position 5.
+  for (std::uint8_t i = 0; i < 20; ++i) {
+    if (i == 5) {
+      ASSERT_TRUE(peer.send_fd(0x111, 12));
+    } else {
+      ASSERT_TRUE(peer.send(0x110, 8, i));
+    }
+  }
+  pollfd p{s.fd(), POLLIN, 0};
+  ASSERT_EQ(::poll(&p, 1, 1000), 1);
+  std::array<RxFrame, kMaxBatchFrames + 4> out{};  // longer than one call takes
+  const ReceiveBatch first = s.receive_batch(out);
+  EXPECT_EQ(first.status, IoStatus::kOk);
+  EXPECT_EQ(first.consumed, kMaxBatchFrames);
+  EXPECT_EQ(first.frames, kMaxBatchFrames - 1);
+  EXPECT_FALSE(first.drained);
+  std::uint8_t expected = 0;
+  for (std::size_t k = 0; k < first.frames; ++k, ++expected) {
+    if (expected == 5) ++expected;
+    EXPECT_EQ(out[k].frame.data[0], expected) << "frame " << k;
+    EXPECT_NE(out[k].kernel_time_ns, 0);
+  }
+  const ReceiveBatch second = s.receive_batch(out);
+  EXPECT_EQ(second.consumed, 20 - kMaxBatchFrames);
+  EXPECT_EQ(second.frames, 20 - kMaxBatchFrames);
+  EXPECT_TRUE(second.drained);
+  for (std::size_t k = 0; k < second.frames; ++k, ++expected) {
+    EXPECT_EQ(out[k].frame.data[0], expected) << "frame " << k;
+  }
+  const ReceiveBatch empty = s.receive_batch(out);
+  EXPECT_EQ(empty.status, IoStatus::kWouldBlock);
+  EXPECT_EQ(empty.consumed, 0u);
+  EXPECT_TRUE(empty.drained);
+  EXPECT_EQ(s.counters().rx_frames, 19u);
+  EXPECT_EQ(s.counters().rx_rejected_fd, 1u);
+}
+
+TEST(CanSocketVcan, BufferRequestsAreGrantedAndReported) {
+  CanSocket plain;
+  ASSERT_EQ(plain.open(iface(), input_filter()), OpenStatus::kOk);
+  SocketOptions o = input_filter();
+  o.receive_buffer_bytes = 4 * plain.receive_buffer_bytes();
+  o.send_buffer_bytes = 4 * plain.send_buffer_bytes();
+  CanSocket big;
+  ASSERT_EQ(big.open(iface(), o), OpenStatus::kOk);
+  // Root in the sandbox: the FORCE options pass net.core.[rw]mem_max; the kernel reports twice
+  // the payload asked.
+  EXPECT_GE(big.receive_buffer_bytes(), o.receive_buffer_bytes);
+  EXPECT_GE(big.send_buffer_bytes(), o.send_buffer_bytes);
+  // And it holds what it says: a flood larger than the default socket keeps stays whole.
+  CanSocket sender;
+  ASSERT_EQ(sender.open(iface(), SocketOptions{}), OpenStatus::kOk);
+  constexpr int kFlood = 400;
+  for (int i = 0; i < kFlood; ++i) ASSERT_EQ(sender.send(frame(0x113, 8, 1)), IoStatus::kOk);
+  std::array<RxFrame, kMaxBatchFrames> out{};
+  std::size_t received = 0;
+  for (ReceiveBatch got = big.receive_batch(out); got.consumed > 0; got = big.receive_batch(out))
+    received += got.frames;
+  EXPECT_EQ(received, static_cast<std::size_t>(kFlood));
+  EXPECT_EQ(big.counters().rx_overflow_drops, 0u);
+  // The default-sized socket saw the same flood and could not keep it (the kernel reports its
+  // drops with the next frame queued).
+  std::size_t plain_kept = 0;
+  for (ReceiveBatch got = plain.receive_batch(out); got.consumed > 0;
+       got = plain.receive_batch(out))
+    plain_kept += got.frames;
+  ASSERT_EQ(sender.send(frame(0x113, 8, 2)), IoStatus::kOk);
+  RxFrame last;
+  ASSERT_EQ(receive_wait(plain, last), IoStatus::kOk);
+  EXPECT_LT(plain_kept, static_cast<std::size_t>(kFlood));
+  EXPECT_EQ(plain_kept + plain.counters().rx_overflow_drops, static_cast<std::size_t>(kFlood));
+  std::printf("receive buffer: default %d bytes held %zu of %d frames; asked %d, granted %d\n",
+              plain.receive_buffer_bytes(), plain_kept, kFlood, o.receive_buffer_bytes,
+              big.receive_buffer_bytes());
+}
+
 TEST(CanSocketVcan, ReceiveQueueOverflowIsCountedExactly) {
   SocketOptions o = input_filter();
   o.receive_buffer_bytes = 1;  // the kernel rounds up to its minimum: a few frames only
@@ -446,6 +526,13 @@ TEST(CanSocketVcan, SendBatchQueuesInOrderAndSurvivesTwoDownUpCycles) {
   // After the second reopen the socket sends again, and nothing was counted twice.
   RawPeer listener;
   EXPECT_EQ(s.send_batch(std::span<const canproto::Frame>(frames.data(), 3)).queued, 3u);
+  // Received here, not left in flight: after the down/up the interface has a queueing qdisc,
+  // whose softirq may deliver them late, into the next test's sockets.
+  for (std::size_t i = 0; i < 3; ++i) {
+    can_frame f;
+    ASSERT_TRUE(listener.receive(f)) << i;
+    EXPECT_EQ(f.data[0], i);
+  }
   EXPECT_EQ(s.counters().tx_frames, expected_sent + 3);
   EXPECT_EQ(s.counters().tx_while_down, expected_down);
   EXPECT_EQ(s.counters().tx_errors, 0u);
@@ -509,10 +596,18 @@ TEST(CanSocketVcan, SendAndReceiveDoNotAllocate) {
       ASSERT_EQ(tx_socket.send(frame(0x110, 8, static_cast<std::uint8_t>(i))), IoStatus::kOk);
       const std::array<canproto::Frame, 2> pair{frame(0x111, 8, 0), frame(0x112, 8, 0)};
       ASSERT_EQ(tx_socket.send_batch(pair).queued, 2u);
-      RxFrame rx;
-      while (rx_socket.receive(rx) == IoStatus::kOk) ++received;
+      if (i % 2 == 0) {
+        RxFrame rx;
+        while (rx_socket.receive(rx) == IoStatus::kOk) ++received;
+      } else {
+        std::array<RxFrame, 4> batch;
+        for (ReceiveBatch got = rx_socket.receive_batch(batch); got.consumed > 0;
+             got = rx_socket.receive_batch(batch)) {
+          received += static_cast<int>(got.frames);
+        }
+      }
       tx_socket.service(monotonic_ns());
-      rx_socket.service(monotonic_ns());
+      rx_socket.service(monotonic_ns(), 0);
     }
     EXPECT_EQ(scope.count(), 0u);
   }
