@@ -6,6 +6,8 @@ add_library(stiffis_test_support STATIC support/allocation_counter.cpp)
 target_include_directories(stiffis_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(stiffis_test_support PRIVATE stiffis_warnings)
 target_compile_options(stiffis_test_support PRIVATE -Wno-old-style-cast)
+add_library(stiffis_test_main OBJECT support/test_main.cpp)
+target_link_libraries(stiffis_test_main PRIVATE GTest::gtest stiffis_warnings)
 
 # stiffis_add_test(NAME SOURCES... LIBS lib...): a GoogleTest binary registered with CTest.
 # The allocator object is linked whole so its operator new/malloc replace the library's.
@@ -13,7 +15,7 @@ function(stiffis_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>"
-                        ${T_LIBS} GTest::gtest_main stiffis_warnings)
+                        stiffis_test_main ${T_LIBS} GTest::gtest stiffis_warnings)
   target_compile_definitions(${name} PRIVATE STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              STIFFIS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

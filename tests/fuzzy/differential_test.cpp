@@ -477,10 +477,3 @@ TEST(Differential, GapsWhereNoRuleFiresGiveTheDefault) {
 
 }  // namespace
 }  // namespace stiffis::fuzzy
-
-// Debian's libfuzzylite.so exports the fuzzylite command line's `main`; linked before
-// gtest_main it would win, so this binary brings its own.
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -4,8 +4,8 @@ stiffis_add_test(candump_log_test candump_log_test.cpp LIBS stiffis_transport)
 # that runs the whole binary inside the vcan sandbox (one boot), never on the bare host.
 add_executable(can_socket_vcan_test can_socket_vcan_test.cpp)
 target_link_libraries(can_socket_vcan_test PRIVATE
-                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_transport
-                      GTest::gtest_main stiffis_warnings)
+                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_test_main
+                      stiffis_transport GTest::gtest stiffis_warnings)
 if(COMMAND stiffis_add_vcan_test)
   stiffis_add_vcan_test(transport_vcan COMMAND $<TARGET_FILE:can_socket_vcan_test> TIMEOUT 300 MEMCHECK)
 endif()
