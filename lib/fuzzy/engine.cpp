@@ -452,6 +452,7 @@ void reset(const System& system, Workspace& ws) {
   for (auto& row : ws.term_activation) row.fill(0);
   ws.samples_count.fill(0);
   ws.samples_offset.fill(0);
+  ws.exact_groups.fill(0);
   ws.output_inputs.fill(0);
   ws.rule_form.fill(0);
   ws.fuzzified.fill(0);
@@ -466,6 +467,18 @@ void reset(const System& system, Workspace& ws) {
     Implication implication = Implication::kMin;
     ws.output_clip_per_term[o] = clip_per_term(system, o, implication) ? 1 : 0;
     ws.output_implication[o] = implication;
+    if (out.defuzzifier == Defuzzifier::kCentroidExact) {
+      // Clipped terms of max-aggregated rules: the exact centroid's table where it fits.
+      if (ws.output_clip_per_term[o] == 0 || implication != Implication::kMin) continue;
+      std::size_t groups = 0;
+      const std::size_t need = detail::prepare_exact_table(
+          system, out, ws.term_samples.data() + used, kSampleCacheScalars - used, groups);
+      if (need == 0) continue;
+      ws.samples_offset[o] = static_cast<std::uint16_t>(used);
+      ws.exact_groups[o] = static_cast<std::uint16_t>(groups);
+      used += need;
+      continue;
+    }
     if (!is_sampled(out.defuzzifier) || out.sample_count < 2) continue;
     const std::size_t need = padded(out.sample_count) * out.term_count;
     if (used + need > kSampleCacheScalars) continue;
@@ -637,6 +650,17 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
         }
       }
       if (weights > 0) result = {sum / weights, false};
+    } else if (out.defuzzifier == Defuzzifier::kCentroidExact && prepared &&
+               ws.exact_groups[o] != 0) {
+      // The exact centroid from the table reset() prepared (linear_envelope.h).
+      const auto& activation = ws.term_activation[o];
+      bool any = false;
+      for (std::size_t t = 0; t < out.term_count; ++t) any = any || activation[t] > 0;
+      if (any) {
+        const detail::Moments m = detail::exact_table_moments(
+            ws.term_samples.data() + ws.samples_offset[o], ws.exact_groups[o], activation.data());
+        if (m.area > 0) result = {m.moment / m.area, false};
+      }
     } else {
       const auto& activation = ws.term_activation[o];
       Implication implication = Implication::kMin;

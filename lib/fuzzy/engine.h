@@ -53,8 +53,11 @@ struct Workspace {
   /// Term samples m_t(x_i) of outputs whose grid fits: term_count rows of stride
   /// round_up(N, kSampleBlock) each, zero beyond N.
   std::array<Scalar, kSampleCacheScalars> term_samples{};
-  std::array<std::uint16_t, kMaxOutputs> samples_offset{};  ///< first Scalar of output o's rows
-  std::array<std::uint32_t, kMaxOutputs> samples_count{};   ///< N cached for output o (0: none)
+  /// First Scalar of output o's rows, or of its exact-centroid table (linear_envelope.h).
+  std::array<std::uint16_t, kMaxOutputs> samples_offset{};
+  /// Subsets of terms in output o's exact-centroid table in term_samples (0: no table).
+  std::array<std::uint16_t, kMaxOutputs> exact_groups{};
+  std::array<std::uint32_t, kMaxOutputs> samples_count{};  ///< N cached for output o (0: none)
   std::array<SampleWeighting, kMaxOutputs> samples_weighting{};  ///< grid cached for output o
   std::array<std::uint32_t, kMaxOutputs> output_inputs{};        ///< bit i: input i feeds output o
   /// Per rule: 0 = general RPN; else `t1 t2 OP t3 OP ...` of unhedged terms, one OP throughout,
@@ -85,8 +88,10 @@ struct Workspace {
 
 /// Prepare `ws` for `system` (a validated one): clears flags; last_output = each output's default
 /// (the range midpoint when none, and for DefaultPolicy::kKeepLast); samples the output terms
-/// into the cache where they fit. Call once after loading, after a hot reload and after any
-/// change to the System. Cost: O(terms x samples) membership evaluations; no heap.
+/// into the cache where they fit, and writes there the exact-centroid table of each exact output
+/// of clipped, max-aggregated piecewise-linear terms. Call once after loading, after a hot
+/// reload and after any change to the System. Cost: O(terms x samples) membership evaluations,
+/// O(2^terms x vertices) for a table; no heap.
 void reset(const System& system, Workspace& ws);
 
 /// Evaluate all outputs for `inputs` (in the System's input order, one per input). Writes
@@ -95,12 +100,14 @@ void reset(const System& system, Workspace& ws);
 /// arithmetic; an output whose aggregated set is empty (no rule fired, or no sample above 0)
 /// reads its DefaultPolicy value (kOutputNoRuleFired). Rule strength = weight x antecedent.
 /// Cost: fuzzify every input term once, fire every rule once, then per output either the
-/// closed-form piece walk (max aggregation of clipped or scaled piecewise-linear terms: exact
-/// centroid always, sampled centroid when N >= 256 or the samples are not cached; O(vertices x
-/// active terms), independent of N, same sums as sample by sample up to rounding) or O(active
-/// terms x samples) vector operations over the reset() cache. Shipped system at -O3, g++ 12,
-/// x86-64: about 2,980 instructions (101 points), 3,870 (exact). Other shapes: bounded
-/// Gauss-Kronrod for curved terms in the exact centroid. Stack: about 8 KiB at most.
+/// exact centroid from the reset() table (clipped terms: one pass over its pieces, about 40
+/// instructions each, no division), the closed-form piece walk (max aggregation of clipped or
+/// scaled piecewise-linear terms: exact centroid without a table, sampled centroid when
+/// N >= 256 or the samples are not cached; O(vertices x active terms), independent of N, same
+/// sums as sample by sample up to rounding) or O(active terms x samples) vector operations over
+/// the reset() cache. Shipped system at -O3, g++ 12, x86-64: about 2,950 instructions (101
+/// points), 2,080 (exact). Other shapes: bounded Gauss-Kronrod for curved terms in the exact
+/// centroid. Stack: about 8 KiB at most.
 [[nodiscard]] EvalStatus evaluate(const System& system, Workspace& ws,
                                   std::span<const Scalar> inputs, std::span<Scalar> outputs);
 

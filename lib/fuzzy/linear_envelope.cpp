@@ -3,7 +3,10 @@
 #include "fuzzy/linear_envelope.h"
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "fuzzy/membership.h"
 #include "fuzzy/operators.h"
@@ -148,6 +151,31 @@ void sort_unique(Breakpoints& bp) {
   }
 }
 
+// Where two of n lines on [u, v] (values fu, fv at the ends) cross, as fractions t of the
+// interval, ascending, between 0 and 1 (both included): between two cuts one line is lowest
+// and one highest throughout. Returns the cuts written.
+constexpr std::size_t kMaxCuts = kMaxTermsPerVariable * (kMaxTermsPerVariable - 1) / 2 + 2;
+using Cuts = std::array<Scalar, kMaxCuts>;
+[[gnu::always_inline]] inline std::size_t crossings(const Scalar* fu, const Scalar* fv,
+                                                    std::size_t n, Cuts& cuts) {
+  std::size_t cut_count = 0;
+  cuts[cut_count++] = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Scalar d0 = fu[i] - fu[j], d1 = fv[i] - fv[j];
+      if ((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0)) cuts[cut_count++] = d0 / (d0 - d1);
+    }
+  }
+  cuts[cut_count++] = 1;
+  for (std::size_t i = 2; i + 1 < cut_count; ++i) {
+    const Scalar t = cuts[i];
+    std::size_t j = i;
+    for (; j > 1 && cuts[j - 1] > t; --j) cuts[j] = cuts[j - 1];
+    cuts[j] = t;
+  }
+  return cut_count;
+}
+
 // The upper envelope of n lines on [u, v] (values fu, fv at the ends), piece by piece: kinks
 // only where two lines cross.
 template <class Sink>
@@ -176,23 +204,8 @@ void emit_envelope(const Scalar* fu, const Scalar* fv, std::size_t n, Scalar u, 
     sink.piece(u, max_of(fu[0], fu[1]), v, max_of(fv[0], fv[1]));
     return;
   }
-  constexpr std::size_t kMaxCuts = kMaxTermsPerVariable * (kMaxTermsPerVariable - 1) / 2 + 2;
-  std::array<Scalar, kMaxCuts> cuts;
-  std::size_t cut_count = 0;
-  cuts[cut_count++] = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const Scalar d0 = fu[i] - fu[j], d1 = fv[i] - fv[j];
-      if ((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0)) cuts[cut_count++] = d0 / (d0 - d1);
-    }
-  }
-  cuts[cut_count++] = 1;
-  for (std::size_t i = 2; i + 1 < cut_count; ++i) {
-    const Scalar t = cuts[i];
-    std::size_t j = i;
-    for (; j > 1 && cuts[j - 1] > t; --j) cuts[j] = cuts[j - 1];
-    cuts[j] = t;
-  }
+  Cuts cuts;
+  const std::size_t cut_count = crossings(fu, fv, n, cuts);
   auto envelope = [&](Scalar t) {
     Scalar m = 0;
     for (std::size_t i = 0; i < n; ++i) m = max_of(m, fu[i] + t * (fv[i] - fu[i]));
@@ -361,7 +374,175 @@ struct SampleSink {
   }
 };
 
+// ---- Exact-centroid table (reset() time, then one pass per evaluation) ----------------------
+
+// A linear piece of a fixed polyline: from (p, fp) to (q, fq), p < q.
+struct Piece {
+  Scalar p, fp, q, fq;
+};
+
+// Pieces of one subset's g_S = min of its terms: at most one per interval between the members'
+// vertices, plus one per crossing of two members inside an interval. A subset needing more
+// leaves the output without a table (the walk serves it), never a truncated one.
+constexpr std::size_t kMaxSubsetPieces = 96;
+static_assert(kMaxTermsPerVariable <= 8, "the table header holds the term mask in 8 bits");
+
+// The lower envelope of n lines on [u, v] (values fu, fv at the ends): kinks only where two
+// lines cross. Appends its non-zero pieces; false when `pieces` is full.
+bool append_lower_envelope(const Scalar* fu, const Scalar* fv, std::size_t n, Scalar u, Scalar v,
+                           Piece* pieces, std::size_t& count) {
+  Cuts cuts;
+  const std::size_t cut_count = crossings(fu, fv, n, cuts);
+  auto lowest = [&](Scalar t) {
+    Scalar m = fu[0] + t * (fv[0] - fu[0]);
+    for (std::size_t i = 1; i < n; ++i) m = min_of(m, fu[i] + t * (fv[i] - fu[i]));
+    return max_of(m, Scalar(0));
+  };
+  Scalar x_prev = u, f_prev = lowest(0);
+  for (std::size_t i = 1; i < cut_count; ++i) {
+    const bool last = i + 1 == cut_count;
+    Scalar x = v, f = fv[0];
+    if (last) {
+      for (std::size_t k = 1; k < n; ++k) f = min_of(f, fv[k]);
+    } else {
+      x = u + cuts[i] * (v - u);
+      f = lowest(cuts[i]);
+    }
+    if (!(x > x_prev)) continue;
+    if (f_prev != 0 || f != 0) {
+      if (count == kMaxSubsetPieces) return false;
+      pieces[count++] = {x_prev, f_prev, x, f};
+    }
+    x_prev = x;
+    f_prev = f;
+  }
+  return true;
+}
+
+// The non-zero pieces of min over the terms in `mask` of out's memberships on its range;
+// false when there are more than kMaxSubsetPieces.
+bool subset_pieces(const System& system, const OutputVariable& out, std::uint32_t mask,
+                   std::array<Piece, kMaxSubsetPieces>& pieces, std::size_t& count) {
+  Breakpoints bp;
+  bp.lo = out.range.min;
+  bp.hi = out.range.max;
+  for (std::size_t t = 0; t < out.term_count; ++t) {
+    if ((mask >> t & 1u) != 0) add_breakpoints(system, {&out.terms[t].mf, 1, nullptr}, false, bp);
+  }
+  sort_unique(bp);
+  count = 0;
+  std::array<Scalar, kMaxTermsPerVariable> fu, fv;
+  Scalar u = bp.lo;
+  for (std::size_t i = 0; i <= bp.count; ++i) {
+    const Scalar v = i < bp.count ? bp.x[i] : bp.hi;
+    if (!(v > u)) continue;
+    std::size_t n = 0;
+    bool zero = false;
+    for (std::size_t t = 0; t < out.term_count && !zero; ++t) {
+      if ((mask >> t & 1u) == 0) continue;
+      term_line(system, out.terms[t].mf, u, v, fu[n], fv[n]);
+      zero = fu[n] == 0 && fv[n] == 0;
+      ++n;
+    }
+    if (!zero && !append_lower_envelope(fu.data(), fv.data(), n, u, v, pieces.data(), count)) {
+      return false;
+    }
+    u = v;
+  }
+  return true;
+}
+
+// Coefficients of one piece, oriented from its lower end (x_l, f_l) to its upper end
+// (x_h, f_h), w = |x_h - x_l|, times the subset's sign. Clipped at s the piece follows the line
+// over the fraction t of its width next to x_l and is s beyond, so
+//   area   = t (w f_l + t w df / 2) + s (1 - t) w
+//   moment = t (w x_l f_l + t (w (x_l df + dx f_l) / 2 + t w dx df / 3))
+//            + s (1 - t) (w (x_l + x_h) / 2 + t w dx / 2),
+// dx = x_h - x_l (signed), df = f_h - f_l >= 0. A flat piece (df = 0) gets the largest finite
+// slope inverse, so t is 0 or 1 (or exactly 0 when s = f_l, where both forms agree).
+void write_piece(const Piece& piece, Scalar sign, Scalar* c) {
+  const bool rising = piece.fp <= piece.fq;
+  const Scalar xl = rising ? piece.p : piece.q, xh = rising ? piece.q : piece.p;
+  const Scalar fl = rising ? piece.fp : piece.fq, fh = rising ? piece.fq : piece.fp;
+  const Scalar dx = xh - xl, df = fh - fl, sw = sign * (piece.q - piece.p);
+  constexpr Scalar kHuge = std::numeric_limits<Scalar>::max();
+  c[0] = fl;
+  c[1] = df > 0 ? min_of(Scalar(1) / df, kHuge) : kHuge;
+  c[2] = sw * fl;
+  c[3] = sw * df / Scalar(2);
+  c[4] = sw;
+  c[5] = sw * xl * fl;
+  c[6] = sw * (xl * df + dx * fl) / Scalar(2);
+  c[7] = sw * dx * df / Scalar(3);
+  c[8] = sw * (xl + xh) / Scalar(2);
+  c[9] = sw * dx / Scalar(2);
+}
+
 }  // namespace
+
+std::size_t prepare_exact_table(const System& system, const OutputVariable& out, Scalar* table,
+                                std::size_t capacity, std::size_t& groups) {
+  groups = 0;
+  const std::size_t terms = out.term_count;
+  for (std::size_t t = 0; t < terms; ++t) {
+    if (!is_piecewise_linear(out.terms[t].mf.kind)) return 0;
+  }
+  std::array<Piece, kMaxSubsetPieces> pieces;
+  std::size_t count = 0;
+  // Each term's support hull: a subset whose hulls share no interval has g_S = 0.
+  std::array<Scalar, kMaxTermsPerVariable> hull_lo{}, hull_hi{};
+  for (std::size_t t = 0; t < terms; ++t) {
+    if (!subset_pieces(system, out, std::uint32_t{1} << t, pieces, count)) return 0;
+    hull_lo[t] = count > 0 ? pieces[0].p : out.range.max;
+    hull_hi[t] = count > 0 ? pieces[count - 1].q : out.range.min;
+  }
+  std::size_t used = 0;
+  for (std::uint32_t mask = 1; mask < (std::uint32_t{1} << terms); ++mask) {
+    Scalar lo = out.range.min, hi = out.range.max;
+    for (std::size_t t = 0; t < terms; ++t) {
+      if ((mask >> t & 1u) == 0) continue;
+      lo = max_of(lo, hull_lo[t]);
+      hi = min_of(hi, hull_hi[t]);
+    }
+    if (!(lo < hi)) continue;
+    if (!subset_pieces(system, out, mask, pieces, count)) return 0;
+    if (count == 0) continue;
+    const std::size_t need = 1 + count * kExactPieceScalars;
+    if (need > capacity - used) return 0;
+    const Scalar sign = std::popcount(mask) % 2 == 1 ? Scalar(1) : Scalar(-1);
+    table[used++] = static_cast<Scalar>(mask | static_cast<std::uint32_t>(count) << 8);
+    for (std::size_t k = 0; k < count; ++k, used += kExactPieceScalars) {
+      write_piece(pieces[k], sign, table + used);
+    }
+    ++groups;
+  }
+  if (groups == 0) return 0;
+  return used;
+}
+
+Moments exact_table_moments(const Scalar* table, std::size_t groups, const Scalar* level) {
+  Scalar area = 0, moment = 0;
+  for (std::size_t g = 0; g < groups; ++g) {
+    const auto header = static_cast<std::uint32_t>(*table++);
+    const std::size_t pieces = header >> 8;
+    std::uint32_t mask = header & 0xffu;
+    Scalar s = level[std::countr_zero(mask)];
+    for (mask &= mask - 1; mask != 0; mask &= mask - 1) {
+      s = min_of(s, level[std::countr_zero(mask)]);
+    }
+    if (s > 0) {
+      for (std::size_t k = 0; k < pieces; ++k) {
+        const Scalar* c = table + k * kExactPieceScalars;
+        const Scalar t = min_of(max_of((s - c[0]) * c[1], Scalar(0)), Scalar(1));
+        const Scalar rest = s * (Scalar(1) - t);
+        area += t * (c[2] + t * c[3]) + rest * c[4];
+        moment += t * (c[5] + t * (c[6] + t * c[7])) + rest * (c[8] + t * c[9]);
+      }
+    }
+    table += pieces * kExactPieceScalars;
+  }
+  return {area, moment};
+}
 
 bool all_piecewise_linear(const LinearTerm* terms, std::size_t count) {
   for (std::size_t t = 0; t < count; ++t) {

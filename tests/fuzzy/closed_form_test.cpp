@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -213,6 +214,119 @@ TEST(ClosedForm, ExactMomentsAgreeWithTheBreakpointIntegrator) {
     EXPECT_NEAR(got.area, want.area, 1e-12 * scale) << "case " << k;
     EXPECT_NEAR(got.moment, want.moment, 1e-12 * scale * 3) << "case " << k;
   }
+}
+
+// The exact-centroid table (max-min inclusion-exclusion over fixed polylines, prepared once)
+// against the independent breakpoint integrator, on the same random outputs, levels drawn per
+// evaluation with some terms inactive (level 0); clip implication only (the table's domain).
+// Tolerance 1e-12 of the range as above; the signed subset sums add at most a few roundings per
+// subset, each bounded by the aggregated set's own integrals.
+TEST(ExactTable, AgreesWithTheBreakpointIntegrator) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> pick(0, 99);
+  std::array<Scalar, kSampleCacheScalars> table{};
+  int tabled = 0, too_big = 0, empty = 0, max_groups = 0;
+  for (int k = 0; k < 400; ++k) {
+    Case c;
+    random_case(rng, c);
+    const OutputVariable& out = c.system.outputs[0];
+    std::size_t groups = 0;
+    const std::size_t used =
+        detail::prepare_exact_table(c.system, out, table.data(), table.size(), groups);
+    if (used == 0) {
+      ++too_big;
+      continue;
+    }
+    ++tabled;
+    max_groups = std::max(max_groups, static_cast<int>(groups));
+    for (int draw = 0; draw < 8; ++draw) {
+      std::array<Scalar, kMaxTermsPerVariable> level{};
+      detail::AggregatedSet set;
+      set.system = &c.system;
+      set.aggregation = Aggregation::kMax;
+      for (std::size_t t = 0; t < c.count; ++t) {
+        const int l = pick(rng) % 10;  // 0: inactive; 9: 1
+        level[t] = l == 9 ? Scalar(1) : Scalar(l) / Scalar(9) + (draw > 3 ? Scalar(0.013) : 0);
+        if (level[t] > 0) {
+          set.contributions[set.count++] = {&out.terms[t].mf, level[t], Implication::kMin,
+                                            Hedge::kNone, false};
+        }
+      }
+      const detail::Moments want = detail::exact_moments(set, c.lo, c.hi);
+      stiffis::test::AllocationScope scope;
+      const detail::Moments got = detail::exact_table_moments(table.data(), groups, level.data());
+      EXPECT_EQ(scope.count(), 0u);
+      const Scalar scale = c.hi - c.lo;
+      EXPECT_NEAR(got.area, want.area, 1e-12 * scale) << "case " << k << " draw " << draw;
+      EXPECT_NEAR(got.moment, want.moment, 1e-12 * scale * 3) << "case " << k << " draw " << draw;
+      if (want.area == 0) {
+        EXPECT_LE(got.area, 0) << "an empty set must not read as mass (case " << k << ")";
+        ++empty;
+      }
+    }
+  }
+  std::printf(
+      "exact table: %d outputs tabled (up to %d subsets), %d too big for the cache, %d "
+      "empty draws\n",
+      tabled, max_groups, too_big, empty);
+  // Up to 7 terms with random vertices overlap far more than a fuzzy partition does: many of
+  // them need more than the cache (the engine then keeps the breakpoint walk).
+  EXPECT_GT(tabled, 150) << "many random outputs should fit the cache";
+  EXPECT_GT(too_big, 0) << "the generator should also reach the capacity";
+  EXPECT_GT(max_groups, 7) << "the generator should produce subsets of three or more terms";
+}
+
+// Hand-computed cases: overlapping clipped terms, a vertical flank, three terms over one
+// support (a subset of three), a zero-height point list, and a capacity too small.
+TEST(ExactTable, HandComputedCases) {
+  test::Builder b;
+  const int o = b.output("y", 0, 1, Defuzzifier::kCentroidExact);
+  b.term(true, o, "falling", MembershipKind::kTriangle, {0, 0, 1});  // 1 - x, vertical at 0
+  b.term(true, o, "rising", MembershipKind::kTriangle, {0, 1, 1});   // x, vertical at 1
+  const System& s = b.get();
+  std::array<Scalar, kSampleCacheScalars> table{};
+  std::size_t groups = 0;
+  ASSERT_GT(detail::prepare_exact_table(s, s.outputs[0], table.data(), table.size(), groups), 0u);
+  EXPECT_EQ(groups, 3u) << "two terms and their overlap";
+  // max(1 - x, x): area 3/4, moment 3/8.
+  std::array<Scalar, kMaxTermsPerVariable> level{1, 1};
+  detail::Moments m = detail::exact_table_moments(table.data(), groups, level.data());
+  EXPECT_NEAR(m.area, 0.75, 1e-15);
+  EXPECT_NEAR(m.moment, 0.375, 1e-15);
+  // max(1 - x, min(0.5, x)): 1 - x up to 0.5, then 0.5: area 5/8, moment 13/48.
+  level = {1, 0.5};
+  m = detail::exact_table_moments(table.data(), groups, level.data());
+  EXPECT_NEAR(m.area, 0.625, 1e-15);
+  EXPECT_NEAR(m.moment, 13.0 / 48.0, 1e-15);
+  // Only the rising term: min(0.25, x): area 1/4 - 1/32, moment 1/192 + 15/128.
+  level = {0, 0.25};
+  m = detail::exact_table_moments(table.data(), groups, level.data());
+  EXPECT_NEAR(m.area, 0.25 - 1.0 / 32.0, 1e-15);
+  EXPECT_NEAR(m.moment, 1.0 / 192.0 + 15.0 / 128.0, 1e-15);
+  level = {0, 0};
+  m = detail::exact_table_moments(table.data(), groups, level.data());
+  EXPECT_EQ(m.area, 0);
+  EXPECT_EQ(m.moment, 0);
+
+  // Three equal triangles clipped at 0.2, 0.6, 0.4: the set is min(0.6, tent), area
+  // 0.5 - 0.08, centroid 0.5; a zero-height point list adds no subset at all.
+  test::Builder b3;
+  const int o3 = b3.output("y", 0, 1, Defuzzifier::kCentroidExact);
+  for (const char* name : {"a", "b", "c"}) {
+    b3.term(true, o3, name, MembershipKind::kTriangle, {0, 0.5, 1});
+  }
+  b3.points(true, o3, "nothing", {{0.1, 0}, {0.9, 0}});
+  const System& s3 = b3.get();
+  ASSERT_GT(detail::prepare_exact_table(s3, s3.outputs[0], table.data(), table.size(), groups), 0u);
+  EXPECT_EQ(groups, 7u) << "every non-empty subset of the three triangles";
+  level = {0.2, 0.6, 0.4, 1};
+  m = detail::exact_table_moments(table.data(), groups, level.data());
+  EXPECT_NEAR(m.area, 0.42, 1e-15);
+  EXPECT_NEAR(m.moment / m.area, 0.5, 1e-15);
+
+  // A table that does not fit the capacity is refused, never truncated.
+  EXPECT_EQ(detail::prepare_exact_table(s3, s3.outputs[0], table.data(), 20, groups), 0u);
+  EXPECT_EQ(groups, 0u);
 }
 
 // A grid whose samples sit exactly on vertical flanks: the formula's own value must be taken

@@ -417,6 +417,37 @@ TEST(ExactCentroid, SampledCentroidConvergesToIt) {
   }
 }
 
+// reset() prepares the shipped output's exact-centroid table (three terms, two overlapping
+// pairs); evaluate() reads it and agrees with the breakpoint walk of an unprepared workspace
+// to 1e-12 of the range (same integrals, different rounding order). Product implication keeps
+// the walk (no table), and so does a workspace prepared for another System.
+TEST(ExactCentroid, PreparedTableAgreesWithTheBreakpointWalk) {
+  System s;
+  test::build_shipped(s);
+  s.outputs[0].defuzzifier = Defuzzifier::kCentroidExact;
+  Workspace prepared, cold;
+  reset(s, prepared);
+  EXPECT_EQ(prepared.exact_groups[0], 5u) << "less, moderate, high, less+moderate, moderate+high";
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (Implication imp : {Implication::kMin, Implication::kProduct}) {
+    s.blocks[0].implication = imp;
+    reset(s, prepared);
+    EXPECT_EQ(prepared.exact_groups[0] != 0, imp == Implication::kMin);
+    for (int k = 0; k < 300; ++k) {
+      // Some inputs beyond the ranges (clamped), some on the terms' centres.
+      std::array<Scalar, 3> x{1700 * u(rng) - 50, 0.07 * u(rng) - 0.005, 0.02 + 0.06 * u(rng)};
+      if (k % 10 == 0) x = {800, 0.03, 0.0485};
+      std::array<Scalar, 1> a{}, b{};
+      stiffis::test::AllocationScope scope;
+      ASSERT_EQ(evaluate(s, prepared, x, a), EvalStatus::kOk);
+      EXPECT_EQ(scope.count(), 0u);
+      ASSERT_EQ(evaluate(s, cold, x, b), EvalStatus::kOk);
+      EXPECT_NEAR(a[0], b[0], 1e-12 * 32.6) << "input " << k;
+    }
+  }
+}
+
 TEST(ExactCentroid, GaussianMomentsByQuadrature) {
   // An unclipped Gaussian (mean 5, sigma 1) on [0, 10]: area sqrt(2 pi) erf(5 / sqrt 2).
   System s;
