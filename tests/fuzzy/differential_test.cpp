@@ -166,6 +166,10 @@ std::string rule_text(const System& s, const Rule& r) {
       }
     }
   }
+  if (stack.empty()) {
+    ADD_FAILURE() << "rule without an antecedent";
+    return {};
+  }
   std::string text = "if " + stack.back() + " then ";
   for (std::size_t c = 0; c < r.consequent_count; ++c) {
     const Consequent& con = r.consequents[c];
@@ -473,6 +477,44 @@ TEST(Differential, GapsWhereNoRuleFiresGiveTheDefault) {
   use_fuzzylite_sampling(b.get());
   const Stats stats = compare(b.get(), 5000, 8);
   EXPECT_GT(stats.defaults, 500);
+}
+
+// The exact centroid (the prepared table) against fuzzylite's Centroid at resolution 40,000 on
+// the shipped system. Tolerance 1e-8 x range: the midpoint rule integrates a linear piece
+// exactly and errs only in the cells holding one of the set's few kinks, by O(h^2) each with
+// h = 32.6 / 40,000 = 8e-4 (about 5e-10 of the range measured); the exact side is exact to
+// rounding (see closed_form_test).
+TEST(Differential, ShippedSystemExactCentroidAgainstFineSampling) {
+  System s;
+  test::build_shipped(s);
+  // fuzzylite's resolution is beyond our sampled capacity: build its engine, then ours exact.
+  use_fuzzylite_sampling(s, 40000);
+  fl::fuzzylite::setMachEps(0.0);
+  auto engine = to_fl(s);
+  s.outputs[0].defuzzifier = Defuzzifier::kCentroidExact;
+  s.outputs[0].sample_count = 101;
+  Diagnostic error;
+  ASSERT_TRUE(validate(s, error)) << error.message();
+  Workspace ws;
+  reset(s, ws);
+  ASSERT_NE(ws.exact_groups[0], 0u) << "the shipped output should get an exact-centroid table";
+  std::mt19937_64 rng(9);
+  double worst = 0;
+  for (int k = 0; k < 40; ++k) {
+    std::array<Scalar, 3> x{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Range& r = s.inputs[i].range;
+      x[i] = std::uniform_real_distribution<double>(r.min, r.max)(rng);
+      engine->getInputVariable(i)->setValue(x[i]);
+    }
+    engine->process();
+    std::array<Scalar, 1> y{};
+    ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
+    const double diff = std::abs(y[0] - engine->getOutputVariable(0)->getValue()) / 32.5739;
+    worst = std::max(worst, diff);
+    EXPECT_LE(diff, 1e-8) << "input " << k;
+  }
+  std::printf("exact centroid vs fuzzylite at 40,000 points: worst |diff|/range = %.3g\n", worst);
 }
 
 }  // namespace
