@@ -99,6 +99,20 @@ e2e_hostsim() {
   return "$rc"
 }
 
+# e2e_hostsim_start ARGS...: runs stiffis-hostsim in the background (output to the log), for a
+# test that acts on the bus or the firmware meanwhile; e2e_hostsim_wait then waits for it,
+# shows its log and fails the test on a non-zero exit.
+e2e_hostsim_start() {
+  "$E2E_BIN/stiffis-hostsim" --no-progress "$@" >"$E2E_HS_LOG" 2>&1 &
+  E2E_HS_PID=$!
+}
+e2e_hostsim_wait() {
+  local rc=0
+  wait "$E2E_HS_PID" || rc=$?
+  cat "$E2E_HS_LOG"
+  [ "$rc" -eq 0 ] || e2e_fail "stiffis-hostsim exit $rc"
+}
+
 # hs KEY: a value of the last hostsim-summary line.
 hs() {
   local v

@@ -6,17 +6,13 @@ source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
 conf=$(e2e_config link)
 rate=500
 e2e_start_firmware "$conf"
-"$E2E_BIN/stiffis-hostsim" --no-progress --config "$conf" --rate $rate --trajectory postures,polish \
-  --hold 0.4 --segment-seconds 10 --max-loss 100000 >"$E2E_HS_LOG" 2>&1 &
-hs_pid=$!
+e2e_hostsim_start --config "$conf" --rate $rate --trajectory postures,polish \
+  --hold 0.4 --segment-seconds 10 --max-loss 100000
 sleep 2
 ip link set "$E2E_IFACE" down
 sleep 1
 ip link set "$E2E_IFACE" up
-hs_rc=0
-wait "$hs_pid" || hs_rc=$?
-cat "$E2E_HS_LOG"
-[ "$hs_rc" -eq 0 ] || e2e_fail "stiffis-hostsim exit $hs_rc"
+e2e_hostsim_wait
 e2e_stop_firmware
 
 expect_eq "mismatched samples" "$(hs mismatches)" 0

@@ -9,9 +9,8 @@ E2E_RULES=$rules
 conf=$(e2e_config reload)
 e2e_start_firmware "$conf"
 
-"$E2E_BIN/stiffis-hostsim" --no-progress --config "$conf" --rate 500 --trajectory postures,polish \
-  --hold 0.4 --segment-seconds 2 >"$E2E_HS_LOG" 2>&1 &
-hs_pid=$!
+e2e_hostsim_start --config "$conf" --rate 500 --trajectory postures,polish \
+  --hold 0.4 --segment-seconds 2
 sleep 1
 cp "$E2E_SRC/rules/ur5e_stability.fcl" "$rules"          # good: same rules, rewritten
 kill -HUP "$E2E_FW_PID"
@@ -20,10 +19,7 @@ sed 's/IS/IZ/' "$E2E_SRC/rules/ur5e_stability.fcl" >"$rules"  # bad: a syntax er
 kill -HUP "$E2E_FW_PID"
 sleep 0.5
 cp "$E2E_SRC/rules/ur5e_stability.fcl" "$rules"
-hs_rc=0
-wait "$hs_pid" || hs_rc=$?
-cat "$E2E_HS_LOG"
-[ "$hs_rc" -eq 0 ] || e2e_fail "stiffis-hostsim exit $hs_rc"
+e2e_hostsim_wait
 e2e_stop_firmware
 
 expect_eq "mismatched samples" "$(hs mismatches)" 0
