@@ -275,6 +275,11 @@ class Parser {
       config_.deadline_us = static_cast<std::uint32_t>(integer);
       return true;
     }
+    if (key == "stats_interval_s") {
+      if (!read_uint(key, value, 0, 86'400, "seconds 0..86400 (0 = off)", integer)) return false;
+      config_.stats_interval_s = static_cast<std::uint32_t>(integer);
+      return true;
+    }
     if (key == "cpu") {
       if (value == "any") {
         config_.cpu = -1;
@@ -411,6 +416,7 @@ const char* config_key_summary() {
          "  stale_timeout_us = US                no sample for this long: stale (10000)\n"
          "  supervision_period_us = US           STATUS period (2000)\n"
          "  deadline_us = US                     compute time that flags an overrun (1000)\n"
+         "  stats_interval_s = S                 one stats line on stderr every S s (0 = off)\n"
          "  cpu = N|any                          CPU of the real-time threads (any)\n"
          "  priority = P                         SCHED_FIFO 1..99, 0 = normal (80)\n"
          "  stability_output = NAME              fuzzy output sent as RESULT stability\n"

@@ -53,6 +53,9 @@ struct FirmwareConfig {
   std::uint32_t supervision_period_us = 2000;  ///< STATUS period (UR e-Series: 2 ms)
   std::uint32_t deadline_us = 1000;  ///< a cycle computing longer than this flags an overrun
 
+  /// A compact stats line on stderr (the journal under systemd) every this many seconds; 0 = off.
+  std::uint32_t stats_interval_s = 0;
+
   int cpu = -1;       ///< CPU for the real-time threads, -1 = no affinity
   int priority = 80;  ///< SCHED_FIFO priority 1..99; 0 = stay SCHED_OTHER
 

@@ -15,6 +15,7 @@
 
 #include "canproto/protocol.h"
 #include "loop/config.h"
+#include "loop/firmware_stats.h"
 #include "loop/log_ring.h"
 #include "loop/realtime.h"
 #include "loop/receive_cycle.h"
@@ -23,6 +24,7 @@
 #include "loop/setup.h"
 #include "loop/shared_state.h"
 #include "loop/signals.h"
+#include "loop/stats_handoff.h"
 #include "loop/summary.h"
 #include "loop/supervisor.h"
 #include "transport/can_socket.h"
@@ -62,6 +64,8 @@ struct Context {
   std::unique_ptr<Supervisor> supervisor;
   LogRing receive_log;
   LogRing supervision_log;
+  StatsHandoff<ReceiveStats> receive_stats;          // copies for the main thread, on request
+  StatsHandoff<SupervisionStats> supervision_stats;  // (SIGUSR1, stats_interval_s)
   int stop_fd = -1;
   std::int64_t period_ns = 0;
 };
@@ -133,6 +137,7 @@ void receive_thread(Context& ctx) {
       ctx.receive_log.push("%s: %s: link %s", kProgram, socket.interface_name(),
                            transport::to_string(last_state));
     }
+    ctx.receive_stats.serve([&](ReceiveStats& s) { capture(cycle, socket.counters(), s); });
   }
 }
 
@@ -157,6 +162,8 @@ void supervision_thread(Context& ctx) {
     const std::int64_t now_ns = monotonic_ns();
     const canproto::StatusMessage status = supervisor.tick(deadline_ns, now_ns, sink);
     ctx.tx_socket.service(now_ns);
+    ctx.supervision_stats.serve(
+        [&](SupervisionStats& s) { capture(supervisor, ctx.tx_socket.counters(), s); });
 
     const bool stale = status.state == canproto::State::kStaleInput;
     if (stale != was_stale && (seen_fresh || !stale)) {
@@ -183,6 +190,70 @@ void drain_logs(Context& ctx) {
   ctx.receive_log.drain(stderr);
   ctx.supervision_log.drain(stderr);
 }
+
+/// The main thread's counts that go into every report.
+struct MainCounts {
+  std::int64_t start_ns = 0;           ///< CLOCK_MONOTONIC at start
+  std::uint64_t reloads_accepted = 0;  ///< SIGHUP reloads published
+  std::uint64_t reloads_rejected = 0;  ///< SIGHUP reloads refused
+};
+
+SummaryInputs report_of(const Context& ctx, const MainCounts& main, std::string reason,
+                        const ReceiveStats& receive, const SupervisionStats& supervision) {
+  SummaryInputs in;
+  in.reason = std::move(reason);
+  in.run_seconds = static_cast<double>(monotonic_ns() - main.start_ns) * 1e-9;
+  in.receive = &receive;
+  in.supervision = &supervision;
+  in.reloads_accepted = main.reloads_accepted;
+  in.reloads_rejected = main.reloads_rejected;
+  in.log_lines_dropped = ctx.receive_log.dropped() + ctx.supervision_log.dropped();
+  return in;
+}
+
+/// Statistics while running: SIGUSR1 asks for the whole summary, stats_interval_s for a line.
+/// Both real-time threads are asked for a copy of their statistics; each makes it at its next
+/// wake-up (within 100 ms: the receive thread's poll timeout), and the main thread prints once
+/// both copies are there, never waiting for them.
+class LiveStats {
+ public:
+  LiveStats(Context& ctx, std::int64_t interval_ns, std::int64_t start_ns)
+      : ctx_(ctx), interval_ns_(interval_ns), next_line_ns_(start_ns + interval_ns) {}
+
+  void ask_summary() { summary_asked_ = true; }
+
+  /// Once per pass of the main loop; prints what was asked for when the copies are ready.
+  void poll(std::int64_t now_ns, const MainCounts& main) {
+    if (interval_ns_ > 0 && now_ns >= next_line_ns_) {
+      line_asked_ = true;
+      while (next_line_ns_ <= now_ns) next_line_ns_ += interval_ns_;  // skip, never burst
+    }
+    if (!summary_asked_ && !line_asked_) return;
+    if (!requested_) {
+      // Both are idle here: a copy is always released in the same pass it is printed.
+      ctx_.receive_stats.request();
+      ctx_.supervision_stats.request();
+      requested_ = true;
+    }
+    const ReceiveStats* receive = ctx_.receive_stats.ready();
+    const SupervisionStats* supervision = ctx_.supervision_stats.ready();
+    if (receive == nullptr || supervision == nullptr) return;
+    const SummaryInputs in = report_of(ctx_, main, "running (SIGUSR1)", *receive, *supervision);
+    if (summary_asked_) write_summary(in, stderr);
+    if (line_asked_) write_stats_line(in, stderr);
+    ctx_.receive_stats.release();
+    ctx_.supervision_stats.release();
+    requested_ = summary_asked_ = line_asked_ = false;
+  }
+
+ private:
+  Context& ctx_;
+  std::int64_t interval_ns_;
+  std::int64_t next_line_ns_;
+  bool requested_ = false;
+  bool summary_asked_ = false;
+  bool line_asked_ = false;
+};
 
 bool open_sockets(const FirmwareConfig& config, const canproto::ProtocolConfig& protocol,
                   Context& ctx) {
@@ -297,7 +368,9 @@ int run_firmware(const FirmwareOptions& options) {
   supervisor_setup.stale_timeout_ns = static_cast<std::int64_t>(config.stale_timeout_us) * 1000;
   ctx->supervisor = std::make_unique<Supervisor>(supervisor_setup, ctx->shared);
 
-  const std::int64_t start_ns = monotonic_ns();
+  MainCounts counts;
+  counts.start_ns = monotonic_ns();
+  const std::int64_t start_ns = counts.start_ns;
   ctx->shared.last_sample_ns.store(start_ns);
   std::fprintf(stderr,
                "%s: running on %s (inputs 0x%03X.., outputs 0x%03X..), %s, rules %s, STATUS "
@@ -315,12 +388,13 @@ int run_firmware(const FirmwareOptions& options) {
   std::thread receive([&] { receive_thread(*ctx); });
   std::thread supervision([&] { supervision_thread(*ctx); });
 
-  std::uint64_t reloads_accepted = 0;
-  std::uint64_t reloads_rejected = 0;
+  LiveStats live(*ctx, std::int64_t{config.stats_interval_s} * 1'000'000'000, start_ns);
   std::string reason = "stopped";
   for (;;) {
     const SignalEvent event = signals.wait(kMainPollMs);
     drain_logs(*ctx);
+    if (event == SignalEvent::kReport) live.ask_summary();
+    live.poll(monotonic_ns(), counts);
     if (event == SignalEvent::kStop) {
       reason.assign("stopped by ").append(signals.last_signal_name());
       break;
@@ -331,12 +405,12 @@ int run_firmware(const FirmwareOptions& options) {
     }
     if (event == SignalEvent::kReload) {
       if (reload_rule_set(config.rule_file, bindings, *staging, *ctx->rules, error)) {
-        ++reloads_accepted;
+        ++counts.reloads_accepted;
         std::fprintf(stderr, "%s: SIGHUP: rules reloaded from %s (generation %u, %u rules)\n",
                      kProgram, config.rule_file.c_str(), ctx->rules->published_generation(),
                      unsigned{staging->system.rule_count});
       } else {
-        ++reloads_rejected;
+        ++counts.reloads_rejected;
         ctx->shared.raise(canproto::kFlagReloadRejected);
         std::fprintf(stderr,
                      "%s\n%s: SIGHUP: reload rejected; rules of generation %u keep "
@@ -360,26 +434,25 @@ int run_firmware(const FirmwareOptions& options) {
   drain_logs(*ctx);
   close(ctx->stop_fd);
 
-  SummaryInputs summary;
-  summary.reason = reason;
-  summary.run_seconds = static_cast<double>(monotonic_ns() - start_ns) * 1e-9;
-  summary.receive = ctx->receive.get();
-  summary.supervisor = ctx->supervisor.get();
-  summary.rx_socket = &ctx->rx_socket.counters();
-  summary.tx_socket = &ctx->tx_socket.counters();
-  summary.reloads_accepted = reloads_accepted;
-  summary.reloads_rejected = reloads_rejected;
-  summary.log_lines_dropped = ctx->receive_log.dropped() + ctx->supervision_log.dropped();
+  // The threads have stopped: their statistics are read directly, as the copies would be.
+  const auto receive_stats = std::make_unique<ReceiveStats>();
+  const auto supervision_stats = std::make_unique<SupervisionStats>();
+  capture(*ctx->receive, ctx->rx_socket.counters(), *receive_stats);
+  capture(*ctx->supervisor, ctx->tx_socket.counters(), *supervision_stats);
+  const SummaryInputs summary = report_of(*ctx, counts, reason, *receive_stats, *supervision_stats);
   write_summary(summary, stderr);
   if (!options.summary_path.empty()) {
     std::FILE* file = std::fopen(options.summary_path.c_str(), "w");
-    if (file == nullptr) {
+    bool written = file != nullptr;
+    if (written) {
+      written = write_summary(summary, file);
+      written = std::fclose(file) == 0 && written;
+    }
+    if (!written) {
       std::fprintf(stderr, "%s: error: cannot write summary to %s: %s\n", kProgram,
                    options.summary_path.c_str(), std::strerror(errno));
       return 1;
     }
-    write_summary(summary, file);
-    std::fclose(file);
   }
   return 0;
 }

@@ -9,8 +9,9 @@
 //   stiffis-sup  SCHED_FIFO: clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) on the period grid
 //                -> Supervisor::tick -> STATUS on its own send-only socket (CanSocket has one
 //                owner thread; two sockets keep the threads independent).
-//   main         normal priority: signalfd (SIGHUP reload, SIGINT/SIGTERM stop), rule loading
-//                into the spare slot, draining the threads' log rings to stderr.
+//   main         normal priority: signalfd (SIGHUP reload, SIGUSR1 statistics, SIGINT/SIGTERM
+//                stop), rule loading into the spare slot, draining the threads' log rings to
+//                stderr, formatting the statistics the threads hand over (StatsHandoff).
 
 #include <cstdint>
 #include <string>

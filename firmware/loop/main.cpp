@@ -10,16 +10,18 @@
 namespace {
 
 void print_usage(std::FILE* to) {
-  std::fprintf(to,
-               "usage: stiffis-firmware --config FILE [--check] [--summary FILE] "
-               "[--run-for-ms N]\n\n"
-               "  --config FILE     configuration (see firmware/stiffis.conf)\n"
-               "  --check           validate config, robot and rule file, print one line, exit\n"
-               "  --summary FILE    also write the end-of-run summary to FILE\n"
-               "  --run-for-ms N    stop by itself after N ms (tests, demos)\n\n"
-               "signals: SIGHUP reloads the rule file; SIGINT/SIGTERM stop with a summary.\n\n"
-               "config keys:\n%s",
-               stiffis::firmware::config_key_summary());
+  std::fprintf(
+      to,
+      "usage: stiffis-firmware --config FILE [--check] [--summary FILE] "
+      "[--run-for-ms N]\n\n"
+      "  --config FILE     configuration (see firmware/stiffis.conf)\n"
+      "  --check           validate config, robot and rule file, print one line, exit\n"
+      "  --summary FILE    also write the end-of-run summary to FILE\n"
+      "  --run-for-ms N    stop by itself after N ms (tests, demos)\n\n"
+      "signals: SIGHUP reloads the rule file; SIGUSR1 prints the summary and keeps running;\n"
+      "SIGINT/SIGTERM stop with a summary.\n\n"
+      "config keys:\n%s",
+      stiffis::firmware::config_key_summary());
 }
 
 }  // namespace

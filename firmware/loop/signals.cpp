@@ -18,6 +18,7 @@ bool ControlSignals::open() {
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGHUP);
+  sigaddset(&set, SIGUSR1);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return false;
@@ -39,6 +40,9 @@ SignalEvent ControlSignals::wait(int timeout_ms) {
     case SIGHUP:
       last_name_ = "SIGHUP";
       return SignalEvent::kReload;
+    case SIGUSR1:
+      last_name_ = "SIGUSR1";
+      return SignalEvent::kReport;
     case SIGINT:
       last_name_ = "SIGINT";
       return SignalEvent::kStop;

@@ -1,8 +1,9 @@
 #pragma once
-// Signals as events on a descriptor (signalfd): SIGHUP asks for a rule reload, SIGINT and SIGTERM
-// for a clean stop. block_control_signals() must run in the main thread BEFORE any other thread
-// starts, so that every thread inherits the mask and only the signalfd ever sees them (no
-// handler runs inside the real-time cycle, no EINTR there).
+// Signals as events on a descriptor (signalfd): SIGHUP asks for a rule reload, SIGUSR1 for the
+// statistics (the summary, without stopping), SIGINT and SIGTERM for a clean stop.
+// block_control_signals() must run in the main thread BEFORE any other thread starts, so that every
+// thread inherits the mask and only the signalfd ever sees them (no handler runs inside the
+// real-time cycle, no EINTR there).
 
 namespace stiffis::firmware {
 
@@ -10,6 +11,7 @@ namespace stiffis::firmware {
 enum class SignalEvent {
   kNone,    ///< timeout, nothing arrived
   kReload,  ///< SIGHUP
+  kReport,  ///< SIGUSR1
   kStop,    ///< SIGINT or SIGTERM
   kError,   ///< the signalfd failed (errno is set)
 };
@@ -21,8 +23,8 @@ class ControlSignals {
   ControlSignals(const ControlSignals&) = delete;
   ControlSignals& operator=(const ControlSignals&) = delete;
 
-  /// Block SIGHUP, SIGINT, SIGTERM in the calling thread (inherited by threads created later)
-  /// and open the signalfd. False (errno set) on failure.
+  /// Block SIGHUP, SIGUSR1, SIGINT, SIGTERM in the calling thread (inherited by threads created
+  /// later) and open the signalfd. False (errno set) on failure.
   bool open();
   /// Wait up to `timeout_ms` (-1 = forever) for one signal.
   SignalEvent wait(int timeout_ms);

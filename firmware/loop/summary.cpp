@@ -17,13 +17,13 @@ void distribution(std::FILE* out, const char* name, const cycle::LatencyHistogra
 
 }  // namespace
 
-void write_summary(const SummaryInputs& in, std::FILE* out) {
+bool write_summary(const SummaryInputs& in, std::FILE* out) {
   std::fprintf(out, "# stiffis-firmware summary: %s after %.3f s\n", in.reason.c_str(),
                in.run_seconds);
   if (in.receive != nullptr) {
-    const ReceiveCounters& r = in.receive->counters();
-    const canproto::AssemblerCounters& a = in.receive->assembler_counters();
-    const cycle::Counters& p = in.receive->pipeline_counters();
+    const ReceiveCounters& r = in.receive->cycle;
+    const canproto::AssemblerCounters& a = in.receive->assembler;
+    const cycle::Counters& p = in.receive->pipeline;
     line(out, "cycles", r.samples);
     line(out, "results", r.results_sent);
     line(out, "indices", r.indices_sent);
@@ -58,16 +58,16 @@ void write_summary(const SummaryInputs& in, std::FILE* out) {
   }
   line(out, "reloads_accepted", in.reloads_accepted);
   line(out, "reloads_rejected", in.reloads_rejected);
-  if (in.supervisor != nullptr) {
-    const SupervisorCounters& s = in.supervisor->counters();
+  if (in.supervision != nullptr) {
+    const SupervisorCounters& s = in.supervision->supervisor;
     line(out, "status_frames", s.status_sent);
     line(out, "status_dropped", s.status_dropped);
     line(out, "missed_periods", s.missed_periods);
     line(out, "stale_events", s.stale_events);
     line(out, "stale_status_frames", s.stale_ticks);
   }
-  if (in.rx_socket != nullptr) {
-    const transport::TransportCounters& t = *in.rx_socket;
+  if (in.receive != nullptr) {
+    const transport::TransportCounters& t = in.receive->socket;
     line(out, "rx_frames", t.rx_frames);
     line(out, "rx_overflow_drops", t.rx_overflow_drops);
     line(out, "rx_rejected_fd", t.rx_rejected_fd);
@@ -85,8 +85,8 @@ void write_summary(const SummaryInputs& in, std::FILE* out) {
     line(out, "link_down_events", t.link_down_events);
     line(out, "reopens", t.reopens);
   }
-  if (in.tx_socket != nullptr) {
-    const transport::TransportCounters& t = *in.tx_socket;
+  if (in.supervision != nullptr) {
+    const transport::TransportCounters& t = in.supervision->socket;
     line(out, "status_tx_queue_full", t.tx_queue_full);
     line(out, "status_tx_while_down", t.tx_while_down);
     line(out, "status_tx_errors", t.tx_errors);
@@ -94,14 +94,47 @@ void write_summary(const SummaryInputs& in, std::FILE* out) {
   }
   line(out, "log_lines_dropped", in.log_lines_dropped);
   if (in.receive != nullptr) {
-    distribution(out, "compute_time_ns", in.receive->compute_time());
-    distribution(out, "wake_latency_ns", in.receive->wake_latency());
-    distribution(out, "answer_latency_ns", in.receive->answer_latency());
+    distribution(out, "compute_time_ns", in.receive->compute_time_ns);
+    distribution(out, "wake_latency_ns", in.receive->wake_latency_ns);
+    distribution(out, "answer_latency_ns", in.receive->answer_latency_ns);
   }
-  if (in.supervisor != nullptr) {
-    distribution(out, "supervision_latency_ns", in.supervisor->wake_latency());
+  if (in.supervision != nullptr) {
+    distribution(out, "supervision_latency_ns", in.supervision->wake_latency_ns);
   }
-  std::fflush(out);
+  return std::fflush(out) == 0 && std::ferror(out) == 0;
+}
+
+bool write_stats_line(const SummaryInputs& in, std::FILE* out) {
+  std::fprintf(out, "stiffis-firmware: stats: up %.1f s", in.run_seconds);
+  const auto item = [out](const char* name, std::uint64_t value) {
+    std::fprintf(out, ", %s %llu", name, static_cast<unsigned long long>(value));
+  };
+  if (in.receive != nullptr) {
+    const ReceiveCounters& r = in.receive->cycle;
+    const canproto::AssemblerCounters& a = in.receive->assembler;
+    item("cycles", r.samples);
+    item("results", r.results_sent);
+    item("not_published", r.not_published);
+    item("answer_send_dropped", r.send_dropped);
+    // Frames refused by the decoder, whatever the cause (the summary splits them).
+    item("bad_frames",
+         std::uint64_t{a.bad_crc} + a.wrong_dlc + a.reserved_nonzero + a.out_of_range);
+    item("incomplete_samples", a.incomplete_samples);
+    item("foreign_frames", a.foreign_frames);
+    item("rx_overflow_drops", in.receive->socket.rx_overflow_drops);
+    item("link_down_events", in.receive->socket.link_down_events);
+    item("deadline_overruns", r.deadline_overruns);
+    item("answer_latency_p99_ns", in.receive->answer_latency_ns.percentile(0.99));
+    item("answer_latency_max_ns", in.receive->answer_latency_ns.max());
+  }
+  if (in.supervision != nullptr) {
+    item("missed_periods", in.supervision->supervisor.missed_periods);
+    item("stale_events", in.supervision->supervisor.stale_events);
+  }
+  item("reloads_accepted", in.reloads_accepted);
+  item("reloads_rejected", in.reloads_rejected);
+  std::fputc('\n', out);
+  return std::fflush(out) == 0 && std::ferror(out) == 0;
 }
 
 }  // namespace stiffis::firmware

@@ -62,6 +62,7 @@ sed -e "s|^can_interface = .*|can_interface = $iface|" \
     -e "s|^priority = .*|priority = 0|" \
     -e "s|^sample_span_us = .*|sample_span_us = 100000|" \
     -e "s|^stale_timeout_us = .*|stale_timeout_us = 200000|" \
+    -e "s|^stats_interval_s = .*|stats_interval_s = 1|" \
     "$source_dir/firmware/stiffis.conf" >"$work/stiffis.conf"
 
 candump -L "$iface,190:7FC" >"$work/dump.log" 2>"$work/candump.err" &
@@ -87,6 +88,10 @@ send_sample() {  # send_sample SEQUENCE
   sleep 0.3
 }
 send_sample $seq
+# Live statistics: SIGUSR1 prints the summary (one sample so far) and the firmware runs on.
+kill -USR1 "$fw_pid"
+sleep 0.3
+check "firmware still runs after SIGUSR1" kill -0 "$fw_pid"
 
 # Hot reload: a good file whose answers differ (the shipped conclusions swapped, high <-> less),
 # the same posture again (sequence 43), then a broken file and the posture once more (44): 43
@@ -196,6 +201,12 @@ check "summary: reloads_rejected 1" test "$(value reloads_rejected)" = 1
 check "summary: rules_reloaded 1" test "$(value rules_reloaded)" = 1
 check "summary: stale_events 4 (the start, after each of the three samples)" test "$(value stale_events)" = 4
 check "summary lists compute time percentiles" grep -q '^compute_time_ns  *p50 [0-9]* p99 [0-9]* max [0-9]* count 3$' "$work/summary.txt"
+live_cycles=$(awk '/^# stiffis-firmware summary: running \(SIGUSR1\)/ { live = 1; next }
+                  /^# / { live = 0 } live && $1 == "cycles" { print $2 }' "$work/firmware.err")
+check "SIGUSR1 printed one live summary, after sample 42 only (cycles '$live_cycles')" \
+  test "$live_cycles" = 1
+check "a stats line at least once a second (stats_interval_s = 1)" \
+  grep -Eq '^stiffis-firmware: stats: up [0-9.]+ s, cycles [0-3], results [0-3], ' "$work/firmware.err"
 check "rejected reload logged as FILE:LINE:COL" grep -q "^$work/rules.fcl:[0-9]*:[0-9]*: error: " "$work/firmware.err"
 
 if [ "$failures" -ne 0 ]; then

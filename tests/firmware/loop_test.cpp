@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -21,11 +23,14 @@
 #include "canproto/crc8.h"
 #include "kinematics/ur_presets.h"
 #include "loop/config.h"
+#include "loop/firmware_stats.h"
 #include "loop/log_ring.h"
 #include "loop/receive_cycle.h"
 #include "loop/rule_exchange.h"
 #include "loop/rule_loader.h"
 #include "loop/setup.h"
+#include "loop/stats_handoff.h"
+#include "loop/summary.h"
 #include "loop/supervisor.h"
 
 namespace stiffis::firmware {
@@ -619,6 +624,99 @@ TEST(RuleExchangeTest, ConcurrentReloadsNeverTouchTheLiveSlot) {
   cycle_thread.join();
   EXPECT_EQ(torn.load(), 0);
   EXPECT_GT(adoptions.load(), 0);
+}
+
+// The owner keeps rewriting every field of its statistics with one value; each copy the main
+// thread receives must hold one value throughout (no torn copy), copies must keep coming while
+// the owner runs, and serving a request must not allocate on the owner's thread.
+TEST(StatsHandoffTest, CopiesAreNeverTornAndServingAllocatesNothing) {
+  struct Stats {
+    std::array<std::uint64_t, 512> fields{};
+  };
+  StatsHandoff<Stats> handoff;
+  std::atomic<bool> done{false};
+  std::atomic<std::size_t> owner_allocations{0};
+  std::thread owner([&] {
+    Stats live;
+    test::AllocationScope scope;
+    for (std::uint64_t round = 1; !done.load(std::memory_order_relaxed); ++round) {
+      live.fields.fill(round);
+      handoff.serve([&](Stats& copy) { copy = live; });
+    }
+    owner_allocations.store(scope.count());
+  });
+  int copies = 0;
+  int torn = 0;
+  std::uint64_t last_round = 0;
+  bool increasing = true;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (copies < 200 && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_TRUE(handoff.request());
+    EXPECT_FALSE(handoff.request()) << "a second request while one is outstanding";
+    const Stats* copy = nullptr;
+    while ((copy = handoff.ready()) == nullptr) std::this_thread::yield();
+    const std::uint64_t round = copy->fields[0];
+    for (const std::uint64_t field : copy->fields) torn += field != round ? 1 : 0;
+    increasing = increasing && round > last_round;
+    last_round = round;
+    handoff.release();
+    ++copies;
+  }
+  done.store(true);
+  owner.join();
+  EXPECT_EQ(copies, 200);
+  EXPECT_EQ(torn, 0);
+  EXPECT_TRUE(increasing) << "each copy is made after its request";
+  EXPECT_EQ(owner_allocations.load(), 0u);
+}
+
+TEST(StatsHandoffTest, NothingIsCopiedUnlessAsked) {
+  StatsHandoff<int> handoff;
+  int fills = 0;
+  handoff.serve([&](int& copy) { copy = ++fills; });
+  EXPECT_EQ(fills, 0);
+  EXPECT_EQ(handoff.ready(), nullptr);
+  ASSERT_TRUE(handoff.request());
+  handoff.serve([&](int& copy) { copy = ++fills; });
+  handoff.serve([&](int& copy) { copy = ++fills; });  // answered already: not again
+  ASSERT_NE(handoff.ready(), nullptr);
+  EXPECT_EQ(*handoff.ready(), 1);
+  handoff.release();
+  EXPECT_EQ(handoff.ready(), nullptr);
+}
+
+// The running-firmware line carries the counters an operator watches, from the same statistics
+// as the summary (bad frames summed over their causes).
+TEST(StatsLineTest, NamesTheWatchedCountersWithTheirValues) {
+  const auto receive = std::make_unique<ReceiveStats>();
+  const auto supervision = std::make_unique<SupervisionStats>();
+  receive->cycle.samples = 30000;
+  receive->cycle.results_sent = 29990;
+  receive->assembler.bad_crc = 2;
+  receive->assembler.wrong_dlc = 3;
+  receive->socket.rx_overflow_drops = 7;
+  receive->socket.link_down_events = 1;
+  receive->answer_latency_ns.record(250'000);
+  supervision->supervisor.missed_periods = 4;
+  SummaryInputs in;
+  in.run_seconds = 60.04;
+  in.receive = receive.get();
+  in.supervision = supervision.get();
+  in.reloads_accepted = 2;
+  char buffer[1024] = {};
+  std::FILE* out = fmemopen(buffer, sizeof buffer - 1, "w");
+  ASSERT_NE(out, nullptr);
+  EXPECT_TRUE(write_stats_line(in, out));
+  std::fclose(out);
+  const std::string line(buffer);
+  EXPECT_EQ(line.rfind("stiffis-firmware: stats: up 60.0 s, cycles 30000, results 29990, ", 0), 0u)
+      << line;
+  for (const char* item :
+       {", bad_frames 5,", ", rx_overflow_drops 7,", ", link_down_events 1,", ", missed_periods 4,",
+        ", reloads_accepted 2,", ", reloads_rejected 0\n", ", answer_latency_max_ns 250000,"}) {
+    EXPECT_NE(line.find(item), std::string::npos) << item << " in " << line;
+  }
+  EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1);
 }
 
 TEST(LogRingTest, KeepsLinesInOrderAndCountsWhatDidNotFit) {
