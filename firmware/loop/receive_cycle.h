@@ -93,7 +93,7 @@ class ReceiveCycle {
   ReceiveSetup setup_;
   RuleExchange& rules_;
   SharedState& shared_;
-  const cycle::RuleSet* active_ = nullptr;
+  cycle::PreparedRules* active_ = nullptr;
   canproto::SampleAssembler assembler_;
   cycle::Workspace workspace_;
   cycle::Result result_;

@@ -122,9 +122,9 @@ canproto::StabilityClass stability_class(const RuleSet& rules, double value) {
   return rules.term_class[static_cast<std::size_t>(term)];
 }
 
-CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
-                    const canproto::JointSample& sample, const std::array<double, 3>& force_n,
-                    double damping_ratio, Result& out) {
+namespace {
+
+void begin_result(const canproto::JointSample& sample, Workspace& ws, Result& out) {
   ++ws.counters.samples;
   out.sequence = sample.sequence;
   out.status_flags = 0;
@@ -132,14 +132,21 @@ CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
   out.kernel_status = stiffness::Status::kOk;
   out.engine_status = fuzzy::EvalStatus::kOk;
   clear_values(out);
+}
 
-  if (ws.rules != &rules || ws.rules_generation != rules.generation) {
-    if (ws.rules != nullptr) ++ws.counters.rule_changes;
-    fuzzy::reset(rules.system, ws.fuzzy);
-    ws.rules = &rules;
-    ws.rules_generation = rules.generation;
-  }
+// True when `rules` differ from the RuleSet of the previous call (counted as a rule change).
+bool note_rules(const RuleSet& rules, Workspace& ws) {
+  if (ws.rules == &rules && ws.rules_generation == rules.generation) return false;
+  if (ws.rules != nullptr) ++ws.counters.rule_changes;
+  ws.rules = &rules;
+  ws.rules_generation = rules.generation;
+  return true;
+}
 
+// The cycle after the engine memory `engine` has been prepared for `rules.system`.
+CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Workspace& engine,
+                         Workspace& ws, const canproto::JointSample& sample,
+                         const std::array<double, 3>& force_n, double damping_ratio, Result& out) {
   if (!finite3(force_n) || !std::isfinite(damping_ratio) || !load_kernel(model, ws, force_n)) {
     ++ws.counters.load_rejected;
     out.state = State::kFault;
@@ -166,7 +173,7 @@ CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
   }
   std::array<fuzzy::Scalar, fuzzy::kMaxOutputs> outputs{};
   const fuzzy::EvalStatus engine_status = fuzzy::evaluate(
-      rules.system, ws.fuzzy, std::span<const fuzzy::Scalar>(out.fuzzy_inputs.data(), input_count),
+      rules.system, engine, std::span<const fuzzy::Scalar>(out.fuzzy_inputs.data(), input_count),
       std::span<fuzzy::Scalar>(outputs.data(), rules.system.output_count));
   out.engine_status = engine_status;
   if (engine_status != fuzzy::EvalStatus::kOk) {
@@ -185,7 +192,7 @@ CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
 
   bool clamped = false;
   for (std::size_t i = 0; i < input_count; ++i) {
-    clamped = clamped || (ws.fuzzy.input_flags[i] & fuzzy::kInputClamped) != 0;
+    clamped = clamped || (engine.input_flags[i] & fuzzy::kInputClamped) != 0;
   }
   if (clamped) {
     out.status_flags |= canproto::kFlagInputClamped;
@@ -194,7 +201,7 @@ CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
 
   // Precedence when several hold: singular posture says more than "no rule fired".
   const bool no_rule_fired =
-      (ws.fuzzy.output_flags[rules.stability_output] & fuzzy::kOutputNoRuleFired) != 0;
+      (engine.output_flags[rules.stability_output] & fuzzy::kOutputNoRuleFired) != 0;
   if (kernel_status == stiffness::Status::kNearSingular) {
     out.state = State::kSingular;
     ++ws.counters.singular;
@@ -206,6 +213,33 @@ CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
   if (no_rule_fired) ++ws.counters.no_rule_fired;
   ++ws.counters.published;
   return CycleStatus::kPublished;
+}
+
+}  // namespace
+
+CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
+                    const canproto::JointSample& sample, const std::array<double, 3>& force_n,
+                    double damping_ratio, Result& out) {
+  begin_result(sample, ws, out);
+  if (note_rules(rules, ws)) fuzzy::reset(rules.system, ws.fuzzy);
+  return process_with(model, rules, ws.fuzzy, ws, sample, force_n, damping_ratio, out);
+}
+
+void prepare_rules(PreparedRules& p) {
+  fuzzy::reset(p.rules.system, p.fuzzy);
+}
+
+CycleStatus process(const Model& model, PreparedRules& rules, Workspace& ws,
+                    const canproto::JointSample& sample, const std::array<double, 3>& force_n,
+                    double damping_ratio, Result& out) {
+  begin_result(sample, ws, out);
+  (void)note_rules(rules.rules, ws);
+  if (rules.fuzzy.prepared != &rules.rules.system) {
+    ++ws.counters.engine_faults;
+    out.state = State::kFault;
+    return CycleStatus::kEngineFault;
+  }
+  return process_with(model, rules.rules, rules.fuzzy, ws, sample, force_n, damping_ratio, out);
 }
 
 std::uint8_t encode(const Result& result, const canproto::ProtocolConfig& protocol,

@@ -117,7 +117,7 @@ struct Workspace {
   const Model* loaded_for = nullptr;       ///< model loaded_kernel was derived from
   stiffness::Workspace kernel{};           ///< kernel counters and frames
   stiffness::Output kernel_output{};       ///< the last accepted posture's full kernel output
-  fuzzy::Workspace fuzzy{};                ///< engine working memory for the current RuleSet
+  fuzzy::Workspace fuzzy{};                ///< engine memory for a plain RuleSet (not Prepared)
   const RuleSet* rules = nullptr;          ///< RuleSet the fuzzy workspace was reset for
   std::uint32_t rules_generation = 0;      ///< its generation
   Counters counters{};                     ///< per-cause counters
@@ -125,7 +125,29 @@ struct Workspace {
 
 /// Answer one complete joint sample with the latched force (N, base frame) and damping ratio.
 /// `out` is fully written for every status (state kFault when nothing is to be published).
+/// A RuleSet not seen before (address or generation) first costs a fuzzy::reset() of
+/// ws.fuzzy inside this call; a real-time cycle that hot-reloads uses PreparedRules instead.
 [[nodiscard]] CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
+                                  const canproto::JointSample& sample,
+                                  const std::array<double, 3>& force_n, double damping_ratio,
+                                  Result& out);
+
+/// A RuleSet with the fuzzy engine already prepared for it: what a hot reload hands to a
+/// real-time cycle, so that adopting new rules is a pointer swap. prepare_rules() does the
+/// expensive part (fuzzy::reset: output-term sampling and exact-centroid tables) on the
+/// reloader's thread; once adopted, `fuzzy` is the cycle's engine memory (one thread at a time).
+struct PreparedRules {
+  RuleSet rules{};           ///< the rules (read-only while in use)
+  fuzzy::Workspace fuzzy{};  ///< prepared for rules.system by prepare_rules()
+};
+
+/// Prepare `p.fuzzy` for `p.rules.system`; call after every change of p.rules (and after a copy:
+/// the preparation refers to the System by address). Cost as fuzzy::reset(); no heap.
+void prepare_rules(PreparedRules& p);
+
+/// process() with rules prepared off the cycle: never prepares the engine, whatever changed. A
+/// `rules.fuzzy` not prepared for `rules.rules.system` is refused as kEngineFault (counted).
+[[nodiscard]] CycleStatus process(const Model& model, PreparedRules& rules, Workspace& ws,
                                   const canproto::JointSample& sample,
                                   const std::array<double, 3>& force_n, double damping_ratio,
                                   Result& out);

@@ -278,22 +278,32 @@ class StiffnessKernel : public Workload {
 
 // The whole control cycle as the firmware runs it on one sample: decode and assemble the three
 // JOINTS frames, kernel, engine, encode RESULT, INDICES and STATUS (sockets excluded).
+// With a reload, every sample comes right after a hot reload (two rule sets taken in turn): the
+// firmware's way (rules prepared on the reloader's thread, adoption a pointer swap) or the
+// former one (the cycle resets the engine for rules it has not seen) for comparison.
+enum class Reload { kNone, kPreparedOffTheCycle, kResetInTheCycle };
+
 class WholeCycle : public Workload {
  public:
-  WholeCycle() : rules_(std::make_unique<cycle::RuleSet>()) {
+  explicit WholeCycle(Reload reload = Reload::kNone)
+      : reload_(reload), rules_(std::make_unique<cycle::PreparedRules[]>(2)) {
     cycle::Settings settings;
     settings.robot = ur5e();
     if (cycle::prepare(settings, model_) != cycle::SetupError::kNone)
       throw std::runtime_error("cycle set-up refused");
     fuzzy::Diagnostic error;
-    if (!ruleformat::load_fcl(shipped_fcl(), rules_->system, error))
+    cycle::RuleSet& rules = rules_[0].rules;
+    if (!ruleformat::load_fcl(shipped_fcl(), rules.system, error))
       throw std::runtime_error("shipped rules refused: " + std::string(error.message()));
     const cycle::Binding bindings[] = {{"stiffness", cycle::Quantity::kWorkingStiffness},
                                        {"deformation", cycle::Quantity::kDeformation},
                                        {"damping", cycle::Quantity::kDamping}};
     cycle::BindReport report;
-    if (!cycle::bind_rules(bindings, "stability", *rules_, report))
+    if (!cycle::bind_rules(bindings, "stability", rules, report))
       throw std::runtime_error("shipped rules do not bind");
+    rules_[1].rules = rules;
+    rules_[1].rules.generation = rules.generation + 1;
+    for (std::size_t k = 0; k < 2; ++k) cycle::prepare_rules(rules_[k]);
     const auto q = postures();
     for (std::size_t i = 0; i < kInputCount; ++i) {
       for (std::size_t pair = 0; pair < 3; ++pair) {
@@ -321,9 +331,14 @@ class WholeCycle : public Workload {
     now_ns_ += 2'000'000;
     if (!ready) return -1;
     cycle::Result result;
-    if (cycle::process(model_, *rules_, workspace_, sample, assembler_.force_n(),
-                       assembler_.damping_ratio(), result) != cycle::CycleStatus::kPublished)
-      return -2;
+    cycle::PreparedRules& rules = rules_[reload_ == Reload::kNone ? 0 : i % 2];
+    const cycle::CycleStatus cycle_status =
+        reload_ == Reload::kPreparedOffTheCycle
+            ? cycle::process(model_, rules, workspace_, sample, assembler_.force_n(),
+                             assembler_.damping_ratio(), result)
+            : cycle::process(model_, rules.rules, workspace_, sample, assembler_.force_n(),
+                             assembler_.damping_ratio(), result);
+    if (cycle_status != cycle::CycleStatus::kPublished) return -2;
     cycle::ResultFrames out;
     (void)cycle::encode(result, protocol_, out);
     canproto::StatusMessage status;
@@ -335,8 +350,9 @@ class WholeCycle : public Workload {
   }
 
  private:
+  Reload reload_;
   cycle::Model model_;
-  std::unique_ptr<cycle::RuleSet> rules_;
+  std::unique_ptr<cycle::PreparedRules[]> rules_;
   cycle::Workspace workspace_;
   canproto::ProtocolConfig protocol_;
   canproto::SampleAssembler assembler_;
@@ -402,6 +418,11 @@ const std::vector<WorkloadInfo>& workloads() {
     w.push_back(
         {"whole cycle: decode 3 JOINTS frames, kernel, engine, encode RESULT/INDICES/STATUS",
          "stiffis", "cycle/stiffis", make<WholeCycle>});
+    const char* reload = "whole cycle, every sample right after a hot reload (two rule sets)";
+    w.push_back({reload, "stiffis", "cycle_reload/stiffis",
+                 make<WholeCycle, Reload::kPreparedOffTheCycle>});
+    w.push_back({reload, "reset in the cycle", "cycle_reload/reset_in_cycle",
+                 make<WholeCycle, Reload::kResetInTheCycle>});
     return w;
   }();
   return all;

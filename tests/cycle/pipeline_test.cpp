@@ -396,6 +396,54 @@ TEST_F(Pipeline, DifferentRulesAreFollowedExactlyFromTheFirstCallOn) {
   }
 }
 
+// Rules prepared off the cycle (the firmware's hot reload): switching between prepared rule sets
+// on one Workspace gives, bit for bit, the answers of the plain path, with no engine preparation
+// in the cycle; rules whose engine memory was not prepared for them are refused, never used.
+TEST_F(Pipeline, PreparedRulesAnswerAsThePlainPathAndUnpreparedOnesAreRefused) {
+  std::string conclusions = full_rules_fcl();
+  replace_all(conclusions, "THEN stability IS high", "THEN stability IS @");
+  replace_all(conclusions, "THEN stability IS less", "THEN stability IS high");
+  replace_all(conclusions, "THEN stability IS @", "THEN stability IS less");
+  const auto sets = std::make_unique<PreparedRules[]>(2);
+  sets[0].rules = *rules;
+  sets[1].rules = *load_rules(conclusions, kDefaultBindings, "stability", 2);
+  for (std::size_t k = 0; k < 2; ++k) prepare_rules(sets[k]);
+  std::mt19937_64 random(29);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  int differing = 0;
+  for (int i = 0; i < 200; ++i) {
+    std::array<double, 6> q{};
+    for (double& qi : q) qi = angle(random);
+    const std::size_t k = static_cast<std::size_t>(i % 2);
+    const auto reference_ws = std::make_unique<Workspace>();
+    Result want;
+    const CycleStatus want_status =
+        process(*model, sets[k].rules, *reference_ws, sample_of(q), {0.0, -50.0, 0.0}, 0.05, want);
+    ASSERT_EQ(process(*model, sets[k], *ws, sample_of(q), {0.0, -50.0, 0.0}, 0.05, result),
+              want_status);
+    EXPECT_EQ(result.stability, want.stability) << "sample " << i;
+    EXPECT_EQ(result.state, want.state) << "sample " << i;
+    EXPECT_EQ(result.stability_class, want.stability_class) << "sample " << i;
+    Result other;
+    (void)process(*model, sets[1 - k].rules, *reference_ws, sample_of(q), {0.0, -50.0, 0.0}, 0.05,
+                  other);
+    differing += other.stability != want.stability ? 1 : 0;
+  }
+  EXPECT_GE(differing, 150) << "the two rule sets must answer differently";
+  EXPECT_EQ(ws->counters.rule_changes, 199u);
+
+  // A copy refers to its source's preparation until prepared itself.
+  const auto copy = std::make_unique<PreparedRules>(sets[0]);
+  const std::uint32_t faults = ws->counters.engine_faults;
+  EXPECT_EQ(process(*model, *copy, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kEngineFault);
+  EXPECT_EQ(result.state, State::kFault);
+  EXPECT_EQ(ws->counters.engine_faults, faults + 1);
+  prepare_rules(*copy);
+  EXPECT_EQ(process(*model, *copy, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
+            CycleStatus::kPublished);
+}
+
 TEST_F(Pipeline, StabilityClassIsTheDominantTermAtTheCrispValue) {
   EXPECT_EQ(stability_class(*rules, 0.0361), StabilityClass::kLess);
   EXPECT_EQ(stability_class(*rules, 16.32305), StabilityClass::kModerate);

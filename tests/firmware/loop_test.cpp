@@ -544,26 +544,28 @@ TEST(RuleExchangeTest, PublishedRulesAreAdoptedOnceAndTheSpareIsNeverTheLiveSlot
   initial->system.rule_count = 1;
   RuleExchange exchange(*initial);
   bool changed = true;
-  const cycle::RuleSet* live = exchange.adopt(changed);
+  const cycle::PreparedRules* live = exchange.adopt(changed);
   EXPECT_FALSE(changed);
-  EXPECT_EQ(live->system.rule_count, 1);
-  EXPECT_EQ(live->generation, 1u);
+  EXPECT_EQ(live->rules.system.rule_count, 1);
+  EXPECT_EQ(live->rules.generation, 1u);
+  EXPECT_EQ(live->fuzzy.prepared, &live->rules.system) << "the initial rules come prepared";
 
   cycle::RuleSet& a = exchange.spare();
-  EXPECT_NE(&a, live);
+  EXPECT_NE(&a, &live->rules);
   a.system.rule_count = 2;
   exchange.publish();
   EXPECT_EQ(exchange.published_generation(), 2u);
   live = exchange.adopt(changed);
   EXPECT_TRUE(changed);
-  EXPECT_EQ(live, &a);
-  EXPECT_EQ(live->generation, 2u);
-  EXPECT_EQ(exchange.adopt(changed), &a);
+  EXPECT_EQ(&live->rules, &a);
+  EXPECT_EQ(live->rules.generation, 2u);
+  EXPECT_EQ(live->fuzzy.prepared, &a.system) << "published rules are prepared before adoption";
+  EXPECT_EQ(&exchange.adopt(changed)->rules, &a);
   EXPECT_FALSE(changed);
 
   // Publish twice before the cycle looks: the second replaces the first in the same spare slot.
   cycle::RuleSet& b = exchange.spare();
-  EXPECT_NE(&b, live);
+  EXPECT_NE(&b, &live->rules);
   exchange.publish();
   cycle::RuleSet& c = exchange.spare();
   EXPECT_EQ(&c, &b);  // reclaimed: the cycle never saw it
@@ -571,8 +573,8 @@ TEST(RuleExchangeTest, PublishedRulesAreAdoptedOnceAndTheSpareIsNeverTheLiveSlot
   exchange.publish();
   live = exchange.adopt(changed);
   EXPECT_TRUE(changed);
-  EXPECT_EQ(live->system.rule_count, 4);
-  EXPECT_EQ(live->generation, 4u);
+  EXPECT_EQ(live->rules.system.rule_count, 4);
+  EXPECT_EQ(live->rules.generation, 4u);
 }
 
 // A cycle thread adopting and reading the live rule set while the reloader keeps writing the
@@ -591,22 +593,25 @@ TEST(RuleExchangeTest, ConcurrentReloadsNeverTouchTheLiveSlot) {
     bool changed = false;
     started.store(true);
     while (!done.load(std::memory_order_relaxed)) {
-      const cycle::RuleSet* live = exchange.adopt(changed);
+      const cycle::PreparedRules* live = exchange.adopt(changed);
       if (changed) adoptions.fetch_add(1);
-      const auto mark = live->system.rule_count;
+      if (live->fuzzy.prepared != &live->rules.system) torn.fetch_add(1);  // adopted unprepared
+      const auto mark = live->rules.system.rule_count;
       for (int repeat = 0; repeat < 50; ++repeat) {
-        for (const cycle::Quantity q : live->input_quantity) {
+        for (const cycle::Quantity q : live->rules.input_quantity) {
           if (static_cast<std::uint16_t>(q) != mark % 7) torn.fetch_add(1);
         }
-        if (live->system.rule_count != mark) torn.fetch_add(1);
+        if (live->rules.system.rule_count != mark) torn.fetch_add(1);
       }
     }
   });
   while (!started.load()) std::this_thread::yield();
   const auto reload = [&](std::uint16_t round) {
     cycle::RuleSet& spare = exchange.spare();
-    spare.system.rule_count = round;
-    for (auto& q : spare.input_quantity) q = static_cast<cycle::Quantity>(round % 7);
+    // A count the engine's preparation accepts (publish() prepares it: <= kMaxRules).
+    const auto mark = static_cast<std::uint16_t>(round % fuzzy::kMaxRules);
+    spare.system.rule_count = mark;
+    for (auto& q : spare.input_quantity) q = static_cast<cycle::Quantity>(mark % 7);
     exchange.publish();
   };
   std::uint16_t round = 1;
