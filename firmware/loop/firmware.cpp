@@ -133,6 +133,8 @@ void receive_thread(Context& ctx) {
     backlog = !drained;
     socket.service(wake_ns, ready >= 0 ? fds[0].revents : transport::kReventsUnknown);
     if (socket.state() != last_state) {
+      // Back up after an outage: say so in STATUS (a fault of the link, not merely stale input).
+      if (last_state == transport::LinkState::kDown) ctx.shared.raise(canproto::kFlagLinkWasDown);
       last_state = socket.state();
       ctx.receive_log.push("%s: %s: link %s", kProgram, socket.interface_name(),
                            transport::to_string(last_state));

@@ -35,6 +35,8 @@ canproto::StatusMessage Supervisor::tick(std::int64_t scheduled_ns, std::int64_t
     ++counters_.status_sent;
   } else {
     ++counters_.status_dropped;
+    // Nobody saw these events yet (e.g. the link is down): the next STATUS carries them.
+    shared_.raise(status.flags);
   }
   return status;
 }

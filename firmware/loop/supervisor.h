@@ -1,9 +1,10 @@
 #pragma once
 // The supervision tick: every period, one STATUS frame with the state of the last answered
 // sample (or "stale input" when no complete sample arrived within the stale timeout), its
-// stability class and compute time, and the flags raised since the previous STATUS. The thread
-// around it sleeps with clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) on an absolute grid so
-// the period does not drift; a tick that wakes after the next grid point has passed counts the
+// stability class and compute time, and the flags raised since the previous STATUS that went
+// out (a refused STATUS hands its flags on, so an event during an outage is still reported). The
+// thread around it sleeps with clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) on an absolute grid
+// so the period does not drift; a tick that wakes after the next grid point has passed counts the
 // missed periods and raises "deadline overrun".
 //
 // Cost per tick: two atomic loads, one exchange, one encode, one send. No heap, no locks.

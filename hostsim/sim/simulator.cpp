@@ -128,7 +128,7 @@ struct ReceiverStats {
   /// sample completed on the bus before it; 0 = none yet). Classified after the run.
   std::vector<std::pair<std::int64_t, std::int64_t>> stale_starts;
   std::int64_t last_complete_ns = 0;          // kernel time of the last sample completed on the bus
-  std::array<std::uint64_t, 7> flag_count{};  // STATUS byte 2 bits
+  std::array<std::uint64_t, 8> flag_count{};  // STATUS byte 2 bits
   std::uint64_t fault_status = 0;
   std::uint32_t rx_overflow_drops = 0;  // frames our own socket lost: the mirror is void then
   std::uint64_t echoes_missing = 0;     // frames the kernel took from us that never came back
@@ -1465,15 +1465,15 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       "host reference: p50 %.2f us, p99 %.2f us, max %.2f us\n",
       us(fw.percentile_ns(50)), us(fw.percentile_ns(99)), us(fw.max_ns()),
       us(host.percentile_ns(50)), us(host.percentile_ns(99)), us(host.max_ns()));
-  std::printf("STATUS: %" PRIu64 " frames, %" PRIu64
-              " stale episodes while sending (stalls detected after %.1f..%.1f ms), "
-              "flags: reloaded %" PRIu64 ", reload rejected %" PRIu64 ", overrun %" PRIu64
-              ", crc %" PRIu64 ", gap %" PRIu64 ", clamped %" PRIu64 ", foreign %" PRIu64 "\n",
-              rx_stats.status_frames, stale.in_stalls + stale.spontaneous,
-              us(stale.detect_min_ns) / 1000.0, us(stale.detect_max_ns) / 1000.0,
-              rx_stats.flag_count[0], rx_stats.flag_count[1], rx_stats.flag_count[2],
-              rx_stats.flag_count[3], rx_stats.flag_count[4], rx_stats.flag_count[5],
-              rx_stats.flag_count[6]);
+  std::printf(
+      "STATUS: %" PRIu64 " frames, %" PRIu64
+      " stale episodes while sending (stalls detected after %.1f..%.1f ms), "
+      "flags: reloaded %" PRIu64 ", reload rejected %" PRIu64 ", overrun %" PRIu64 ", crc %" PRIu64
+      ", gap %" PRIu64 ", clamped %" PRIu64 ", foreign %" PRIu64 ", link was down %" PRIu64 "\n",
+      rx_stats.status_frames, stale.in_stalls + stale.spontaneous, us(stale.detect_min_ns) / 1000.0,
+      us(stale.detect_max_ns) / 1000.0, rx_stats.flag_count[0], rx_stats.flag_count[1],
+      rx_stats.flag_count[2], rx_stats.flag_count[3], rx_stats.flag_count[4],
+      rx_stats.flag_count[5], rx_stats.flag_count[6], rx_stats.flag_count[7]);
   if (record.lines() > 0)
     std::printf("recorded %zu frames to %s\n", record.lines(), o.record_path.c_str());
 
@@ -1493,7 +1493,7 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       " stale_episodes=%" PRIu64 " stale_in_stalls=%" PRIu64
       " stale_detect_min_us=%.0f stale_detect_max_us=%.0f flag_reloaded=%" PRIu64
       " flag_reload_rejected=%" PRIu64 " flag_crc=%" PRIu64 " flag_gap=%" PRIu64
-      " flag_foreign=%" PRIu64 " rate_hz=%.1f elapsed_s=%.3f",
+      " flag_foreign=%" PRIu64 " flag_link_was_down=%" PRIu64 " rate_hz=%.1f elapsed_s=%.3f",
       trajectory ? trajectory->size() : static_cast<std::size_t>(shared.complete_on_bus.load()),
       totals.complete, totals.expected_answers, totals.answered, totals.lost, totals.half_answered,
       totals.last_lost_record, totals.mismatches, totals.result_mismatch, totals.indices_mismatch,
@@ -1507,7 +1507,7 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       rx_stats.status_frames, stale.spontaneous + stale.in_stalls, stale.in_stalls,
       us(stale.detect_min_ns), us(stale.detect_max_ns), rx_stats.flag_count[0],
       rx_stats.flag_count[1], rx_stats.flag_count[3], rx_stats.flag_count[4],
-      rx_stats.flag_count[6], trajectory ? o.rate_hz : 0.0, seconds);
+      rx_stats.flag_count[6], rx_stats.flag_count[7], trajectory ? o.rate_hz : 0.0, seconds);
   for (std::size_t k = 0; k < kFaultKindCount; ++k)
     std::printf(" injected_%s=%u", fault_name(static_cast<FaultKind>(k)), tx_stats.injected[k]);
   std::printf(" noise_wrong_dlc=%u noise_bad_crc=%u noise_foreign_id=%u", tx_stats.noise_wrong_dlc,

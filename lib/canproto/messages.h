@@ -81,7 +81,8 @@ enum class State : std::uint8_t {
 /// STATUS byte 1: output term of greatest membership at the crisp stability value.
 enum class StabilityClass : std::uint8_t { kLess = 0, kModerate = 1, kHigh = 2 };
 
-/// STATUS byte 2 bits: events since the previous STATUS. Bit 7 is reserved (0).
+/// STATUS byte 2 bits: events since the previous STATUS that went out (a STATUS the bus refused
+/// passes its flags on to the next one).
 enum StatusFlag : std::uint8_t {
   kFlagRulesReloaded = 1u << 0,    ///< a rule file was swapped in
   kFlagReloadRejected = 1u << 1,   ///< a rule file was rejected (old rules keep running)
@@ -90,9 +91,10 @@ enum StatusFlag : std::uint8_t {
   kFlagSequenceGap = 1u << 4,      ///< a sequence gap or an incomplete sample
   kFlagInputClamped = 1u << 5,     ///< an input was out of range and clamped
   kFlagForeignSender = 1u << 6,    ///< a valid JOINTS frame fit no sample: another node on our IDs
+  kFlagLinkWasDown = 1u << 7,      ///< the CAN link went down and came back (input was cut off)
 };
 /// Mask of the STATUS flag bits that may be set.
-inline constexpr std::uint8_t kStatusFlagMask = 0x7F;
+inline constexpr std::uint8_t kStatusFlagMask = 0xFF;
 
 /// STATUS: health of the controller, published every supervision period.
 struct StatusMessage {

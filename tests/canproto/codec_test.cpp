@@ -435,12 +435,10 @@ TEST(CodecMalformed, ReservedNonzero) {
     seal(f, 3);
     EXPECT_EQ(decode_as(MessageKind::kProcess, f), DecodeStatus::kReservedNonzero) << byte;
   }
-  // STATUS byte 3 and flag bit 7 (bit 6, "foreign sender", is a flag since issue 15).
+  // STATUS byte 3 (every bit of byte 2 is a flag: bit 6 since issue 15, bit 7 since issue 9).
   EXPECT_EQ(decode_as(MessageKind::kStatus, bytes(0x191, {0, 0, 0, 1, 0, 0}, 0)),
             DecodeStatus::kReservedNonzero);
-  EXPECT_EQ(decode_as(MessageKind::kStatus, bytes(0x191, {0, 0, 0x80, 0, 0, 0}, 0)),
-            DecodeStatus::kReservedNonzero);
-  EXPECT_EQ(decode_as(MessageKind::kStatus, bytes(0x191, {0, 0, 0x7F, 0, 0, 0}, 0)),
+  EXPECT_EQ(decode_as(MessageKind::kStatus, bytes(0x191, {0, 0, 0xFF, 0, 0, 0}, 0)),
             DecodeStatus::kOk);
 }
 

@@ -145,7 +145,7 @@ std::map<std::string, std::map<std::string, Expectation>> expectations() {
                  {"FlagSequenceGap", flag},
                  {"FlagInputClamped", flag},
                  {"FlagForeignSender", flag},
-                 {"FlagsReserved", {1, false, 1, 0, 0, ""}},
+                 {"FlagLinkWasDown", flag},
                  {"Reserved", {1, false, 8, 0, 0, ""}},
                  {"ComputeTime",
                   {static_cast<double>(kComputeTimeNsPerBit), false, 16, 0,
@@ -224,7 +224,7 @@ std::pair<Frame, Values> random_instance(const std::string& message, std::mt1993
          {"FlagSequenceGap", (d.flags & kFlagSequenceGap) ? 1 : 0},
          {"FlagInputClamped", (d.flags & kFlagInputClamped) ? 1 : 0},
          {"FlagForeignSender", (d.flags & kFlagForeignSender) ? 1 : 0},
-         {"FlagsReserved", 0},
+         {"FlagLinkWasDown", (d.flags & kFlagLinkWasDown) ? 1 : 0},
          {"Reserved", 0},
          {"ComputeTime", static_cast<double>(d.compute_time_ns)}};
   } else if (message == "INDICES") {

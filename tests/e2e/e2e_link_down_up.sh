@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Interface down/up under traffic: the interface goes down for 1 s, 2 s into a 12 s run. Both
 # sides must survive (the firmware reopens its sockets with backoff), every answer that arrives
-# must be exact, and all samples from 1 s after the link came back must be answered again.
+# must be exact, all samples from 1 s after the link came back must be answered again, and
+# STATUS must say that the link was down.
 source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
 conf=$(e2e_config link)
 rate=500
@@ -37,4 +38,6 @@ after=$(( samples - 1 - (last_lost > sim_up ? last_lost : sim_up) ))
 expect_ge "answered" "$(hs answered)" $(( after - 1 - $(hs bus_spread_samples) ))  # 1: the sample cut by the reopen
 expect_ge "firmware: link down events" "$(fw link_down_events)" 1
 expect_ge "firmware: reopens" "$(fw reopens)" 1
+# The outage is reported as such on the bus, not only as stale input: STATUS flag bit 7.
+expect_ge "STATUS flag 'link was down' seen" "$(hs flag_link_was_down)" 1
 e2e_pass e2e_link_down_up

@@ -517,6 +517,21 @@ TEST_F(Supervision, FlagsAreThoseSinceThePreviousStatus) {
   EXPECT_EQ(supervisor.tick(4'000'000, 4'000'000, sink).flags, 0);
 }
 
+// A STATUS the bus refused (link down, queue full) was seen by nobody: its flags go out with the
+// next STATUS that is sent, so an outage cannot swallow the events raised during it.
+TEST_F(Supervision, FlagsOfARefusedStatusGoOutWithTheNextOne) {
+  answered(1'000'000, canproto::State::kOk, 1);
+  shared.raise(canproto::kFlagReloadRejected);
+  sink.refuse(true);
+  EXPECT_EQ(supervisor.tick(2'000'000, 2'000'000, sink).flags, canproto::kFlagReloadRejected);
+  shared.raise(canproto::kFlagLinkWasDown);
+  sink.refuse(false);
+  EXPECT_EQ(supervisor.tick(4'000'000, 4'000'000, sink).flags,
+            canproto::kFlagReloadRejected | canproto::kFlagLinkWasDown);
+  EXPECT_EQ(supervisor.counters().status_dropped, 1u);
+  EXPECT_EQ(supervisor.tick(6'000'000, 6'000'000, sink).flags, 0);
+}
+
 TEST_F(Supervision, LateWakeUpSkipsMissedPeriodsAndFlagsAnOverrun) {
   EXPECT_EQ(supervisor.next_deadline(2'000'000, 2'100'000), 4'000'000);
   EXPECT_EQ(supervisor.counters().missed_periods, 0u);
