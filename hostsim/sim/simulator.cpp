@@ -1512,21 +1512,22 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
     std::printf(" injected_%s=%u", fault_name(static_cast<FaultKind>(k)), tx_stats.injected[k]);
   std::printf(" noise_wrong_dlc=%u noise_bad_crc=%u noise_foreign_id=%u", tx_stats.noise_wrong_dlc,
               tx_stats.noise_bad_crc, tx_stats.noise_foreign_id);
-  std::printf(
-      " expect_incomplete_samples=%" PRIu64 " expect_bad_crc=%" PRIu64 " expect_wrong_dlc=%" PRIu64
-      " expect_duplicates=%" PRIu64 " expect_out_of_order=%" PRIu64
-      " expect_foreign_frames=%" PRIu64 " expect_sequence_gaps=%" PRIu64
-      " expect_samples_missed=%" PRIu64 " expect_stale_episodes=%" PRIu64
-      " expect_unanswered=%" PRIu64 " injection_consistent=%d bus_spread_samples=%" PRIu64
-      " bus_incomplete_samples=%u bus_bad_crc=%u bus_wrong_dlc=%u bus_duplicates=%u"
-      " bus_out_of_order=%u bus_foreign_frames=%u bus_sequence_gaps=%u"
-      " bus_samples_missed=%u bus_resyncs=%u"
-      " bus_samples_complete=%u\n",
-      expect.incomplete_samples, expect.bad_crc, expect.wrong_dlc, expect.duplicates,
-      expect.out_of_order, expect.foreign_frames, expect.sequence_gaps, expect.samples_missed,
-      expect.stale_episodes, expect.unanswered, injection_consistent, totals.bus_spread,
-      lc.incomplete_samples, lc.bad_crc, lc.wrong_dlc, lc.duplicates, lc.out_of_order,
-      lc.foreign_frames, lc.sequence_gaps, lc.samples_missed, lc.resyncs, lc.samples_complete);
+  std::printf(" expect_incomplete_samples=%" PRIu64 " expect_bad_crc=%" PRIu64
+              " expect_wrong_dlc=%" PRIu64 " expect_duplicates=%" PRIu64
+              " expect_out_of_order=%" PRIu64 " expect_foreign_frames=%" PRIu64
+              " expect_sequence_gaps=%" PRIu64 " expect_samples_missed=%" PRIu64
+              " expect_stale_episodes=%" PRIu64 " expect_unanswered=%" PRIu64
+              " injection_consistent=%d bus_spread_samples=%" PRIu64
+              " bus_incomplete_samples=%u bus_bad_crc=%u bus_wrong_dlc=%u bus_duplicates=%u"
+              " bus_out_of_order=%u bus_foreign_frames=%u bus_sequence_gaps=%u"
+              " bus_samples_missed=%u bus_resyncs=%u bus_reserved_nonzero=%u bus_out_of_range=%u"
+              " bus_samples_complete=%u\n",
+              expect.incomplete_samples, expect.bad_crc, expect.wrong_dlc, expect.duplicates,
+              expect.out_of_order, expect.foreign_frames, expect.sequence_gaps,
+              expect.samples_missed, expect.stale_episodes, expect.unanswered, injection_consistent,
+              totals.bus_spread, lc.incomplete_samples, lc.bad_crc, lc.wrong_dlc, lc.duplicates,
+              lc.out_of_order, lc.foreign_frames, lc.sequence_gaps, lc.samples_missed, lc.resyncs,
+              lc.reserved_nonzero, lc.out_of_range, lc.samples_complete);
   std::fflush(stdout);
 
   const bool mismatch = totals.mismatches > 0 || injection_consistent == 0;

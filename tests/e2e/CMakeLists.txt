@@ -14,7 +14,7 @@ endif()
 if(NOT TARGET stiffis-hostsim OR NOT TARGET stiffis-firmware)
   message(FATAL_ERROR "tests/e2e: stiffis-hostsim or stiffis-firmware is not built")
 endif()
-foreach(test ten_thousand faults stale reload link_down_up can_utils foreign)
+foreach(test ten_thousand faults stale reload link_down_up can_utils foreign garbage)
   stiffis_add_vcan_test(e2e_${test} TIMING
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_${test}.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 endforeach()
