@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "args.h"
+#include "source_excerpt.h"
 
 namespace stiffis::cli {
 
@@ -15,20 +16,6 @@ namespace {
 bool append_to_string(void* context, std::string_view text) {
   static_cast<std::string*>(context)->append(text);
   return true;
-}
-
-std::string_view source_line(std::string_view text, std::uint32_t line) {
-  std::size_t start = 0;
-  for (std::uint32_t l = 1; l < line; ++l) {
-    const std::size_t nl = text.find('\n', start);
-    if (nl == std::string_view::npos) return {};
-    start = nl + 1;
-  }
-  std::size_t end = text.find('\n', start);
-  if (end == std::string_view::npos) end = text.size();
-  std::string_view s = text.substr(start, end - start);
-  if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
-  return s;
 }
 
 }  // namespace
@@ -60,22 +47,7 @@ std::string format_located(const std::string& path, std::string_view text,
     if (where.column > 0) out.append(":").append(std::to_string(where.column));
   }
   out.append(": ").append(severity).append(": ").append(message).append("\n");
-  const std::string_view src =
-      excerpt && where.line > 0 ? source_line(text, where.line) : std::string_view{};
-  if (!src.empty()) {
-    const std::string number = std::to_string(where.line);
-    const std::size_t gutter = number.size() < 5 ? 5 - number.size() : 0;
-    out.append(gutter, ' ').append(number).append(" | ").append(src).append("\n");
-    out.append(gutter + number.size(), ' ').append(" | ");
-    if (where.column > 0) {
-      // Keep tabs so the caret lines up under the column in a terminal.
-      for (std::size_t i = 0; i + 1 < where.column && i < src.size(); ++i) {
-        out.push_back(src[i] == '\t' ? '\t' : ' ');
-      }
-      out.push_back('^');
-    }
-    out.append("\n");
-  }
+  if (excerpt) out.append(source_excerpt(text, where));
   return out;
 }
 
