@@ -2,6 +2,7 @@
 # No heap, no exceptions, no OS calls (the core's rules); writers emit into a TextSink.
 stiffis_add_core_library(stiffis_ruleformat
   text.cpp
+  echo.cpp
   sink.cpp
   system_reset.cpp
   rule_tree.cpp

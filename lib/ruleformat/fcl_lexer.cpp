@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "ruleformat/echo.h"
 #include "ruleformat/text.h"
 
 namespace stiffis::ruleformat::fcl_detail {
@@ -41,7 +42,8 @@ bool Lexer::skip_space_and_comments() {
     if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') {
       step();
     } else if (c == '/' && peek(1) == '/') {
-      while (position_ < text_.size() && peek() != '\n') step();
+      // A lone CR ends a line too (CR-only files), or `//` would swallow the rest of the file.
+      while (position_ < text_.size() && peek() != '\n' && peek() != '\r') step();
     } else if ((c == '(' && peek(1) == '*') || (c == '/' && peek(1) == '*')) {
       const char closer = c == '(' ? ')' : '/';
       const fuzzy::SourceLocation opened = here();
@@ -114,8 +116,8 @@ Token Lexer::next() {
     }
     if (is_ident_char(peek()) || (peek() == '.' && peek(1) != '.')) {
       while (is_ident_char(peek()) || (peek() == '.' && peek(1) != '.')) step();
-      error_.set(token.where, "malformed number '%.*s'", static_cast<int>(position_ - start),
-                 text_.data() + start);
+      error_.set(token.where, "malformed number '%s'",
+                 echo(slice(text_, start, position_ - start)).c_str());
       failed_ = true;
       token.kind = TokenKind::kError;
       return token;
@@ -158,14 +160,16 @@ Token Lexer::next() {
   return token;
 }
 
-void describe(const Token& token, char (&buffer)[48]) {
+void describe(const Token& token, Echo& buffer) {
   if (token.kind == TokenKind::kEnd) {
-    std::snprintf(buffer, sizeof buffer, "end of file");
-  } else if (token.text.size() > 32) {
-    std::snprintf(buffer, sizeof buffer, "'%.29s...'", token.text.data());
+    std::snprintf(buffer.text.data(), buffer.text.size(), "end of file");
   } else {
-    std::snprintf(buffer, sizeof buffer, "'%.*s'", static_cast<int>(token.text.size()),
-                  token.text.data());
+    const Echo quoted = echo(token.text);  // Echo keeps room for the two quotes
+    std::size_t n = 0;
+    buffer.text[n++] = '\'';
+    for (const char* c = quoted.c_str(); *c != '\0'; ++c) buffer.text[n++] = *c;
+    buffer.text[n++] = '\'';
+    buffer.text[n] = '\0';
   }
 }
 

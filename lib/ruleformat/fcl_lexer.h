@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "fuzzy/diagnostic.h"
+#include "ruleformat/echo.h"
 
 namespace stiffis::ruleformat::fcl_detail {
 
@@ -52,7 +53,7 @@ class Lexer {
   bool failed_ = false;
 };
 
-/// Human-readable description of a token for messages: 'text', or "end of file".
-void describe(const Token& token, char (&buffer)[48]);
+/// Human-readable description of a token for messages: 'text' (see echo()), or "end of file".
+void describe(const Token& token, Echo& buffer);
 
 }  // namespace stiffis::ruleformat::fcl_detail

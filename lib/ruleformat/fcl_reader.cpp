@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "ruleformat/capacity_names.h"
+#include "ruleformat/echo.h"
 #include "ruleformat/fcl.h"
 #include "ruleformat/fcl_lexer.h"
 #include "ruleformat/system_reset.h"
@@ -113,9 +114,9 @@ class Parser {
     return copy.next();
   }
   bool fail_expected(const char* what) {
-    char found[48];
+    Echo found;
     fcl_detail::describe(token_, found);
-    error_.set(token_.where, "expected %s, found %s", what, found);
+    error_.set(token_.where, "expected %s, found %s", what, found.c_str());
     return false;
   }
   bool expect(TokenKind kind, const char* what) {
@@ -131,8 +132,8 @@ class Parser {
   bool read_range(fuzzy::Range& range);
   bool end_of_file_in(const char* closer, const char* opener, std::string_view name,
                       SourceLocation opened) {
-    error_.set(token_.where, "unexpected end of file: missing %s for %s '%.*s' (line %u)", closer,
-               opener, static_cast<int>(name.size()), name.data(), opened.line);
+    error_.set(token_.where, "unexpected end of file: missing %s for %s '%s' (line %u)", closer,
+               opener, echo(name).c_str(), opened.line);
     return false;
   }
 
@@ -175,9 +176,8 @@ class Parser {
 bool Parser::read_name(fuzzy::Name& name, const char* what) {
   if (token_.kind != TokenKind::kIdentifier) return fail_expected(what);
   if (!name.assign(token_.text)) {
-    error_.set(token_.where, "name '%.*s' is too long: names have at most %zu characters",
-               static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-               token_.text.data(), fuzzy::kMaxNameLength);
+    error_.set(token_.where, "name '%s' is too long: names have at most %zu characters",
+               echo(token_.text).c_str(), fuzzy::kMaxNameLength);
     return false;
   }
   return advance();
@@ -185,9 +185,9 @@ bool Parser::read_name(fuzzy::Name& name, const char* what) {
 
 bool Parser::read_number(Scalar& value, const char* what) {
   if (token_.kind != TokenKind::kNumber) return fail_expected(what);
-  if (!parse_scalar(token_.text, value)) {
-    error_.set(token_.where, "number '%.*s' is out of range", static_cast<int>(token_.text.size()),
-               token_.text.data());
+  const NumberStatus status = parse_number(token_.text, value);
+  if (status != NumberStatus::kOk) {
+    set_number_error(error_, token_.where, token_.text, status);
     return false;
   }
   return advance();
@@ -296,8 +296,8 @@ bool Parser::parse_var(bool inputs) {
     if (!expect(TokenKind::kColon, "':' after the variable name")) return false;
     if (!at_keyword("REAL")) {
       if (token_.kind == TokenKind::kIdentifier) {
-        error_.set(token_.where, "unsupported type '%.*s': fuzzy variables are REAL",
-                   static_cast<int>(token_.text.size()), token_.text.data());
+        error_.set(token_.where, "unsupported type '%s': fuzzy variables are REAL",
+                   echo(token_.text).c_str());
         return false;
       }
       return fail_expected("REAL");
@@ -360,12 +360,10 @@ bool Parser::parse_fuzzify() {
   const int index = system_.find_input(token_.text);
   if (index < 0) {
     if (system_.find_output(token_.text) >= 0) {
-      error_.set(at, "'%.*s' is an output variable: use DEFUZZIFY",
-                 static_cast<int>(token_.text.size()), token_.text.data());
+      error_.set(at, "'%s' is an output variable: use DEFUZZIFY", echo(token_.text).c_str());
     } else {
-      error_.set(at, "unknown input variable '%.*s' (declare it in VAR_INPUT first)",
-                 static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                 token_.text.data());
+      error_.set(at, "unknown input variable '%s' (declare it in VAR_INPUT first)",
+                 echo(token_.text).c_str());
     }
     return false;
   }
@@ -478,21 +476,20 @@ bool Parser::parse_shape(fuzzy::MembershipFunction& mf, const fuzzy::Name& term)
   }
   if (shape == nullptr) {
     error_.set(at,
-               "unknown membership function '%.*s' (the engine has trian, trape, gauss, gbell, "
+               "unknown membership function '%s' (the engine has trian, trape, gauss, gbell, "
                "sigm, Triangle, Trapezoid, Gaussian, GaussianProduct, Bell, Sigmoid, Discrete, "
                "points and singletons)",
-               static_cast<int>(token_.text.size() > 24 ? 24 : token_.text.size()),
-               token_.text.data());
+               echo(token_.text).c_str());
     return false;
   }
   if (!advance()) return false;
   mf.kind = shape->kind;
   for (std::uint8_t i = 0; i < shape->arity; ++i) {
     if (token_.kind != TokenKind::kNumber) {
-      char found[48];
+      Echo found;
       fcl_detail::describe(token_, found);
       error_.set(token_.where, "'%s' takes %u parameters (%s), found %s", shape->name,
-                 static_cast<unsigned>(shape->arity), shape->parameters, found);
+                 static_cast<unsigned>(shape->arity), shape->parameters, found.c_str());
       return false;
     }
     if (!read_number(mf.params[shape->to_param[i]], "a parameter")) return false;
@@ -513,12 +510,10 @@ bool Parser::parse_defuzzify() {
   const int index = system_.find_output(token_.text);
   if (index < 0) {
     if (system_.find_input(token_.text) >= 0) {
-      error_.set(at, "'%.*s' is an input variable: use FUZZIFY",
-                 static_cast<int>(token_.text.size()), token_.text.data());
+      error_.set(at, "'%s' is an input variable: use FUZZIFY", echo(token_.text).c_str());
     } else {
-      error_.set(at, "unknown output variable '%.*s' (declare it in VAR_OUTPUT first)",
-                 static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                 token_.text.data());
+      error_.set(at, "unknown output variable '%s' (declare it in VAR_OUTPUT first)",
+                 echo(token_.text).c_str());
     }
     return false;
   }
@@ -573,9 +568,8 @@ bool Parser::parse_defuzzify() {
       if (found == nullptr) {
         if (token_.kind != TokenKind::kIdentifier) return fail_expected("a METHOD");
         error_.set(token_.where,
-                   "unknown METHOD '%.*s' (expected COG, COG_EXACT, COGS, COA, LM, RM or MM)",
-                   static_cast<int>(token_.text.size() > 24 ? 24 : token_.text.size()),
-                   token_.text.data());
+                   "unknown METHOD '%s' (expected COG, COG_EXACT, COGS, COA, LM, RM or MM)",
+                   echo(token_.text).c_str());
         return false;
       }
       variable.defuzzifier = found->value;
@@ -938,12 +932,10 @@ bool Parser::parse_condition(fuzzy::Rule& rule) {
   const int variable = system_.find_input(token_.text);
   if (variable < 0) {
     if (system_.find_output(token_.text) >= 0) {
-      error_.set(at, "'%.*s' is an output variable: conditions test inputs",
-                 static_cast<int>(token_.text.size()), token_.text.data());
+      error_.set(at, "'%s' is an output variable: conditions test inputs",
+                 echo(token_.text).c_str());
     } else {
-      error_.set(at, "unknown input variable '%.*s'",
-                 static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                 token_.text.data());
+      error_.set(at, "unknown input variable '%s'", echo(token_.text).c_str());
     }
     return false;
   }
@@ -960,9 +952,8 @@ bool Parser::parse_condition(fuzzy::Rule& rule) {
   const int term = find_input_term(variable, token_.text);
   const auto& input = system_.inputs[static_cast<std::size_t>(variable)];
   if (term < 0) {
-    error_.set(token_.where, "unknown term '%.*s' of input '%s'",
-               static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-               token_.text.data(), input.name.text.data());
+    error_.set(token_.where, "unknown term '%s' of input '%s'", echo(token_.text).c_str(),
+               input.name.text.data());
     return false;
   }
   const SourceLocation term_at = token_.where;
@@ -986,12 +977,10 @@ bool Parser::parse_conclusions(fuzzy::Rule& rule) {
     const int variable = system_.find_output(token_.text);
     if (variable < 0) {
       if (system_.find_input(token_.text) >= 0) {
-        error_.set(at, "'%.*s' is an input variable: THEN assigns outputs",
-                   static_cast<int>(token_.text.size()), token_.text.data());
+        error_.set(at, "'%s' is an input variable: THEN assigns outputs",
+                   echo(token_.text).c_str());
       } else {
-        error_.set(at, "unknown output variable '%.*s'",
-                   static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                   token_.text.data());
+        error_.set(at, "unknown output variable '%s'", echo(token_.text).c_str());
       }
       return false;
     }
@@ -1021,9 +1010,7 @@ bool Parser::parse_conclusions(fuzzy::Rule& rule) {
     if (token_.kind != TokenKind::kIdentifier) return fail_expected("a term name");
     const int term = find_output_term(variable, token_.text);
     if (term < 0) {
-      error_.set(token_.where, "unknown term '%.*s' of output '%s'",
-                 static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                 token_.text.data(),
+      error_.set(token_.where, "unknown term '%s' of output '%s'", echo(token_.text).c_str(),
                  system_.outputs[static_cast<std::size_t>(variable)].name.text.data());
       return false;
     }
@@ -1161,7 +1148,8 @@ bool Parser::finish() {
 }  // namespace
 
 bool load_fcl(std::string_view text, fuzzy::System& out, fuzzy::Diagnostic& error) {
-  Parser parser(text, out, error);
+  if (!text_size_fits(text, error)) return false;
+  Parser parser(without_bom(text), out, error);
   return parser.parse();
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "ruleformat/capacity_names.h"
+#include "ruleformat/echo.h"
 #include "ruleformat/fis.h"
 #include "ruleformat/system_reset.h"
 #include "ruleformat/text.h"
@@ -77,6 +78,7 @@ class Reader {
   bool read_name(Cursor& c, fuzzy::Name& name, bool allow_empty = false);
   bool read_mf(Cursor& c, fuzzy::Term& term, std::size_t key_at);
   bool end_of_line(Cursor& c);
+  bool check_bytes(const Cursor& c);
   bool finish_variables(SourceLocation at);
   bool finish();
 
@@ -95,12 +97,27 @@ class Reader {
   SourceLocation end_{};
 };
 
+bool Reader::check_bytes(const Cursor& c) {
+  // By index, not by address: the column must count from the line's own first byte.
+  for (std::size_t i = 0; i < c.line.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(c.line[i]);
+    if (byte == '\r') {
+      return fail(c.where(i),
+                  "carriage return inside a line: lines end in LF or CR LF, not CR alone");
+    }
+    if ((byte < 0x20 && byte != '\t') || byte == 0x7f) {
+      error_.set(c.where(i), "unexpected control character 0x%02x", static_cast<unsigned>(byte));
+      return false;
+    }
+  }
+  return true;
+}
+
 bool Reader::end_of_line(Cursor& c) {
   c.skip_space();
   if (c.done()) return true;
-  error_.set(c.where(), "unexpected '%.*s' at the end of the line",
-             static_cast<int>(c.line.size() - c.at > 20 ? 20 : c.line.size() - c.at),
-             c.line.data() + c.at);
+  error_.set(c.where(), "unexpected '%s' at the end of the line",
+             echo(slice(c.line, c.at)).c_str());
   return false;
 }
 
@@ -124,9 +141,9 @@ bool Reader::read_number(Cursor& c, Scalar& value, const char* what) {
     error_.set(c.where(start), "expected %s", what);
     return false;
   }
-  if (!parse_scalar(text, value)) {
-    error_.set(c.where(start), "malformed number '%.*s'", static_cast<int>(text.size()),
-               text.data());
+  const NumberStatus status = parse_number(text, value);
+  if (status != NumberStatus::kOk) {
+    set_number_error(error_, c.where(start), text, status);
     return false;
   }
   return true;
@@ -138,15 +155,16 @@ bool Reader::read_count(Cursor& c, std::uint32_t& value, std::size_t limit, cons
   const SourceLocation at = c.where();
   Scalar number = 0;
   if (!read_number(c, number, what)) return false;
-  if (number < 0 || number > 1e6 || number != std::floor(number)) {
+  if (number < 0 || number != std::floor(number)) {
     error_.set(at, "%s must be a whole number", what);
     return false;
   }
-  value = static_cast<std::uint32_t>(number);
-  if (limit != 0 && value > limit) {
+  // Compared as a Scalar: a count beyond 2^32 must say "too many", not wrap.
+  if (number > static_cast<Scalar>(limit)) {
     error_.set(at, "too many %s: the engine holds at most %zu (%s)", what, limit, limit_name);
     return false;
   }
+  value = static_cast<std::uint32_t>(number);
   return end_of_line(c);
 }
 
@@ -162,8 +180,8 @@ bool Reader::read_name(Cursor& c, fuzzy::Name& name, bool allow_empty) {
     const bool ok = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') ||
                     (ch >= '0' && ch <= '9') || ch == '_';
     if (!ok) {
-      error_.set(c.where(start), "name '%.*s' has a character FCL names cannot hold ('%c')",
-                 static_cast<int>(value.size() > 40 ? 40 : value.size()), value.data(), ch);
+      error_.set(c.where(start), "name '%s' has a character FCL names cannot hold ('%c')",
+                 echo(value).c_str(), ch);
       return false;
     }
   }
@@ -171,9 +189,8 @@ bool Reader::read_name(Cursor& c, fuzzy::Name& name, bool allow_empty) {
     return fail(c.where(start), "names must not begin with a digit");
   }
   if (!name.assign(value)) {
-    error_.set(c.where(start), "name '%.*s' is too long: names have at most %zu characters",
-               static_cast<int>(value.size() > 40 ? 40 : value.size()), value.data(),
-               fuzzy::kMaxNameLength);
+    error_.set(c.where(start), "name '%s' is too long: names have at most %zu characters",
+               echo(value).c_str(), fuzzy::kMaxNameLength);
     return false;
   }
   return true;
@@ -202,8 +219,8 @@ bool Reader::header(Cursor& c) {
   const bool input = name.size() > 5 && iequals(slice(name, 0, 5), "Input");
   const bool output = name.size() > 6 && iequals(slice(name, 0, 6), "Output");
   if (!input && !output) {
-    error_.set(at, "unknown section [%.*s] (expected [System], [InputN], [OutputN] or [Rules])",
-               static_cast<int>(name.size() > 24 ? 24 : name.size()), name.data());
+    error_.set(at, "unknown section [%s] (expected [System], [InputN], [OutputN] or [Rules])",
+               echo(name).c_str());
     return false;
   }
   Scalar number = 0;
@@ -214,8 +231,8 @@ bool Reader::header(Cursor& c) {
   }
   const std::uint32_t declared = input ? declared_inputs_ : declared_outputs_;
   if (number > static_cast<Scalar>(declared)) {
-    error_.set(at, "[%.*s] but NumInputs=%u, NumOutputs=%u", static_cast<int>(name.size()),
-               name.data(), declared_inputs_, declared_outputs_);
+    error_.set(at, "[%s] but NumInputs=%u, NumOutputs=%u", echo(name).c_str(), declared_inputs_,
+               declared_outputs_);
     return false;
   }
   variable_ = static_cast<std::size_t>(number) - 1;
@@ -231,7 +248,7 @@ bool Reader::system_key(Cursor& c, std::string_view key, std::size_t value_at) {
   const SourceLocation at = c.where(value_at);
   auto once = [&](bool& seen) {
     if (seen) {
-      error_.set(c.where(0), "second %.*s in [System]", static_cast<int>(key.size()), key.data());
+      error_.set(c.where(0), "second %s in [System]", echo(key).c_str());
       return false;
     }
     seen = true;
@@ -245,8 +262,7 @@ bool Reader::system_key(Cursor& c, std::string_view key, std::size_t value_at) {
   if (iequals(key, "Type")) {
     if (!once(keys_.type) || !read_quoted(c, value)) return false;
     if (!iequals(value, "mamdani")) {
-      error_.set(at, "unsupported Type '%.*s': the engine is Mamdani only",
-                 static_cast<int>(value.size() > 24 ? 24 : value.size()), value.data());
+      error_.set(at, "unsupported Type '%s': the engine is Mamdani only", echo(value).c_str());
       return false;
     }
     return end_of_line(c);
@@ -348,8 +364,7 @@ bool Reader::system_key(Cursor& c, std::string_view key, std::size_t value_at) {
     }
     return end_of_line(c);
   }
-  error_.set(c.where(0), "unknown key '%.*s' in [System]",
-             static_cast<int>(key.size() > 24 ? 24 : key.size()), key.data());
+  error_.set(c.where(0), "unknown key '%s' in [System]", echo(key).c_str());
   return false;
 }
 
@@ -431,9 +446,9 @@ bool Reader::read_mf(Cursor& c, fuzzy::Term& term, std::size_t key_at) {
   }
   if (mf == nullptr) {
     error_.set(c.where(type_at),
-               "unsupported membership function '%.*s' (the engine has trimf, trapmf, gaussmf, "
+               "unsupported membership function '%s' (the engine has trimf, trapmf, gaussmf, "
                "gauss2mf, gbellmf, sigmf and discretemf)",
-               static_cast<int>(type.size() > 24 ? 24 : type.size()), type.data());
+               echo(type).c_str());
     return false;
   }
   if (count != mf->arity) {
@@ -503,8 +518,7 @@ bool Reader::variable_key(Cursor& c, std::string_view key, std::size_t value_at)
     Scalar number = 0;
     if (digits.find_first_not_of("0123456789") != std::string_view::npos ||
         !parse_scalar(digits, number) || number < 1) {
-      error_.set(c.where(0), "unknown key '%.*s'",
-                 static_cast<int>(key.size() > 24 ? 24 : key.size()), key.data());
+      error_.set(c.where(0), "unknown key '%s'", echo(key).c_str());
       return false;
     }
     if (!keys.mf_count) return fail(c.where(0), "MF before NumMFs");
@@ -529,8 +543,7 @@ bool Reader::variable_key(Cursor& c, std::string_view key, std::size_t value_at)
     }
     return true;
   }
-  error_.set(c.where(0), "unknown key '%.*s'", static_cast<int>(key.size() > 24 ? 24 : key.size()),
-             key.data());
+  error_.set(c.where(0), "unknown key '%s'", echo(key).c_str());
   return false;
 }
 
@@ -576,8 +589,8 @@ bool Reader::rule_line(Cursor& c) {
       return fail(c.where(at), "a hedge or NOT needs a term index (0 alone means not used)");
     }
     if (whole > static_cast<Scalar>(term_count)) {
-      error_.set(c.where(at), "term index %.0f exceeds the variable's %zu terms",
-                 static_cast<double>(whole), term_count);
+      error_.set(c.where(at), "term index %.0f exceeds the variable's %zu %s",
+                 static_cast<double>(whole), term_count, plural(term_count, "term", "terms"));
       return false;
     }
     term = static_cast<std::uint8_t>(whole - 1);
@@ -678,12 +691,7 @@ bool Reader::read() {
     end_ = c.where(line.size());
     c.skip_space();
     if (c.done() || c.peek() == '%' || c.peek() == '#') continue;
-    for (const char ch : line) {
-      if (ch == '\0' || (static_cast<unsigned char>(ch) < 0x20 && ch != '\t')) {
-        return fail(c.where(static_cast<std::size_t>(&ch - line.data())),
-                    "unexpected control character");
-      }
-    }
+    if (!check_bytes(c)) return false;
     if (c.peek() == '[' && section_ != Section::kRules) {
       if (!header(c)) return false;
       continue;
@@ -762,8 +770,9 @@ bool Reader::finish() {
   if (!system_seen_) return fail(end_, "no [System] section");
   if (!rules_seen_) return fail(end_, "no [Rules] section");
   if (system_.rule_count != keys_.rule_count) {
-    error_.set(keys_.rules_where, "NumRules=%u but [Rules] has %u rules", keys_.rule_count,
-               static_cast<unsigned>(system_.rule_count));
+    error_.set(keys_.rules_where, "NumRules=%u but [Rules] has %u %s", keys_.rule_count,
+               static_cast<unsigned>(system_.rule_count),
+               plural(system_.rule_count, "rule", "rules"));
     return false;
   }
   return fuzzy::validate(system_, error_);
@@ -772,7 +781,8 @@ bool Reader::finish() {
 }  // namespace
 
 bool load_fis(std::string_view text, fuzzy::System& out, fuzzy::Diagnostic& error) {
-  Reader reader(text, out, error);
+  if (!text_size_fits(text, error)) return false;
+  Reader reader(without_bom(text), out, error);
   return reader.read();
 }
 

@@ -2,13 +2,15 @@
 // Shared body of the rule-file fuzz targets: any bytes through the reader of `format`; whatever
 // loads must write, reload to an equal System and write the same text again (the writer is a
 // fixed point). .fis may refuse to write a System it cannot express (documented refusals, with a
-// message); FCL must always write. Any violation aborts, which libFuzzer reports.
+// message); FCL must always write. Every refusal must say why, at a location inside the input
+// (location_within_input.h). Any violation aborts, which libFuzzer reports.
 #include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <string_view>
 
+#include "location_within_input.h"
 #include "ruleformat/ruleformat.h"
 
 namespace stiffis::fuzz {
@@ -23,6 +25,7 @@ inline int rule_file_round_trip(ruleformat::RuleFormat format, const std::uint8_
   fuzzy::Diagnostic error;
   if (!ruleformat::load(format, text, *system, error)) {
     if (error.length == 0) std::abort();  // every failure must say why
+    if (!location_within_input(text, error.where)) std::abort();
     return 0;
   }
   ruleformat::BufferSink first(first_text);
