@@ -31,7 +31,9 @@
 //     <cond>: `x IS [NOT] [hedge] t`, NOT, AND (binds tighter), OR, parentheses;
 //     hedges: somewhat (mu^0.5), very (mu^2), very very (mu^4), extremely (mu^3, as Octave's
 //     .fis code; fuzzylite's `extremely` is a different curve). The `;` after a rule may be
-//     omitted before RULE / END_RULEBLOCK, as fuzzylite writes it.
+//     omitted before RULE / END_RULEBLOCK, as fuzzylite writes it, but only by every rule of
+//     the file: a mix is a forgotten ';', reported where it belongs.
+//   Names may not be keywords or hedges (ruleformat/reserved_words.h: NOT, IS, very, any, ...).
 //   Missing OR / AND take the De Morgan dual of the other (MIN-MAX, PROD-ASUM, BDIF-BSUM).
 //   A variable without RANGE (optional in IEC 61131-7) gets the hull of its terms' supports when
 //   they are all finite (points, triangles, trapezoids, singletons); otherwise it is an error.

@@ -8,6 +8,7 @@
 #include "ruleformat/echo.h"
 #include "ruleformat/fcl.h"
 #include "ruleformat/fcl_lexer.h"
+#include "ruleformat/reserved_words.h"
 #include "ruleformat/system_reset.h"
 #include "ruleformat/text.h"
 
@@ -103,6 +104,9 @@ class Parser {
  private:
   // ---- tokens
   bool advance() {
+    // Tokens never span lines, so the previous one ends on its own line.
+    previous_end_ = {token_.where.line,
+                     token_.where.column + static_cast<std::uint32_t>(token_.text.size())};
     token_ = lexer_.next();
     return token_.kind != TokenKind::kError;
   }
@@ -171,10 +175,30 @@ class Parser {
   std::array<VariableState, fuzzy::kMaxOutputs> output_state_{};
   std::array<BlockState, fuzzy::kMaxRuleBlocks> block_state_{};
   std::uint16_t current_rule_number_ = 0;
+  SourceLocation previous_end_{};  // just after the token before token_
+  // The first rule that ends with ';' and the first that does not (line 0: none yet): a file
+  // ends all its rules with ';' (IEC 61131-7) or none (fuzzylite), so a mix is a forgotten ';'.
+  SourceLocation terminated_rule_where_{};
+  std::uint16_t terminated_rule_ = 0;
+  SourceLocation unterminated_rule_end_{};
+  std::uint16_t unterminated_rule_ = 0;
+  bool semicolon_missing(SourceLocation end, std::uint16_t rule) {
+    error_.set(end,
+               "expected ';' at the end of rule %u, as rule %u (line %u) has one: end every "
+               "rule with ';', or none as fuzzylite writes them",
+               static_cast<unsigned>(rule), static_cast<unsigned>(terminated_rule_),
+               terminated_rule_where_.line);
+    return false;
+  }
 };
 
 bool Parser::read_name(fuzzy::Name& name, const char* what) {
   if (token_.kind != TokenKind::kIdentifier) return fail_expected(what);
+  if (const char* reserved = detail::reserved_as(token_.text)) {
+    error_.set(token_.where, "'%s' is %s and cannot be a name (expected %s)",
+               echo(token_.text).c_str(), reserved, what);
+    return false;
+  }
   if (!name.assign(token_.text)) {
     error_.set(token_.where, "name '%s' is too long: names have at most %zu characters",
                echo(token_.text).c_str(), fuzzy::kMaxNameLength);
@@ -282,6 +306,11 @@ bool Parser::parse_var(bool inputs) {
     }
     const SourceLocation at = token_.where;
     if (token_.kind != TokenKind::kIdentifier) return fail_expected("a variable name or END_VAR");
+    // The next section's keyword: END_VAR is missing (say so, not "bad variable name").
+    if (at_keyword("VAR_INPUT") || at_keyword("VAR_OUTPUT") || at_keyword("FUZZIFY") ||
+        at_keyword("DEFUZZIFY") || at_keyword("RULEBLOCK") || at_keyword("END_FUNCTION_BLOCK")) {
+      return fail_expected(closer);
+    }
     const std::size_t count = inputs ? system_.input_count : system_.output_count;
     const std::size_t limit = inputs ? fuzzy::kMaxInputs : fuzzy::kMaxOutputs;
     if (count >= limit) {
@@ -825,8 +854,22 @@ bool Parser::parse_rule(std::uint8_t block) {
     }
   }
   ++system_.rule_count;
-  // fuzzylite writes rules without the closing ';'.
-  if (token_.kind != TokenKind::kSemicolon && (at_keyword("RULE") || at_keyword("END_RULEBLOCK"))) {
+  if (token_.kind == TokenKind::kSemicolon) {
+    if (terminated_rule_ == 0) {
+      terminated_rule_ = current_rule_number_;
+      terminated_rule_where_ = at;
+    }
+    if (unterminated_rule_ != 0)
+      return semicolon_missing(unterminated_rule_end_, unterminated_rule_);
+    return advance();
+  }
+  // fuzzylite writes rules without the closing ';': allowed when no rule in the file has one.
+  if (at_keyword("RULE") || at_keyword("END_RULEBLOCK")) {
+    if (terminated_rule_ != 0) return semicolon_missing(previous_end_, current_rule_number_);
+    if (unterminated_rule_ == 0) {
+      unterminated_rule_ = current_rule_number_;
+      unterminated_rule_end_ = previous_end_;
+    }
     return true;
   }
   return expect(TokenKind::kSemicolon, "';' at the end of the rule");
@@ -876,7 +919,8 @@ bool Parser::parse_unary(fuzzy::Rule& rule, int depth) {
 }
 
 bool Parser::parse_hedge(fuzzy::Hedge& hedge) {
-  // A hedge word is a hedge only when a term name follows it (a term may be called "very").
+  // A hedge word is a hedge only when a term name follows it (names cannot be hedges, but a
+  // missing term must still read as "expected a term name", not as an unknown hedge).
   auto followed_by_name = [&] {
     const Token next = peek_next();
     return next.kind == TokenKind::kIdentifier && !iequals(next.text, "THEN") &&

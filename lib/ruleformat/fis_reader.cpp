@@ -6,6 +6,7 @@
 #include "ruleformat/capacity_names.h"
 #include "ruleformat/echo.h"
 #include "ruleformat/fis.h"
+#include "ruleformat/reserved_words.h"
 #include "ruleformat/system_reset.h"
 #include "ruleformat/text.h"
 
@@ -187,6 +188,10 @@ bool Reader::read_name(Cursor& c, fuzzy::Name& name, bool allow_empty) {
   }
   if (value[0] >= '0' && value[0] <= '9') {
     return fail(c.where(start), "names must not begin with a digit");
+  }
+  if (const char* reserved = detail::reserved_as(value)) {
+    error_.set(c.where(start), "'%s' is %s and cannot be a name", echo(value).c_str(), reserved);
+    return false;
   }
   if (!name.assign(value)) {
     error_.set(c.where(start), "name '%s' is too long: names have at most %zu characters",

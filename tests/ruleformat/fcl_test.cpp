@@ -175,7 +175,7 @@ END_FUZZIFY
 FUZZIFY y
   RANGE := (0 .. 1);
   TERM lo := trape 0 0 0.2 0.6; TERM hi := GaussianProduct 0.5 0.1 1 0.2;
-  TERM very := Discrete 0 0 1 1;
+  TERM v := Discrete 0 0 1 1;
   TERM h := Gaussian 0.2 0.3;
   TERM i := (0, 0) (0.5, 1)
             (1, 0);
@@ -196,8 +196,8 @@ RULEBLOCK first
   ACT : PROD;
   RULE 1 : IF x IS a OR x IS b AND y IS lo THEN z IS p;
   RULE 2 : IF NOT (x IS a OR x IS c) AND y IS NOT hi THEN z IS q, w IS s WITH 0.5;
-  RULE 3 : if x is very very g and y is somewhat hi or y is extremely h then w is not t
-  RULE 4 : IF (y IS i) AND (y IS very) THEN z IS p AND w IS very s
+  RULE 3 : if x is very very g and y is somewhat hi or y is extremely h then w is not t;
+  RULE 4 : IF (y IS i) AND (y IS v) THEN z IS p AND w IS very s;
 END_RULEBLOCK
 RULEBLOCK second
   OR : BSUM;
@@ -270,7 +270,7 @@ TEST(FclDialects, EveryFeatureReadsAsSpecified) {
   EXPECT_EQ(s->rules[2].tokens[1].hedge, fuzzy::Hedge::kSomewhat);
   EXPECT_EQ(s->rules[2].tokens[3].hedge, fuzzy::Hedge::kExtremely);
   EXPECT_TRUE(s->rules[2].consequents[0].negated);
-  EXPECT_EQ(s->rules[3].tokens[1].term, 2);  // a term called "very"
+  EXPECT_EQ(s->rules[3].tokens[1].term, 2);
   EXPECT_EQ(s->rules[3].consequents[1].hedge, fuzzy::Hedge::kVery);
   EXPECT_EQ(s->rules[3].consequent_count, 2);  // fuzzylite's "and" between conclusions
   EXPECT_EQ(s->rules[4].block, 1);
