@@ -4,6 +4,7 @@ stiffis_add_core_library(stiffis_ruleformat
   text.cpp
   echo.cpp
   reserved_words.cpp
+  units.cpp
   sink.cpp
   system_reset.cpp
   rule_tree.cpp

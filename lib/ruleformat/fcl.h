@@ -48,6 +48,7 @@
 #include "fuzzy/diagnostic.h"
 #include "fuzzy/system.h"
 #include "ruleformat/sink.h"
+#include "ruleformat/units.h"
 
 namespace stiffis::ruleformat {
 
@@ -59,5 +60,10 @@ namespace stiffis::ruleformat {
 /// the fuzzylite shape spellings and the extension keywords for what FCL cannot say. False if
 /// the sink overflows (error says how many bytes were written) or the System is malformed.
 [[nodiscard]] bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error);
+
+/// As above, and the non-empty `units` in the comments `stiffis surface` reads back
+/// (ruleformat/units.h); false, writing nothing, when a unit cannot be written so.
+[[nodiscard]] bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error,
+                             const VariableUnits& units);
 
 }  // namespace stiffis::ruleformat

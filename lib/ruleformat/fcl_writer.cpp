@@ -3,6 +3,7 @@
 // WEIGHTING) where FCL has no word.
 #include "ruleformat/fcl.h"
 #include "ruleformat/rule_tree.h"
+#include "ruleformat/units.h"
 #include "ruleformat/writer_output.h"
 
 namespace stiffis::ruleformat {
@@ -160,8 +161,23 @@ const char* weighting_keyword(fuzzy::SampleWeighting w) {
 }  // namespace
 
 bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error) {
-  if (!fuzzy::validate(system, error)) return false;
+  return write_fcl(system, sink, error, VariableUnits{});
+}
+
+bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error,
+               const VariableUnits& units) {
+  if (!fuzzy::validate(system, error) || !units_writable(system, units, error)) return false;
   WriterOutput out(sink);
+  // On the declaration line, the form surface reads (hostsim/cli/plot/units.h).
+  auto declaration_end = [&](std::string_view unit) {
+    out.put(" : REAL;");
+    if (!unit.empty()) {
+      out.put(" (* unit: ");
+      out.put(unit);
+      out.put(" *)");
+    }
+    out.put("\n");
+  };
   out.put("FUNCTION_BLOCK");
   if (system.name.length != 0) {
     out.put(" ");
@@ -171,13 +187,13 @@ bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
   for (std::uint8_t i = 0; i < system.input_count; ++i) {
     out.put("  ");
     out.put(system.inputs[i].name);
-    out.put(" : REAL;\n");
+    declaration_end(units.inputs[i]);
   }
   out.put("END_VAR\n\nVAR_OUTPUT\n");
   for (std::uint8_t i = 0; i < system.output_count; ++i) {
     out.put("  ");
     out.put(system.outputs[i].name);
-    out.put(" : REAL;\n");
+    declaration_end(units.outputs[i]);
   }
   out.put("END_VAR\n");
   for (std::uint8_t i = 0; i < system.input_count; ++i) {

@@ -25,6 +25,7 @@
 #include "fuzzy/diagnostic.h"
 #include "fuzzy/system.h"
 #include "ruleformat/sink.h"
+#include "ruleformat/units.h"
 
 namespace stiffis::ruleformat {
 
@@ -35,5 +36,10 @@ namespace stiffis::ruleformat {
 /// Write `system` as .fis that load_fis() reads back to an equal System (names of rule blocks
 /// and locations aside). False on sink overflow or when the System cannot be expressed.
 [[nodiscard]] bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error);
+
+/// As above, and the non-empty `units` in the comments `stiffis surface` reads back
+/// (ruleformat/units.h); false, writing nothing, when a unit cannot be written so.
+[[nodiscard]] bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error,
+                             const VariableUnits& units);
 
 }  // namespace stiffis::ruleformat

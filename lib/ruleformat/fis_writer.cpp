@@ -1,6 +1,7 @@
 // .fis writer: MATLAB's layout. Refuses, with a message, what .fis cannot express.
 #include "ruleformat/fis.h"
 #include "ruleformat/rule_tree.h"
+#include "ruleformat/units.h"
 #include "ruleformat/writer_output.h"
 
 namespace stiffis::ruleformat {
@@ -156,13 +157,22 @@ bool write_mf(WriterOutput& out, const fuzzy::System& system, const fuzzy::Term&
 
 template <class Variable>
 bool write_variable(WriterOutput& out, const fuzzy::System& system, const char* section,
-                    std::size_t index, const Variable& v, fuzzy::Diagnostic& error) {
+                    std::size_t index, const Variable& v, std::string_view unit,
+                    fuzzy::Diagnostic& error) {
   out.put("\n[");
   out.put(section);
   out.integer(static_cast<unsigned>(index + 1));
   out.put("]\nName='");
   out.put(v.name);
-  out.put("'\nRange=[");
+  out.put("'\n");
+  if (!unit.empty()) {  // '%' in column 1: a comment line for MATLAB, fuzzylite and load_fis
+    out.put("% unit ");
+    out.put(v.name);
+    out.put(": ");
+    out.put(unit);
+    out.put("\n");
+  }
+  out.put("Range=[");
   out.number(v.range.min);
   out.put(" ");
   out.number(v.range.max);
@@ -178,7 +188,12 @@ bool write_variable(WriterOutput& out, const fuzzy::System& system, const char* 
 }  // namespace
 
 bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error) {
-  if (!fuzzy::validate(system, error)) return false;
+  return write_fis(system, sink, error, VariableUnits{});
+}
+
+bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error,
+               const VariableUnits& units) {
+  if (!fuzzy::validate(system, error) || !units_writable(system, units, error)) return false;
   if (system.block_count != 1) {
     error.set(system.blocks[1].where, ".fis holds one rule block; this system has %u",
               static_cast<unsigned>(system.block_count));
@@ -227,10 +242,14 @@ bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
   out.put(kDefuzz[static_cast<std::size_t>(method)]);
   out.put("'\n");
   for (std::uint8_t i = 0; i < system.input_count; ++i) {
-    if (!write_variable(out, system, "Input", i, system.inputs[i], error)) return false;
+    if (!write_variable(out, system, "Input", i, system.inputs[i], units.inputs[i], error)) {
+      return false;
+    }
   }
   for (std::uint8_t o = 0; o < system.output_count; ++o) {
-    if (!write_variable(out, system, "Output", o, system.outputs[o], error)) return false;
+    if (!write_variable(out, system, "Output", o, system.outputs[o], units.outputs[o], error)) {
+      return false;
+    }
   }
   out.put("\n[Rules]\n");
   for (std::uint16_t r = 0; r < system.rule_count; ++r) {

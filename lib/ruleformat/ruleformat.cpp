@@ -30,11 +30,16 @@ bool load(RuleFormat format, std::string_view text, fuzzy::System& out, fuzzy::D
 
 bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink,
            fuzzy::Diagnostic& error) {
+  return write(format, system, sink, error, VariableUnits{});
+}
+
+bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error,
+           const VariableUnits& units) {
   switch (format) {
     case RuleFormat::kFcl:
-      return write_fcl(system, sink, error);
+      return write_fcl(system, sink, error, units);
     case RuleFormat::kFis:
-      return write_fis(system, sink, error);
+      return write_fis(system, sink, error, units);
     case RuleFormat::kUnknown:
       break;
   }

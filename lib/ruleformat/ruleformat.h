@@ -36,6 +36,11 @@ enum class RuleFormat : std::uint8_t {
 [[nodiscard]] bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink,
                          fuzzy::Diagnostic& error);
 
+/// write() with the variables' units carried in comments (ruleformat/units.h), so that a
+/// conversion keeps the axis labels of `stiffis surface`.
+[[nodiscard]] bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink,
+                         fuzzy::Diagnostic& error, const VariableUnits& units);
+
 /// `FILE:LINE:COL: error: MESSAGE` (or `FILE: error: MESSAGE` when the diagnostic has no line)
 /// into `buffer`, NUL-terminated, cut to fit; returns the text written (without the NUL).
 std::string_view format_diagnostic(std::string_view file_name, const fuzzy::Diagnostic& error,

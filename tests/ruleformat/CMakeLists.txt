@@ -14,3 +14,7 @@ stiffis_add_test(ruleformat_message_test message_test.cpp LIBS stiffis_ruleforma
 stiffis_add_test(ruleformat_excerpt_test excerpt_test.cpp
                  ${PROJECT_SOURCE_DIR}/hostsim/cli/source_excerpt.cpp LIBS stiffis_fuzzy)
 target_include_directories(ruleformat_excerpt_test PRIVATE ${PROJECT_SOURCE_DIR}/hostsim/cli)
+# Units across a conversion, read back by the host CLI's own unit reader.
+stiffis_add_test(ruleformat_units_test units_test.cpp ${PROJECT_SOURCE_DIR}/hostsim/cli/plot/units.cpp
+                 LIBS stiffis_ruleformat)
+target_include_directories(ruleformat_units_test PRIVATE ${PROJECT_SOURCE_DIR}/hostsim/cli)

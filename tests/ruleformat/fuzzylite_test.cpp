@@ -6,6 +6,7 @@
 #include <fl/Headers.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -129,6 +130,26 @@ MF1='a':'trimf',[0 0.5 1]
           << x->getTerm(i)->getName() << " at " << at;
     }
   }
+}
+
+// The unit comment lines write_fis() adds (ruleformat/units.h) must not break fuzzylite's
+// importer; MATLAB's readfis skips '%' lines by design.
+TEST(FuzzyliteFis, UnitCommentLinesAreAcceptedByFisImporter) {
+  auto s = make_system();
+  fuzzy::Diagnostic error;
+  ASSERT_TRUE(load_fis(read_source_file("rules/ur5e_stability.fis"), *s, error));
+  VariableUnits units;
+  for (std::uint8_t i = 0; i < s->input_count; ++i) units.inputs[i] = "N/mm";
+  units.outputs[0] = "1";
+  static std::array<char, 1 << 16> buffer;
+  BufferSink sink(buffer);
+  ASSERT_TRUE(write_fis(*s, sink, error, units)) << error.message();
+  const std::string text(sink.view());
+  ASSERT_NE(text.find("\n% unit "), std::string::npos);
+  std::unique_ptr<fl::Engine> engine;
+  ASSERT_NO_THROW(engine.reset(fl::FisImporter().fromString(text))) << text;
+  EXPECT_EQ(engine->numberOfInputVariables(), s->input_count);
+  EXPECT_EQ(engine->getInputVariable(0)->numberOfTerms(), s->inputs[0].term_count);
 }
 
 TEST(FuzzyliteDifferential, ShippedSystemAgreesUnderFuzzylitesSampling) {
