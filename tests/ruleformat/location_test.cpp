@@ -41,6 +41,9 @@ TEST(DiagnosticLocation, ControlCharacterInAFisLineIsReportedAtItsColumn) {
   EXPECT_EQ(got.error.where.line, 2u);
   EXPECT_EQ(got.error.where.column, 10u);
   EXPECT_EQ(got.error.message(), "unexpected control character 0x01");
+  char line[256];  // what stiffis-firmware --check prints
+  EXPECT_EQ(format_diagnostic("ctl.fis", got.error, line),
+            "ctl.fis:2:10: error: unexpected control character 0x01");
 }
 
 TEST(DiagnosticLocation, EveryControlByteIsReportedWhereItStandsInBothFormats) {
