@@ -5,8 +5,10 @@
 #include <cstdint>
 
 #include "ruleformat/capacity_names.h"
+#include "ruleformat/echo.h"
 #include "ruleformat/fcl.h"
 #include "ruleformat/fcl_lexer.h"
+#include "ruleformat/reserved_words.h"
 #include "ruleformat/system_reset.h"
 #include "ruleformat/text.h"
 
@@ -102,6 +104,9 @@ class Parser {
  private:
   // ---- tokens
   bool advance() {
+    // Tokens never span lines, so the previous one ends on its own line.
+    previous_end_ = {token_.where.line,
+                     token_.where.column + static_cast<std::uint32_t>(token_.text.size())};
     token_ = lexer_.next();
     return token_.kind != TokenKind::kError;
   }
@@ -113,9 +118,9 @@ class Parser {
     return copy.next();
   }
   bool fail_expected(const char* what) {
-    char found[48];
+    Echo found;
     fcl_detail::describe(token_, found);
-    error_.set(token_.where, "expected %s, found %s", what, found);
+    error_.set(token_.where, "expected %s, found %s", what, found.c_str());
     return false;
   }
   bool expect(TokenKind kind, const char* what) {
@@ -131,8 +136,8 @@ class Parser {
   bool read_range(fuzzy::Range& range);
   bool end_of_file_in(const char* closer, const char* opener, std::string_view name,
                       SourceLocation opened) {
-    error_.set(token_.where, "unexpected end of file: missing %s for %s '%.*s' (line %u)", closer,
-               opener, static_cast<int>(name.size()), name.data(), opened.line);
+    error_.set(token_.where, "unexpected end of file: missing %s for %s '%s' (line %u)", closer,
+               opener, echo(name).c_str(), opened.line);
     return false;
   }
 
@@ -170,14 +175,33 @@ class Parser {
   std::array<VariableState, fuzzy::kMaxOutputs> output_state_{};
   std::array<BlockState, fuzzy::kMaxRuleBlocks> block_state_{};
   std::uint16_t current_rule_number_ = 0;
+  SourceLocation previous_end_{};  // just after the token before token_
+  // The first rule that ends with ';' and the first that does not (line 0: none yet): a file
+  // ends all its rules with ';' (IEC 61131-7) or none (fuzzylite), so a mix is a forgotten ';'.
+  SourceLocation terminated_rule_where_{};
+  std::uint16_t terminated_rule_ = 0;
+  SourceLocation unterminated_rule_end_{};
+  std::uint16_t unterminated_rule_ = 0;
+  bool semicolon_missing(SourceLocation end, std::uint16_t rule) {
+    error_.set(end,
+               "expected ';' at the end of rule %u, as rule %u (line %u) has one: end every "
+               "rule with ';', or none as fuzzylite writes them",
+               static_cast<unsigned>(rule), static_cast<unsigned>(terminated_rule_),
+               terminated_rule_where_.line);
+    return false;
+  }
 };
 
 bool Parser::read_name(fuzzy::Name& name, const char* what) {
   if (token_.kind != TokenKind::kIdentifier) return fail_expected(what);
+  if (const char* reserved = detail::reserved_as(token_.text)) {
+    error_.set(token_.where, "'%s' is %s and cannot be a name (expected %s)",
+               echo(token_.text).c_str(), reserved, what);
+    return false;
+  }
   if (!name.assign(token_.text)) {
-    error_.set(token_.where, "name '%.*s' is too long: names have at most %zu characters",
-               static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-               token_.text.data(), fuzzy::kMaxNameLength);
+    error_.set(token_.where, "name '%s' is too long: names have at most %zu characters",
+               echo(token_.text).c_str(), fuzzy::kMaxNameLength);
     return false;
   }
   return advance();
@@ -185,9 +209,9 @@ bool Parser::read_name(fuzzy::Name& name, const char* what) {
 
 bool Parser::read_number(Scalar& value, const char* what) {
   if (token_.kind != TokenKind::kNumber) return fail_expected(what);
-  if (!parse_scalar(token_.text, value)) {
-    error_.set(token_.where, "number '%.*s' is out of range", static_cast<int>(token_.text.size()),
-               token_.text.data());
+  const NumberStatus status = parse_number(token_.text, value);
+  if (status != NumberStatus::kOk) {
+    set_number_error(error_, token_.where, token_.text, status);
     return false;
   }
   return advance();
@@ -282,6 +306,11 @@ bool Parser::parse_var(bool inputs) {
     }
     const SourceLocation at = token_.where;
     if (token_.kind != TokenKind::kIdentifier) return fail_expected("a variable name or END_VAR");
+    // The next section's keyword: END_VAR is missing (say so, not "bad variable name").
+    if (at_keyword("VAR_INPUT") || at_keyword("VAR_OUTPUT") || at_keyword("FUZZIFY") ||
+        at_keyword("DEFUZZIFY") || at_keyword("RULEBLOCK") || at_keyword("END_FUNCTION_BLOCK")) {
+      return fail_expected(closer);
+    }
     const std::size_t count = inputs ? system_.input_count : system_.output_count;
     const std::size_t limit = inputs ? fuzzy::kMaxInputs : fuzzy::kMaxOutputs;
     if (count >= limit) {
@@ -296,8 +325,8 @@ bool Parser::parse_var(bool inputs) {
     if (!expect(TokenKind::kColon, "':' after the variable name")) return false;
     if (!at_keyword("REAL")) {
       if (token_.kind == TokenKind::kIdentifier) {
-        error_.set(token_.where, "unsupported type '%.*s': fuzzy variables are REAL",
-                   static_cast<int>(token_.text.size()), token_.text.data());
+        error_.set(token_.where, "unsupported type '%s': fuzzy variables are REAL",
+                   echo(token_.text).c_str());
         return false;
       }
       return fail_expected("REAL");
@@ -360,12 +389,10 @@ bool Parser::parse_fuzzify() {
   const int index = system_.find_input(token_.text);
   if (index < 0) {
     if (system_.find_output(token_.text) >= 0) {
-      error_.set(at, "'%.*s' is an output variable: use DEFUZZIFY",
-                 static_cast<int>(token_.text.size()), token_.text.data());
+      error_.set(at, "'%s' is an output variable: use DEFUZZIFY", echo(token_.text).c_str());
     } else {
-      error_.set(at, "unknown input variable '%.*s' (declare it in VAR_INPUT first)",
-                 static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                 token_.text.data());
+      error_.set(at, "unknown input variable '%s' (declare it in VAR_INPUT first)",
+                 echo(token_.text).c_str());
     }
     return false;
   }
@@ -478,21 +505,20 @@ bool Parser::parse_shape(fuzzy::MembershipFunction& mf, const fuzzy::Name& term)
   }
   if (shape == nullptr) {
     error_.set(at,
-               "unknown membership function '%.*s' (the engine has trian, trape, gauss, gbell, "
+               "unknown membership function '%s' (the engine has trian, trape, gauss, gbell, "
                "sigm, Triangle, Trapezoid, Gaussian, GaussianProduct, Bell, Sigmoid, Discrete, "
                "points and singletons)",
-               static_cast<int>(token_.text.size() > 24 ? 24 : token_.text.size()),
-               token_.text.data());
+               echo(token_.text).c_str());
     return false;
   }
   if (!advance()) return false;
   mf.kind = shape->kind;
   for (std::uint8_t i = 0; i < shape->arity; ++i) {
     if (token_.kind != TokenKind::kNumber) {
-      char found[48];
+      Echo found;
       fcl_detail::describe(token_, found);
       error_.set(token_.where, "'%s' takes %u parameters (%s), found %s", shape->name,
-                 static_cast<unsigned>(shape->arity), shape->parameters, found);
+                 static_cast<unsigned>(shape->arity), shape->parameters, found.c_str());
       return false;
     }
     if (!read_number(mf.params[shape->to_param[i]], "a parameter")) return false;
@@ -513,12 +539,10 @@ bool Parser::parse_defuzzify() {
   const int index = system_.find_output(token_.text);
   if (index < 0) {
     if (system_.find_input(token_.text) >= 0) {
-      error_.set(at, "'%.*s' is an input variable: use FUZZIFY",
-                 static_cast<int>(token_.text.size()), token_.text.data());
+      error_.set(at, "'%s' is an input variable: use FUZZIFY", echo(token_.text).c_str());
     } else {
-      error_.set(at, "unknown output variable '%.*s' (declare it in VAR_OUTPUT first)",
-                 static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                 token_.text.data());
+      error_.set(at, "unknown output variable '%s' (declare it in VAR_OUTPUT first)",
+                 echo(token_.text).c_str());
     }
     return false;
   }
@@ -573,9 +597,8 @@ bool Parser::parse_defuzzify() {
       if (found == nullptr) {
         if (token_.kind != TokenKind::kIdentifier) return fail_expected("a METHOD");
         error_.set(token_.where,
-                   "unknown METHOD '%.*s' (expected COG, COG_EXACT, COGS, COA, LM, RM or MM)",
-                   static_cast<int>(token_.text.size() > 24 ? 24 : token_.text.size()),
-                   token_.text.data());
+                   "unknown METHOD '%s' (expected COG, COG_EXACT, COGS, COA, LM, RM or MM)",
+                   echo(token_.text).c_str());
         return false;
       }
       variable.defuzzifier = found->value;
@@ -831,8 +854,22 @@ bool Parser::parse_rule(std::uint8_t block) {
     }
   }
   ++system_.rule_count;
-  // fuzzylite writes rules without the closing ';'.
-  if (token_.kind != TokenKind::kSemicolon && (at_keyword("RULE") || at_keyword("END_RULEBLOCK"))) {
+  if (token_.kind == TokenKind::kSemicolon) {
+    if (terminated_rule_ == 0) {
+      terminated_rule_ = current_rule_number_;
+      terminated_rule_where_ = at;
+    }
+    if (unterminated_rule_ != 0)
+      return semicolon_missing(unterminated_rule_end_, unterminated_rule_);
+    return advance();
+  }
+  // fuzzylite writes rules without the closing ';': allowed when no rule in the file has one.
+  if (at_keyword("RULE") || at_keyword("END_RULEBLOCK")) {
+    if (terminated_rule_ != 0) return semicolon_missing(previous_end_, current_rule_number_);
+    if (unterminated_rule_ == 0) {
+      unterminated_rule_ = current_rule_number_;
+      unterminated_rule_end_ = previous_end_;
+    }
     return true;
   }
   return expect(TokenKind::kSemicolon, "';' at the end of the rule");
@@ -882,7 +919,8 @@ bool Parser::parse_unary(fuzzy::Rule& rule, int depth) {
 }
 
 bool Parser::parse_hedge(fuzzy::Hedge& hedge) {
-  // A hedge word is a hedge only when a term name follows it (a term may be called "very").
+  // A hedge word is a hedge only when a term name follows it (names cannot be hedges, but a
+  // missing term must still read as "expected a term name", not as an unknown hedge).
   auto followed_by_name = [&] {
     const Token next = peek_next();
     return next.kind == TokenKind::kIdentifier && !iequals(next.text, "THEN") &&
@@ -938,12 +976,10 @@ bool Parser::parse_condition(fuzzy::Rule& rule) {
   const int variable = system_.find_input(token_.text);
   if (variable < 0) {
     if (system_.find_output(token_.text) >= 0) {
-      error_.set(at, "'%.*s' is an output variable: conditions test inputs",
-                 static_cast<int>(token_.text.size()), token_.text.data());
+      error_.set(at, "'%s' is an output variable: conditions test inputs",
+                 echo(token_.text).c_str());
     } else {
-      error_.set(at, "unknown input variable '%.*s'",
-                 static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                 token_.text.data());
+      error_.set(at, "unknown input variable '%s'", echo(token_.text).c_str());
     }
     return false;
   }
@@ -960,9 +996,8 @@ bool Parser::parse_condition(fuzzy::Rule& rule) {
   const int term = find_input_term(variable, token_.text);
   const auto& input = system_.inputs[static_cast<std::size_t>(variable)];
   if (term < 0) {
-    error_.set(token_.where, "unknown term '%.*s' of input '%s'",
-               static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-               token_.text.data(), input.name.text.data());
+    error_.set(token_.where, "unknown term '%s' of input '%s'", echo(token_.text).c_str(),
+               input.name.text.data());
     return false;
   }
   const SourceLocation term_at = token_.where;
@@ -986,12 +1021,10 @@ bool Parser::parse_conclusions(fuzzy::Rule& rule) {
     const int variable = system_.find_output(token_.text);
     if (variable < 0) {
       if (system_.find_input(token_.text) >= 0) {
-        error_.set(at, "'%.*s' is an input variable: THEN assigns outputs",
-                   static_cast<int>(token_.text.size()), token_.text.data());
+        error_.set(at, "'%s' is an input variable: THEN assigns outputs",
+                   echo(token_.text).c_str());
       } else {
-        error_.set(at, "unknown output variable '%.*s'",
-                   static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                   token_.text.data());
+        error_.set(at, "unknown output variable '%s'", echo(token_.text).c_str());
       }
       return false;
     }
@@ -1021,9 +1054,7 @@ bool Parser::parse_conclusions(fuzzy::Rule& rule) {
     if (token_.kind != TokenKind::kIdentifier) return fail_expected("a term name");
     const int term = find_output_term(variable, token_.text);
     if (term < 0) {
-      error_.set(token_.where, "unknown term '%.*s' of output '%s'",
-                 static_cast<int>(token_.text.size() > 40 ? 40 : token_.text.size()),
-                 token_.text.data(),
+      error_.set(token_.where, "unknown term '%s' of output '%s'", echo(token_.text).c_str(),
                  system_.outputs[static_cast<std::size_t>(variable)].name.text.data());
       return false;
     }
@@ -1161,7 +1192,8 @@ bool Parser::finish() {
 }  // namespace
 
 bool load_fcl(std::string_view text, fuzzy::System& out, fuzzy::Diagnostic& error) {
-  Parser parser(text, out, error);
+  if (!text_size_fits(text, error)) return false;
+  Parser parser(without_bom(text), out, error);
   return parser.parse();
 }
 
