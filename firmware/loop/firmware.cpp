@@ -326,10 +326,12 @@ int run_firmware(const FirmwareOptions& options) {
     return 1;
   }
   if (options.check_only) {
-    std::fprintf(stdout, "%s: ok: %s, rules %s (%u inputs, %u rules), interface %s\n",
+    const unsigned inputs = initial_rules->system.input_count;
+    const unsigned rules = initial_rules->system.rule_count;
+    std::fprintf(stdout, "%s: ok: %s, rules %s (%u input%s, %u rule%s), interface %s\n",
                  options.config_path.c_str(), setup.robot_description.c_str(),
-                 config.rule_file.c_str(), unsigned{initial_rules->system.input_count},
-                 unsigned{initial_rules->system.rule_count}, config.can_interface.c_str());
+                 config.rule_file.c_str(), inputs, inputs == 1 ? "" : "s", rules,
+                 rules == 1 ? "" : "s", config.can_interface.c_str());
     return 0;
   }
 
