@@ -5,6 +5,10 @@
 
 namespace stiffis::kinematics {
 
+static_assert(kMaxLinkLengthM == 10 && kMinJointStiffnessNmPerRad == 1 &&
+                  kMaxJointStiffnessNmPerRad == 1e9,
+              "to_string(ModelError) states these bounds");
+
 std::string_view RobotModel::name_view() const {
   std::size_t length = 0;
   while (length < name.size() && name[length] != '\0') ++length;
@@ -43,11 +47,20 @@ ModelCheck validate_robot_model(const RobotModel& model) {
                         std::isfinite(j.stiffness_nm_per_rad);
     if (!finite) return {ModelError::kNotFinite, joint};
     if (!(j.min_rad < j.max_rad)) return {ModelError::kLimitsInverted, joint};
-    if (!(j.stiffness_nm_per_rad > 0)) return {ModelError::kStiffnessNotPositive, joint};
+    if (!(j.stiffness_nm_per_rad >= kMinJointStiffnessNmPerRad &&
+          j.stiffness_nm_per_rad <= kMaxJointStiffnessNmPerRad)) {
+      return {ModelError::kStiffnessOutOfRange, joint};
+    }
+    if (std::abs(j.a_m) > kMaxLinkLengthM || std::abs(j.d_m) > kMaxLinkLengthM) {
+      return {ModelError::kLengthOutOfRange, joint};
+    }
   }
   if (model.has_tool) {
     if (!model.tool.rotation.allFinite() || !model.tool.translation_m.allFinite()) {
       return {ModelError::kNotFinite, 0};
+    }
+    if (model.tool.translation_m.cwiseAbs().maxCoeff() > kMaxLinkLengthM) {
+      return {ModelError::kLengthOutOfRange, 0};
     }
     const Matrix3 should_be_identity = model.tool.rotation.transpose() * model.tool.rotation;
     const Scalar orthonormality_error = (should_be_identity - Matrix3::Identity()).norm();
@@ -68,12 +81,14 @@ const char* to_string(ModelError error) {
       return "value is not a finite number";
     case ModelError::kLimitsInverted:
       return "joint limits inverted (min >= max)";
-    case ModelError::kStiffnessNotPositive:
-      return "joint stiffness must be > 0 Nm/rad";
+    case ModelError::kStiffnessOutOfRange:
+      return "joint stiffness must lie within [1, 1e9] Nm/rad";
     case ModelError::kToolNotRigid:
       return "tool rotation is not a proper rotation matrix";
     case ModelError::kEmptyName:
       return "robot name is empty";
+    case ModelError::kLengthOutOfRange:
+      return "link length or tool offset above 10 m";
   }
   return "unknown model error";
 }

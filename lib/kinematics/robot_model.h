@@ -47,14 +47,24 @@ struct RobotModel {
   void set_joint_stiffness(const JointVector& stiffness_nm_per_rad);
 };
 
+/// Physical bounds a model must respect. They keep every product the kernel forms finite and
+/// well away from overflow and underflow: a Jacobian entry is at most the reach (6 links and a
+/// tool of 10 m each, 70 m), so C = J K^-1 J^T stays below 6 x 70^2 / 1 m/N, and no stiffness
+/// ratio exceeds 1e9. The largest industrial arms reach about 4 m; the stiffest gearbox is about
+/// 1e7 Nm/rad and a compliant research joint about 10 Nm/rad, so both bounds leave a decade.
+inline constexpr Scalar kMaxLinkLengthM = 10;              ///< |a|, |d| and each tool offset, m
+inline constexpr Scalar kMinJointStiffnessNmPerRad = 1;    ///< lowest accepted joint stiffness
+inline constexpr Scalar kMaxJointStiffnessNmPerRad = 1e9;  ///< highest accepted joint stiffness
+
 /// Why a RobotModel is not usable.
 enum class ModelError : std::uint8_t {
-  kNone,                  ///< valid
-  kNotFinite,             ///< a DH value, limit, stiffness or tool entry is NaN/inf
-  kLimitsInverted,        ///< min_rad >= max_rad
-  kStiffnessNotPositive,  ///< stiffness_nm_per_rad <= 0
-  kToolNotRigid,          ///< tool rotation is not orthonormal with det +1 (tolerance 1e-9)
-  kEmptyName,             ///< no name
+  kNone,                 ///< valid
+  kNotFinite,            ///< a DH value, limit, stiffness or tool entry is NaN/inf
+  kLimitsInverted,       ///< min_rad >= max_rad
+  kStiffnessOutOfRange,  ///< stiffness_nm_per_rad outside [kMin.., kMaxJointStiffnessNmPerRad]
+  kToolNotRigid,         ///< tool rotation is not orthonormal with det +1 (tolerance 1e-9)
+  kEmptyName,            ///< no name
+  kLengthOutOfRange,     ///< |a_m|, |d_m| or a tool offset above kMaxLinkLengthM
 };
 
 /// Result of validate_robot_model(): the first problem found and the joint it concerns.

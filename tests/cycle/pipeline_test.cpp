@@ -464,7 +464,7 @@ TEST(PipelineSetup, RefusesBadSettings) {
   settings = ur5e_settings();
   settings.robot.joints[2].stiffness_nm_per_rad = 0.0;
   EXPECT_EQ(prepare(settings, *model), SetupError::kRobotInvalid);
-  EXPECT_EQ(model->robot_check.error, kinematics::ModelError::kStiffnessNotPositive);
+  EXPECT_EQ(model->robot_check.error, kinematics::ModelError::kStiffnessOutOfRange);
   EXPECT_EQ(model->robot_check.joint, 3);
   settings = ur5e_settings();
   settings.kernel.surface_normal.setZero();

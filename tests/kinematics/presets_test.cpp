@@ -88,7 +88,7 @@ TEST(RobotModel, ValidationNamesTheFirstProblemAndItsJoint) {
   EXPECT_EQ(validate_robot_model(bad).joint, 5);
   bad = good;
   bad.joints[0].stiffness_nm_per_rad = 0;
-  EXPECT_EQ(validate_robot_model(bad).error, ModelError::kStiffnessNotPositive);
+  EXPECT_EQ(validate_robot_model(bad).error, ModelError::kStiffnessOutOfRange);
   bad = good;
   bad.has_tool = true;
   bad.tool.rotation(0, 0) = 1.001;
@@ -103,6 +103,45 @@ TEST(RobotModel, ValidationNamesTheFirstProblemAndItsJoint) {
   untouched.reach_m = 123;
   EXPECT_NE(prepare_chain(bad, untouched).error, ModelError::kNone);
   EXPECT_EQ(untouched.reach_m, 123);
+}
+
+// Finite but unphysical magnitudes made the kernel's products overflow into -nan deflections
+// (issue 9 item 7): every length and stiffness is held to the stated bounds, at and past them.
+TEST(RobotModel, MagnitudesOutsideThePhysicalBoundsAreRefused) {
+  const RobotModel good = *find_ur_preset("ur5e");
+  for (const double a : {kMaxLinkLengthM, -kMaxLinkLengthM}) {
+    RobotModel edge = good;
+    edge.joints[1].a_m = a;
+    EXPECT_EQ(validate_robot_model(edge).error, ModelError::kNone) << a;
+  }
+  for (const double length : {10.000001, -11.0, 1e200, -1e300}) {
+    RobotModel bad = good;
+    bad.joints[0].a_m = length;
+    EXPECT_EQ(validate_robot_model(bad).error, ModelError::kLengthOutOfRange) << length;
+    EXPECT_EQ(validate_robot_model(bad).joint, 1);
+    bad = good;
+    bad.joints[5].d_m = length;
+    EXPECT_EQ(validate_robot_model(bad).error, ModelError::kLengthOutOfRange) << length;
+    EXPECT_EQ(validate_robot_model(bad).joint, 6);
+    for (int axis = 0; axis < 3; ++axis) {
+      bad = good;
+      bad.has_tool = true;
+      bad.tool.translation_m(axis) = length;
+      EXPECT_EQ(validate_robot_model(bad).error, ModelError::kLengthOutOfRange) << length;
+      EXPECT_EQ(validate_robot_model(bad).joint, 0);
+    }
+  }
+  for (const double k : {kMinJointStiffnessNmPerRad, kMaxJointStiffnessNmPerRad}) {
+    RobotModel edge = good;
+    edge.joints[3].stiffness_nm_per_rad = k;
+    EXPECT_EQ(validate_robot_model(edge).error, ModelError::kNone) << k;
+  }
+  for (const double k : {1e-300, 0.999, 1.000001e9, 1e300, -1.0}) {
+    RobotModel bad = good;
+    bad.joints[3].stiffness_nm_per_rad = k;
+    EXPECT_EQ(validate_robot_model(bad).error, ModelError::kStiffnessOutOfRange) << k;
+    EXPECT_EQ(validate_robot_model(bad).joint, 4);
+  }
 }
 
 }  // namespace

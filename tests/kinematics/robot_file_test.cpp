@@ -170,6 +170,9 @@ const Malformed kMalformed[] = {
     {"stiffis-robot 1\nlength-unit m\nangle-unit rad\n" JOINTS "end\n",
      "arm.robot:10: no 'name' statement before 'end'"},
     {HEAD JOINTS, "arm.robot:10: the file ends without an 'end' statement"},
+    {HEAD JOINTS "\n# done\n\n", "arm.robot:13: the file ends without an 'end' statement"},
+    {HEAD JOINTS "tool 0 0 0.1 0 0 0", "arm.robot:11: the file ends without an 'end' statement"},
+    {HEAD JOINTS "# end\n", "arm.robot:11: the file ends without an 'end' statement"},
     {HEAD JOINTS "end\njoint 1 0 0 0 0 -6 6 1\n", "arm.robot:12: statement after 'end' 'joint'"},
     {HEAD JOINTS "end extra\n",
      "arm.robot:11: wrong number of fields (joint i a d alpha theta_offset min max "
@@ -190,7 +193,25 @@ const Malformed kMalformed[] = {
           "joint 4 0 0.1333 1.57 0 -6 6 1e5\n"
           "joint 5 0 0.0997 -1.57 0 -6 6 1e5\n"
           "joint 6 0 0.0996 0 0 -6 6 1e5\nend\n",
-     "arm.robot:7: invalid robot model: joint 3: joint stiffness must be > 0 Nm/rad"},
+     "arm.robot:7: invalid robot model: joint 3: joint stiffness must lie within [1, 1e9] Nm/rad"},
+    // Finite but unphysical magnitudes (issue 9 item 7): they gave -nan deflections.
+    {HEAD JOINTS "tool 1e300 0 0 0 0 0\nend\n",
+     "arm.robot:11: invalid robot model: link length or tool offset above 10 m"},
+    {HEAD "joint 1 1e200 1e200 1.57 0 -6 6 1e5\n"
+          "joint 2 -0.425 0 0 0 -6 6 1e5\n"
+          "joint 3 -0.3922 0 0 0 -6 6 1e5\n"
+          "joint 4 0 0.1333 1.57 0 -6 6 1e5\n"
+          "joint 5 0 0.0997 -1.57 0 -6 6 1e5\n"
+          "joint 6 0 0.0996 0 0 -6 6 1e5\nend\n",
+     "arm.robot:5: invalid robot model: joint 1: link length or tool offset above 10 m"},
+    {"stiffis-robot 1\nname arm\nlength-unit mm\nangle-unit rad\n"
+     "joint 1 0 162.5 1.57 0 -6 6 1e5\n"
+     "joint 2 -425 0 0 0 -6 6 1e5\n"
+     "joint 3 -392.2 0 0 0 -6 6 1e5\n"
+     "joint 4 0 133.3 1.57 0 -6 6 1e5\n"
+     "joint 5 0 99.7 -1.57 0 -6 6 1e5\n"
+     "joint 6 0 10001 0 0 -6 6 1e-300\nend\n",
+     "arm.robot:10: invalid robot model: joint 6: joint stiffness must lie within [1, 1e9] Nm/rad"},
 };
 
 TEST(RobotFile, MalformedFilesGetExactFileLineMessagesAndLeaveTheModelUntouched) {

@@ -365,7 +365,7 @@ TEST(KernelInput, PrepareModelRejectsBadSettingsAndLeavesTheModelUntouched) {
   RobotModel broken = *find_ur_preset("ur10");
   broken.joints[2].stiffness_nm_per_rad = -5;
   const ModelStatus status = prepare_model(broken, Settings{}, model);
-  EXPECT_EQ(status.robot.error, kinematics::ModelError::kStiffnessNotPositive);
+  EXPECT_EQ(status.robot.error, kinematics::ModelError::kStiffnessOutOfRange);
   EXPECT_EQ(status.robot.joint, 3);
   EXPECT_EQ(model.chain.reach_m, reach);
   EXPECT_EQ(model.chain.model.name_view(), "ur3");
