@@ -132,7 +132,10 @@ int run_stiffness(int argc, char** argv) {
           (status.robot.joint ? " (joint " + std::to_string(status.robot.joint) + ")"
                               : std::string()));
     }
-    if (!status.settings_valid) throw UsageError("invalid --force/--normal");
+    if (!status.settings_valid) {
+      throw UsageError(std::string("invalid --force/--normal: ") +
+                       stiffness::to_string(status.settings_error));
+    }
 
     CsvReader in(std::cin, "stdin");
     const JointColumns columns = find_joint_columns(in, args.has("degrees"));

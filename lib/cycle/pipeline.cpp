@@ -56,10 +56,14 @@ SetupError prepare(const Settings& settings, Model& model) {
     model.robot_check = status.robot;
     return SetupError::kRobotInvalid;
   }
-  if (!status.settings_valid) return SetupError::kSettingsInvalid;
+  if (!status.settings_valid) {
+    model.settings_error = status.settings_error;
+    return SetupError::kSettingsInvalid;
+  }
   model.settings = settings;
   model.kernel = kernel;
   model.robot_check = {};
+  model.settings_error = stiffness::SettingsError::kNone;
   return SetupError::kNone;
 }
 
@@ -70,7 +74,8 @@ const char* to_string(SetupError error) {
     case SetupError::kRobotInvalid:
       return "invalid robot model";
     case SetupError::kSettingsInvalid:
-      return "invalid kernel settings (NaN/inf value, zero normal or negative threshold)";
+      return "invalid kernel settings (NaN/inf value, zero normal, negative threshold, |force| "
+             "not 0 or within [1e-6, 1e6] N, or |moment| above 1e6 N m)";
     case SetupError::kDampingInvalid:
       return "invalid default damping ratio (NaN/inf or negative)";
   }

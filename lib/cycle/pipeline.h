@@ -50,7 +50,7 @@ struct Settings {
 enum class SetupError : std::uint8_t {
   kNone,
   kRobotInvalid,     ///< kinematics::validate_robot_model() failed (see Model::robot_check)
-  kSettingsInvalid,  ///< a NaN/inf kernel setting, zero normal or negative threshold
+  kSettingsInvalid,  ///< a kernel setting refused by prepare_model (see Model::settings_error)
   kDampingInvalid,   ///< default damping ratio NaN/inf or negative
 };
 
@@ -59,6 +59,8 @@ struct Model {
   Settings settings{};                   ///< as given to prepare()
   stiffness::Model kernel{};             ///< prepared with the default load
   kinematics::ModelCheck robot_check{};  ///< details when prepare() said kRobotInvalid
+  /// Details when prepare() said kSettingsInvalid (stiffness::to_string names the bound).
+  stiffness::SettingsError settings_error = stiffness::SettingsError::kNone;
 };
 
 /// Validate `settings` and fill `model` (untouched on error).

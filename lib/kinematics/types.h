@@ -35,4 +35,12 @@ struct Pose {
   }
 };
 
+/// |v| as m |v / m|, m = max |v_i|: 1e300 does not overflow, 1e-300 does not underflow to 0,
+/// and a vector along one axis gives exactly m (a bound checked at its edge holds there).
+template <typename Derived>
+[[nodiscard]] Scalar scaled_norm(const Eigen::MatrixBase<Derived>& v) {
+  const Scalar largest = v.cwiseAbs().maxCoeff();
+  return largest > 0 ? largest * (v / largest).norm() : Scalar(0);
+}
+
 }  // namespace stiffis::kinematics

@@ -8,14 +8,31 @@ namespace stiffis::stiffness {
 namespace {
 
 constexpr Scalar kMetresPerMm = 1e-3;
+static_assert(kMinWorkingForceN == 1e-6 && kMaxWorkingForceN == 1e6 && kMaxWorkingMomentNm == 1e6,
+              "to_string(SettingsError) states these bounds");
 
-bool settings_valid(const Settings& s) {
+SettingsError check_settings(const Settings& s) {
   const auto& t = s.singularity;
-  return s.working_wrench.allFinite() && s.surface_normal.allFinite() &&
-         s.surface_normal.norm() > 0 && t.elbow_sin >= 0 && t.wrist_sin >= 0 &&
-         t.shoulder_radius_m >= 0 && t.normalized_determinant >= 0 && std::isfinite(t.elbow_sin) &&
-         std::isfinite(t.wrist_sin) && std::isfinite(t.shoulder_radius_m) &&
-         std::isfinite(t.normalized_determinant);
+  if (!s.working_wrench.allFinite() || !s.surface_normal.allFinite() ||
+      !std::isfinite(t.elbow_sin) || !std::isfinite(t.wrist_sin) ||
+      !std::isfinite(t.shoulder_radius_m) || !std::isfinite(t.normalized_determinant)) {
+    return SettingsError::kNotFinite;
+  }
+  if (s.surface_normal.cwiseAbs().maxCoeff() == 0) return SettingsError::kZeroNormal;
+  if (t.elbow_sin < 0 || t.wrist_sin < 0 || t.shoulder_radius_m < 0 ||
+      t.normalized_determinant < 0) {
+    return SettingsError::kNegativeThreshold;
+  }
+  // Scaled by the largest component first: 1e300 neither overflows nor 1e-300 underflows to a
+  // "no force".
+  const Scalar force_n = kinematics::scaled_norm(s.working_wrench.head<3>());
+  if (force_n != 0 && !(force_n >= kMinWorkingForceN && force_n <= kMaxWorkingForceN)) {
+    return SettingsError::kForceOutOfRange;
+  }
+  if (!(kinematics::scaled_norm(s.working_wrench.tail<3>()) <= kMaxWorkingMomentNm)) {
+    return SettingsError::kMomentOutOfRange;
+  }
+  return SettingsError::kNone;
 }
 
 // 1/x in N/mm for a compliance x in m/N, capped so that a (numerically) zero compliance still
@@ -33,13 +50,16 @@ ModelStatus prepare_model(const kinematics::RobotModel& robot, const Settings& s
   ModelStatus status;
   kinematics::Chain chain;
   status.robot = kinematics::prepare_chain(robot, chain);
-  status.settings_valid = settings_valid(settings);
+  status.settings_error = check_settings(settings);
+  status.settings_valid = status.settings_error == SettingsError::kNone;
   if (status.robot.error != kinematics::ModelError::kNone || !status.settings_valid) return status;
   model.chain = chain;
   model.settings = settings;
+  const Vector3& normal = settings.surface_normal;
+  model.settings.surface_normal = normal / normal.cwiseAbs().maxCoeff();  // now |n| in [1, 2]
   model.settings.surface_normal.normalize();
   const Vector3 force = settings.working_wrench.head<3>();
-  model.force_n = force.norm();
+  model.force_n = kinematics::scaled_norm(force);
   model.force_direction = model.force_n > 0 ? Vector3(force / model.force_n) : Vector3::Zero();
   return status;
 }
@@ -151,6 +171,24 @@ Status compute(const Model& model, Workspace& ws, const JointVector& q_rad, Outp
     return Status::kNearSingular;
   }
   return Status::kOk;
+}
+
+const char* to_string(SettingsError error) {
+  switch (error) {
+    case SettingsError::kNone:
+      return "valid";
+    case SettingsError::kNotFinite:
+      return "a force, normal or threshold is not a finite number";
+    case SettingsError::kZeroNormal:
+      return "the surface normal is zero";
+    case SettingsError::kNegativeThreshold:
+      return "a singularity threshold is negative";
+    case SettingsError::kForceOutOfRange:
+      return "|force| must be 0 or within [1e-6, 1e6] N";
+    case SettingsError::kMomentOutOfRange:
+      return "|moment| above 1e6 N m";
+  }
+  return "unknown settings error";
 }
 
 const char* to_string(Status status) {

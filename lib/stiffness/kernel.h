@@ -31,7 +31,8 @@ struct Settings {
   /// External wrench at the end frame origin, base frame (fx, fy, fz N, mx, my, mz N m).
   /// Default: the study's 50 N along base -Y at the flange.
   Vector6 working_wrench = (Vector6() << 0, -50, 0, 0, 0, 0).finished();
-  /// Surface normal for k_n (base frame; normalised by prepare_model). Default base Y, the
+  /// Surface normal for k_n (base frame; any finite non-zero length: prepare_model normalises it
+  /// scaled by its largest component, so neither 1e300 nor 1e-300 overflows). Default base Y, the
   /// study's load axis, so k_n equals k_F with the default load.
   Vector3 surface_normal = Vector3(0, 1, 0);
   kinematics::SingularityThresholds singularity{};  ///< see kinematics/ur_singularity.h
@@ -42,10 +43,32 @@ struct Settings {
   bool complementary_stiffness = false;
 };
 
+/// Bounds on the working wrench. 1e6 N is a hundred tonnes, far above any arm's payload, and
+/// with the robot bounds (kinematics/robot_model.h) keeps dX = C w below 1e11 m: finite. A force
+/// below 1e-6 N (under any force sensor's resolution) is refused rather than taken as none: its
+/// |F| / |dp| would be computed from subnormal deflections. Give 0 for no force.
+inline constexpr Scalar kMaxWorkingForceN = 1e6;    ///< highest accepted |F|, N
+inline constexpr Scalar kMinWorkingForceN = 1e-6;   ///< lowest accepted |F| other than 0, N
+inline constexpr Scalar kMaxWorkingMomentNm = 1e6;  ///< highest accepted |M|, N m
+
+/// Why prepare_model() refused the Settings.
+enum class SettingsError : std::uint8_t {
+  kNone,
+  kNotFinite,          ///< a NaN/inf wrench, normal or threshold
+  kZeroNormal,         ///< surface normal is the zero vector
+  kNegativeThreshold,  ///< a singularity threshold below 0
+  kForceOutOfRange,    ///< |F| not 0 and outside [kMinWorkingForceN, kMaxWorkingForceN]
+  kMomentOutOfRange,   ///< |M| above kMaxWorkingMomentNm
+};
+
+/// English description of a settings error, with its bound, e.g. "|force| above 1e6 N".
+[[nodiscard]] const char* to_string(SettingsError error);
+
 /// Result of prepare_model().
 struct ModelStatus {
   kinematics::ModelCheck robot{};  ///< the robot model's first problem (kNone when fine)
-  bool settings_valid = true;      ///< false: a NaN/inf setting, zero normal or negative threshold
+  bool settings_valid = true;      ///< false: see settings_error
+  SettingsError settings_error = SettingsError::kNone;  ///< the settings' first problem
 };
 
 /// The read-only model of one kernel instance.

@@ -385,6 +385,127 @@ TEST(Kernel, ZeroForceAndPureMomentAreFlaggedNotDividedByZero) {
   EXPECT_TRUE(all_finite(out));
 }
 
+// Issue 9 item 7: a finite but absurd wrench overflowed |F| (1e300: deflection inf, stiffness
+// capped at 1e12) or underflowed it (1e-300: "no force" with dx non-zero). Each bound is held at
+// and just past its edge, and the reason is named.
+TEST(KernelInput, WrenchMagnitudesOutsideTheStatedBoundsAreRefusedByName) {
+  const RobotModel& robot = *find_ur_preset("ur5e");
+  struct Case {
+    Vector6 wrench;
+    SettingsError error;
+  };
+  const Case cases[] = {
+      {(Vector6() << 1e300, 0, 0, 0, 0, 0).finished(), SettingsError::kForceOutOfRange},
+      {(Vector6() << 1e-300, 0, 0, 0, 0, 0).finished(), SettingsError::kForceOutOfRange},
+      {(Vector6() << 0, 0, 1.0000001e6, 0, 0, 0).finished(), SettingsError::kForceOutOfRange},
+      {(Vector6() << 0, 9.9e-7, 0, 0, 0, 0).finished(), SettingsError::kForceOutOfRange},
+      {(Vector6() << 8e5, 8e5, 0, 0, 0, 0).finished(), SettingsError::kForceOutOfRange},
+      {(Vector6() << 0, -50, 0, 0, 0, 1e300).finished(), SettingsError::kMomentOutOfRange},
+      {(Vector6() << 0, -50, 0, 1.0000001e6, 0, 0).finished(), SettingsError::kMomentOutOfRange},
+      {(Vector6() << 1e6, 0, 0, 0, 0, 1e6).finished(), SettingsError::kNone},
+      {(Vector6() << 0, 0, -1e-6, 0, 0, 0).finished(), SettingsError::kNone},
+      {(Vector6() << 0, 0, 0, 0, 0, 1e-300).finished(), SettingsError::kNone},
+  };
+  for (const Case& c : cases) {
+    Settings settings;
+    settings.working_wrench = c.wrench;
+    Model model;
+    const ModelStatus status = prepare_model(robot, settings, model);
+    EXPECT_EQ(status.settings_error, c.error) << c.wrench.transpose();
+    EXPECT_EQ(status.settings_valid, c.error == SettingsError::kNone) << c.wrench.transpose();
+  }
+  EXPECT_STREQ(to_string(SettingsError::kForceOutOfRange),
+               "|force| must be 0 or within [1e-6, 1e6] N");
+}
+
+// |F| and the normal are scaled by their largest component before the norm is taken: the
+// stiffness along a direction does not depend on how long the vector naming it is.
+TEST(Kernel, HugeAndTinyVectorsGiveTheSameStiffnessAsUnitOnes) {
+  const RobotModel& robot = *find_ur_preset("ur5e");
+  Settings unit;
+  unit.working_wrench << 1, 0, 0, 0, 0, 0;
+  unit.surface_normal = Vector3(1, 1, 0);
+  const Model reference = make_model(robot, unit);
+  Workspace ws;
+  Output expected;
+  ASSERT_EQ(compute(reference, ws, kRegular, expected), Status::kOk);
+  for (const double scale : {1e-300, 1e300}) {
+    Settings settings = unit;
+    settings.surface_normal *= scale;
+    const Model model = make_model(robot, settings);
+    Output out;
+    ASSERT_EQ(compute(model, ws, kRegular, out), Status::kOk);
+    EXPECT_NEAR(out.normal_stiffness_n_per_mm, expected.normal_stiffness_n_per_mm,
+                1e-12 * expected.normal_stiffness_n_per_mm)
+        << scale;
+  }
+  for (const double force_n : {kMinWorkingForceN, kMaxWorkingForceN}) {
+    Settings settings = unit;
+    settings.working_wrench(0) = force_n;
+    const Model model = make_model(robot, settings);
+    Output out;
+    ASSERT_EQ(compute(model, ws, kRegular, out), Status::kOk);
+    EXPECT_EQ(out.flags & kFlagNoWorkingForce, 0u) << force_n;
+    EXPECT_NEAR(out.working_stiffness_n_per_mm, expected.working_stiffness_n_per_mm,
+                1e-12 * expected.working_stiffness_n_per_mm)
+        << force_n;
+    EXPECT_NEAR(out.deflection_mm, expected.deflection_mm * force_n,
+                1e-12 * expected.deflection_mm * force_n);
+  }
+}
+
+// "Every output finite" over extreme but accepted inputs: random arms whose links, tool offsets
+// and joint stiffnesses sit at the stated bounds (or 0), loads at both force bounds, normals of
+// 1e+-300, and postures both random and on the singular configurations.
+TEST(KernelProperty, EveryOutputIsFiniteAtTheEdgesOfTheAcceptedBounds) {
+  std::mt19937_64 rng(97);
+  const double lengths[] = {0, kinematics::kMaxLinkLengthM, -kinematics::kMaxLinkLengthM, 1e-9,
+                            0.4};
+  const double stiffnesses[] = {kinematics::kMinJointStiffnessNmPerRad,
+                                kinematics::kMaxJointStiffnessNmPerRad, 1e5};
+  const double forces[] = {kMinWorkingForceN, kMaxWorkingForceN, 0};
+  const double normals[] = {1e-300, 1e300, 1};
+  std::uniform_int_distribution<std::size_t> pick(0, 1000);
+  std::uniform_real_distribution<double> angle(-3.2, 3.2);
+  std::size_t accepted = 0;
+  for (int arm = 0; arm < 300; ++arm) {
+    RobotModel robot = arm % 2 == 0 ? *find_ur_preset("ur5e") : test::random_arm(rng);
+    for (auto& joint : robot.joints) {
+      joint.a_m = lengths[pick(rng) % std::size(lengths)];
+      joint.d_m = lengths[pick(rng) % std::size(lengths)];
+      joint.stiffness_nm_per_rad = stiffnesses[pick(rng) % std::size(stiffnesses)];
+    }
+    robot.has_tool = arm % 3 == 0;
+    robot.tool.translation_m =
+        Vector3(lengths[pick(rng) % std::size(lengths)], lengths[pick(rng) % std::size(lengths)],
+                lengths[pick(rng) % std::size(lengths)]);
+    Settings settings;
+    const double f = forces[pick(rng) % std::size(forces)];
+    // |(0.6, -0.8, 0)| rounds to either side of 1: a hair inside keeps each bound's edge.
+    const double inside = f == kMaxWorkingForceN ? 1 - 1e-12 : 1 + 1e-12;
+    settings.working_wrench << 0.6 * f * inside, -0.8 * f * inside, 0, 0, 0,
+        arm % 5 == 0 ? kMaxWorkingMomentNm : 0;
+    settings.surface_normal = Vector3(1, -1, 0.5) * normals[pick(rng) % std::size(normals)];
+    settings.complementary_stiffness = arm % 4 == 1;
+    const Model model = make_model(robot, settings);
+    Workspace ws;
+    for (int n = 0; n < 40; ++n) {
+      JointVector q;
+      for (Eigen::Index i = 0; i < 6; ++i) q(i) = angle(rng);
+      if (n % 4 == 0) q(2) = 0;  // elbow stretched
+      if (n % 4 == 1) q(4) = 0;  // wrist aligned
+      if (n == 2) q.setZero();
+      Output out;
+      const Status status = compute(model, ws, q, out);
+      ASSERT_TRUE(status == Status::kOk || status == Status::kNearSingular);
+      ++accepted;
+      ASSERT_TRUE(all_finite(out))
+          << "arm " << arm << " posture " << n << " force " << f << " q " << q.transpose();
+    }
+  }
+  EXPECT_EQ(accepted, 300u * 40u);
+}
+
 TEST(Kernel, ZeroHeapOverTenThousandRandomPosturesWithAndWithoutCct) {
   for (bool cct : {false, true}) {
     Settings settings;
