@@ -29,6 +29,8 @@ none:
   clamped:INPUT        INPUT was outside its range and was clamped to it (as evalfis)
   no-rule-fired:OUTPUT no rule fired; OUTPUT is its DEFAULT (range midpoint when none; the
                        previous row's value for DEFAULT := NC)
+  zero-area:OUTPUT     rules fired, but their set is 0 at every sample (a term narrower than
+                       the sample step): OUTPUT is its DEFAULT as above; try --exact
 With --explain, one more column per rule, `rule_N`, its firing strength. Rows are written as
 they are computed; a bad row stops the run with its line and column (exit 1), the rows before
 it already written.
@@ -86,6 +88,9 @@ std::string flags_text(const fuzzy::System& s, const fuzzy::Workspace& ws) {
     if (ws.output_flags[o] & fuzzy::kOutputNoRuleFired) {
       add("no-rule-fired:" + name_of(s.outputs[o].name));
     }
+    if (ws.output_flags[o] & fuzzy::kOutputZeroArea) {
+      add("zero-area:" + name_of(s.outputs[o].name));
+    }
   }
   return flags;
 }
@@ -119,6 +124,9 @@ void explain(const fuzzy::System& s, const fuzzy::Workspace& ws, const std::vect
                   name_of(v.terms[static_cast<std::size_t>(dominant)].name).c_str());
     }
     if (ws.output_flags[o] & fuzzy::kOutputNoRuleFired) std::printf("  [no rule fired: default]");
+    if (ws.output_flags[o] & fuzzy::kOutputZeroArea) {
+      std::printf("  [rules fired, but zero area at the samples: default]");
+    }
     std::printf("\n");
   }
 }
@@ -168,6 +176,12 @@ int eval_once(const ParsedArgs& args, const fuzzy::System& s) {
   for (std::size_t o = 0; o < s.output_count; ++o) {
     if (ws.output_flags[o] & fuzzy::kOutputNoRuleFired) {
       std::fprintf(stderr, "stiffis eval: note: no rule fired for %s; it is its default\n",
+                   name_of(s.outputs[o].name).c_str());
+    }
+    if (ws.output_flags[o] & fuzzy::kOutputZeroArea) {
+      std::fprintf(stderr,
+                   "stiffis eval: note: rules fired for %s, but its set is 0 at every sample (a "
+                   "term narrower than the sample step?); it is its default\n",
                    name_of(s.outputs[o].name).c_str());
     }
   }

@@ -197,9 +197,11 @@ CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
     ++ws.counters.inputs_clamped;
   }
 
-  // Precedence when several hold: singular posture says more than "no rule fired".
-  const bool no_rule_fired =
-      (ws.fuzzy.output_flags[rules.stability_output] & fuzzy::kOutputNoRuleFired) != 0;
+  // Precedence when several hold: singular posture says more than "no rule fired". A fired rule
+  // whose set has no area at the samples also sends the default, which is what the wire's
+  // kNoRuleFired state means ("default output sent").
+  const bool no_rule_fired = (ws.fuzzy.output_flags[rules.stability_output] &
+                              (fuzzy::kOutputNoRuleFired | fuzzy::kOutputZeroArea)) != 0;
   if (kernel_status == stiffness::Status::kNearSingular) {
     out.state = State::kSingular;
     ++ws.counters.singular;

@@ -767,7 +767,10 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
     }
     Scalar value = result.value;
     if (result.empty) {
-      flags |= kOutputNoRuleFired;
+      bool fired = false;
+      for (std::size_t t = 0; t < out.term_count; ++t)
+        fired = fired || ws.term_activation[o][t] > 0;
+      flags |= fired ? kOutputZeroArea : kOutputNoRuleFired;
       value = out.default_policy == DefaultPolicy::kKeepLast ? ws.last_output[o] : default_of(out);
     }
     outputs[o] = value;

@@ -25,8 +25,12 @@ enum InputFlag : std::uint8_t {
 
 /// Bits of Workspace::output_flags[o], set per evaluation.
 enum OutputFlag : std::uint8_t {
-  kOutputNoRuleFired = 1u << 0,   ///< aggregated set empty: the DefaultPolicy value was returned
+  kOutputNoRuleFired = 1u << 0,   ///< no rule reached the output: the DefaultPolicy value
   kOutputInputClamped = 1u << 1,  ///< computed from at least one clamped input
+  /// A rule fired, but the aggregated set has zero area (at the samples, for sampled methods:
+  /// e.g. a term narrower than the sample step): the DefaultPolicy value was returned. Its own
+  /// flag because the cause is the output's terms, not the inputs.
+  kOutputZeroArea = 1u << 2,
 };
 
 /// Result of one evaluate() call.
@@ -97,8 +101,9 @@ void reset(const System& system, Workspace& ws);
 /// Evaluate all outputs for `inputs` (in the System's input order, one per input). Writes
 /// outputs[0 .. output_count). See EvalStatus for failure semantics. MATLAB evalfis semantics:
 /// inputs outside a range are clamped (kInputClamped); NaN/inf inputs are refused before any
-/// arithmetic; an output whose aggregated set is empty (no rule fired, or no sample above 0)
-/// reads its DefaultPolicy value (kOutputNoRuleFired). Rule strength = weight x antecedent.
+/// arithmetic; an output whose aggregated set is empty reads its DefaultPolicy value, flagged
+/// kOutputNoRuleFired when no rule fired, kOutputZeroArea when one did but no sample (or, exact,
+/// no interval) is above 0. Rule strength = weight x antecedent.
 /// Cost: fuzzify every input term once, fire every rule once, then per output either the
 /// exact centroid from the reset() table (clipped terms: one pass over its pieces, about 40
 /// instructions each, no division), the closed-form piece walk (max aggregation of clipped or

@@ -296,6 +296,65 @@ TEST(Semantics, NoRuleFiredGivesTheDefaultAndFlagsIt) {
   }
 }
 
+// Issue 9 item 5: a term narrower than the sample step (0..100, 101 points, a triangle 0.6 wide
+// between samples) is 0 at every sample although its rule fires at strength 1. That is its own
+// flag, for every sampled method and weighting, prepared or not; the exact centroid finds it.
+TEST(Semantics, AFiredRuleWhoseSetMissesEverySampleIsFlaggedZeroAreaNotNoRuleFired) {
+  const Defuzzifier sampled[] = {Defuzzifier::kCentroid, Defuzzifier::kBisector,
+                                 Defuzzifier::kMeanOfMaximum, Defuzzifier::kSmallestOfMaximum,
+                                 Defuzzifier::kLargestOfMaximum};
+  for (const Defuzzifier method : sampled) {
+    for (const SampleWeighting weighting :
+         {SampleWeighting::kPoint, SampleWeighting::kTrapezoid, SampleWeighting::kMidpoint}) {
+      for (const bool prepared : {true, false}) {
+        Builder b;
+        const int x = b.input("x", 0, 1);
+        b.term(false, x, "all", MembershipKind::kTrapezoid, {-1, 0, 1, 2});
+        const int z = b.output("z", 0, 100, method, 101, weighting);
+        // Between the samples 10 and 11, or (midpoint: 101 cells) 10.396 and 11.386.
+        const bool midpoint = weighting == SampleWeighting::kMidpoint;
+        if (midpoint) {
+          b.term(true, z, "lo", MembershipKind::kTriangle, {10.5, 10.8, 11.1});
+        } else {
+          b.term(true, z, "lo", MembershipKind::kTriangle, {10.2, 10.5, 10.8});
+        }
+        b.get().outputs[0].default_policy = DefaultPolicy::kValue;
+        b.get().outputs[0].default_value = 42;
+        b.block();
+        Rule& r = b.rule();
+        Builder::is(r, x, 0);
+        Builder::then(r, z, 0);
+        const System& s = b.get();
+        Diagnostic e;
+        ASSERT_TRUE(validate(s, e)) << e.message();
+        Workspace ws;
+        if (prepared) reset(s, ws);
+        std::array<Scalar, 1> in{0.5}, y{-1};
+        ASSERT_EQ(evaluate(s, ws, in, y), EvalStatus::kOk);
+        const int m = static_cast<int>(method), w = static_cast<int>(weighting);
+        EXPECT_EQ(ws.rule_strength[0], 1) << m << " " << w;
+        EXPECT_EQ(y[0], 42) << m << " " << w;
+        EXPECT_EQ(ws.output_flags[0], kOutputZeroArea) << m << " " << w << " " << prepared;
+      }
+    }
+  }
+  Builder b;
+  const int x = b.input("x", 0, 1);
+  b.term(false, x, "all", MembershipKind::kTrapezoid, {-1, 0, 1, 2});
+  const int z = b.output("z", 0, 100, Defuzzifier::kCentroidExact);
+  b.term(true, z, "lo", MembershipKind::kTriangle, {10.2, 10.5, 10.8});
+  b.block();
+  Rule& r = b.rule();
+  Builder::is(r, x, 0);
+  Builder::then(r, z, 0);
+  Workspace ws;
+  reset(b.get(), ws);
+  std::array<Scalar, 1> in{0.5}, y{-1};
+  ASSERT_EQ(evaluate(b.get(), ws, in, y), EvalStatus::kOk);
+  EXPECT_NEAR(y[0], 10.5, 1e-9);
+  EXPECT_EQ(ws.output_flags[0], 0);
+}
+
 TEST(Semantics, NoChangeKeepsTheLastValue) {
   const System s = gap_system(DefaultPolicy::kKeepLast);
   Workspace ws;
