@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "fuzzy/term_centroid.h"
+
 namespace stiffis::cycle {
 namespace {
 
@@ -24,17 +26,54 @@ bool class_by_name(const fuzzy::Name& name, StabilityClass& out) {
   return false;
 }
 
-bool assign_classes(const fuzzy::OutputVariable& output, RuleSet& rules) {
+// Terms ranked by centroid, lowest first: rank[k] is the k-th lowest term. False when two terms
+// cannot be told apart (equal centroids, or no area in the range).
+bool rank_by_centroid(const fuzzy::System& system, const fuzzy::OutputVariable& output,
+                      std::array<std::uint8_t, fuzzy::kMaxTermsPerVariable>& rank) {
+  std::array<fuzzy::Scalar, fuzzy::kMaxTermsPerVariable> centroid{};
+  for (std::uint8_t t = 0; t < output.term_count; ++t) {
+    if (!fuzzy::term_centroid(system, output, t, centroid[t])) return false;
+    rank[t] = t;
+  }
+  // Insertion sort: at most kMaxTermsPerVariable terms.
+  for (std::size_t i = 1; i < output.term_count; ++i) {
+    for (std::size_t j = i; j > 0 && centroid[rank[j]] < centroid[rank[j - 1]]; --j) {
+      const std::uint8_t swap = rank[j];
+      rank[j] = rank[j - 1];
+      rank[j - 1] = swap;
+    }
+  }
+  for (std::size_t i = 1; i < output.term_count; ++i) {
+    if (!(centroid[rank[i - 1]] < centroid[rank[i]])) return false;
+  }
+  return true;
+}
+
+// Classes by name when every term has a class name, else (exactly three terms) by centroid, so
+// the declaration order never decides. Named classes must rise with the centroids: a "high"
+// term below a "less" one would publish inverted classes.
+BindError assign_classes(const fuzzy::System& system, const fuzzy::OutputVariable& output,
+                         RuleSet& rules) {
+  std::array<std::uint8_t, fuzzy::kMaxTermsPerVariable> rank{};
+  const bool ranked = rank_by_centroid(system, output, rank);
   bool all_named = output.term_count > 0;
   for (std::uint8_t t = 0; t < output.term_count && all_named; ++t) {
     all_named = class_by_name(output.terms[t].name, rules.term_class[t]);
   }
-  if (all_named) return true;
-  if (output.term_count != 3) return false;
-  rules.term_class[0] = StabilityClass::kLess;
-  rules.term_class[1] = StabilityClass::kModerate;
-  rules.term_class[2] = StabilityClass::kHigh;
-  return true;
+  if (all_named) {
+    if (!ranked) return BindError::kClassOrderDisagrees;
+    for (std::size_t i = 1; i < output.term_count; ++i) {
+      if (rules.term_class[rank[i]] < rules.term_class[rank[i - 1]]) {
+        return BindError::kClassOrderDisagrees;
+      }
+    }
+    return BindError::kNone;
+  }
+  if (output.term_count != 3 || !ranked) return BindError::kNoStabilityClasses;
+  rules.term_class[rank[0]] = StabilityClass::kLess;
+  rules.term_class[rank[1]] = StabilityClass::kModerate;
+  rules.term_class[rank[2]] = StabilityClass::kHigh;
+  return BindError::kNone;
 }
 
 }  // namespace
@@ -69,12 +108,23 @@ bool bind_rules(std::span<const Binding> bindings, std::string_view stability_ou
     report.error = BindError::kUnknownOutput;
     return false;
   }
-  rules.stability_output = static_cast<std::uint8_t>(output);
-  if (!assign_classes(system.outputs[static_cast<std::size_t>(output)], rules)) {
-    report.error = BindError::kNoStabilityClasses;
+  // A file `check` only warns about, but the cycle cannot run: every answer would be a default.
+  if (system.rule_count == 0) {
+    report.error = BindError::kNoRules;
     return false;
   }
-  return true;
+  for (std::uint8_t o = 0; o < system.output_count; ++o) {
+    const fuzzy::OutputVariable& out = system.outputs[o];
+    if (out.default_policy == fuzzy::DefaultPolicy::kValue &&
+        !(out.default_value >= out.range.min && out.default_value <= out.range.max)) {
+      report.error = BindError::kDefaultOutsideRange;
+      report.output = o;
+      return false;
+    }
+  }
+  rules.stability_output = static_cast<std::uint8_t>(output);
+  report.error = assign_classes(system, system.outputs[static_cast<std::size_t>(output)], rules);
+  return report.error == BindError::kNone;
 }
 
 int format_bind_error(const BindReport& report, std::span<const Binding> bindings,
@@ -112,8 +162,24 @@ int format_bind_error(const BindReport& report, std::span<const Binding> binding
     case BindError::kNoStabilityClasses:
       return std::snprintf(buffer, buffer_size,
                            "output '%.*s' needs terms named less/moderate/high (or exactly three "
-                           "terms, lowest first) for the STATUS stability class",
+                           "terms at distinct centroids) for the STATUS stability class",
                            as_int(stability_output.size()), stability_output.data());
+    case BindError::kClassOrderDisagrees:
+      return std::snprintf(buffer, buffer_size,
+                           "output '%.*s': its term names (less/moderate/high) do not rise with "
+                           "the terms' centroids, so STATUS would publish inverted classes",
+                           as_int(stability_output.size()), stability_output.data());
+    case BindError::kNoRules:
+      return std::snprintf(buffer, buffer_size,
+                           "the rule file has no rules: every answer would be the default");
+    case BindError::kDefaultOutsideRange: {
+      const fuzzy::OutputVariable& out = rules.system.outputs[report.output];
+      const auto name = out.name.view();
+      return std::snprintf(buffer, buffer_size,
+                           "output '%.*s': DEFAULT %.17g is outside its range [%.17g, %.17g]",
+                           as_int(name.size()), name.data(), static_cast<double>(out.default_value),
+                           static_cast<double>(out.range.min), static_cast<double>(out.range.max));
+    }
   }
   return std::snprintf(buffer, buffer_size, "unknown bind error");
 }

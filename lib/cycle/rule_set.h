@@ -8,7 +8,8 @@
 //   cycle::BindReport report;
 //   if (!cycle::bind_rules(bindings, "stability", rules, report)) { format_bind_error(...); }
 //
-// Cost: O(inputs x bindings + terms), no heap. Re-entrant (writes only its arguments).
+// Cost: O(inputs x bindings + terms x term vertices), no heap. Re-entrant (writes only its
+// arguments).
 
 #include <array>
 #include <cstddef>
@@ -44,11 +45,15 @@ struct RuleSet {
 /// Why bind_rules() refused.
 enum class BindError : std::uint8_t {
   kNone,
-  kUnknownInput,        ///< a binding names an input the system does not have
-  kUnboundInput,        ///< a system input has no binding
-  kDuplicateBinding,    ///< two bindings name the same input
-  kUnknownOutput,       ///< the stability output is not an output of the system
-  kNoStabilityClasses,  ///< its terms are neither less/moderate/high by name nor exactly three
+  kUnknownInput,         ///< a binding names an input the system does not have
+  kUnboundInput,         ///< a system input has no binding
+  kDuplicateBinding,     ///< two bindings name the same input
+  kUnknownOutput,        ///< the stability output is not an output of the system
+  kNoStabilityClasses,   ///< its terms are neither less/moderate/high by name nor exactly three
+                         ///< at distinct centroids
+  kClassOrderDisagrees,  ///< named classes do not rise with the terms' centroids
+  kNoRules,              ///< the system has no rules (check warns; the cycle refuses)
+  kDefaultOutsideRange,  ///< an output's DEFAULT value lies outside its range
 };
 
 /// What bind_rules() found wrong, for the message.
@@ -56,12 +61,16 @@ struct BindReport {
   BindError error = BindError::kNone;  ///< kNone on success
   std::uint8_t binding = 0;  ///< kUnknownInput / kDuplicateBinding: index into the bindings
   std::uint8_t input = 0;    ///< kUnboundInput: index of the system input
+  std::uint8_t output = 0;   ///< kDefaultOutsideRange: index of the output
 };
 
 /// Resolve `bindings` and `stability_output` against `rules.system` and fill the rest of
 /// `rules` (input_quantity, stability_output, term_class). Terms map to classes by name
-/// (less|low -> less, moderate|medium -> moderate, high -> high, case-insensitive), otherwise,
-/// when the output has exactly three terms, by their order. `rules.generation` is untouched.
+/// (less|low -> less, moderate|medium -> moderate, high -> high, case-insensitive), which must
+/// rise with the terms' centroids, otherwise, when the output has exactly three terms, by
+/// centroid (lowest: less), never by declaration order. Refuses a system without rules and a
+/// DEFAULT outside its output's range, which `stiffis check` only warns about.
+/// `rules.generation` is untouched.
 [[nodiscard]] bool bind_rules(std::span<const Binding> bindings, std::string_view stability_output,
                               RuleSet& rules, BindReport& report);
 

@@ -8,4 +8,5 @@ stiffis_add_core_library(stiffis_fuzzy
   aggregate.cpp
   linear_envelope.cpp
   engine.cpp
+  term_centroid.cpp
 )

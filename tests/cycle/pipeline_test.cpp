@@ -517,23 +517,93 @@ TEST(RuleBinding, EachErrorNamesWhatIsWrong) {
   EXPECT_EQ(report.error, BindError::kNoStabilityClasses);
 }
 
-TEST(RuleBinding, ClassesByNameOrByOrder) {
+// kSparseRulesFcl with its score terms a, b, c renamed high, medium, LOW.
+std::string with_class_names(std::string text) {
+  text.replace(text.find("TERM a"), 6, "TERM high");
+  text.replace(text.find("TERM b"), 6, "TERM medium");
+  text.replace(text.find("TERM c"), 6, "TERM LOW");
+  text.replace(text.find("score IS c"), 10, "score IS LOW");
+  return text;
+}
+
+void expect_classes(const RuleSet& rules, StabilityClass first, StabilityClass second,
+                    StabilityClass third) {
+  EXPECT_EQ(rules.term_class[0], first);
+  EXPECT_EQ(rules.term_class[1], second);
+  EXPECT_EQ(rules.term_class[2], third);
+}
+
+TEST(RuleBinding, ClassesByNameOrByCentroidNeverByDeclarationOrder) {
+  using enum StabilityClass;
   const Binding bindings[] = {{"stiffness", Quantity::kWorkingStiffness}};
-  // Terms named a/b/c: mapped by order, lowest first.
-  const auto sparse = load_rules(kSparseRulesFcl, bindings, "score");
-  EXPECT_EQ(sparse->term_class[0], StabilityClass::kLess);
-  EXPECT_EQ(sparse->term_class[1], StabilityClass::kModerate);
-  EXPECT_EQ(sparse->term_class[2], StabilityClass::kHigh);
-  // Named terms map by name whatever their order.
-  std::string swapped = kSparseRulesFcl;
-  swapped.replace(swapped.find("TERM a"), 6, "TERM high");
-  swapped.replace(swapped.find("TERM b"), 6, "TERM medium");
-  swapped.replace(swapped.find("TERM c"), 6, "TERM LOW");
-  swapped.replace(swapped.find("score IS c"), 10, "score IS LOW");
-  const auto named = load_rules(swapped, bindings, "score");
-  EXPECT_EQ(named->term_class[0], StabilityClass::kHigh);
-  EXPECT_EQ(named->term_class[1], StabilityClass::kModerate);
-  EXPECT_EQ(named->term_class[2], StabilityClass::kLess);
+  // Terms named a/b/c, declared lowest first: by centroid, lowest is less.
+  expect_classes(*load_rules(kSparseRulesFcl, bindings, "score"), kLess, kModerate, kHigh);
+  // Issue 9 item 6: the same terms declared highest first mapped term 0 to less (inverted).
+  std::string reversed = kSparseRulesFcl;
+  reversed.replace(reversed.find("TERM a := Triangle 0 5 10"), 25, "TERM a := Triangle 20 25 30");
+  reversed.replace(reversed.find("TERM c := Triangle 20 25 30"), 27, "TERM c := Triangle 0 5 10");
+  expect_classes(*load_rules(reversed, bindings, "score"), kHigh, kModerate, kLess);
+  // Named terms declared highest first, each where its name says: by name.
+  expect_classes(*load_rules(with_class_names(reversed), bindings, "score"), kHigh, kModerate,
+                 kLess);
+}
+
+TEST(RuleBinding, NamesThatContradictTheCentroidsAreRefused) {
+  const Binding bindings[] = {{"stiffness", Quantity::kWorkingStiffness}};
+  // "high" is the lowest term, "LOW" the highest: accepted before, publishing inverted classes.
+  const std::string text = with_class_names(kSparseRulesFcl);
+  auto rules = std::make_unique<RuleSet>();
+  fuzzy::Diagnostic error;
+  ASSERT_TRUE(ruleformat::load_fcl(text, rules->system, error)) << error.message();
+  BindReport report;
+  EXPECT_FALSE(bind_rules(bindings, "score", *rules, report));
+  EXPECT_EQ(report.error, BindError::kClassOrderDisagrees);
+  char message[256];
+  format_bind_error(report, bindings, "score", *rules, message, sizeof message);
+  EXPECT_STREQ(message,
+               "output 'score': its term names (less/moderate/high) do not rise with the terms' "
+               "centroids, so STATUS would publish inverted classes");
+  // Three unnamed terms at one centroid cannot be ranked.
+  std::string same = kSparseRulesFcl;
+  replace_all(same, "Triangle 10 15 20", "Triangle 0 5 10");
+  ASSERT_TRUE(ruleformat::load_fcl(same, rules->system, error)) << error.message();
+  EXPECT_FALSE(bind_rules(bindings, "score", *rules, report));
+  EXPECT_EQ(report.error, BindError::kNoStabilityClasses);
+}
+
+// Issue 9 item 5: what `check` warns about, the firmware refuses: no rules at all, and a DEFAULT
+// outside its output's range (every output, not only the stability one), at and past each end.
+TEST(RuleBinding, NoRulesAndADefaultOutsideTheRangeAreRefused) {
+  const Binding bindings[] = {{"stiffness", Quantity::kWorkingStiffness}};
+  auto rules = std::make_unique<RuleSet>();
+  fuzzy::Diagnostic error;
+  BindReport report;
+  char message[256];
+  std::string none = kSparseRulesFcl;
+  none.erase(none.find("  RULE 1"), none.find("END_RULEBLOCK") - none.find("  RULE 1"));
+  ASSERT_TRUE(ruleformat::load_fcl(none, rules->system, error)) << error.message();
+  ASSERT_EQ(rules->system.rule_count, 0);
+  EXPECT_FALSE(bind_rules(bindings, "score", *rules, report));
+  EXPECT_EQ(report.error, BindError::kNoRules);
+  format_bind_error(report, bindings, "score", *rules, message, sizeof message);
+  EXPECT_STREQ(message, "the rule file has no rules: every answer would be the default");
+
+  for (const char* value : {"-0.5", "30.000001", "1e300"}) {
+    std::string text = kSparseRulesFcl;
+    text.replace(text.find("DEFAULT := 2.5"), 14, std::string("DEFAULT := ") + value);
+    ASSERT_TRUE(ruleformat::load_fcl(text, rules->system, error)) << error.message();
+    EXPECT_FALSE(bind_rules(bindings, "score", *rules, report)) << value;
+    EXPECT_EQ(report.error, BindError::kDefaultOutsideRange) << value;
+    EXPECT_EQ(report.output, 0);
+  }
+  format_bind_error(report, bindings, "score", *rules, message, sizeof message);
+  EXPECT_STREQ(message,
+               "output 'score': DEFAULT 1.0000000000000001e+300 is outside its range [0, 30]");
+  for (const char* value : {"0", "30"}) {
+    std::string text = kSparseRulesFcl;
+    text.replace(text.find("DEFAULT := 2.5"), 14, std::string("DEFAULT := ") + value);
+    EXPECT_TRUE(load_rules(text, bindings, "score") != nullptr) << value;
+  }
 }
 
 // The per-frame path of the firmware minus the socket: frames in, answers out, 10,000 samples
