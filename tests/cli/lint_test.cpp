@@ -125,6 +125,51 @@ TEST(Lint, CoverageHoleBetweenNarrowTerms) {
             "(highest 0.00998951); inputs there fire almost no rule [coverage-hole]");
 }
 
+// Issue 9 item 5: a term narrower than the sample step gave "no rule fired" while its rule fired
+// at strength 1; a rule base without rules, or a DEFAULT outside its range, loads but the
+// firmware refuses it. `check` warns about each, at the construct.
+TEST(Lint, NarrowOutputTermsNoRulesAndADefaultOutsideTheRangeAreWarned) {
+  auto s = ur5e_like(shipped_rules());
+  s.outputs[0].range = {0, 100};
+  s.outputs[0].terms[0].mf.params = {10.2, 10.5, 10.8, 0};  // 0.6 wide, steps of 1
+  s.outputs[0].terms[1].mf.params = {20, 21, 22, 0};        // exactly two steps: fine
+  s.outputs[0].terms[2].mf.params = {50, 75, 100, 0};
+  auto found = lines(cli::lint(s, {}));
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0],
+            "51: term 'less' of output 'stability' is 0.6 wide, narrower than two sample steps "
+            "(2 with 101 samples): it can fall between the samples, and a rule firing it then "
+            "gives the default (raise the sample count or use the exact centroid) [narrow-term]");
+  // The midpoint weighting samples N cells, not N - 1 steps; the exact centroid has no samples.
+  s.outputs[0].terms[0].mf.params = {10, 12, 13.95, 0};  // 51 samples: steps 2, cells 1.96
+  s.outputs[0].terms[1].mf.params = {20, 22, 24, 0};
+  s.outputs[0].sample_count = 51;
+  EXPECT_EQ(lines(cli::lint(s, {})).size(), 1u);
+  s.outputs[0].weighting = fuzzy::SampleWeighting::kMidpoint;
+  EXPECT_TRUE(cli::lint(s, {}).empty());
+  s.outputs[0].weighting = fuzzy::SampleWeighting::kPoint;
+  s.outputs[0].defuzzifier = fuzzy::Defuzzifier::kCentroidExact;
+  EXPECT_TRUE(cli::lint(s, {}).empty());
+
+  s = ur5e_like(shipped_rules());
+  s.outputs[0].default_policy = fuzzy::DefaultPolicy::kValue;
+  s.outputs[0].default_value = 40;
+  found = lines(cli::lint(s, {}));
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0],
+            "50: output 'stability': DEFAULT 40 is outside its range [0.0361, 32.61] (the firmware "
+            "refuses such a file) [default-range]");
+  s.outputs[0].default_value = 32.61;
+  EXPECT_TRUE(cli::lint(s, {}).empty());
+
+  s = ur5e_like({});
+  found = lines(cli::lint(s, {}));
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found.back(),
+            "0: the system has no rules: every output is its default (the firmware refuses such a "
+            "file) [no-rules]");
+}
+
 TEST(Lint, RulesWithNotOrOrSkipTheGridChecks) {
   auto s = ur5e_like({{"L--", "less", 1}});
   auto& r = s.rules[0];

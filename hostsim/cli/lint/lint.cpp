@@ -327,6 +327,53 @@ void check_trends(const fuzzy::System& s, const std::vector<std::optional<Conjun
   }
 }
 
+bool is_sampled(fuzzy::Defuzzifier method) {
+  return method != fuzzy::Defuzzifier::kCentroidExact &&
+         method != fuzzy::Defuzzifier::kWeightedAverage;
+}
+
+// What the firmware refuses (cycle::bind_rules) and `check` only warns about: no rules, a
+// DEFAULT outside its range; and output terms that can fall between the samples, where a fired
+// rule gives the default (flagged zero-area by the engine).
+void check_outputs(const fuzzy::System& s, std::vector<Finding>& out) {
+  if (s.rule_count == 0) {
+    out.push_back({{},
+                   "the system has no rules: every output is its default (the firmware "
+                   "refuses such a file)",
+                   "no-rules"});
+  }
+  for (std::size_t o = 0; o < s.output_count; ++o) {
+    const auto& var = s.outputs[o];
+    const double lo = static_cast<double>(var.range.min);
+    const double hi = static_cast<double>(var.range.max);
+    const double value = static_cast<double>(var.default_value);
+    if (var.default_policy == fuzzy::DefaultPolicy::kValue && !(value >= lo && value <= hi)) {
+      out.push_back({var.where,
+                     "output " + quoted(name_of(var.name)) + ": DEFAULT " + number_text(value) +
+                         " is outside its range [" + number_text(lo) + ", " + number_text(hi) +
+                         "] (the firmware refuses such a file)",
+                     "default-range"});
+    }
+    if (!is_sampled(var.defuzzifier)) continue;
+    const double cells = var.weighting == fuzzy::SampleWeighting::kMidpoint
+                             ? static_cast<double>(var.sample_count)
+                             : static_cast<double>(var.sample_count - 1);
+    const double step = (hi - lo) / cells;
+    for (std::size_t t = 0; t < var.term_count; ++t) {
+      const double width = term_width(s, var.terms[t].mf);
+      if (!(width < 2 * step)) continue;
+      out.push_back({var.terms[t].where,
+                     "term " + quoted(name_of(var.terms[t].name)) + " of output " +
+                         quoted(name_of(var.name)) + " is " + number_text(width) +
+                         " wide, narrower than two sample steps (" + number_text(2 * step) +
+                         " with " + std::to_string(var.sample_count) +
+                         " samples): it can fall between the samples, and a rule firing it then "
+                         "gives the default (raise the sample count or use the exact centroid)",
+                     "narrow-term"});
+    }
+  }
+}
+
 bool by_position(const Finding& x, const Finding& y) {
   if (x.where.line != y.where.line) return x.where.line < y.where.line;
   return x.where.column < y.where.column;
@@ -351,6 +398,7 @@ std::vector<Finding> lint(const fuzzy::System& system, const LintOptions& option
   run([&](std::vector<Finding>& f) { check_duplicates(system, conj, f); });
   run([&](std::vector<Finding>& f) { check_missing(system, conj, options, f); });
   run([&](std::vector<Finding>& f) { check_trends(system, conj, options, f); });
+  run([&](std::vector<Finding>& f) { check_outputs(system, f); });
   return all;
 }
 

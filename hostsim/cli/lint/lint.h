@@ -16,6 +16,10 @@
 //                        by one step between adjacent terms (terms ordered by position on the
 //                        axis), whose conclusions on the output move against the declared direction
 //                        (output terms ordered by position too)
+//   no-rules             the system has no rules (the firmware refuses it)
+//   default-range        an output's DEFAULT outside its range (the firmware refuses it)
+//   narrow-term          a term of a sampled output narrower than two sample steps: it can fall
+//                        between the samples, so a rule firing it gives the default
 
 #include <string>
 #include <vector>

@@ -1,5 +1,7 @@
 #include "term_shape.h"
 
+#include <limits>
+
 #include "fuzzy/membership.h"
 
 namespace stiffis::cli {
@@ -23,6 +25,31 @@ double term_position(const fuzzy::System& system, const fuzzy::MembershipFunctio
     total += mu;
   }
   return total > 0.0 ? weighted / total : 0.5 * (lo + hi);
+}
+
+double term_width(const fuzzy::System& system, const fuzzy::MembershipFunction& mf) {
+  const auto p = [&](std::size_t i) { return static_cast<double>(mf.params[i]); };
+  switch (mf.kind) {
+    case fuzzy::MembershipKind::kTriangle:
+      return p(2) - p(0);
+    case fuzzy::MembershipKind::kTrapezoid:
+      return p(3) - p(0);
+    case fuzzy::MembershipKind::kGaussian:
+      return 6 * p(1);
+    case fuzzy::MembershipKind::kGaussian2:
+      return (p(2) + 3 * p(3)) - (p(0) - 3 * p(1));
+    case fuzzy::MembershipKind::kBell:
+      return 2 * p(0);
+    case fuzzy::MembershipKind::kSigmoid:
+      return std::numeric_limits<double>::infinity();
+    case fuzzy::MembershipKind::kSingleton:
+      return 0;
+    case fuzzy::MembershipKind::kPointList: {
+      const fuzzy::Point* first = &system.points[mf.first_point];
+      return static_cast<double>(first[mf.point_count - 1].x) - static_cast<double>(first[0].x);
+    }
+  }
+  return 0;
 }
 
 }  // namespace stiffis::cli

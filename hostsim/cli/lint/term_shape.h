@@ -17,4 +17,10 @@ namespace stiffis::cli {
 [[nodiscard]] double term_position(const fuzzy::System& system, const fuzzy::MembershipFunction& mf,
                                    fuzzy::Range range);
 
+/// How wide a term is on its axis: where it is above 0 for the piecewise-linear shapes (c - a,
+/// d - a, the point list's span), +-3 sigma for gaussians (above 0.011), 2 a for a bell (above
+/// 0.5); infinite for a sigmoid, 0 for a singleton. For telling a term that can fall between
+/// the output's samples.
+[[nodiscard]] double term_width(const fuzzy::System& system, const fuzzy::MembershipFunction& mf);
+
 }  // namespace stiffis::cli
