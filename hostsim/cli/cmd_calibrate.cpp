@@ -372,6 +372,19 @@ int run_calibrate(int argc, char** argv) {
           }
         }
         record_info.measured_m = m.deflection.head<3>().norm();
+        if (layout.magnitude.column && !blank(row.fields[*layout.magnitude.column])) {
+          const double stated_m = field_si(in, row, layout.magnitude);
+          const double apart =
+              calibration::magnitude_disagreement(stated_m, m.deflection.head<3>());
+          if (apart > calibration::kMagnitudeTolerance) {
+            std::fprintf(stderr,
+                         "%s: warning: %.6g mm, but |(dx, dy, dz)| is %.6g mm (%.0f %% apart, "
+                         "tolerance %.0f %%); the vector is used\n",
+                         in.where(row, *layout.magnitude.column).c_str(), stated_m * 1e3,
+                         record_info.measured_m * 1e3, 100 * apart,
+                         100 * calibration::kMagnitudeTolerance);
+          }
+        }
       } else if (layout.magnitude.column && !blank(row.fields[*layout.magnitude.column])) {
         m.magnitude_m = field_si(in, row, layout.magnitude);
         if (m.magnitude_m < 0) {

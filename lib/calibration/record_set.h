@@ -51,15 +51,37 @@ struct Record {
   Measurement measured{};  ///< the measured deflection
 };
 
+/// The scale a measurement must have. A linear compliance model holds for small deflections:
+/// beyond 1 m or 1 rad the arm is not deflecting, it is moving (or the unit is wrong). Below 1 nm
+/// no gauge resolves a deflection, and the fit's products approach underflow. 0 (rigid) is
+/// accepted. Loads above 1e6 N or N m (a hundred tonnes) are as far from any calibration rig.
+inline constexpr double kMinDeflectionM = 1e-9;  ///< smallest |dp| other than 0, m
+inline constexpr double kMaxDeflectionM = 1;     ///< largest |dp|, m
+inline constexpr double kMaxRotationRad = 1;     ///< largest |(rx, ry, rz)|, rad
+inline constexpr double kMaxLoadN = 1e6;         ///< largest |F| (N) and |M| (N m)
+
+/// Relative tolerance between a record's |dp| column and the norm of its (dx, dy, dz): 5 %, ten
+/// times the rounding of a magnitude printed to 3 digits and five times a dial gauge's 1 %
+/// error, far below a column that contradicts the vector.
+inline constexpr double kMagnitudeTolerance = 0.05;
+
+/// |magnitude - |vector|| / max(magnitude, |vector|): 0 when they agree, 1 (100 %) when one is 0
+/// and the other not, 0 when both are 0. Norm scaled first: no overflow or underflow.
+[[nodiscard]] double magnitude_disagreement(double magnitude_m,
+                                            const kinematics::Vector3& vector_m);
+
 /// Why a record was refused.
 enum class AddStatus : std::uint8_t {
-  kOk,                 ///< stored
-  kCapacityExceeded,   ///< already kMaxRecords records
-  kNotFinite,          ///< NaN/inf in the Jacobian, wrench or measurement
-  kNegativeMagnitude,  ///< a measured magnitude below zero
+  kOk,                    ///< stored
+  kCapacityExceeded,      ///< already kMaxRecords records
+  kNotFinite,             ///< NaN/inf in the Jacobian, wrench or measurement
+  kNegativeMagnitude,     ///< a measured magnitude below zero
+  kDeflectionOutOfScale,  ///< |dp| not 0 and outside [kMinDeflectionM, kMaxDeflectionM], or a
+                          ///< rotation above kMaxRotationRad
+  kLoadOutOfScale,        ///< |F| or |M| above kMaxLoadN
 };
 
-/// Short English description of a status, e.g. "more than kMaxRecords (256) records".
+/// Short English description of a status, e.g. "more than 256 records (the most one fit takes)".
 [[nodiscard]] const char* to_string(AddStatus status);
 
 /// The sensitivity A(q, w) from a base-frame Jacobian and the wrench: column i = J_i (J_i^T w).

@@ -195,6 +195,66 @@ TEST(RecordSet, RefusesBadRecordsAndTheRecordAfterCapacity) {
   EXPECT_NE(std::string(to_string(AddStatus::kCapacityExceeded)).find("256"), std::string::npos);
 }
 
+// Issue 9: deflections of 1e300 or 1e-300 were stored and the fit then called the problem
+// "underdetermined ... add 2 more records". The scale is the cause, so the record is refused
+// naming it: for magnitudes, vectors and twists, at and past each bound.
+TEST(RecordSet, DeflectionsAndLoadsOutOfScaleAreRefusedNamingTheScale) {
+  auto records = std::make_unique<RecordSet>();
+  const Jacobian j = Jacobian::Identity();
+  const Vector6 w = Vector6::Ones();
+  const auto magnitude = [](double d) {
+    Measurement m;
+    m.magnitude_m = d;
+    return m;
+  };
+  const auto vector = [](double d, MeasuredQuantity q, double r = 0) {
+    Measurement m;
+    m.quantity = q;
+    m.deflection << 0, d, 0, r, 0, 0;
+    return m;
+  };
+  for (const double d : {1e300, 1e-300, 1.0000001, 0.99e-9}) {
+    EXPECT_EQ(records->add(j, w, magnitude(d)), AddStatus::kDeflectionOutOfScale) << d;
+    EXPECT_EQ(records->add(j, w, vector(d, MeasuredQuantity::kTranslation)),
+              AddStatus::kDeflectionOutOfScale)
+        << d;
+    EXPECT_EQ(records->add(j, w, vector(d, MeasuredQuantity::kTwist)),
+              AddStatus::kDeflectionOutOfScale)
+        << d;
+  }
+  EXPECT_EQ(records->add(j, w, vector(1e-3, MeasuredQuantity::kTwist, 1.5)),
+            AddStatus::kDeflectionOutOfScale);
+  EXPECT_EQ(records->add(j, w * 1e300, magnitude(1e-3)), AddStatus::kLoadOutOfScale);
+  EXPECT_EQ(records->size(), 0);
+  for (const double d : {0.0, kMinDeflectionM, kMaxDeflectionM}) {
+    EXPECT_EQ(records->add(j, w, magnitude(d)), AddStatus::kOk) << d;
+    EXPECT_EQ(records->add(j, w, vector(d, MeasuredQuantity::kTwist, kMaxRotationRad)),
+              AddStatus::kOk)
+        << d;
+  }
+  EXPECT_EQ(std::string(to_string(AddStatus::kDeflectionOutOfScale)),
+            "deflection out of scale: |dp| must be 0 or within [1e-9, 1] m and a rotation at most "
+            "1 rad (a small elastic deflection; is the unit right?)");
+  EXPECT_EQ(std::string(to_string(AddStatus::kCapacityExceeded)),
+            "more than 256 records (the most one fit takes)");
+}
+
+// A |dp| column that contradicts the vector by 100 % was ignored silently; the disagreement is
+// what the caller warns about beyond kMagnitudeTolerance.
+TEST(RecordSet, MagnitudeDisagreementIsRelativeToTheLargerAndScaleFree) {
+  const kinematics::Vector3 v(3e-3, 0, 4e-3);  // |v| = 5 mm
+  EXPECT_NEAR(magnitude_disagreement(5e-3, v), 0, 1e-15);
+  EXPECT_NEAR(magnitude_disagreement(5.2e-3, v), 0.2 / 5.2, 1e-12);
+  EXPECT_NEAR(magnitude_disagreement(10e-3, v), 0.5, 1e-12);
+  EXPECT_EQ(magnitude_disagreement(0, v), 1);
+  EXPECT_EQ(magnitude_disagreement(5e-3, kinematics::Vector3::Zero()), 1);
+  EXPECT_EQ(magnitude_disagreement(0, kinematics::Vector3::Zero()), 0);
+  EXPECT_NEAR(magnitude_disagreement(5e-300, v * 1e-297), 0, 1e-12);
+  EXPECT_NEAR(magnitude_disagreement(5e300, v * 1e303), 0, 1e-12);
+  EXPECT_LT(magnitude_disagreement(5.2e-3, v), kMagnitudeTolerance);
+  EXPECT_GT(magnitude_disagreement(5.3e-3, v), kMagnitudeTolerance);
+}
+
 TEST(RecordSet, SensitivityColumnsAreJointTwistTimesJointTorque) {
   Jacobian j;
   for (int r = 0; r < 6; ++r)
