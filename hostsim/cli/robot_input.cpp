@@ -1,6 +1,7 @@
 #include "robot_input.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,10 +19,12 @@ namespace {
 
 constexpr double kDegreesToRadians = std::numbers::pi / 180.0;
 
+// Shortest text that reads back as `value`: an angle just past a limit must not print as the
+// limit itself (%.6g gave "6.28319 rad is outside [-6.28319, 6.28319]").
 std::string number_text(double value) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
 }
 
 // "q3", "q3_deg": built with snprintf (GCC 12 warns falsely on "q" + std::to_string()).

@@ -197,6 +197,17 @@ TEST(CliKin, OutOfLimitAngleNamesTheJointAndHintsAtDegrees) {
   EXPECT_EQ(lines(run.out).size(), 1u);
 }
 
+// An angle one ulp past 2 pi printed as "6.28319 rad is outside [-6.28319, 6.28319]": the
+// numbers now read back exactly, so the message shows the difference.
+TEST(CliKin, OutOfLimitMessageShowsEnoughDigitsToSeeTheDifference) {
+  const Invocation run = stiffis("kin --robot ur5e", q_header() + "6.283185307179587,0,1,0,1,0\n");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("stdin:2: column 1 'q1': 6.283185307179587 rad is outside joint 1's "
+                         "limits [-6.283185307179586, 6.283185307179586]"),
+            std::string::npos)
+      << run.err;
+}
+
 TEST(CliKin, HeaderAndFieldCountErrors) {
   Invocation run = stiffis("kin --robot ur5e", "q1,q2,q3,q4,q5\n0,0,1,0,1\n");
   EXPECT_EQ(run.exit_code, 1);
