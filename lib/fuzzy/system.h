@@ -55,6 +55,13 @@ struct Term {
   SourceLocation where{};  ///< where the term was declared
 };
 
+/// Largest magnitude of a range end or a term's location (vertex, mean, centre, inflection,
+/// singleton, point x), in the variable's unit. Within it every width, sample and moment stays
+/// finite: the exact centroid integrates x^2 (linear pieces give x^3 terms), and 1e12 cubed is
+/// 1e36, below even float's 3.4e38. No quantity the rules take (N/mm, um, a damping ratio) comes
+/// near it.
+inline constexpr double kMaxMagnitude = 1e12;
+
 struct Range {
   Scalar min = 0;  ///< lower end of the universe
   Scalar max = 1;  ///< upper end of the universe (> min)
@@ -197,9 +204,10 @@ struct System {
   [[nodiscard]] int find_output(std::string_view n) const;
 };
 
-/// Semantic check of a filled System (ranges, parameters, indices, sample counts, RPN well
-/// formed, all blocks agree on each output's aggregation). On failure fills `error` with the
-/// location of the offending construct and returns false. Loaders call it last. No heap.
+/// Semantic check of a filled System (ranges and locations within kMaxMagnitude, parameters,
+/// indices, sample counts, RPN well formed, all blocks agree on each output's aggregation). On
+/// failure fills `error` with the location of the offending construct and returns false. Loaders
+/// call it last. No heap.
 [[nodiscard]] bool validate(const System& system, Diagnostic& error);
 
 }  // namespace stiffis::fuzzy

@@ -9,12 +9,45 @@
 namespace stiffis::fuzzy {
 namespace {
 
+static_assert(kMaxMagnitude == 1e12, "the point-list message states the bound");
+
 bool finite(Scalar v) {
   return std::isfinite(v);
 }
 
 double d(Scalar v) {
   return static_cast<double>(v);
+}
+
+bool within_magnitude(Scalar v) {
+  return d(v) >= -kMaxMagnitude && d(v) <= kMaxMagnitude;
+}
+
+// Indices of the parameters that are positions on the axis (not widths, slopes or sigmas).
+struct Locations {
+  std::array<std::size_t, 4> index{};
+  std::size_t count = 0;
+};
+
+Locations locations_of(MembershipKind kind) {
+  switch (kind) {
+    case MembershipKind::kTriangle:
+      return {{0, 1, 2, 0}, 3};
+    case MembershipKind::kTrapezoid:
+      return {{0, 1, 2, 3}, 4};
+    case MembershipKind::kGaussian:
+    case MembershipKind::kSingleton:
+      return {{0, 0, 0, 0}, 1};
+    case MembershipKind::kGaussian2:
+      return {{0, 2, 0, 0}, 2};
+    case MembershipKind::kBell:
+      return {{2, 0, 0, 0}, 1};
+    case MembershipKind::kSigmoid:
+      return {{1, 0, 0, 0}, 1};
+    case MembershipKind::kPointList:
+      break;
+  }
+  return {};
 }
 
 const char* kind_name(MembershipKind kind) {
@@ -90,6 +123,17 @@ bool check_term(const System& s, const char* role, const Name& variable, const T
       return false;
     }
   }
+  const Locations where = locations_of(mf.kind);
+  for (std::size_t k = 0; k < where.count; ++k) {
+    const std::size_t i = where.index[k];
+    if (!within_magnitude(p[i])) {
+      error.set(term.where,
+                "term '%.*s' of %s '%.*s': %s parameter %zu = %.17g is beyond +-%g, where its "
+                "moments would overflow",
+                tl, tn, role, vl, vn, kind_name(mf.kind), i + 1, d(p[i]), kMaxMagnitude);
+      return false;
+    }
+  }
   const char* kn = kind_name(mf.kind);
   switch (mf.kind) {
     case MembershipKind::kTriangle:
@@ -162,10 +206,10 @@ bool check_term(const System& s, const char* role, const Name& variable, const T
       for (std::size_t i = mf.first_point; i < end; ++i) {
         const Point& pt = s.points[i];
         const std::size_t k = i - mf.first_point + 1;
-        if (!finite(pt.x) || !finite(pt.y) || pt.y < 0 || pt.y > 1) {
+        if (!finite(pt.x) || !finite(pt.y) || pt.y < 0 || pt.y > 1 || !within_magnitude(pt.x)) {
           error.set(term.where,
-                    "term '%.*s' of %s '%.*s': point %zu (%.17g, %.17g) needs a finite x and y "
-                    "in [0, 1]",
+                    "term '%.*s' of %s '%.*s': point %zu (%.17g, %.17g) needs x within +-1e12 "
+                    "and y in [0, 1]",
                     tl, tn, role, vl, vn, k, d(pt.x), d(pt.y));
           return false;
         }
@@ -195,6 +239,13 @@ bool check_variable(const System& s, const char* role, const Variable& v, Diagno
   if (!finite(v.range.min) || !finite(v.range.max) || !(v.range.min < v.range.max)) {
     error.set(v.where, "%s '%.*s': range (%.17g .. %.17g) must be finite with min < max", role, vl,
               vn, d(v.range.min), d(v.range.max));
+    return false;
+  }
+  if (!within_magnitude(v.range.min) || !within_magnitude(v.range.max)) {
+    error.set(v.where,
+              "%s '%.*s': range (%.17g .. %.17g) goes beyond +-%g, where its width and moments "
+              "would overflow",
+              role, vl, vn, d(v.range.min), d(v.range.max), kMaxMagnitude);
     return false;
   }
   if (v.term_count == 0) {

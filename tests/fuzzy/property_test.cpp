@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -19,7 +20,17 @@ using test::Builder;
 
 class Generator {
  public:
-  explicit Generator(std::uint64_t seed) : rng_(seed) {}
+  /// With `extreme`, every range is one of the extremes validate() accepts (kMaxMagnitude at
+  /// either end, widths from 2e12 down to 1e-300) instead of a moderate one.
+  explicit Generator(std::uint64_t seed, bool extreme = false) : rng_(seed), extreme_(extreme) {}
+
+  // Where term() places terms: the range itself, or (extreme) its middle 40 %, so that no term
+  // location (which reaches 0.6 widths past it) leaves the range, nor kMaxMagnitude.
+  Range term_range(Range r) const {
+    if (!extreme_) return r;
+    const Scalar w = r.max - r.min;
+    return {r.min + Scalar(0.3) * w, r.max - Scalar(0.3) * w};
+  }
 
   double uniform(double lo, double hi) {
     return std::uniform_real_distribution<double>(lo, hi)(rng_);
@@ -74,33 +85,49 @@ class Generator {
     }
   }
 
+  // One of the extreme ranges validate() accepts, drawn after the moderate one so that the
+  // moderate systems stay those the seed always gave.
+  std::pair<double, double> extreme_range(double lo, double hi) {
+    if (!extreme_) return {lo, hi};
+    static constexpr std::pair<double, double> kExtremes[] = {
+        {-kMaxMagnitude, kMaxMagnitude},
+        {kMaxMagnitude - 1, kMaxMagnitude},
+        {-kMaxMagnitude, -kMaxMagnitude + 1e3},
+        {0, 1e-300},
+        {5, 5 + 1e-9},
+        {-1e-12, 0}};
+    return kExtremes[static_cast<std::size_t>(pick(static_cast<int>(std::size(kExtremes))))];
+  }
+
   System system() {
     Builder b;
     const int inputs = 1 + pick(static_cast<int>(kMaxInputs));
     for (int i = 0; i < inputs; ++i) {
       char name[16];
       std::snprintf(name, sizeof name, "in%d", i);
-      const double lo = uniform(-100, 100);
-      const int v = b.input(name, lo, lo + uniform(0.1, 200));
+      const double moderate_lo = uniform(-100, 100);
+      const auto [lo, hi] = extreme_range(moderate_lo, moderate_lo + uniform(0.1, 200));
+      const int v = b.input(name, lo, hi);
       const int terms = 1 + pick(5);
       for (int t = 0; t < terms; ++t)
-        term(b, false, v, b.get().inputs[static_cast<std::size_t>(v)].range, t, false);
+        term(b, false, v, term_range(b.get().inputs[static_cast<std::size_t>(v)].range), t, false);
     }
     const int outputs = 1 + pick(static_cast<int>(kMaxOutputs));
     for (int o = 0; o < outputs; ++o) {
       char name[16];
       std::snprintf(name, sizeof name, "out%d", o);
-      const double lo = uniform(-50, 50);
+      const double moderate_lo = uniform(-50, 50);
       const auto method = static_cast<Defuzzifier>(pick(7));
       const auto weighting = static_cast<SampleWeighting>(pick(3));
       const std::uint32_t samples = pick(3) == 0 ? 101u : static_cast<std::uint32_t>(2 + pick(400));
-      const int v = b.output(name, lo, lo + uniform(0.1, 100), method, samples, weighting);
+      const auto [lo, hi] = extreme_range(moderate_lo, moderate_lo + uniform(0.1, 100));
+      const int v = b.output(name, lo, hi, method, samples, weighting);
       OutputVariable& out = b.get().outputs[static_cast<std::size_t>(v)];
       out.default_policy = static_cast<DefaultPolicy>(pick(3));
       out.default_value = uniform(out.range.min, out.range.max);
       const int terms = 1 + pick(5);
       for (int t = 0; t < terms; ++t)
-        term(b, true, v, out.range, t, method == Defuzzifier::kWeightedAverage);
+        term(b, true, v, term_range(out.range), t, method == Defuzzifier::kWeightedAverage);
     }
     const auto aggregation = static_cast<Aggregation>(pick(4));
     const int blocks = 1 + pick(2);
@@ -135,12 +162,18 @@ class Generator {
 
  private:
   std::mt19937_64 rng_;
+  bool extreme_ = false;
 };
 
-TEST(Property, RandomSystemsGiveFiniteInRangeDeterministicOutputs) {
-  Generator gen(2026);
+// The property over random systems of moderate ranges and, with `extreme`, of ranges at the
+// edges of what validate() accepts (issue 9 item 7: RANGE (-1e308 .. 1e308) gave 0 flagged "no
+// rule fired", (0 .. 1e308) inf; kMaxMagnitude keeps every width and moment finite).
+void expect_finite_in_range_deterministic(bool extreme) {
+  Generator gen(2026, extreme);
   std::size_t evaluations = 0, defaults = 0;
-  for (int n = 0; n < 300; ++n) {
+  // The extreme ranges make the exact centroid's quadrature use its whole budget: fewer systems.
+  const int systems = extreme ? 24 : 300;
+  for (int n = 0; n < systems; ++n) {
     const System s = gen.system();
     Diagnostic error;
     ASSERT_TRUE(validate(s, error)) << "system " << n << ": " << error.message();
@@ -170,25 +203,39 @@ TEST(Property, RandomSystemsGiveFiniteInRangeDeterministicOutputs) {
       for (std::size_t o = 0; o < s.output_count; ++o) {
         const Range& r = s.outputs[o].range;
         ++evaluations;
-        defaults += (a.output_flags[o] & kOutputNoRuleFired) != 0 ? 1u : 0u;
+        defaults += (a.output_flags[o] & (kOutputNoRuleFired | kOutputZeroArea)) != 0 ? 1u : 0u;
         ASSERT_TRUE(std::isfinite(ya[o])) << "system " << n << " output " << o;
-        // Sums and the exact integral may round a hair past an end of the range.
-        const double slack = 1e-9 * (r.max - r.min);
+        // Sums and the exact integral may round a hair past an end of the range (or, at 1e12,
+        // a few units in the last place of its ends).
+        const double ends = std::max(std::abs(double{r.min}), std::abs(double{r.max}));
+        const double slack = 1e-9 * (r.max - r.min) + 8 * 2.3e-16 * ends;
         EXPECT_GE(ya[o], r.min - slack) << "system " << n << " output " << o;
         EXPECT_LE(ya[o], r.max + slack) << "system " << n << " output " << o;
         EXPECT_EQ(ya[o], yb[o]) << "not deterministic: system " << n;
         // The prepared fast paths sum i * mu_i where the cold path sums x_i * mu_i; a maximum
         // method may pick a different sample when two are equal to within rounding.
-        if (s.outputs[o].defuzzifier == Defuzzifier::kCentroid ||
-            s.outputs[o].defuzzifier == Defuzzifier::kCentroidExact ||
-            s.outputs[o].defuzzifier == Defuzzifier::kWeightedAverage) {
-          EXPECT_NEAR(ya[o], yc[o], 1e-9 * (r.max - r.min)) << "system " << n << " output " << o;
+        // DEFAULT := NC reads the previous value: the midpoint after reset(), 0 in a workspace
+        // never reset.
+        const bool kept_last = s.outputs[o].default_policy == DefaultPolicy::kKeepLast &&
+                               (a.output_flags[o] & (kOutputNoRuleFired | kOutputZeroArea)) != 0;
+        if (!kept_last && (s.outputs[o].defuzzifier == Defuzzifier::kCentroid ||
+                           s.outputs[o].defuzzifier == Defuzzifier::kCentroidExact ||
+                           s.outputs[o].defuzzifier == Defuzzifier::kWeightedAverage)) {
+          EXPECT_NEAR(ya[o], yc[o], slack) << "system " << n << " output " << o;
         }
       }
     }
   }
-  std::printf("%zu outputs evaluated over 300 random systems, %zu via the default policy\n",
-              evaluations, defaults);
+  std::printf("%zu outputs evaluated over %d random%s systems, %zu via the default policy\n",
+              evaluations, systems, extreme ? " extreme-range" : "", defaults);
+}
+
+TEST(Property, RandomSystemsGiveFiniteInRangeDeterministicOutputs) {
+  expect_finite_in_range_deterministic(false);
+}
+
+TEST(Property, RangesAtTheAcceptedExtremesGiveFiniteInRangeOutputs) {
+  expect_finite_in_range_deterministic(true);
 }
 
 }  // namespace

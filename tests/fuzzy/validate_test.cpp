@@ -44,6 +44,52 @@ TEST(Validate, Ranges) {
   expect_error(s, "output 'stability': range", 20);
 }
 
+// Issue 9 item 7: RANGE (-1e308 .. 1e308) overflowed its width (0 flagged "no rule fired") and
+// (0 .. 1e308) gave inf with --exact. Ends and term locations are held to kMaxMagnitude, at and
+// past the bound, for inputs and outputs and every shape; widths and slopes are not bounded.
+TEST(Validate, RangesAndTermLocationsStayWithinTheStatedMagnitude) {
+  System s = shipped();
+  s.outputs[0].range = {-1e308, 1e308};
+  expect_error(s,
+               "output 'stability': range (-1e+308 .. 1e+308) "
+               "goes beyond +-1e+12",
+               20);
+  s = shipped();
+  s.outputs[0].range = {0, 1e308};
+  expect_error(s, "goes beyond +-1e+12", 20);
+  s = shipped();
+  s.inputs[0].range.min = -1.000001e12;
+  expect_error(s, "input 'stiffness': range", 10);
+  s = shipped();
+  s.outputs[0].range = {-kMaxMagnitude, kMaxMagnitude};
+  Diagnostic error;
+  EXPECT_TRUE(validate(s, error)) << error.message();
+  struct Shape {
+    MembershipKind kind;
+    std::array<Scalar, 4> params;
+    std::size_t location;  // 0-based index of the parameter set beyond the bound
+  };
+  const Shape shapes[] = {
+      {MembershipKind::kTriangle, {-2e12, 0, 1, 0}, 0},
+      {MembershipKind::kTrapezoid, {0, 1, 2, 3e12}, 3},
+      {MembershipKind::kGaussian, {1e300, 1, 0, 0}, 0},
+      {MembershipKind::kGaussian2, {0, 1, -1e13, 1}, 2},
+      {MembershipKind::kBell, {1, 2, 1e200, 0}, 2},
+      {MembershipKind::kSigmoid, {1, -1e20, 0, 0}, 1},
+  };
+  for (const Shape& shape : shapes) {
+    s = shipped();
+    s.inputs[0].terms[0].mf = {shape.kind, shape.params, 0, 0};
+    expect_error(s, "parameter " + std::to_string(shape.location + 1) + " = ", 30);
+  }
+  // Widths, sigmas and slopes may be anything finite: their extremes only make terms 0 or 1.
+  s = shipped();
+  s.inputs[0].terms[0].mf = {MembershipKind::kGaussian, {0, 1e300, 0, 0}, 0, 0};
+  s.inputs[0].terms[1].mf = {MembershipKind::kSigmoid, {1e300, 1, 0, 0}, 0, 0};
+  s.inputs[0].terms[2].mf = {MembershipKind::kBell, {1e-300, 1e300, 1, 0}, 0, 0};
+  EXPECT_TRUE(validate(s, error)) << error.message();
+}
+
 TEST(Validate, MembershipParameters) {
   System s = shipped();
   s.inputs[0].terms[1].mf.params[1] = 0;
@@ -80,7 +126,7 @@ TEST(Validate, PointLists) {
   test::Builder::then(r, z, 0);
   expect_error(b.get(), "point 3 has x = 3, not above the previous point's 3");
   b.get().points[2] = {4, 1.5};
-  expect_error(b.get(), "point 3 (4, 1.5) needs a finite x and y in [0, 1]");
+  expect_error(b.get(), "point 3 (4, 1.5) needs x within +-1e12 and y in [0, 1]");
   b.get().points[2] = {4, 0.5};
   b.get().inputs[0].terms[0].mf.point_count = 5;
   expect_error(b.get(), "lie outside the point pool");
