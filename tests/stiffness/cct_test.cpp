@@ -137,13 +137,17 @@ TEST(Cct, KernelAppliesItAndKeepsCTimesKxEqualToIdentity) {
 TEST(Cct, LossOfPositiveDefinitenessFallsBackToTheConventionalComplianceAndFlags) {
   Settings settings;
   settings.complementary_stiffness = true;
-  settings.working_wrench << 0, 0, -5e7, 0, 0, 0;  // far beyond any buckling load
+  // The largest accepted load on joints a thousand times softer than the UR5e's: far beyond
+  // their buckling load.
+  settings.working_wrench << 0, 0, -kMaxWorkingForceN, 0, 0, 0;
+  RobotModel soft = *find_ur_preset("ur5e");
+  soft.set_joint_stiffness(soft.joint_stiffness() / 1000);
   Model model;
-  ASSERT_TRUE(prepare_model(*find_ur_preset("ur5e"), settings, model).settings_valid);
+  ASSERT_TRUE(prepare_model(soft, settings, model).settings_valid);
   Settings plain = settings;
   plain.complementary_stiffness = false;
   Model plain_model;
-  ASSERT_TRUE(prepare_model(*find_ur_preset("ur5e"), plain, plain_model).settings_valid);
+  ASSERT_TRUE(prepare_model(soft, plain, plain_model).settings_valid);
   Workspace ws;
   Output out;
   Output reference;
