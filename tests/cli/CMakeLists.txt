@@ -15,3 +15,7 @@ stiffis_add_test(cli_binary_test cli_binary_test.cpp ${cli_dir}/args.cpp ${cli_d
                  LIBS stiffis_ruleformat stiffis_fuzzy)
 target_include_directories(cli_binary_test PRIVATE ${cli_dir})
 add_dependencies(cli_binary_test stiffis)
+
+# The shared host file I/O (firmware/hostio) in-process: bounded reads, atomic replacement.
+stiffis_add_test(cli_hostio_test hostio_test.cpp LIBS stiffis_hostio)
+

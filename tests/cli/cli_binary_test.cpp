@@ -17,6 +17,7 @@
 #include "csv.h"
 #include "fuzzy/engine.h"
 #include "ruleformat/ruleformat.h"
+#include "text_files.h"
 
 namespace fs = std::filesystem;
 namespace cli = stiffis::cli;
@@ -33,23 +34,9 @@ const std::string kShipped = kSource + "/rules/ur5e_stability.fcl";
 const std::string kAsPrinted = kSource + "/rules/ur5e_stability_as_printed.fcl";
 const std::string kTrends = "stability:+stiffness,-deformation,-damping";
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
-
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using stiffis::test::Outcome;
+using stiffis::test::read_text;
+using stiffis::test::write_text;
 
 // The directory of the running test, under the build tree (created, not cleared).
 fs::path test_dir() {
