@@ -8,7 +8,7 @@ find_package(Threads REQUIRED)
 add_library(stiffis_loop_base STATIC config.cpp realtime.cpp log_ring.cpp signals.cpp)
 target_include_directories(stiffis_loop_base PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(stiffis_loop_base PUBLIC stiffis_cycle Threads::Threads
-                      PRIVATE stiffis_warnings)
+                      PRIVATE stiffis_hostio stiffis_warnings)
 
 # The cycle needs the kernel, the rule readers and the codec (lib/ is added before firmware/).
 if(NOT (TARGET stiffis_stiffness AND TARGET stiffis_ruleformat AND TARGET stiffis_canproto))
@@ -24,9 +24,10 @@ add_library(stiffis_loop STATIC
   summary.cpp
 )
 target_link_libraries(stiffis_loop PUBLIC stiffis_loop_base stiffis_cycle stiffis_ruleformat
-                      PRIVATE stiffis_warnings)
+                      PRIVATE stiffis_hostio stiffis_warnings)
 
 if(TARGET stiffis_transport)
   add_executable(stiffis-firmware main.cpp firmware.cpp)
-  target_link_libraries(stiffis-firmware PRIVATE stiffis_loop stiffis_transport stiffis_warnings)
+  target_link_libraries(stiffis-firmware PRIVATE stiffis_loop stiffis_transport stiffis_hostio
+                        stiffis_warnings)
 endif()

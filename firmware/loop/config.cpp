@@ -1,14 +1,12 @@
 #include "loop/config.h"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
+
+#include "hostio/read_file.h"
 
 namespace stiffis::firmware {
 namespace {
@@ -82,6 +80,8 @@ class Parser {
 
   // Returns false and fills error_ on the first problem.
   bool parse(std::string_view text) {
+    // Editors on Windows start UTF-8 files with a byte-order mark; it is not part of a key.
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
     std::uint32_t line_number = 0;
     std::size_t pos = 0;
     while (pos <= text.size()) {
@@ -348,6 +348,15 @@ class Parser {
                        ") exceeds 'supervision_period_us' (",
                        std::to_string(config_.supervision_period_us), ")"}));
     }
+    // The supervision tick is what notices staleness: a shorter timeout could never be met.
+    if (config_.stale_timeout_us < config_.supervision_period_us) {
+      line_ = std::max(line_of("stale_timeout_us"), line_of("supervision_period_us"));
+      if (line_ == 0) line_ = 1;
+      return fail(cat({"'stale_timeout_us' (", std::to_string(config_.stale_timeout_us),
+                       ") is below 'supervision_period_us' (",
+                       std::to_string(config_.supervision_period_us),
+                       "): staleness is checked once a period"}));
+    }
     if (config_.rule_file.empty()) {
       error_ = cat({file_, ": error: required key 'rule_file' is missing"});
       return false;
@@ -385,13 +394,12 @@ ConfigResult parse_config(std::string_view text, const std::string& file_name) {
 }
 
 ConfigResult load_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return {std::nullopt, cat({path, ": error: cannot read config file: ", std::strerror(errno)})};
+  std::string text;
+  std::string reason;
+  if (!hostio::read_file(path, hostio::kConfigFileLimit, text, reason)) {
+    return {std::nullopt, cat({path, ": error: cannot read config file: ", reason})};
   }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  return parse_config(contents.str(), path);
+  return parse_config(text, path);
 }
 
 const char* config_key_summary() {

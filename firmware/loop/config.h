@@ -76,7 +76,9 @@ struct ConfigResult {
 /// relative paths of rule_file and robot_file). Stops at the first error.
 [[nodiscard]] ConfigResult parse_config(std::string_view text, const std::string& file_name);
 
-/// Read and parse the file at `path`. An unreadable file is an error naming it and errno.
+/// Read (hostio::read_file, at most kConfigFileLimit) and parse the file at `path`. An
+/// unreadable file, a directory or a device is an error naming it and the reason. A leading
+/// UTF-8 byte-order mark is skipped.
 [[nodiscard]] ConfigResult load_config(const std::string& path);
 
 /// The keys the parser accepts, one per line, with their value syntax (for `--help`).

@@ -8,12 +8,15 @@
 #include <array>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <span>
+#include <string>
 #include <thread>
 
 #include "canproto/protocol.h"
+#include "hostio/replace_file.h"
 #include "loop/config.h"
 #include "loop/log_ring.h"
 #include "loop/realtime.h"
@@ -253,11 +256,13 @@ int run_firmware(const FirmwareOptions& options) {
     return 1;
   }
   if (options.check_only) {
-    std::fprintf(stdout, "%s: ok: %s, rules %s (%u inputs, %u rules), interface %s\n",
+    const unsigned inputs = initial_rules->system.input_count;
+    const unsigned rules = initial_rules->system.rule_count;
+    std::fprintf(stdout, "%s: ok: %s, rules %s (%u input%s, %u rule%s), interface %s\n",
                  options.config_path.c_str(), setup.robot_description.c_str(),
-                 config.rule_file.c_str(), unsigned{initial_rules->system.input_count},
-                 unsigned{initial_rules->system.rule_count}, config.can_interface.c_str());
-    return 0;
+                 config.rule_file.c_str(), inputs, inputs == 1 ? "" : "s", rules,
+                 rules == 1 ? "" : "s", config.can_interface.c_str());
+    return 0;  // main() checks that the line reached stdout
   }
 
   // Signals first: every thread created below inherits the blocked mask.
@@ -372,14 +377,24 @@ int run_firmware(const FirmwareOptions& options) {
   summary.log_lines_dropped = ctx->receive_log.dropped() + ctx->supervision_log.dropped();
   write_summary(summary, stderr);
   if (!options.summary_path.empty()) {
-    std::FILE* file = std::fopen(options.summary_path.c_str(), "w");
-    if (file == nullptr) {
+    // Formatted in memory, then replaced atomically: a reader (a test, a monitoring script)
+    // never sees half a summary, and a full disk is reported, not ignored.
+    char* text = nullptr;
+    std::size_t size = 0;
+    std::FILE* formatted = open_memstream(&text, &size);
+    std::string why = "cannot format: " + std::string(std::strerror(errno));
+    bool written = false;
+    if (formatted != nullptr) {
+      write_summary(summary, formatted);
+      written = std::fclose(formatted) == 0 &&
+                hostio::replace_file(options.summary_path, std::string_view(text, size), why);
+    }
+    std::free(text);
+    if (!written) {
       std::fprintf(stderr, "%s: error: cannot write summary to %s: %s\n", kProgram,
-                   options.summary_path.c_str(), std::strerror(errno));
+                   options.summary_path.c_str(), why.c_str());
       return 1;
     }
-    write_summary(summary, file);
-    std::fclose(file);
   }
   return 0;
 }

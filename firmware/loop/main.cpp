@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "hostio/standard_output.h"
 #include "loop/config.h"
 #include "loop/firmware.h"
 
@@ -24,14 +25,18 @@ void print_usage(std::FILE* to) {
 
 }  // namespace
 
+namespace hostio = stiffis::hostio;
+constexpr const char* kProgram = "stiffis-firmware";
+
 int main(int argc, char** argv) {
+  hostio::guard_standard_streams();
   stiffis::firmware::FirmwareOptions options;
   for (int i = 1; i < argc; ++i) {
     const char* arg = argv[i];
     const bool has_value = i + 1 < argc;
     if (std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0) {
       print_usage(stdout);
-      return 0;
+      return hostio::finish_standard_output(kProgram, 0);
     }
     if (std::strcmp(arg, "--check") == 0) {
       options.check_only = true;
@@ -59,5 +64,5 @@ int main(int argc, char** argv) {
     print_usage(stderr);
     return 2;
   }
-  return stiffis::firmware::run_firmware(options);
+  return hostio::finish_standard_output(kProgram, stiffis::firmware::run_firmware(options));
 }

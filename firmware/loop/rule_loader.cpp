@@ -1,25 +1,80 @@
 #include "loop/rule_loader.h"
 
 #include <array>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
+#include "hostio/read_file.h"
 #include "ruleformat/ruleformat.h"
 
 namespace stiffis::firmware {
 
+namespace {
+
+std::string located(std::string_view file, std::uint32_t line, std::uint32_t column = 0) {
+  std::string out(file);
+  if (line != 0) out.append(":").append(std::to_string(line));
+  if (line != 0 && column != 0) out.append(":").append(std::to_string(column));
+  return out;
+}
+
+std::uint32_t line_of_binding(const RuleBindings& bindings, std::size_t index) {
+  return index < bindings.binding_lines.size() ? bindings.binding_lines[index] : 0;
+}
+
+// "<where the mistake is>: error: <message>; <the other file>".
+std::string bind_error_text(const std::string& path, const RuleBindings& bindings,
+                            const cycle::BindReport& report, const cycle::RuleSet& rules,
+                            const char* message) {
+  const std::string config =
+      bindings.config_file.empty() ? std::string("the config") : std::string(bindings.config_file);
+  std::string place;
+  bool in_config = false;
+  switch (report.error) {
+    case cycle::BindError::kUnknownInput:
+    case cycle::BindError::kDuplicateBinding:
+      place = located(config, line_of_binding(bindings, report.binding));
+      in_config = true;
+      break;
+    case cycle::BindError::kUnknownOutput:
+      place = located(config, bindings.stability_output_line);
+      in_config = true;
+      break;
+    case cycle::BindError::kUnboundInput: {
+      const fuzzy::SourceLocation where = rules.system.inputs[report.input].where;
+      place = located(path, where.line, where.column);
+      break;
+    }
+    case cycle::BindError::kNoStabilityClasses: {
+      const fuzzy::SourceLocation where = rules.system.outputs[rules.stability_output].where;
+      place = located(path, where.line, where.column);
+      break;
+    }
+    case cycle::BindError::kNone:
+      place = path;
+      break;
+  }
+  std::string out = place;
+  out.append(": error: ").append(message);
+  if (in_config) {
+    out.append("; rule file ").append(path);
+  } else if (report.error == cycle::BindError::kNoStabilityClasses) {
+    out.append("; stability_output set at ")
+        .append(located(config, bindings.stability_output_line));
+  } else {
+    out.append("; config ").append(config);
+  }
+  return out;
+}
+
+}  // namespace
+
 bool load_rule_set(const std::string& path, const RuleBindings& bindings, cycle::RuleSet& out,
                    std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error.assign(path).append(": error: cannot read rule file: ").append(std::strerror(errno));
+  std::string text;
+  std::string reason;
+  if (!hostio::read_file(path, hostio::kRuleFileLimit, text, reason)) {
+    error.assign(path).append(": error: cannot read rule file: ").append(reason);
     return false;
   }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  const std::string text = contents.str();
 
   fuzzy::Diagnostic diagnostic;
   const ruleformat::RuleFormat format = ruleformat::format_of(path);
@@ -32,25 +87,7 @@ bool load_rule_set(const std::string& path, const RuleBindings& bindings, cycle:
   if (!cycle::bind_rules(bindings.bindings, bindings.stability_output, out, report)) {
     cycle::format_bind_error(report, bindings.bindings, bindings.stability_output, out,
                              buffer.data(), buffer.size());
-    error = path;
-    if (report.error == cycle::BindError::kUnboundInput) {
-      const fuzzy::SourceLocation where = out.system.inputs[report.input].where;
-      if (where.line != 0) {
-        error.append(":")
-            .append(std::to_string(where.line))
-            .append(":")
-            .append(std::to_string(where.column));
-      }
-    } else if (report.error == cycle::BindError::kNoStabilityClasses) {
-      const fuzzy::SourceLocation where = out.system.outputs[out.stability_output].where;
-      if (where.line != 0) {
-        error.append(":")
-            .append(std::to_string(where.line))
-            .append(":")
-            .append(std::to_string(where.column));
-      }
-    }
-    error.append(": error: ").append(buffer.data());
+    error = bind_error_text(path, bindings, report, out, buffer.data());
     return false;
   }
   return true;

@@ -3,6 +3,7 @@
 // extension), bind its inputs to kernel quantities and find the stability output. Runs at
 // start-up and on SIGHUP in the main (non-real-time) thread; it may allocate (the file text).
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -12,16 +13,23 @@
 
 namespace stiffis::firmware {
 
-/// Everything a rule file is bound with (from the config).
+/// Everything a rule file is bound with (from the config), and where the config said it: a
+/// binding error is the config's as much as the rule file's, so its message names both.
 struct RuleBindings {
-  std::span<const cycle::Binding> bindings;  ///< fuzzy input -> kernel quantity
-  std::string_view stability_output;         ///< output published as RESULT stability
+  std::span<const cycle::Binding> bindings;      ///< fuzzy input -> kernel quantity
+  std::string_view stability_output;             ///< output published as RESULT stability
+  std::string_view config_file;                  ///< the config's path ("" when none)
+  std::span<const std::uint32_t> binding_lines;  ///< config line of each binding (0: default)
+  std::uint32_t stability_output_line = 0;       ///< config line of stability_output (0: default)
 };
 
 /// Load `path` into `out` (its generation is left alone). On failure returns false and fills
 /// `error` with one compiler-style line: `FILE:LINE:COL: error: ...` for a parse or validation
-/// error (from ruleformat), `FILE[:LINE:COL]: error: ...` for a binding problem, `FILE: error:
-/// cannot read ...` for I/O. `out` is then unspecified: load into a spare, never the live set.
+/// error (from ruleformat); for a binding problem, the place of the mistake first (the config's
+/// `CONFIG:LINE` of input.NAME or stability_output, or the rule file's `FILE:LINE:COL` of an
+/// unbound input or of the output's terms), then the other file; `FILE: error: cannot read rule
+/// file: <reason>` for I/O (hostio::read_file: bounded, "is a directory", errno text). `out`
+/// is then unspecified: load into a spare, never the live set.
 [[nodiscard]] bool load_rule_set(const std::string& path, const RuleBindings& bindings,
                                  cycle::RuleSet& out, std::string& error);
 

@@ -1,11 +1,10 @@
 #include "loop/setup.h"
 
-#include <array>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
+#include <sched.h>
 
+#include <array>
+
+#include "hostio/read_file.h"
 #include "kinematics/robot_file.h"
 #include "kinematics/ur_presets.h"
 
@@ -28,19 +27,18 @@ bool load_robot(const FirmwareConfig& config, kinematics::RobotModel& robot, std
     description.assign("preset ").append(config.robot_model);
     return true;
   }
-  std::ifstream in(config.robot_file, std::ios::binary);
-  if (!in) {
+  std::string text;
+  std::string reason;
+  if (!hostio::read_file(config.robot_file, hostio::kRobotFileLimit, text, reason)) {
     error.assign(config.where("robot_file"))
         .append(": error: cannot read robot file '")
         .append(config.robot_file)
         .append("': ")
-        .append(std::strerror(errno));
+        .append(reason);
     return false;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
   kinematics::RobotFileError file_error;
-  if (!kinematics::parse_robot_file(text.str(), robot, file_error)) {
+  if (!kinematics::parse_robot_file(text, robot, file_error)) {
     std::array<char, 512> buffer{};
     kinematics::format_robot_file_error(file_error, config.robot_file, buffer.data(),
                                         buffer.size());
@@ -51,9 +49,35 @@ bool load_robot(const FirmwareConfig& config, kinematics::RobotModel& robot, std
   return true;
 }
 
+// A pinned CPU the process may not run on would fail only later, in pthread_setaffinity_np()
+// of a thread already started; --check must catch it.
+bool check_cpu(const FirmwareConfig& config, std::string& error) {
+  if (config.cpu < 0) return true;
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) return true;  // cannot tell: let run
+  if (config.cpu < CPU_SETSIZE && CPU_ISSET(static_cast<std::size_t>(config.cpu), &allowed)) {
+    return true;
+  }
+  std::string list;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (!CPU_ISSET(static_cast<std::size_t>(c), &allowed)) continue;
+    if (!list.empty()) list.append(" ");
+    list.append(std::to_string(c));
+  }
+  error.assign(config.where("cpu"))
+      .append(": error: cpu ")
+      .append(std::to_string(config.cpu))
+      .append(" is not available to this process (available: ")
+      .append(list)
+      .append(")");
+  return false;
+}
+
 }  // namespace
 
 bool build_cycle_setup(const FirmwareConfig& config, CycleSetup& out, std::string& error) {
+  if (!check_cpu(config, error)) return false;
   cycle::Settings settings;
   if (!load_robot(config, settings.robot, error, out.robot_description)) return false;
   if (config.joint_stiffness_nm_per_rad) {
@@ -104,14 +128,21 @@ bool build_cycle_setup(const FirmwareConfig& config, CycleSetup& out, std::strin
   out.settings = settings;
   out.assembler = assembler;
   out.bindings.clear();
+  out.binding_lines.clear();
   for (const ConfiguredBinding& b : config.bindings) {
     out.bindings.push_back({b.input_name, b.quantity});
+    out.binding_lines.push_back(b.line);
   }
   return true;
 }
 
 RuleBindings rule_bindings(const FirmwareConfig& config, const CycleSetup& setup) {
-  return RuleBindings{setup.bindings, config.stability_output};
+  std::uint32_t stability_line = 0;
+  for (const auto& [key, line] : config.set_keys) {
+    if (key == "stability_output") stability_line = line;
+  }
+  return RuleBindings{setup.bindings, config.stability_output, config.source_file,
+                      setup.binding_lines, stability_line};
 }
 
 }  // namespace stiffis::firmware

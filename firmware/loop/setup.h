@@ -4,6 +4,7 @@
 // assembler's protocol and defaults, and the rule bindings. Start-up only (may allocate). Errors
 // name the config line of the key responsible, or the robot file's own FILE:LINE.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,14 +17,16 @@ namespace stiffis::firmware {
 
 /// Everything derived from the config that the threads need (owned; lives as long as they do).
 struct CycleSetup {
-  cycle::Settings settings{};             ///< pipeline settings (robot, kernel, damping)
-  canproto::AssemblerConfig assembler{};  ///< protocol IDs, default load/damping
-  std::vector<cycle::Binding> bindings;   ///< views into the config's binding names
-  std::string robot_description;          ///< "preset ur5e" or "robot file PATH", for logs
+  cycle::Settings settings{};                ///< pipeline settings (robot, kernel, damping)
+  canproto::AssemblerConfig assembler{};     ///< protocol IDs, default load/damping
+  std::vector<cycle::Binding> bindings;      ///< views into the config's binding names
+  std::vector<std::uint32_t> binding_lines;  ///< config line of each binding, for messages
+  std::string robot_description;             ///< "preset ur5e" or "robot file PATH", for logs
 };
 
 /// Build `out` from `config` (which must outlive `out`: bindings view its strings). False with
-/// a one-line `FILE:LINE: error: ...` in `error` when the robot or a setting is refused.
+/// a one-line `FILE:LINE: error: ...` in `error` when the robot or a setting is refused (also a
+/// `cpu` this process cannot run on: the config parser does not know the machine).
 [[nodiscard]] bool build_cycle_setup(const FirmwareConfig& config, CycleSetup& out,
                                      std::string& error);
 

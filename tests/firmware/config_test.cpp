@@ -139,6 +139,23 @@ TEST(FirmwareConfig, UnreadableFileIsAnErrorNamingIt) {
             "directory");
 }
 
+TEST(FirmwareConfig, ADirectoryIsNotReadAsAnEmptyConfig) {
+  const ConfigResult result = load_config(STIFFIS_SOURCE_DIR);
+  ASSERT_FALSE(result.config.has_value());
+  EXPECT_EQ(result.error,
+            std::string(STIFFIS_SOURCE_DIR) + ": error: cannot read config file: is a directory");
+}
+
+TEST(FirmwareConfig, AUtf8ByteOrderMarkIsSkipped) {
+  // Windows editors write one; it used to become part of the first key ("unknown key").
+  const FirmwareConfig c = parse_ok("\xEF\xBB\xBFrule_file = a.fcl\ncpu = 0\n");
+  EXPECT_EQ(c.rule_file, "a.fcl");
+  EXPECT_EQ(c.cpu, 0);
+  // Only at the start of the file: elsewhere it stays an error naming the line.
+  EXPECT_EQ(parse_error("rule_file = a.fcl\n\xEF\xBB\xBF\n"),
+            "test.conf:2: error: expected 'key = value', got '\xEF\xBB\xBF'");
+}
+
 struct ErrorCase {
   const char* text;
   const char* message;
@@ -212,6 +229,12 @@ const ErrorCase kErrorCases[] = {
      "test.conf:2: error: invalid value '0' for 'deadline_us': expected microseconds 1..1000000"},
     {"rule_file = a.fcl\ndeadline_us = 3000\n",
      "test.conf:2: error: 'deadline_us' (3000) exceeds 'supervision_period_us' (2000)"},
+    {"rule_file = a.fcl\nstale_timeout_us = 1000\n",
+     "test.conf:2: error: 'stale_timeout_us' (1000) is below 'supervision_period_us' (2000): "
+     "staleness is checked once a period"},
+    {"rule_file = a.fcl\nstale_timeout_us = 3000\nsupervision_period_us = 4000\n",
+     "test.conf:3: error: 'stale_timeout_us' (3000) is below 'supervision_period_us' (4000): "
+     "staleness is checked once a period"},
     {"rule_file = a.fcl\ncpu = first\n",
      "test.conf:2: error: invalid value 'first' for 'cpu': expected 'any' or a CPU number "
      "0..1023"},
