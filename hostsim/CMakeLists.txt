@@ -14,5 +14,5 @@ target_link_libraries(stiffis PRIVATE stiffis_warnings)
 find_package(PNG REQUIRED)
 target_link_libraries(stiffis PRIVATE PNG::PNG)
 target_link_libraries(stiffis PRIVATE stiffis_fuzzy stiffis_ruleformat stiffis_kinematics
-                      stiffis_stiffness stiffis_calibration)
+                      stiffis_stiffness stiffis_calibration stiffis_hostio)
 add_subdirectory(sim)

@@ -202,6 +202,13 @@ int run_command(const ArgParser& parser, int argc, char** argv,
   }
 }
 
+std::string count_of(long long count, std::string_view noun) {
+  std::string text = std::to_string(count);
+  text.append(" ").append(noun);
+  if (count != 1) text.append("s");
+  return text;
+}
+
 std::optional<double> to_finite_double(std::string_view text) {
   std::string_view s = trim_blanks(text);
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);

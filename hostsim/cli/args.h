@@ -150,6 +150,9 @@ struct Assignment {
 [[nodiscard]] std::pair<std::string, double> parse_numeric_assignment(std::string_view text,
                                                                       std::string_view what);
 
+/// "1 rule", "3 rules": `count` and `noun`, plural by an 's' unless count is 1.
+[[nodiscard]] std::string count_of(long long count, std::string_view noun);
+
 /// ASCII case-insensitive equality (rule-file names are case-insensitive).
 [[nodiscard]] bool iequals(std::string_view a, std::string_view b);
 /// True if `text` ends with `suffix`, ignoring ASCII case (file extensions).

@@ -2,17 +2,19 @@
 // joint stiffness from measured deflections (Dumas et al. 2011) and print the fit report.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "args.h"
+#include "calibration/capacity.h"
 #include "calibration/fit.h"
 #include "commands.h"
 #include "csv.h"
+#include "hostio/read_file.h"
 #include "kinematics/chain.h"
 #include "kinematics/ur_presets.h"
 #include "robot_input.h"
@@ -22,7 +24,9 @@ namespace stiffis::cli {
 namespace {
 
 constexpr const char* kEpilog =
-    R"(FILE is CSV (or '-' for stdin), one measurement record per row. Columns (any order):
+    R"(FILE is CSV (or '-' for stdin), one measurement record per row; a FILE may also be a
+pipe such as <(...) (read to its end, at most 64 MiB); a directory or device is refused.
+Columns (any order):
   id                         optional label used in the report
   q1..q6                     joint angles, radians (degrees with --degrees); or q1_deg..q6_deg
                              or q1_rad..q6_rad, whose names give the unit
@@ -115,7 +119,7 @@ Layout read_layout(const CsvReader& in, bool degrees) {
     const std::string& name = in.header()[c];
     const ColumnSpec* found = nullptr;
     for (const ColumnSpec& spec : kColumns) {
-      if (name == spec.name) found = &spec;
+      if (iequals(name, spec.name)) found = &spec;
     }
     if (found == nullptr) {
       throw CsvError(in.source() + ":1: column " + std::to_string(c + 1) + " '" + name +
@@ -225,8 +229,8 @@ void print_report(const std::string& source, const std::string& robot_name,
   }
   std::printf("stiffis calibrate: %s, robot %s, groups %s\n", source.c_str(), robot_name.c_str(),
               groups_text.c_str());
-  std::printf("records: %d (%d magnitudes, %d vectors)\n", records.size(), magnitudes,
-              records.size() - magnitudes);
+  std::printf("records: %d (%s, %s)\n", records.size(), count_of(magnitudes, "magnitude").c_str(),
+              count_of(records.size() - magnitudes, "vector").c_str());
   std::printf("method: %s", method_text(fit.method));
   if (fit.method == calibration::FitMethod::kLevenbergMarquardt) {
     std::printf(", %d iterations", fit.iterations);
@@ -326,10 +330,14 @@ int run_calibrate(int argc, char** argv) {
     }
 
     const std::string path = args.positionals().at(0);
-    std::ifstream file;
+    std::istringstream file;
     if (path != "-") {
-      file.open(path, std::ios::binary);
-      if (!file) throw std::runtime_error(path + ": cannot open");
+      std::string text;
+      std::string reason;
+      if (!hostio::read_file(path, hostio::kCsvFileLimit, text, reason)) {
+        throw std::runtime_error(path + ": cannot read: " + reason);
+      }
+      file.str(std::move(text));
     }
     std::istream& stream = path == "-" ? std::cin : file;
     CsvReader in(stream, path == "-" ? "stdin" : path);
@@ -384,6 +392,11 @@ int run_calibrate(int argc, char** argv) {
                        ": no measurement in this row (dx, dy, dz or d empty)");
       }
       const calibration::AddStatus added = records->add(chain, q, wrench, m);
+      if (added == calibration::AddStatus::kCapacityExceeded) {
+        throw CsvError(in.source() + ":" + std::to_string(row.line) + ": more than " +
+                       std::to_string(calibration::kMaxRecords) +
+                       " records; a fit takes at most that many");
+      }
       if (added != calibration::AddStatus::kOk) {
         throw CsvError(in.source() + ":" + std::to_string(row.line) + ": " +
                        calibration::to_string(added));

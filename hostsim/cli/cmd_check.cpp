@@ -54,10 +54,12 @@ int stiffis::cli::run_check(int argc, char** argv) {
     }
     std::cout.flush();
     const fuzzy::System& s = *file.system;
-    std::cerr << path << ": " << findings.size()
-              << (findings.size() == 1 ? " warning" : " warnings") << " (" << s.rule_count
-              << " rules, " << int{s.input_count} << " inputs, " << int{s.output_count}
-              << (s.output_count == 1 ? " output" : " outputs") << ")\n";
+    const auto count = [](std::size_t n, std::string_view noun) {
+      return count_of(static_cast<long long>(n), noun);
+    };
+    std::cerr << path << ": " << count(findings.size(), "warning") << " ("
+              << count(s.rule_count, "rule") << ", " << count(s.input_count, "input") << ", "
+              << count(s.output_count, "output") << ")\n";
     return 0;
   });
 }

@@ -1,10 +1,9 @@
 // `stiffis convert IN OUT`: FCL <-> MATLAB .fis, by the files' extensions.
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "args.h"
 #include "commands.h"
+#include "hostio/replace_file.h"
 #include "rule_file.h"
 
 namespace stiffis::cli {
@@ -18,6 +17,11 @@ int run_convert(int argc, char** argv) {
       .positional("OUT", "file to write (.fcl or .fis); replaced only when all went well")
       .epilog(
           "The written text is loaded back before OUT is replaced, so OUT always loads.\n"
+          "OUT is replaced atomically: the text goes to a private temporary file in OUT's\n"
+          "folder, then is renamed over OUT, which keeps its permission bits. OUT is left\n"
+          "untouched and the command fails when OUT is a symbolic link (it is not followed:\n"
+          "give the link's target), has several hard links (the rename would split them),\n"
+          "is read-only, or is not a regular file.\n"
           "A System the target format cannot express (e.g. NOT on a group, singletons or\n"
           "DEFAULT values in .fis) is refused with a message naming what; nothing is dropped.\n"
           "Exit status: 0 written, 1 IN has errors or cannot be expressed, 2 usage error.");
@@ -35,19 +39,12 @@ int run_convert(int argc, char** argv) {
         throw RuleFileError(format_located(out_path + " (as written)", text, error.where, "error",
                                            error.message(), true));
       }
-      const std::string tmp = out_path + ".tmp";
-      {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.close();
-        if (!out) throw RuleFileError(tmp + ": error: cannot write\n");
+      std::string reason;
+      if (!hostio::replace_file(out_path, text, reason)) {
+        throw RuleFileError(out_path + ": error: cannot write: " + reason + "\n");
       }
-      if (std::rename(tmp.c_str(), out_path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw RuleFileError(out_path + ": error: cannot replace\n");
-      }
-      std::cerr << "stiffis convert: wrote " << out_path << " (" << in.system->rule_count
-                << " rules)\n";
+      std::cerr << "stiffis convert: wrote " << out_path << " ("
+                << count_of(static_cast<long long>(in.system->rule_count), "rule") << ")\n";
     } catch (const RuleFileError& e) {
       std::cerr << e.what();
       return 1;

@@ -181,7 +181,7 @@ int eval_csv(const ParsedArgs& args, const fuzzy::System& s) {
   CsvReader reader(std::cin, "stdin");
   std::vector<std::size_t> column(s.input_count);
   for (std::size_t i = 0; i < s.input_count; ++i) {
-    column[i] = reader.require_column(name_of(s.inputs[i].name), /*ignore_case=*/true);
+    column[i] = reader.require_column(name_of(s.inputs[i].name));
   }
   std::vector<std::string> added;
   for (std::size_t o = 0; o < s.output_count; ++o) added.push_back(name_of(s.outputs[o].name));
@@ -192,7 +192,7 @@ int eval_csv(const ParsedArgs& args, const fuzzy::System& s) {
     }
   }
   for (const std::string& name : added) {
-    if (reader.find_column(name, true)) {
+    if (reader.find_column(name)) {
       throw CsvError("stdin:1: the header already has a column '" + name +
                      "', which eval would add; drop or rename it");
     }

@@ -83,7 +83,9 @@ int run_kin(int argc, char** argv) {
       kinematics::JointFrames frames;
       kinematics::Jacobian jacobian;
       kinematics::pose_and_jacobian(chain, q, frames, jacobian);
-      for (std::size_t j = 0; j < 6; ++j) out.field(in.number(row, columns.column[j]));
+      // The text of the fields, not the parsed numbers: "as read" (0.5e0 stays 0.5e0).
+      for (std::size_t j = 0; j < 6; ++j)
+        out.field(std::string_view(row.fields[columns.column[j]]));
       for (int i = 0; i < 3; ++i) out.field(frames.end.translation_m(i));
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) out.field(frames.end.rotation(r, c));

@@ -1,11 +1,12 @@
 // `stiffis surface FILE --x IN --y IN [--fix IN=V ...] [--grid N] --out PATH` and
 // `stiffis surface FILE --mf VAR --out PATH`: control surfaces and membership-function plots.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "args.h"
 #include "commands.h"
+#include "hostio/replace_file.h"
 #include "plot/mf_plot.h"
 #include "plot/raster_canvas.h"
 #include "plot/surface_plot.h"
@@ -25,6 +26,7 @@ white contour lines at the colour-bar ticks. With --mf VAR, the membership funct
 input or output instead.
 --out PATH: .svg (vector, hand-written SVG 1.1), .png (RGB, via libpng, built-in bitmap font)
   or .csv (surface: X,Y,OUTPUT,flags per grid point, x fastest; --mf: VAR,term... per sample).
+  PATH is replaced atomically and on the same terms as by `stiffis convert` (see its --help).
 Axis labels are the variable names plus units: from a comment on the variable's declaration
 line `stiffness : REAL; (* unit: N/mm *)`, or `(* unit stiffness: N/mm *)` anywhere (also a
 .fis `%` line), or --units NAME=UNIT (wins).
@@ -97,10 +99,10 @@ int input_named(const fuzzy::System& s, const std::string& flag, const std::stri
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  std::string reason;
+  if (!hostio::replace_file(path, text, reason)) {
+    throw std::runtime_error(path + ": cannot write: " + reason);
+  }
 }
 
 void render(OutKind kind, const std::string& path, std::pair<int, int> size,
@@ -112,7 +114,7 @@ void render(OutKind kind, const std::string& path, std::pair<int, int> size,
   } else {
     plot::RasterCanvas canvas(size.first, size.second);
     draw(canvas);
-    canvas.write_png(path);
+    write_text_file(path, canvas.png_data());
   }
 }
 
@@ -158,10 +160,9 @@ int run(const ParsedArgs& args) {
                                  : name_of(s.inputs[static_cast<std::size_t>(var.index)].name);
     const int samples = std::max(grid, 401);
     if (kind == OutKind::kCsv) {
-      std::ofstream out(out_path, std::ios::trunc);
+      std::ostringstream out;
       plot::write_membership_csv(out, s, var, grid);
-      out.close();
-      if (!out) throw std::runtime_error(out_path + ": cannot write");
+      write_text_file(out_path, out.str());
     } else {
       const std::string title = args.value_or(
           "title", "membership functions of " + name + (var.is_output ? " (output)" : " (input)"));
@@ -201,14 +202,14 @@ int run(const ParsedArgs& args) {
   }
   const plot::SurfaceGrid g = plot::compute_surface(s, spec);
   if (g.no_rule_fired > 0) {
-    std::cerr << "stiffis surface: note: no rule fired at " << g.no_rule_fired
-              << " grid points (the output's default is shown there)\n";
+    std::cerr << "stiffis surface: note: no rule fired at "
+              << count_of(static_cast<long long>(g.no_rule_fired), "grid point")
+              << " (the output's default is shown there)\n";
   }
   if (kind == OutKind::kCsv) {
-    std::ofstream out(out_path, std::ios::trunc);
+    std::ostringstream out;
     plot::write_surface_csv(out, s, spec, g);
-    out.close();
-    if (!out) throw std::runtime_error(out_path + ": cannot write");
+    write_text_file(out_path, out.str());
   } else {
     const auto& out = s.outputs[static_cast<std::size_t>(spec.output)];
     const std::string x_name = name_of(s.inputs[static_cast<std::size_t>(spec.x_input)].name);

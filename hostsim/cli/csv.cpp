@@ -1,10 +1,12 @@
 #include "csv.h"
 
 #include <cstdio>
+#include <iostream>
 #include <istream>
 #include <ostream>
 
 #include "args.h"
+#include "hostio/standard_output.h"
 
 namespace stiffis::cli {
 
@@ -14,6 +16,15 @@ std::string trimmed(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   return std::string(s);
+}
+
+void check_written(std::ostream& out) {
+  if (out) return;
+  if (&out == &std::cout) {
+    throw std::runtime_error("stdout: " +
+                             hostio::standard_output_error().value_or("a write failed"));
+  }
+  throw std::runtime_error("output: write failed");
 }
 
 }  // namespace
@@ -31,21 +42,24 @@ CsvReader::CsvReader(std::istream& in, std::string source) : in_(in), source_(st
         source_ + ":" + std::to_string(start) + ": header column " + std::to_string(c + 1);
     if (name.empty()) throw CsvError(where + ": empty column name");
     for (const auto& h : header_) {
-      if (h == name) throw CsvError(where + ": duplicate column name '" + name + "'");
+      if (iequals(h, name)) {
+        throw CsvError(where + ": duplicate column name '" + name +
+                       (h == name ? "'" : "' (as '" + h + "': case is ignored)"));
+      }
     }
     header_.push_back(std::move(name));
   }
 }
 
-std::optional<std::size_t> CsvReader::find_column(std::string_view name, bool ignore_case) const {
+std::optional<std::size_t> CsvReader::find_column(std::string_view name) const {
   for (std::size_t c = 0; c < header_.size(); ++c) {
-    if (ignore_case ? iequals(header_[c], name) : header_[c] == name) return c;
+    if (iequals(header_[c], name)) return c;
   }
   return std::nullopt;
 }
 
-std::size_t CsvReader::require_column(std::string_view name, bool ignore_case) const {
-  if (auto c = find_column(name, ignore_case)) return *c;
+std::size_t CsvReader::require_column(std::string_view name) const {
+  if (auto c = find_column(name)) return *c;
   std::string list;
   for (const auto& h : header_) list += (list.empty() ? "" : ", ") + h;
   throw CsvError(source_ + ":1: no column '" + std::string(name) +
@@ -69,12 +83,16 @@ bool CsvReader::read_record(std::vector<std::string>& fields, std::size_t& start
     break;
   }
   start_line = line_ + 1;
+  std::size_t record_bytes = 0;
   std::string field;
   bool quoted = false;      // inside a quoted section
   bool was_quoted = false;  // this field had quotes (so "" is an empty field, not missing)
   for (;;) {
     const int c = in_.get();
     if (c == std::char_traits<char>::eof()) {
+      if (in_.bad()) {
+        throw CsvError(source_ + ":" + std::to_string(line_ + 1) + ": read failed");
+      }
       if (quoted) {
         throw CsvError(source_ + ":" + std::to_string(start_line) +
                        ": unterminated quoted field (opened on this line)");
@@ -82,6 +100,10 @@ bool CsvReader::read_record(std::vector<std::string>& fields, std::size_t& start
       fields.push_back(std::move(field));
       ++line_;
       return true;
+    }
+    if (++record_bytes > kMaxCsvRecordBytes) {
+      throw CsvError(source_ + ":" + std::to_string(start_line) +
+                     ": record longer than 1 MiB (is this a CSV file?)");
     }
     const char ch = static_cast<char>(c);
     if (quoted) {
@@ -152,7 +174,7 @@ CsvWriter::CsvWriter(std::ostream& out, bool flush_each_row)
     : out_(out), flush_each_row_(flush_each_row) {}
 
 CsvWriter::~CsvWriter() {
-  out_.flush();
+  out_.flush();  // errors here are caught by the program's final check of its output
 }
 
 CsvWriter& CsvWriter::field(std::string_view text) {
@@ -181,7 +203,7 @@ CsvWriter& CsvWriter::field(double value) {
 void CsvWriter::end_row() {
   out_.put('\n');
   row_started_ = false;
-  if (flush_each_row_) out_.flush();
+  if (flush_each_row_) flush();
 }
 
 void CsvWriter::row(const std::vector<std::string>& fields) {
@@ -191,6 +213,7 @@ void CsvWriter::row(const std::vector<std::string>& fields) {
 
 void CsvWriter::flush() {
   out_.flush();
+  check_written(out_);
 }
 
 }  // namespace stiffis::cli

@@ -1,8 +1,10 @@
 // `stiffis SUBCOMMAND ...`: dispatch only; every subcommand parses its own arguments.
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "commands.h"
+#include "hostio/standard_output.h"
 
 namespace {
 
@@ -30,16 +32,21 @@ void print_usage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  stiffis::hostio::guard_standard_streams();
   if (argc < 2) {
     print_usage(stderr);
     return 2;
   }
   if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     print_usage(stdout);
-    return 0;
+    return stiffis::hostio::finish_standard_output("stiffis", 0);
   }
   for (const auto& s : kSubcommands) {
-    if (std::strcmp(argv[1], s.name) == 0) return s.run(argc - 1, argv + 1);
+    if (std::strcmp(argv[1], s.name) == 0) {
+      const int code = s.run(argc - 1, argv + 1);
+      return stiffis::hostio::finish_standard_output((std::string("stiffis ") + s.name).c_str(),
+                                                     code);
+    }
   }
   std::fprintf(stderr, "stiffis: unknown subcommand '%s'\n\n", argv[1]);
   print_usage(stderr);

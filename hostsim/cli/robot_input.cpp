@@ -1,14 +1,11 @@
 #include "robot_input.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
+#include "hostio/read_file.h"
 #include "kinematics/robot_file.h"
 #include "kinematics/ur_presets.h"
 
@@ -57,12 +54,11 @@ kinematics::RobotModel load_robot(const ParsedArgs& args) {
     return *model;
   }
   const std::string path = *args.value("robot-file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open robot file: " + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path + ": read failed");
-  const std::string text = buffer.str();
+  std::string text;
+  std::string reason;
+  if (!hostio::read_file(path, hostio::kRobotFileLimit, text, reason)) {
+    throw std::runtime_error(path + ": cannot read robot file: " + reason);
+  }
   kinematics::RobotModel model;
   kinematics::RobotFileError error;
   if (!kinematics::parse_robot_file(text, model, error)) {

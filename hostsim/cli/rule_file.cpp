@@ -1,11 +1,7 @@
 #include "rule_file.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
-
 #include "args.h"
+#include "hostio/read_file.h"
 
 namespace stiffis::cli {
 
@@ -42,12 +38,12 @@ ruleformat::RuleFormat rule_format_for(const std::string& path) {
 }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RuleFileError(path + ": error: cannot read: " + std::strerror(errno) + "\n");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw RuleFileError(path + ": error: read failed\n");
-  return s.str();
+  std::string text;
+  std::string reason;
+  if (!hostio::read_file(path, hostio::kRuleFileLimit, text, reason)) {
+    throw RuleFileError(path + ": error: cannot read: " + reason + "\n");
+  }
+  return text;
 }
 
 std::string format_located(const std::string& path, std::string_view text,

@@ -38,7 +38,8 @@ struct RuleFile {
 /// is neither .fcl nor .fis (case-insensitive).
 [[nodiscard]] ruleformat::RuleFormat rule_format_for(const std::string& path);
 
-/// Read the whole file; RuleFileError "FILE: error: cannot read: <reason>".
+/// Read the whole file (hostio::read_file, at most hostio::kRuleFileLimit); RuleFileError
+/// "FILE: error: cannot read: <reason>" ("is a directory", an errno text, the size limit).
 [[nodiscard]] std::string read_file(const std::string& path);
 
 /// Read and load `path`. Throws UsageError for an unknown extension, RuleFileError otherwise.

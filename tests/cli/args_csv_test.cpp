@@ -115,8 +115,7 @@ TEST(Csv, HeaderLookupAndRowColumnInErrors) {
   std::istringstream in("q1,q2,note\n1,2,ok\n3,abc,x\n4\n");
   cli::CsvReader r(in, "stdin");
   EXPECT_EQ(r.require_column("q2"), 1u);
-  EXPECT_EQ(r.find_column("Q2", true).value(), 1u);
-  EXPECT_FALSE(r.find_column("Q2").has_value());
+  EXPECT_EQ(r.find_column("Q2").value(), 1u);  // one header rule: case is ignored
   try {
     (void)r.require_column("q3");
     FAIL();

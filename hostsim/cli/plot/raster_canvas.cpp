@@ -170,17 +170,29 @@ void RasterCanvas::text(double x, double y, std::string_view s, const TextStyle&
   }
 }
 
-void RasterCanvas::write_png(const std::string& path) const {
+std::string RasterCanvas::png_data() const {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   image.width = static_cast<png_uint_32>(width_);
   image.height = static_cast<png_uint_32>(height_);
   image.format = PNG_FORMAT_RGB;
-  if (png_image_write_to_file(&image, path.c_str(), 0, rgb_.data(), width_ * 3, nullptr) == 0) {
+  const auto fail = [&image]() {
     const std::string message = image.message;
     png_image_free(&image);
-    throw std::runtime_error(path + ": cannot write PNG: " + message);
+    throw std::runtime_error("cannot encode PNG: " + message);
+  };
+  // First pass with no buffer asks libpng for the encoded size.
+  png_alloc_size_t size = 0;
+  if (png_image_write_to_memory(&image, nullptr, &size, 0, rgb_.data(), width_ * 3, nullptr) == 0) {
+    fail();
   }
+  std::string bytes(size, '\0');
+  if (png_image_write_to_memory(&image, bytes.data(), &size, 0, rgb_.data(), width_ * 3, nullptr) ==
+      0) {
+    fail();
+  }
+  bytes.resize(size);
+  return bytes;
 }
 
 }  // namespace stiffis::cli::plot

@@ -25,8 +25,9 @@ class RasterCanvas final : public Canvas {
 
   /// The pixel at (x, y).
   [[nodiscard]] Rgb pixel(int x, int y) const;
-  /// Write the image as an 8-bit RGB PNG; throws std::runtime_error with libpng's message.
-  void write_png(const std::string& path) const;
+  /// The image as the bytes of an 8-bit RGB PNG file (the caller writes them, atomically);
+  /// throws std::runtime_error with libpng's message.
+  [[nodiscard]] std::string png_data() const;
 
  private:
   void blend(int x, int y, Rgb c, double alpha);
