@@ -6,10 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <numbers>
 #include <random>
 #include <sstream>
+
+#include "hostio/read_file.h"
 
 namespace stiffis::hostsim {
 namespace {
@@ -206,11 +207,13 @@ Trajectory make_random(std::size_t samples, double limit_rad, std::uint64_t seed
 }
 
 std::optional<Trajectory> read_csv_trajectory(const std::string& path, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot open: " + std::strerror(errno);
+  std::string text;
+  std::string reason;
+  if (!hostio::read_file(path, hostio::kTrajectoryFileLimit, text, reason)) {
+    error = path + ": cannot open: " + reason;
     return std::nullopt;
   }
+  std::istringstream in(std::move(text));
   const auto fail = [&](std::size_t line, const std::string& what) {
     error = path + ":" + std::to_string(line) + ": " + what;
     return std::nullopt;
