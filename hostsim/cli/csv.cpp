@@ -1,6 +1,8 @@
 #include "csv.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <istream>
 #include <ostream>
@@ -25,6 +27,15 @@ void check_written(std::ostream& out) {
                              hostio::standard_output_error().value_or("a write failed"));
   }
   throw std::runtime_error("output: write failed");
+}
+
+// End of input or a failed read? std::cin reads through stdio and reports a failed read(2)
+// as a plain end of file, so its error shows only in ferror(stdin). errno is read(2)'s (EISDIR
+// for `< dir`): the streams keep no reason of their own.
+void check_read(const std::istream& in, const std::string& source, std::size_t line) {
+  if (in.bad() || (&in == &std::cin && std::ferror(stdin) != 0)) {
+    throw CsvError(source + ":" + std::to_string(line) + ": read failed: " + std::strerror(errno));
+  }
 }
 
 }  // namespace
@@ -70,7 +81,10 @@ bool CsvReader::read_record(std::vector<std::string>& fields, std::size_t& start
   fields.clear();
   for (;;) {  // skip blank lines
     const int c = in_.peek();
-    if (c == std::char_traits<char>::eof()) return false;
+    if (c == std::char_traits<char>::eof()) {
+      check_read(in_, source_, line_ + 1);
+      return false;
+    }
     if (c == '\n') {
       in_.get();
       ++line_;
@@ -90,9 +104,7 @@ bool CsvReader::read_record(std::vector<std::string>& fields, std::size_t& start
   for (;;) {
     const int c = in_.get();
     if (c == std::char_traits<char>::eof()) {
-      if (in_.bad()) {
-        throw CsvError(source_ + ":" + std::to_string(line_ + 1) + ": read failed");
-      }
+      check_read(in_, source_, line_ + 1);
       if (quoted) {
         throw CsvError(source_ + ":" + std::to_string(start_line) +
                        ": unterminated quoted field (opened on this line)");

@@ -212,6 +212,18 @@ TEST(BoundedReads, CsvOnStdinIsBoundedPerRecord) {
   }
 }
 
+TEST(BoundedReads, AFailedReadOfStdinSaysWhy) {
+  // The shell opens a directory for `<`; read(2) then fails with EISDIR: that is the message,
+  // not "empty input, expected a header".
+  const fs::path dir = scratch();
+  for (const char* command : {"eval \"$SRC/rules/ur5e_stability.fcl\"", "kin --robot ur5e"}) {
+    const Outcome r = sh(dir, std::string("\"$STIFFIS\" ") + command + " <.");
+    EXPECT_EQ(r.exit_code, 1) << command;
+    EXPECT_NE(r.err.find("stdin:1: read failed: Is a directory\n"), std::string::npos)
+        << command << ": " << r.err;
+  }
+}
+
 TEST(BoundedReads, FirmwareConfigRuleAndRobotFiles) {
   const fs::path dir = scratch();
   fs::create_directory(dir / "d.conf");
