@@ -49,8 +49,9 @@ bool load_robot(const FirmwareConfig& config, kinematics::RobotModel& robot, std
   return true;
 }
 
-// A pinned CPU the process may not run on would fail only later, in pthread_setaffinity_np()
-// of a thread already started; --check must catch it.
+// A CPU the process may not run on is otherwise found only when the real-time threads start:
+// pthread_setaffinity_np() fails and they run unpinned with a warning. That is a config
+// mistake, so it is refused here, where --check sees it, naming the config line.
 bool check_cpu(const FirmwareConfig& config, std::string& error) {
   if (config.cpu < 0) return true;
   cpu_set_t allowed;

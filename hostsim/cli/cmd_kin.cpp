@@ -19,7 +19,7 @@ namespace {
 constexpr const char* kEpilog =
     R"(Reads CSV on stdin with columns q1..q6 (radians, or degrees with --degrees; no other
 columns), one posture per row. Writes CSV on stdout, numbers as %.17g, columns exactly:
-  q1..q6          the angles as read (input units)
+  q1..q6          the angles as read (the input's text, unchanged)
   x, y, z         end frame origin in the base frame, m (flange, or TCP if the robot file has a
                   tool)
   r11 .. r33      end frame rotation, row-major (r11 r12 r13 is the first row)
