@@ -134,7 +134,7 @@ TEST(WriteErrors, AClosedStdoutIsAnErrorWithItsErrnoTextInEveryProgram) {
   }
 }
 
-TEST(WriteErrors, TheMessageNamesTheProgramOnceAndAStreamStopsAtTheFirstLostRow) {
+TEST(WriteErrors, TheMessageNamesTheProgramOnce) {
   const fs::path dir = scratch();
   (void)writing_commands(dir);
   expect_fails(dir, "\"$STIFFIS\" eval \"$SRC/rules/ur5e_stability.fcl\" <eval.csv >/dev/full",
