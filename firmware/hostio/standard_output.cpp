@@ -69,8 +69,10 @@ void guard_standard_streams() {
     std::setvbuf(recorded, nullptr, ::isatty(STDOUT_FILENO) ? _IOLBF : _IOFBF, BUFSIZ);
     stdout = recorded;
   }
-  static StdoutForwarder forwarder;
-  std::cout.rdbuf(&forwarder);
+  // Never destroyed: std::ios_base::Init flushes std::cout after the statics of this file
+  // are gone, so a static object here would be a dangling buffer at exit.
+  static StdoutForwarder* const forwarder = new StdoutForwarder;
+  std::cout.rdbuf(forwarder);
 }
 
 std::optional<std::string> standard_output_error() {
