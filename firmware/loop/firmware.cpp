@@ -8,12 +8,15 @@
 #include <array>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <span>
+#include <string>
 #include <thread>
 
 #include "canproto/protocol.h"
+#include "hostio/replace_file.h"
 #include "loop/config.h"
 #include "loop/firmware_stats.h"
 #include "loop/log_ring.h"
@@ -332,7 +335,7 @@ int run_firmware(const FirmwareOptions& options) {
                  options.config_path.c_str(), setup.robot_description.c_str(),
                  config.rule_file.c_str(), inputs, inputs == 1 ? "" : "s", rules,
                  rules == 1 ? "" : "s", config.can_interface.c_str());
-    return 0;
+    return 0;  // main() checks that the line reached stdout
   }
 
   // Signals first: every thread created below inherits the blocked mask.
@@ -446,15 +449,22 @@ int run_firmware(const FirmwareOptions& options) {
   const SummaryInputs summary = report_of(*ctx, counts, reason, *receive_stats, *supervision_stats);
   write_summary(summary, stderr);
   if (!options.summary_path.empty()) {
-    std::FILE* file = std::fopen(options.summary_path.c_str(), "w");
-    bool written = file != nullptr;
-    if (written) {
-      written = write_summary(summary, file);
-      written = std::fclose(file) == 0 && written;
+    // Formatted in memory, then replaced atomically: a reader (a test, a monitoring script)
+    // never sees half a summary, and a full disk is reported, not ignored.
+    char* text = nullptr;
+    std::size_t size = 0;
+    std::FILE* formatted = open_memstream(&text, &size);
+    std::string why = "cannot format: " + std::string(std::strerror(errno));
+    bool written = false;
+    if (formatted != nullptr) {
+      write_summary(summary, formatted);
+      written = std::fclose(formatted) == 0 &&
+                hostio::replace_file(options.summary_path, std::string_view(text, size), why);
     }
+    std::free(text);
     if (!written) {
       std::fprintf(stderr, "%s: error: cannot write summary to %s: %s\n", kProgram,
-                   options.summary_path.c_str(), std::strerror(errno));
+                   options.summary_path.c_str(), why.c_str());
       return 1;
     }
   }
