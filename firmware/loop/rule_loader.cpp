@@ -43,11 +43,18 @@ std::string bind_error_text(const std::string& path, const RuleBindings& binding
       place = located(path, where.line, where.column);
       break;
     }
-    case cycle::BindError::kNoStabilityClasses: {
+    case cycle::BindError::kNoStabilityClasses:
+    case cycle::BindError::kClassOrderDisagrees: {
       const fuzzy::SourceLocation where = rules.system.outputs[rules.stability_output].where;
       place = located(path, where.line, where.column);
       break;
     }
+    case cycle::BindError::kDefaultOutsideRange: {
+      const fuzzy::SourceLocation where = rules.system.outputs[report.output].where;
+      place = located(path, where.line, where.column);
+      break;
+    }
+    case cycle::BindError::kNoRules:
     case cycle::BindError::kNone:
       place = path;
       break;
@@ -56,7 +63,8 @@ std::string bind_error_text(const std::string& path, const RuleBindings& binding
   out.append(": error: ").append(message);
   if (in_config) {
     out.append("; rule file ").append(path);
-  } else if (report.error == cycle::BindError::kNoStabilityClasses) {
+  } else if (report.error == cycle::BindError::kNoStabilityClasses ||
+             report.error == cycle::BindError::kClassOrderDisagrees) {
     out.append("; stability_output set at ")
         .append(located(config, bindings.stability_output_line));
   } else {
