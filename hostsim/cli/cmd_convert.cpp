@@ -31,7 +31,7 @@ int run_convert(int argc, char** argv) {
     const ruleformat::RuleFormat out_format = rule_format_for(out_path);
     try {
       const RuleFile in = load_rule_file(in_path);
-      const std::string text = write_rules(*in.system, out_format, out_path);
+      const std::string text = write_rules(in, out_format, out_path);
       // Prove the output loads before touching OUT: a writer bug must not leave a broken file.
       auto check = std::make_unique<fuzzy::System>();
       fuzzy::Diagnostic error;

@@ -2,6 +2,7 @@
 
 #include "args.h"
 #include "hostio/read_file.h"
+#include "plot/units.h"
 #include "source_excerpt.h"
 
 namespace stiffis::cli {
@@ -61,12 +62,24 @@ RuleFile load_rule_file(const std::string& path) {
   return file;
 }
 
-std::string write_rules(const fuzzy::System& system, ruleformat::RuleFormat format,
+std::string write_rules(const RuleFile& in, ruleformat::RuleFormat format,
                         const std::string& path_for_messages) {
+  const fuzzy::System& system = *in.system;
+  const std::map<std::string, std::string> unit_of = plot::units_from_comments(in.text, system);
+  ruleformat::VariableUnits units;
+  const auto unit = [&](const fuzzy::Name& name) -> std::string_view {
+    const auto found = unit_of.find(plot::lower(name.view()));
+    return found == unit_of.end() ? std::string_view() : std::string_view(found->second);
+  };
+  for (std::size_t i = 0; i < system.input_count; ++i)
+    units.inputs[i] = unit(system.inputs[i].name);
+  for (std::size_t o = 0; o < system.output_count; ++o) {
+    units.outputs[o] = unit(system.outputs[o].name);
+  }
   std::string text;
   ruleformat::TextSink sink(append_to_string, &text);
   fuzzy::Diagnostic error;
-  if (!ruleformat::write(format, system, sink, error)) {
+  if (!ruleformat::write(format, system, sink, error, units)) {
     throw RuleFileError(path_for_messages + ": error: " + std::string(error.message()) + "\n");
   }
   return text;

@@ -52,9 +52,11 @@ struct RuleFile {
                                          fuzzy::SourceLocation where, std::string_view severity,
                                          std::string_view message, bool excerpt);
 
-/// The System as the text of `format` (the ruleformat writers over a growing string). Throws
-/// RuleFileError "FILE: error: <writer's message>" when the format cannot express the System.
-[[nodiscard]] std::string write_rules(const fuzzy::System& system, ruleformat::RuleFormat format,
+/// The rules of `in` as the text of `format` (the ruleformat writers over a growing string),
+/// with the variables' units that `in`'s comments state (the ones `surface` labels its axes
+/// with), so that a conversion keeps them. Throws RuleFileError "FILE: error: <writer's
+/// message>" when the format cannot express the System or a unit.
+[[nodiscard]] std::string write_rules(const RuleFile& in, ruleformat::RuleFormat format,
                                       const std::string& path_for_messages);
 
 }  // namespace stiffis::cli

@@ -360,6 +360,30 @@ TEST(CliConvert, FclToFisAndBackGiveIdenticalOutputs) {
   }
 }
 
+// The units that surface labels its axes with (comments, which a reader drops) survive
+// FCL -> .fis -> FCL: convert hands them to the writers.
+TEST(CliConvert, UnitsStatedInCommentsSurviveTheRoundTrip) {
+  const fs::path dir = scratch();
+  std::string text = read_text(kShipped);
+  const std::string declaration = "  stiffness : REAL;";
+  const std::size_t at = text.find(declaration);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + declaration.size(), " (* unit: N/mm *)");
+  write_text(dir / "with_units.fcl", text);
+  const std::string fis = (dir / "with_units.fis").string();
+  const std::string fcl = (dir / "back.fcl").string();
+  Outcome r = run_stiffis("convert '" + (dir / "with_units.fcl").string() + "' '" + fis + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(read_text(fis).find("% unit stiffness: N/mm\n"), std::string::npos) << read_text(fis);
+  r = run_stiffis("convert '" + fis + "' '" + fcl + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(read_text(fcl).find("(* unit: N/mm *)"), std::string::npos) << read_text(fcl);
+  r = run_stiffis("surface '" + fcl + "' --x stiffness --y deformation --grid 11 --out '" +
+                  (dir / "s.svg").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(read_text((dir / "s.svg").string()).find("stiffness (N/mm)"), std::string::npos);
+}
+
 TEST(CliConvert, BadInputLeavesNoOutputFile) {
   const fs::path dir = scratch();
   write_text(dir / "bad.fcl", "FUNCTION_BLOCK x\nVAR_INPUT a : REAL; END_VAR\nFUZZIFY b\n");
