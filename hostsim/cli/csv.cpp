@@ -9,6 +9,7 @@
 
 #include "args.h"
 #include "hostio/standard_output.h"
+#include "ruleformat/text.h"
 
 namespace stiffis::cli {
 
@@ -172,7 +173,20 @@ double CsvReader::number(const CsvRow& row, std::size_t column) const {
   const std::string& text = row.fields[column];
   if (trimmed(text).empty()) throw CsvError(where(row, column) + ": empty field");
   const auto v = to_finite_double(text);
-  if (!v) throw CsvError(where(row, column) + ": not a number: '" + text + "'");
+  if (!v) {
+    // A decimal number beyond double's range is out of range, not "not a number".
+    fuzzy::Scalar ignored = 0;
+    const ruleformat::NumberStatus status = ruleformat::parse_number(trimmed(text), ignored);
+    if (status == ruleformat::NumberStatus::kUnderflow) {
+      throw CsvError(where(row, column) + ": out of range (underflow: nonzero magnitude below " +
+                     "2.2e-308): '" + text + "'");
+    }
+    if (status == ruleformat::NumberStatus::kOverflow) {
+      throw CsvError(where(row, column) + ": out of range (overflow: magnitude above 1.8e308): '" +
+                     text + "'");
+    }
+    throw CsvError(where(row, column) + ": not a number: '" + text + "'");
+  }
   return *v;
 }
 

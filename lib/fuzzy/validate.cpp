@@ -198,7 +198,7 @@ bool check_term(const System& s, const char* role, const Name& variable, const T
       if (end > s.point_count || end > kMaxPoints) {
         error.set(term.where,
                   "term '%.*s' of %s '%.*s': points %u..%zu lie outside the point pool (%u used, "
-                  "capacity kMaxPoints = %zu)",
+                  "capacity %zu, STIFFIS_FUZZY_MAX_POINTS)",
                   tl, tn, role, vl, vn, unsigned{mf.first_point}, end, unsigned{s.point_count},
                   kMaxPoints);
         return false;
@@ -253,8 +253,9 @@ bool check_variable(const System& s, const char* role, const Variable& v, Diagno
     return false;
   }
   if (v.term_count > kMaxTermsPerVariable) {
-    error.set(v.where, "%s '%.*s' has %u terms, above kMaxTermsPerVariable = %zu", role, vl, vn,
-              unsigned{v.term_count}, kMaxTermsPerVariable);
+    error.set(v.where,
+              "%s '%.*s' has %u terms, above the %zu a variable holds (STIFFIS_FUZZY_MAX_TERMS)",
+              role, vl, vn, unsigned{v.term_count}, kMaxTermsPerVariable);
     return false;
   }
   for (std::size_t t = 0; t < v.term_count; ++t) {
@@ -284,8 +285,8 @@ bool check_output(const System& s, const OutputVariable& o, Diagnostic& error) {
     return false;
   }
   if (o.sample_count < 2 || o.sample_count > kMaxOutputSamples) {
-    error.set(o.where, "output '%.*s': %u samples is outside [2, kMaxOutputSamples = %zu]", vl, vn,
-              unsigned{o.sample_count}, kMaxOutputSamples);
+    error.set(o.where, "output '%.*s': %u samples is outside [2, %zu] (STIFFIS_FUZZY_MAX_SAMPLES)",
+              vl, vn, unsigned{o.sample_count}, kMaxOutputSamples);
     return false;
   }
   if (o.default_policy == DefaultPolicy::kValue && !finite(o.default_value)) {
@@ -326,8 +327,10 @@ bool check_rule(const System& s, std::size_t index, const Rule& r, Diagnostic& e
     return false;
   }
   if (r.token_count == 0 || r.token_count > kMaxRuleTokens) {
-    error.set(r.where, "rule %u: antecedent has %u tokens, outside [1, kMaxRuleTokens = %zu]", n,
-              unsigned{r.token_count}, kMaxRuleTokens);
+    error.set(
+        r.where,
+        "rule %u: antecedent has %u tokens, outside [1, %zu] (3 x STIFFIS_FUZZY_MAX_ANTECEDENTS)",
+        n, unsigned{r.token_count}, kMaxRuleTokens);
     return false;
   }
   int depth = 0;
@@ -337,8 +340,9 @@ bool check_rule(const System& s, std::size_t index, const Rule& r, Diagnostic& e
     switch (tok.kind) {
       case TokenKind::kTerm: {
         if (tok.variable >= s.input_count) {
-          error.set(r.where, "rule %u: antecedent %zu names input %u, but there are %u inputs", n,
-                    terms + 1, unsigned{tok.variable}, unsigned{s.input_count});
+          error.set(r.where, "rule %u: antecedent %zu names input %u, but there are %u input%s", n,
+                    terms + 1, unsigned{tok.variable}, unsigned{s.input_count},
+                    s.input_count == 1 ? "" : "s");
           return false;
         }
         const InputVariable& in = s.inputs[tok.variable];
@@ -378,8 +382,10 @@ bool check_rule(const System& s, std::size_t index, const Rule& r, Diagnostic& e
     }
   }
   if (terms > kMaxAntecedentsPerRule) {
-    error.set(r.where, "rule %u: %zu antecedents, above kMaxAntecedentsPerRule = %zu", n, terms,
-              kMaxAntecedentsPerRule);
+    error.set(
+        r.where,
+        "rule %u: %zu antecedents, above the %zu a rule holds (STIFFIS_FUZZY_MAX_ANTECEDENTS)", n,
+        terms, kMaxAntecedentsPerRule);
     return false;
   }
   if (depth != 1) {
@@ -388,15 +394,16 @@ bool check_rule(const System& s, std::size_t index, const Rule& r, Diagnostic& e
     return false;
   }
   if (r.consequent_count == 0 || r.consequent_count > kMaxOutputs) {
-    error.set(r.where, "rule %u: %u conclusions, outside [1, kMaxOutputs = %zu]", n,
+    error.set(r.where, "rule %u: %u conclusions, outside [1, %zu] (STIFFIS_FUZZY_MAX_OUTPUTS)", n,
               unsigned{r.consequent_count}, kMaxOutputs);
     return false;
   }
   for (std::size_t c = 0; c < r.consequent_count; ++c) {
     const Consequent& con = r.consequents[c];
     if (con.variable >= s.output_count) {
-      error.set(r.where, "rule %u: conclusion %zu names output %u, but there are %u outputs", n,
-                c + 1, unsigned{con.variable}, unsigned{s.output_count});
+      error.set(r.where, "rule %u: conclusion %zu names output %u, but there are %u output%s", n,
+                c + 1, unsigned{con.variable}, unsigned{s.output_count},
+                s.output_count == 1 ? "" : "s");
       return false;
     }
     const OutputVariable& out = s.outputs[con.variable];
@@ -434,13 +441,13 @@ bool check_rule(const System& s, std::size_t index, const Rule& r, Diagnostic& e
 
 bool validate(const System& s, Diagnostic& error) {
   if (s.input_count == 0 || s.input_count > kMaxInputs) {
-    error.set({}, "system has %u inputs, outside [1, kMaxInputs = %zu]", unsigned{s.input_count},
-              kMaxInputs);
+    error.set({}, "system has %u inputs, outside [1, %zu] (STIFFIS_FUZZY_MAX_INPUTS)",
+              unsigned{s.input_count}, kMaxInputs);
     return false;
   }
   if (s.output_count == 0 || s.output_count > kMaxOutputs) {
-    error.set({}, "system has %u outputs, outside [1, kMaxOutputs = %zu]", unsigned{s.output_count},
-              kMaxOutputs);
+    error.set({}, "system has %u outputs, outside [1, %zu] (STIFFIS_FUZZY_MAX_OUTPUTS)",
+              unsigned{s.output_count}, kMaxOutputs);
     return false;
   }
   if (s.block_count == 0 || s.block_count > kMaxRuleBlocks) {

@@ -2,7 +2,7 @@
 set(cli_dir ${PROJECT_SOURCE_DIR}/hostsim/cli)
 
 stiffis_add_test(cli_args_csv_test args_csv_test.cpp ${cli_dir}/args.cpp ${cli_dir}/csv.cpp
-                 LIBS stiffis_hostio)
+                 LIBS stiffis_hostio stiffis_ruleformat)
 target_include_directories(cli_args_csv_test PRIVATE ${cli_dir})
 
 # The checker, rule views and term shapes in-process, over Systems built in code.

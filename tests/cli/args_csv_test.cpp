@@ -142,6 +142,30 @@ TEST(Csv, HeaderLookupAndRowColumnInErrors) {
   }
 }
 
+// A decimal number beyond double's range is named as out of range, not as "not a number".
+TEST(Csv, NumbersBeyondDoubleRangeAreOutOfRange) {
+  std::istringstream in("q1\n1e-400\n-1e400\n0e-999\n");
+  cli::CsvReader r(in, "stdin");
+  cli::CsvRow row;
+  const auto message = [&] {
+    try {
+      (void)r.number(row, 0);
+    } catch (const cli::CsvError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  ASSERT_TRUE(r.next(row));
+  EXPECT_EQ(message(),
+            "stdin:2: column 1 'q1': out of range (underflow: nonzero magnitude below 2.2e-308): "
+            "'1e-400'");
+  ASSERT_TRUE(r.next(row));
+  EXPECT_EQ(message(),
+            "stdin:3: column 1 'q1': out of range (overflow: magnitude above 1.8e308): '-1e400'");
+  ASSERT_TRUE(r.next(row));
+  EXPECT_EQ(message(), "accepted");  // a zero mantissa is zero at any exponent
+}
+
 TEST(Csv, QuotedFieldsAndLineCounting) {
   std::istringstream in("a,b\n\"x,1\",\"say \"\"hi\"\"\"\r\n\n\"two\nlines\",2\n3,\n");
   cli::CsvReader r(in, "f.csv");
