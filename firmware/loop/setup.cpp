@@ -97,12 +97,17 @@ bool build_cycle_setup(const FirmwareConfig& config, CycleSetup& out, std::strin
   cycle::Model probe;
   const cycle::SetupError setup_error = cycle::prepare(settings, probe);
   if (setup_error != cycle::SetupError::kNone) {
+    const bool normal = probe.settings_error == stiffness::SettingsError::kZeroNormal;
     const char* key = setup_error == cycle::SetupError::kRobotInvalid
                           ? (config.joint_stiffness_nm_per_rad ? "joint_stiffness_nm_per_rad"
                              : config.robot_file.empty()       ? "robot_model"
                                                                : "robot_file")
-                          : "working_load_n";
+                      : normal ? "surface_normal"
+                               : "working_load_n";
     error.assign(config.where(key)).append(": error: ").append(cycle::to_string(setup_error));
+    if (setup_error == cycle::SetupError::kSettingsInvalid) {
+      error.append(": ").append(stiffness::to_string(probe.settings_error));
+    }
     if (setup_error == cycle::SetupError::kRobotInvalid) {
       error.append(": ").append(kinematics::to_string(probe.robot_check.error));
       if (probe.robot_check.joint != 0) {

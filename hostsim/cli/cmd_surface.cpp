@@ -206,6 +206,12 @@ int run(const ParsedArgs& args) {
               << count_of(static_cast<long long>(g.no_rule_fired), "grid point")
               << " (the output's default is shown there)\n";
   }
+  if (g.zero_area > 0) {
+    std::cerr << "stiffis surface: note: rules fired but their output set is zero at every "
+                 "sample at "
+              << count_of(static_cast<long long>(g.zero_area), "grid point")
+              << " (an output term narrower than the sample step; the default is shown there)\n";
+  }
   if (kind == OutKind::kCsv) {
     std::ostringstream out;
     plot::write_surface_csv(out, s, spec, g);

@@ -19,7 +19,8 @@ if(_hostsim_ready)
   find_package(Threads REQUIRED)
   add_executable(stiffis-hostsim main.cpp simulator.cpp expected_pipeline.cpp bus_log.cpp
     bus_listener.cpp)
-  target_link_libraries(stiffis-hostsim PRIVATE stiffis_hostsim_core ${_hostsim_needs} Threads::Threads
+  target_link_libraries(stiffis-hostsim PRIVATE stiffis_hostsim_core stiffis_hostio ${_hostsim_needs}
+                        Threads::Threads
                         stiffis_warnings)
 else()
   message(STATUS "stiffis-hostsim: waiting for ${_hostsim_needs}")

@@ -2,11 +2,14 @@
 #include <cstdio>
 #include <string>
 
+#include "hostio/standard_output.h"
 #include "sim/expected_pipeline.h"
 #include "sim/options.h"
 #include "sim/simulator.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace stiffis::hostsim;
   std::string error;
   bool help = false;
@@ -25,4 +28,13 @@ int main(int argc, char** argv) {
     return kExitSetup;
   }
   return run_simulation(*options, pipeline);
+}
+
+}  // namespace
+
+// The summary on stdout is what tests and scripts read: output that did not reach it is a
+// failure (exit 1 with the reason), as in every other program.
+int main(int argc, char** argv) {
+  stiffis::hostio::guard_standard_streams();
+  return stiffis::hostio::finish_standard_output("stiffis-hostsim", run(argc, argv));
 }

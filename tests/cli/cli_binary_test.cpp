@@ -464,6 +464,33 @@ TEST(CliSurface, SvgIsWellFormedAndLabelled) {
   }
 }
 
+// An output term narrower than the sample step: the rule fires, the set misses every sample.
+// eval and surface both name it zero-area, not "no rule fired".
+TEST(CliSurface, ZeroAreaIsFlaggedApartFromNoRuleFired) {
+  const fs::path dir = scratch();
+  write_text(dir / "narrow.fcl",
+             "FUNCTION_BLOCK narrow\nVAR_INPUT x : REAL; END_VAR\nVAR_INPUT y : REAL; END_VAR\n"
+             "VAR_OUTPUT z : REAL; END_VAR\n"
+             "FUZZIFY x\n TERM a := (0, 1) (1, 1);\n RANGE := (0 .. 1);\nEND_FUZZIFY\n"
+             "FUZZIFY y\n TERM b := (0, 1) (1, 1);\n RANGE := (0 .. 1);\nEND_FUZZIFY\n"
+             "DEFUZZIFY z\n TERM lo := TRIAN 10.2 10.5 10.8;\n METHOD : COG;\n DEFAULT := 50;\n"
+             " RANGE := (0 .. 100);\nEND_DEFUZZIFY\n"
+             "RULEBLOCK r\n RULE 1 : IF x IS a AND y IS b THEN z IS lo;\nEND_RULEBLOCK\n"
+             "END_FUNCTION_BLOCK\n");
+  const std::string file = (dir / "narrow.fcl").string();
+  Outcome r = run_stiffis("eval '" + file + "' --set x=0.5 --set y=0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("z=50"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("but its set is 0 at every sample"), std::string::npos) << r.err;
+  const fs::path csv = dir / "grid.csv";
+  r = run_stiffis("surface '" + file + "' --x x --y y --grid 3 --out '" + csv.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("output set is zero at every sample at 9 grid points"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("no rule fired"), std::string::npos) << r.err;
+  EXPECT_NE(read_text(csv).find("zero-area:z"), std::string::npos) << read_text(csv);
+}
+
 TEST(CliSurface, PngHasTheRequestedSize) {
   const fs::path out = scratch() / "s.png";
   const Outcome r = run_stiffis(

@@ -783,6 +783,14 @@ class SetupErrors : public ::testing::Test {
   }
 };
 
+// A load beyond the kernel's stated bound names the config line and the bound, not just
+// "invalid settings".
+TEST_F(SetupErrors, LoadBeyondTheKernelsBoundNamesTheLineAndTheBound) {
+  const std::string error = setup_error("rule_file = r.fcl\nworking_load_n = 0 -2e6 0\n");
+  EXPECT_EQ(error.rfind("x.conf:2: error: ", 0), 0u) << error;
+  EXPECT_NE(error.find("|force| must be 0 or within [1e-6, 1e6] N"), std::string::npos) << error;
+}
+
 TEST_F(SetupErrors, UnknownPresetNamesTheLineAndTheChoices) {
   EXPECT_EQ(setup_error("rule_file = r.fcl\nrobot_model = ur7\n"),
             std::string("x.conf:2: error: unknown robot_model 'ur7': expected one of ") +

@@ -105,6 +105,10 @@ SurfaceGrid compute_surface(const fuzzy::System& s, const SurfaceSpec& spec) {
         add_flag(flags, "no-rule-fired", s.outputs[o].name.view());
         ++g.no_rule_fired;
       }
+      if (ws.output_flags[o] & fuzzy::kOutputZeroArea) {
+        add_flag(flags, "zero-area", s.outputs[o].name.view());
+        ++g.zero_area;
+      }
       g.flags.push_back(std::move(flags));
     }
   }

@@ -28,6 +28,7 @@ struct SurfaceGrid {
   std::vector<double> z;           ///< output values
   std::vector<std::string> flags;  ///< per point: "" or eval's flag words
   std::size_t no_rule_fired = 0;   ///< points where no rule fired (the default was used)
+  std::size_t zero_area = 0;       ///< points where rules fired but their set missed every sample
 };
 
 /// Evaluate the surface (a fresh reset() before every point, so DEFAULT := NC cannot leak
