@@ -1376,10 +1376,14 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       lc.wrong_dlc == expect.wrong_dlc && lc.duplicates == expect.duplicates &&
       lc.out_of_order == expect.out_of_order && lc.foreign_frames == expect.foreign_frames &&
       lc.sequence_gaps == expect.sequence_gaps && lc.samples_missed == expect.samples_missed;
-  const int injection_consistent = !trajectory                                         ? 2
-                                   : mirror_matches                                    ? 1
-                                   : (tx_stats.tx_failed > 0 || totals.bus_spread > 0) ? 2
-                                                                                       : 0;
+  // Input frames on the bus that we did not send: another node (cangen, a second robot) adds
+  // frames of its own that the fault definitions know nothing about.
+  const std::uint64_t echoed = shared.frames_echoed.load();
+  const std::uint64_t ours = shared.frames_sent.load();
+  const std::uint64_t other_senders_frames = echoed > ours ? echoed - ours : 0;
+  const bool not_comparable =
+      tx_stats.tx_failed > 0 || totals.bus_spread > 0 || other_senders_frames > 0;
+  const int injection_consistent = !trajectory ? 2 : mirror_matches ? 1 : not_comparable ? 2 : 0;
   if (injection_consistent == 0) {
     std::fprintf(
         stderr,
@@ -1388,6 +1392,13 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
         "out_of_order=%u foreign=%u gaps=%u\n",
         lc.incomplete_samples, lc.bad_crc, lc.wrong_dlc, lc.duplicates, lc.out_of_order,
         lc.foreign_frames, lc.sequence_gaps);
+  }
+  if (other_senders_frames > 0) {
+    std::fprintf(stderr,
+                 "stiffis-hostsim: note: %" PRIu64
+                 " input frames on the bus came from other senders; the fault counts are "
+                 "comparable with the bus mirror only, not with the fault definitions\n",
+                 other_senders_frames);
   }
   if (totals.bus_spread > 0) {
     std::fprintf(stderr,
@@ -1521,13 +1532,13 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
               " bus_incomplete_samples=%u bus_bad_crc=%u bus_wrong_dlc=%u bus_duplicates=%u"
               " bus_out_of_order=%u bus_foreign_frames=%u bus_sequence_gaps=%u"
               " bus_samples_missed=%u bus_resyncs=%u bus_reserved_nonzero=%u bus_out_of_range=%u"
-              " bus_samples_complete=%u\n",
+              " bus_samples_complete=%u other_senders_frames=%" PRIu64 "\n",
               expect.incomplete_samples, expect.bad_crc, expect.wrong_dlc, expect.duplicates,
               expect.out_of_order, expect.foreign_frames, expect.sequence_gaps,
               expect.samples_missed, expect.stale_episodes, expect.unanswered, injection_consistent,
               totals.bus_spread, lc.incomplete_samples, lc.bad_crc, lc.wrong_dlc, lc.duplicates,
               lc.out_of_order, lc.foreign_frames, lc.sequence_gaps, lc.samples_missed, lc.resyncs,
-              lc.reserved_nonzero, lc.out_of_range, lc.samples_complete);
+              lc.reserved_nonzero, lc.out_of_range, lc.samples_complete, other_senders_frames);
   std::fflush(stdout);
 
   const bool mismatch = totals.mismatches > 0 || injection_consistent == 0;

@@ -11,8 +11,10 @@
 # valid frame. The firmware and the mirror both take it, and the expected answers are computed
 # from what the mirror assembled, so such a frame cannot make a mismatch; it shows up as a
 # foreign frame or a changed load in both.
-# The flood (2 s at full rate) must end while the simulator still listens (12 s of samples), or
-# the mirror would miss its tail; the test checks that it did. The flood also loads the guest's
+# The flood (2 s at the rate asked) must end while the simulator still listens (12 s of samples),
+# or the mirror would miss its tail; the test checks that it did. cangen sends bursts of 4 (fewer
+# sleeps). Under QEMU's TCG the guest does not reach the rate asked: measured about 3,000
+# frames/s in all (the flood then lasts about 5 s); natively and under KVM it does. The flood also loads the guest's
 # CPU: samples whose three frames the guest spread wider than the span are incomplete for the
 # firmware and the mirror alike (counted equal below), and bounded to a tenth of the run.
 source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
@@ -20,7 +22,7 @@ rate=500
 samples=6000
 ids=(110 111 112 113 114)
 per_id=3200     # frames per ID: 2 s at 1,600 frames/s
-gap_ms=0.625    # 1,600 frames/s per ID
+gap_ms=2.5      # bursts of 4 every 2.5 ms: 1,600 frames/s per ID
 conf=$(e2e_config garbage)
 e2e_start_firmware "$conf"
 e2e_hostsim_start --config "$conf" --rate $rate --samples $samples --trajectory postures,polish \
@@ -28,13 +30,15 @@ e2e_hostsim_start --config "$conf" --rate $rate --samples $samples --trajectory 
 sleep 1
 flood_pids=()
 for id in "${ids[@]}"; do
-  cangen "$E2E_IFACE" -I "$id" -L r -D r -g "$gap_ms" -n "$per_id" -p 10 &
+  cangen "$E2E_IFACE" -I "$id" -L r -D r -g "$gap_ms" -c 4 -n "$per_id" -p 10 &
   flood_pids+=("$!")
   e2e_stop_at_exit "$!"
 done
-flood_start=$SECONDS
+flood_start_ns=$(date +%s%N)
 for pid in "${flood_pids[@]}"; do wait "$pid" || e2e_fail "cangen exited with $?"; done
-echo "flood: ${#ids[@]} x $per_id frames in $((SECONDS - flood_start)) s"
+flood_ms=$((($(date +%s%N) - flood_start_ns) / 1000000))
+echo "flood: ${#ids[@]} x $per_id frames in $flood_ms ms" \
+  "($((${#ids[@]} * per_id * 1000 / (flood_ms > 0 ? flood_ms : 1))) frames/s)"
 kill -0 "$E2E_HS_PID" 2>/dev/null ||
   e2e_fail "the flood outlasted the simulator: its bus mirror missed part of it"
 e2e_hostsim_wait
@@ -52,6 +56,7 @@ expect_eq "frames refused by the simulator's socket" "$(hs tx_failed)" 0
 expect_eq "firmware: frames received (the simulator's and cangen's)" "$(fw rx_frames)" \
   $(($(hs frames_sent) + flood))
 expect_eq "firmware: rx_overflow_drops" "$(fw rx_overflow_drops)" 0
+expect_eq "frames of other senders the simulator saw on the bus" "$(hs other_senders_frames)" "$flood"
 for c in bad_crc wrong_dlc reserved_nonzero out_of_range foreign_frames duplicates out_of_order \
          incomplete_samples sequence_gaps samples_missed; do
   expect_eq "firmware: $c (as the bus mirror)" "$(fw $c)" "$(hs bus_$c)"
