@@ -16,6 +16,10 @@ std::string located(std::string_view file, std::uint32_t line, std::uint32_t col
   return out;
 }
 
+std::string located(std::string_view file, fuzzy::SourceLocation where) {
+  return located(file, where.line, where.column);
+}
+
 std::uint32_t line_of_binding(const RuleBindings& bindings, std::size_t index) {
   return index < bindings.binding_lines.size() ? bindings.binding_lines[index] : 0;
 }
@@ -38,22 +42,16 @@ std::string bind_error_text(const std::string& path, const RuleBindings& binding
       place = located(config, bindings.stability_output_line);
       in_config = true;
       break;
-    case cycle::BindError::kUnboundInput: {
-      const fuzzy::SourceLocation where = rules.system.inputs[report.input].where;
-      place = located(path, where.line, where.column);
+    case cycle::BindError::kUnboundInput:
+      place = located(path, rules.system.inputs[report.input].where);
       break;
-    }
     case cycle::BindError::kNoStabilityClasses:
-    case cycle::BindError::kClassOrderDisagrees: {
-      const fuzzy::SourceLocation where = rules.system.outputs[rules.stability_output].where;
-      place = located(path, where.line, where.column);
+    case cycle::BindError::kClassOrderDisagrees:
+      place = located(path, rules.system.outputs[rules.stability_output].where);
       break;
-    }
-    case cycle::BindError::kDefaultOutsideRange: {
-      const fuzzy::SourceLocation where = rules.system.outputs[report.output].where;
-      place = located(path, where.line, where.column);
+    case cycle::BindError::kDefaultOutsideRange:
+      place = located(path, rules.system.outputs[report.output].where);
       break;
-    }
     case cycle::BindError::kNoRules:
     case cycle::BindError::kNone:
       place = path;
