@@ -48,23 +48,10 @@ mode_t new_file_mode() {
   return static_cast<mode_t>(0666 & ~mask);
 }
 
-bool write_all(int fd, std::string_view contents, std::string& error) {
-  std::size_t done = 0;
-  while (done < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      error = std::strerror(errno);
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 }  // namespace
 
-bool replace_file(const std::string& path, std::string_view contents, std::string& error) {
+bool ReplacementFile::open(const std::string& path, std::string& error) {
+  discard();
   struct stat existing {};
   const bool exists = ::lstat(path.c_str(), &existing) == 0;
   if (!exists && errno != ENOENT) {
@@ -89,35 +76,67 @@ bool replace_file(const std::string& path, std::string_view contents, std::strin
     return false;
   }
   temp.assign(name.data());
-  const auto fail = [&](std::string reason) {
+  const auto fail = [&](const char* step) {
+    error = errno_text(step);
+    ::close(fd);
     ::unlink(temp.c_str());
-    error = std::move(reason);
     return false;
   };
   const mode_t mode = exists ? static_cast<mode_t>(existing.st_mode & 07777) : new_file_mode();
-  if (::fchmod(fd, mode) != 0) {
-    const std::string reason = errno_text("fchmod");
-    ::close(fd);
-    return fail(reason);
-  }
+  if (::fchmod(fd, mode) != 0) return fail("fchmod");
   if (exists) {
     // Keeps the owner when root rewrites a user's file; an ordinary user may only keep the
     // group, and a refusal there is no reason to fail the write.
     (void)!::fchown(fd, existing.st_uid, existing.st_gid);
   }
-  std::string reason;
-  if (!write_all(fd, contents, reason)) {
-    ::close(fd);
-    return fail(reason);
-  }
-  if (::fsync(fd) != 0) {
-    reason = std::strerror(errno);
-    ::close(fd);
-    return fail(reason);
-  }
-  if (::close(fd) != 0) return fail(std::strerror(errno));
-  if (::rename(temp.c_str(), path.c_str()) != 0) return fail(errno_text("rename"));
+  std::FILE* stream = ::fdopen(fd, "w");
+  if (stream == nullptr) return fail("fdopen");
+  path_ = path;
+  temp_path_ = std::move(temp);
+  stream_ = stream;
   return true;
+}
+
+bool ReplacementFile::commit(std::string& error) {
+  if (stream_ == nullptr) {
+    error = "not open";
+    return false;
+  }
+  std::FILE* stream = stream_;
+  stream_ = nullptr;
+  const auto fail = [&](std::string reason) {
+    ::unlink(temp_path_.c_str());
+    error = std::move(reason);
+    return false;
+  };
+  // fflush() reports the errors of the buffered writes; ferror() those already reported.
+  if (std::fflush(stream) != 0 || std::ferror(stream) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::fclose(stream);
+    return fail(reason);
+  }
+  if (::fsync(::fileno(stream)) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::fclose(stream);
+    return fail(reason);
+  }
+  if (std::fclose(stream) != 0) return fail(std::strerror(errno));
+  if (::rename(temp_path_.c_str(), path_.c_str()) != 0) return fail(errno_text("rename"));
+  return true;
+}
+
+void ReplacementFile::discard() {
+  if (stream_ == nullptr) return;
+  std::fclose(stream_);
+  stream_ = nullptr;
+  ::unlink(temp_path_.c_str());
+}
+
+bool replace_file(const std::string& path, std::string_view contents, std::string& error) {
+  ReplacementFile out;
+  if (!out.open(path, error)) return false;
+  if (!contents.empty()) (void)std::fwrite(contents.data(), 1, contents.size(), out.stream());
+  return out.commit(error);
 }
 
 }  // namespace stiffis::hostio

@@ -34,34 +34,38 @@ bool read_candump_log(const std::string& path, std::vector<transport::CandumpRec
 }
 
 bool CandumpWriter::open(const std::string& path, std::string& error) {
-  close();
-  file_ = std::fopen(path.c_str(), "w");
-  if (file_ == nullptr) {
-    error = path + ": cannot write: " + std::strerror(errno);
+  file_.discard();
+  lines_ = 0;
+  path_ = path;
+  if (!file_.open(path, error)) {
+    error = path + ": cannot write: " + error;
     return false;
   }
-  lines_ = 0;
   return true;
 }
 
 void CandumpWriter::write(std::int64_t time_us, const char* interface,
                           const canproto::Frame& frame) {
-  if (file_ == nullptr) return;
+  std::FILE* out = file_.stream();
+  if (out == nullptr) return;
   transport::CandumpRecord record;
   record.time_us = time_us;
   std::strncpy(record.interface.data(), interface, record.interface.size() - 1);
   record.frame = frame;
   char line[transport::kMaxCandumpLine + 1];
   if (transport::format_candump_line(record, line) > 0) {
-    std::fputs(line, file_);
-    std::fputc('\n', file_);
+    std::fputs(line, out);
+    std::fputc('\n', out);
     ++lines_;
   }
 }
 
-void CandumpWriter::close() {
-  if (file_ != nullptr) std::fclose(file_);
-  file_ = nullptr;
+bool CandumpWriter::close(std::string& error) {
+  if (!file_.commit(error)) {
+    error = path_ + ": cannot write: " + error;
+    return false;
+  }
+  return true;
 }
 
 }  // namespace stiffis::hostsim

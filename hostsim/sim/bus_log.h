@@ -1,11 +1,12 @@
 #pragma once
-// candump -l log files for the simulator: read a whole log for --replay, append frames for
+// candump -l log files for the simulator: read a whole log for --replay, write frames for
 // --record. The line format itself is firmware/transport/candump_log.h.
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "hostio/replace_file.h"
 #include "transport/candump_log.h"
 
 namespace stiffis::hostsim {
@@ -15,26 +16,26 @@ namespace stiffis::hostsim {
 bool read_candump_log(const std::string& path, std::vector<transport::CandumpRecord>& out,
                       std::string& error);
 
-/// Appends frames to a candump -l log (buffered; flushed by close() and the destructor).
+/// Writes frames as a candump -l log. The log appears at `path` whole, only when close()
+/// succeeds (hostio::ReplacementFile); until then it grows in a hidden temporary file beside
+/// it, which the destructor removes if close() was never called.
 class CandumpWriter {
  public:
-  CandumpWriter() = default;
-  ~CandumpWriter() { close(); }
-  CandumpWriter(const CandumpWriter&) = delete;
-  CandumpWriter& operator=(const CandumpWriter&) = delete;
-  /// Create/truncate `path`. False with `error` when it cannot be written.
-  bool open(const std::string& path, std::string& error);
+  /// Checks `path` (refusing symbolic links, read-only files, ...) and creates the temporary
+  /// file. False with `error` ("PATH: cannot write: reason") when it cannot be written.
+  [[nodiscard]] bool open(const std::string& path, std::string& error);
   /// One line; `time_us` since the epoch (kernel timestamp of the frame).
   void write(std::int64_t time_us, const char* interface, const canproto::Frame& frame);
   /// Lines written so far.
   [[nodiscard]] std::size_t lines() const { return lines_; }
-  /// Flush and close (idempotent).
-  void close();
+  /// Puts the log in place. False with `error` when a write or the rename failed.
+  [[nodiscard]] bool close(std::string& error);
   /// True between a successful open() and close().
-  [[nodiscard]] bool is_open() const { return file_ != nullptr; }
+  [[nodiscard]] bool is_open() const { return file_.stream() != nullptr; }
 
  private:
-  std::FILE* file_ = nullptr;
+  std::string path_;
+  hostio::ReplacementFile file_;
   std::size_t lines_ = 0;
 };
 

@@ -26,6 +26,7 @@
 #include "canproto/messages.h"
 #include "canproto/sample_assembler.h"
 #include "cycle/pipeline.h"
+#include "hostio/replace_file.h"
 #include "kinematics/chain.h"
 #include "kinematics/forward_kinematics.h"
 #include "sim/bus_listener.h"
@@ -1129,14 +1130,8 @@ void print_table(const Trajectory& t, const Shared& shared, const std::vector<Ve
       "class: most frequent)\n");
 }
 
-bool write_csv(const std::string& path, const Trajectory* t, const Shared& shared,
-               const std::vector<Verdict>& verdicts, const canproto::ProtocolConfig& protocol,
-               std::string& error) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) {
-    error = path + ": cannot write: " + std::strerror(errno);
-    return false;
-  }
+void write_csv(std::FILE* f, const Trajectory* t, const Shared& shared,
+               const std::vector<Verdict>& verdicts, const canproto::ProtocolConfig& protocol) {
   std::fprintf(f,
                "index,time_s,segment,sequence,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg,fx_n,fy_n,"
                "fz_n,damping,complete,expected_answer,answered,match,latency_us,state,class,"
@@ -1187,15 +1182,10 @@ bool write_csv(const std::string& path, const Trajectory* t, const Shared& share
          got_indices.condition_number, "%.2f");
     std::fputc('\n', f);
   }
-  if (std::fclose(f) != 0) {
-    error = path + ": write failed";
-    return false;
-  }
-  return true;
 }
 
-bool write_plot(const std::string& path, const Trajectory* t, const Shared& shared,
-                std::size_t records, const canproto::ProtocolConfig& protocol, std::string& error) {
+void write_plot(std::FILE* out, const Trajectory* t, const Shared& shared, std::size_t records,
+                const canproto::ProtocolConfig& protocol) {
   std::vector<double> x;
   PlotSeries stability{"stability (RESULT)", "1", {}};
   PlotSeries stiffness{"working stiffness (RESULT)", "N/mm", {}};
@@ -1218,8 +1208,8 @@ bool write_plot(const std::string& path, const Trajectory* t, const Shared& shar
     if (t != nullptr && (i == 0 || t->segment[i] != t->segment[i - 1]))
       markers.push_back({shared.sent[i].time_s, t->segment_names[t->segment[i]]});
   }
-  return write_svg_plot(path, "stiffis-hostsim: firmware answers over time", x,
-                        {stability, stiffness, deformation}, markers, error);
+  write_svg_plot(out, "stiffis-hostsim: firmware answers over time", x,
+                 {stability, stiffness, deformation}, markers);
 }
 
 // What the firmware's counters must show after the faults injected (canproto::AssemblerCounters
@@ -1282,6 +1272,22 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
     }
   }
 
+  // Output files are checked and created (as hidden temporary files) before the bus is opened,
+  // so a wrong path costs nothing; each is put in place whole at the end.
+  CandumpWriter record;
+  if (!o.record_path.empty() && !record.open(o.record_path, error)) {
+    std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+    return kExitSetup;
+  }
+  hostio::ReplacementFile csv_file;
+  hostio::ReplacementFile plot_file;
+  for (auto [file, path] : {std::pair{&csv_file, &o.csv_out}, std::pair{&plot_file, &o.plot_out}}) {
+    if (!path->empty() && !file->open(*path, error)) {
+      std::fprintf(stderr, "stiffis-hostsim: %s: cannot write: %s\n", path->c_str(), error.c_str());
+      return kExitSetup;
+    }
+  }
+
   // Two sockets: one to send (receives nothing), one to listen (our own frames come back to it
   // through the kernel's loopback, with the same kernel clock as the answers).
   transport::SocketOptions tx_options;
@@ -1305,12 +1311,6 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
                  interface.c_str(), transport::to_string(status), std::strerror(tx.last_errno()));
     return kExitSetup;
   }
-  CandumpWriter record;
-  if (!o.record_path.empty() && !record.open(o.record_path, error)) {
-    std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
-    return kExitSetup;
-  }
-
   Shared shared;
   shared.sent.resize(records);
   shared.received.resize(records);
@@ -1359,7 +1359,13 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
   sleep_for_ns(static_cast<std::int64_t>(pipeline.config.supervision_period_us) * 2000);
   shared.stop.store(true);
   receiver.join();
-  record.close();
+  bool outputs_written = true;
+  bool record_written = false;
+  if (record.is_open()) {
+    record_written = record.close(error);
+    if (!record_written) std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+    outputs_written = record_written;
+  }
 
   CheckTotals totals;
   const auto verdicts = check_answers(pipeline, shared, records, totals);
@@ -1410,12 +1416,17 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
   }
 
   if (o.table && trajectory) print_table(*trajectory, shared, verdicts, pipeline);
-  if (!o.csv_out.empty() &&
-      !write_csv(o.csv_out, trajectory ? &*trajectory : nullptr, shared, verdicts, protocol, error))
-    std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
-  if (!o.plot_out.empty() && !write_plot(o.plot_out, trajectory ? &*trajectory : nullptr, shared,
-                                         records, protocol, error))
-    std::fprintf(stderr, "stiffis-hostsim: %s\n", error.c_str());
+  const Trajectory* played = trajectory ? &*trajectory : nullptr;
+  if (csv_file.stream() != nullptr)
+    write_csv(csv_file.stream(), played, shared, verdicts, protocol);
+  if (plot_file.stream() != nullptr)
+    write_plot(plot_file.stream(), played, shared, records, protocol);
+  for (auto [file, path] : {std::pair{&csv_file, &o.csv_out}, std::pair{&plot_file, &o.plot_out}}) {
+    if (file->stream() != nullptr && !file->commit(error)) {
+      std::fprintf(stderr, "stiffis-hostsim: %s: cannot write: %s\n", path->c_str(), error.c_str());
+      outputs_written = false;
+    }
+  }
 
   // Stale episodes: one per injected stall (its last sample went out just before the stall),
   // spontaneous ones (the sender itself starved longer than the timeout), and the end of the
@@ -1485,7 +1496,7 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       us(stale.detect_max_ns) / 1000.0, rx_stats.flag_count[0], rx_stats.flag_count[1],
       rx_stats.flag_count[2], rx_stats.flag_count[3], rx_stats.flag_count[4],
       rx_stats.flag_count[5], rx_stats.flag_count[6], rx_stats.flag_count[7]);
-  if (record.lines() > 0)
+  if (record_written)
     std::printf("recorded %zu frames to %s\n", record.lines(), o.record_path.c_str());
 
   // The machine-readable line (tests parse it: key=value, space separated, one line).
@@ -1570,6 +1581,10 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
     return kExitFailed;
   }
   if ((mismatch && !o.allow_mismatch) || loss) return kExitFailed;
+  if (!outputs_written) {
+    std::fprintf(stderr, "stiffis-hostsim: FAILED: an output file could not be written\n");
+    return kExitFailed;
+  }
   return kExitOk;
 }
 

@@ -1,11 +1,11 @@
 #include "sim/svg_plot.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
+
+#include "hostio/replace_file.h"
 
 namespace stiffis::hostsim {
 namespace {
@@ -42,14 +42,8 @@ std::string escape(const std::string& s) {
 
 }  // namespace
 
-bool write_svg_plot(const std::string& path, const std::string& title,
-                    const std::vector<double>& x_s, const std::vector<PlotSeries>& series,
-                    const std::vector<PlotMarker>& markers, std::string& error) {
-  std::FILE* out = std::fopen(path.c_str(), "w");
-  if (out == nullptr) {
-    error = path + ": cannot write: " + std::strerror(errno);
-    return false;
-  }
+void write_svg_plot(std::FILE* out, const std::string& title, const std::vector<double>& x_s,
+                    const std::vector<PlotSeries>& series, const std::vector<PlotMarker>& markers) {
   const double height = kTop + static_cast<double>(series.size()) * (kPanelHeight + kGap);
   const double x_min = x_s.empty() ? 0.0 : x_s.front();
   double x_max = x_s.empty() ? 1.0 : x_s.back();
@@ -126,8 +120,19 @@ bool write_svg_plot(const std::string& path, const std::string& title,
                  bottom + 16.0, x);
   }
   std::fprintf(out, "</svg>\n");
-  if (std::fclose(out) != 0) {
-    error = path + ": write failed: " + std::strerror(errno);
+}
+
+bool write_svg_plot(const std::string& path, const std::string& title,
+                    const std::vector<double>& x_s, const std::vector<PlotSeries>& series,
+                    const std::vector<PlotMarker>& markers, std::string& error) {
+  hostio::ReplacementFile out;
+  if (!out.open(path, error)) {
+    error = path + ": cannot write: " + error;
+    return false;
+  }
+  write_svg_plot(out.stream(), title, x_s, series, markers);
+  if (!out.commit(error)) {
+    error = path + ": cannot write: " + error;
     return false;
   }
   return true;

@@ -1,7 +1,8 @@
 #pragma once
 // A dependency-free SVG line plot: stacked panels sharing one time axis (the simulator's
-// "stability and stiffness over time"). Host side; writes the whole file at once.
+// "stability and stiffness over time"). Host side.
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -14,13 +15,18 @@ struct PlotSeries {
   std::vector<double> y;  ///< one per x; NaN leaves a gap (sample without an answer)
 };
 
-/// Writes `series` as stacked panels over `x_s` (seconds) to `path`. Optional vertical markers
-/// (segment boundaries, e.g. posture changes) are drawn with their labels. False and `error`
-/// when the file cannot be written.
+/// A vertical marker with its label (segment boundaries, e.g. posture changes).
 struct PlotMarker {
   double x_s;         ///< where, s
   std::string label;  ///< e.g. "posture 3"
 };
+
+/// Writes `series` as stacked panels over `x_s` (seconds) to `out`, with `markers`.
+void write_svg_plot(std::FILE* out, const std::string& title, const std::vector<double>& x_s,
+                    const std::vector<PlotSeries>& series, const std::vector<PlotMarker>& markers);
+
+/// The same into `path`, replaced atomically (hostio::ReplacementFile): a reader never sees a
+/// half-written figure. False with `error` ("PATH: cannot write: reason") when it cannot be.
 bool write_svg_plot(const std::string& path, const std::string& title,
                     const std::vector<double>& x_s, const std::vector<PlotSeries>& series,
                     const std::vector<PlotMarker>& markers, std::string& error);

@@ -168,3 +168,31 @@ TEST(HostioReplaceFile, ErrorsCarryTheErrnoText) {
       replace_error(dir / "no" / "out.fis", "x"),
       "cannot create a temporary file in " + (dir / "no").string() + ": No such file or directory");
 }
+
+// The streaming form (the simulator's --csv, --plot and --record): nothing appears at OUT
+// until commit(), an abandoned file leaves OUT as it was, and no temporary file stays behind.
+TEST(HostioReplacementFile, OutAppearsOnlyAtCommitAndAnAbandonedOneLeavesNoTrace) {
+  const fs::path dir = scratch();
+  const fs::path out = dir / "run.csv";
+  write_text(out, "previous run");
+  std::string error;
+  {
+    hostio::ReplacementFile file;
+    ASSERT_TRUE(file.open(out.string(), error)) << error;
+    std::fputs("half a table", file.stream());
+    std::fflush(file.stream());
+    EXPECT_EQ(read_text(out), "previous run");
+    expect_entries(dir, 2);
+  }  // destroyed uncommitted: a run that stopped early
+  EXPECT_EQ(read_text(out), "previous run");
+  expect_entries(dir, 1);
+  hostio::ReplacementFile file;
+  ASSERT_TRUE(file.open(out.string(), error)) << error;
+  std::fputs("index,time_s\n", file.stream());
+  ASSERT_TRUE(file.commit(error)) << error;
+  EXPECT_EQ(read_text(out), "index,time_s\n");
+  EXPECT_EQ(file.stream(), nullptr);
+  EXPECT_FALSE(file.commit(error));
+  EXPECT_EQ(error, "not open");
+  expect_entries(dir, 1);
+}

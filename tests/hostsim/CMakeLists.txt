@@ -9,5 +9,19 @@ if(TARGET stiffis-hostsim)
                               err=$(cat "${TMPDIR:-/tmp}/hs-full.$$"); rm -f "${TMPDIR:-/tmp}/hs-full.$$";
                               echo "rc=$rc: $err"; [ $rc -eq 1 ] && grep -q "^stiffis-hostsim: stdout: No space left on device" <<<"$err"]=]
                    $<TARGET_FILE:stiffis-hostsim>)
-  set_tests_properties(hostsim_stdout_write_error PROPERTIES LABELS unit)
+  # --csv/--plot/--record are checked before the bus is opened (here there is none) and written
+  # only whole: a symbolic link is refused with its target untouched, and a run that stopped
+  # leaves no temporary file behind.
+  add_test(NAME hostsim_output_files_checked_first
+           COMMAND bash -c [=[d=$(mktemp -d); trap 'rm -rf "$d"' EXIT; echo keep >"$d/t"; ln -s t "$d/out.csv"
+                              err=$("$0" --config "$1" --interface nosuch0 --samples 5 --csv "$d/out.csv" 2>&1); rc=$?
+                              echo "rc=$rc: $err"; [ $rc -eq 2 ] || exit 1
+                              grep -q "out.csv: cannot write: is a symbolic link" <<<"$err" || exit 1
+                              [ "$(cat "$d/t")" = keep ] || exit 1
+                              "$0" --config "$1" --interface nosuch0 --samples 5 --csv "$d/n.csv" --plot "$d/p.svg"                                    --record "$d/r.log" 2>&1; rc=$?; echo "rc=$rc"; ls -A "$d"
+                              [ $rc -eq 2 ] && [ "$(ls -A "$d" | tr '
+' ' ')" = "out.csv t " ]]=]
+                   $<TARGET_FILE:stiffis-hostsim> ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf)
+  set_tests_properties(hostsim_stdout_write_error hostsim_output_files_checked_first
+                       PROPERTIES LABELS unit)
 endif()

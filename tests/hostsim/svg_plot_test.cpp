@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -34,7 +35,23 @@ TEST(SvgPlot, WritesOnePanelPerSeriesWithGapsForMissingSamples) {
 TEST(SvgPlot, ReportsAnUnwritablePath) {
   std::string error;
   EXPECT_FALSE(write_svg_plot("/nonexistent-dir/x.svg", "t", {}, {}, {}, error));
-  EXPECT_NE(error.find("cannot write"), std::string::npos);
+  EXPECT_NE(error.find("/nonexistent-dir/x.svg: cannot write"), std::string::npos) << error;
+}
+
+// A figure is replaced whole, never written through a link to some other file.
+TEST(SvgPlot, RefusesASymbolicLinkAndLeavesItsTarget) {
+  const std::string dir = std::string(STIFFIS_BINARY_DIR) + "/svg_link_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir + "/target.txt") << "keep"; }
+  std::filesystem::create_symlink("target.txt", dir + "/plot.svg");
+  std::string error;
+  EXPECT_FALSE(write_svg_plot(dir + "/plot.svg", "t", {0.0}, {{"s", "1", {1.0}}}, {}, error));
+  EXPECT_NE(error.find("symbolic link"), std::string::npos) << error;
+  std::stringstream text;
+  text << std::ifstream(dir + "/target.txt").rdbuf();
+  EXPECT_EQ(text.str(), "keep");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 2);  // no temporary left
 }
 
 }  // namespace
