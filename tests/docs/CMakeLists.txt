@@ -4,3 +4,8 @@ add_test(NAME docs_readme_examples
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_examples.py
                  ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} README.md)
 set_tests_properties(docs_readme_examples PROPERTIES LABELS unit)
+# The README's test table, number by number, against the constants of the tests it describes.
+add_test(NAME docs_readme_tolerances
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_tolerances.py
+                 ${PROJECT_SOURCE_DIR} README.md)
+set_tests_properties(docs_readme_tolerances PROPERTIES LABELS unit)

@@ -10,6 +10,7 @@ number of lines (the docs leave them out); every other line must match exactly, 
 naming the file, the line and the first difference when a shown output is not what the command
 prints, so the docs cannot drift from the binaries.
 """
+# readme-tests: docs
 import subprocess
 import sys
 
