@@ -72,6 +72,7 @@ void expect_within_standard_error(const FitResult& result, const JointVector& tr
     EXPECT_GT(se, 0.0) << "joint " << j + 1;
     EXPECT_LT(se, 0.05) << "joint " << j + 1;
     const double error = result.compliance_rad_per_nm(j) * truth(j) - 1.0;  // relative, of 1/k
+    // readme-tests: calibration 4
     EXPECT_LT(std::abs(error), 4 * se) << "joint " << j + 1 << " error " << error << " se " << se;
   }
 }
@@ -86,7 +87,7 @@ TEST(CalibrationVectors, RecoverSixJointsExactly) {
   EXPECT_EQ(p.result->equations, 24);
   EXPECT_EQ(p.result->independent_equations, 6);
   EXPECT_EQ(p.result->at_bound_joint_mask, 0);
-  expect_recovered(*p.result, kTrue, 1e-9);
+  expect_recovered(*p.result, kTrue, 1e-9);  // readme-tests: calibration 1e-9
   EXPECT_LT(p.result->rms_residual, 1e-15);  // metres; deflections are ~1e-4 m
   EXPECT_GT(p.result->condition_number, 1.0);
   EXPECT_TRUE(std::isfinite(p.result->condition_number));
@@ -137,7 +138,7 @@ TEST(CalibrationMagnitudes, RecoverSixJointsExactly) {
   EXPECT_EQ(p.result->method, FitMethod::kLevenbergMarquardt);
   EXPECT_EQ(p.result->equations, 30);
   EXPECT_EQ(p.result->independent_equations, 6);
-  expect_recovered(*p.result, kTrue, 1e-7);
+  expect_recovered(*p.result, kTrue, 1e-7);  // readme-tests: calibration 1e-7
   EXPECT_GT(p.result->iterations, 0);
 }
 

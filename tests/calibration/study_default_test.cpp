@@ -105,6 +105,7 @@ TEST(StudyDefault, KernelWithThePresetReproducesTheFittedPredictions) {
     const stiffness::Status status = stiffness::compute(model, ws, postures[r].q_rad, out);
     ASSERT_TRUE(status == stiffness::Status::kOk || status == stiffness::Status::kNearSingular);
     // Same model, two code paths; the preset is rounded to 6 digits: 1e-5.
+    // readme-tests: calibration 1e-5
     EXPECT_NEAR(out.deflection_mm / (result->predicted_magnitude_m[r] * 1e3), 1.0, 1e-5)
         << "posture " << r + 1;
     EXPECT_NEAR(out.working_stiffness_n_per_mm * out.deflection_mm, 50.0, 1e-9);

@@ -492,7 +492,7 @@ TEST_F(Assembler, TenThousandFramesNoHeap) {
     if (seq % 23 == 0) frames.back().data[7] ^= 0xFF;            // bad CRC
     if (seq % 29 == 0) frames.back().dlc = 5;                    // wrong DLC
   }
-  frames.resize(10'000);
+  frames.resize(10'000);  // readme-tests: zero-heap 10,000
   std::uint32_t ready = 0;
   {
     stiffis::test::AllocationScope scope;

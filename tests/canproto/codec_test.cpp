@@ -1,5 +1,6 @@
 // Message codec: exact byte layouts, round trips, saturation at both ends of every field, NaN,
 // and every malformed-frame class for every message.
+// readme-tests: can-codec
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -129,8 +129,9 @@ TEST(CliCheck, AsPrintedFileShowsExactlyItsKnownDefects) {
 // a compiler's does, so that stdout stays only findings for tools that parse it.
 TEST(CliCheck, ShippedFileIsCleanNoFindingAndTheSummaryLine) {
   const Outcome r = run_stiffis("check rules/ur5e_stability.fcl --trends " + kTrends);
-  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 0);  // readme-tests: cli 0
   EXPECT_EQ(r.out, "") << "no finding expected for the shipped file";
+  // readme-tests: cli 0 27
   EXPECT_EQ(r.err, "rules/ur5e_stability.fcl: 0 warnings (27 rules, 3 inputs, 1 output)\n");
 }
 

@@ -3,6 +3,7 @@
 // stiffness::compute() followed by fuzzy::evaluate() give; its states (ok / singular / no rule
 // fired / fault), flags and quantization follow the protocol; and the whole per-frame path
 // (decode -> assemble -> pipeline -> encode) allocates nothing.
+// readme-tests: hot-reload
 #include "cycle/pipeline.h"
 
 #include <gtest/gtest.h>

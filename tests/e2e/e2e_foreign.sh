@@ -12,11 +12,13 @@
 # to go unanswered for the bus itself (a user-mode Linux guest descheduled in the middle of one
 # sendmmsg spreads a sample beyond the span; hostsim then reports it as bus_spread, not lost).
 source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
-samples=60
+samples=60  # readme-tests: end-to-end 60
 foreign=4
 # Stale timeout 50 ms: at 50 Hz the shipped 10 ms would flag every period as stale input.
+# readme-tests: end-to-end 8=8000/1000
 conf=$(e2e_config foreign sample_span_us=8000 stale_timeout_us=50000)
 e2e_start_firmware "$conf"
+# readme-tests: end-to-end 50
 e2e_hostsim --config "$conf" --rate 50 --samples "$samples" --trajectory postures --hold 0.3 \
   --faults "foreign=$foreign" --noise 6 || e2e_fail "stiffis-hostsim reported a failure"
 e2e_stop_firmware
@@ -24,6 +26,7 @@ e2e_stop_firmware
 expect_eq "injected foreign frames" "$(hs injected_foreign)" "$foreign"
 expect_ge "noise frames on the JOINTS IDs" "$(($(hs noise_bad_crc) + $(hs noise_wrong_dlc)))" 100
 expect_eq "mismatched samples" "$(hs mismatches)" 0
+# readme-tests: end-to-end 2 58=60-2
 expect_ge "valid samples answered" "$(hs answered)" $((samples - 2))
 expect_eq "firmware: results" "$(fw results)" "$(hs answered)"
 expect_eq "firmware: foreign_frames" "$(fw foreign_frames)" "$foreign"

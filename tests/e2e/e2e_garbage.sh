@@ -18,10 +18,12 @@
 # CPU: samples whose three frames the guest spread wider than the span are incomplete for the
 # firmware and the mirror alike (counted equal below), and bounded to a tenth of the run.
 source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
-rate=500
+rate=500  # readme-tests: end-to-end 500
 samples=6000
 ids=(110 111 112 113 114)
+# readme-tests: end-to-end 16,000=3200*5
 per_id=3200     # frames per ID: 2 s at 1,600 frames/s
+# readme-tests: end-to-end 8,000=4*5*1000/2.5
 gap_ms=2.5      # bursts of 4 every 2.5 ms: 1,600 frames/s per ID
 conf=$(e2e_config garbage)
 e2e_start_firmware "$conf"

@@ -41,7 +41,7 @@ expect_eq "samples sent" "$(hs samples)" "$sent"
 spread=$(hs bus_spread_samples)
 expect_le "samples the host spread wider than the span on the bus" "$spread" 25
 expect_eq "samples complete on the bus" "$(hs complete)" "$((sent - spread))"
-expect_ge "samples complete on the bus" "$(hs complete)" 10000
+expect_ge "samples complete on the bus" "$(hs complete)" 10000  # readme-tests: end-to-end 10,000
 expect_eq "mismatched samples" "$(hs mismatches)" 0
 expect_eq "lost answers" "$(hs lost)" 0
 expect_eq "answered" "$(hs answered)" "$(hs expected_answers)"

@@ -7,6 +7,7 @@
 # summary counters.
 #
 #   firmware_vcan_test.sh FIRMWARE SOURCE_DIR     (run inside hostsim/vcan/vcan-sandbox)
+# readme-tests: firmware
 set -uo pipefail
 
 firmware=${1:?firmware binary}

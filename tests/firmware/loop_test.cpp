@@ -265,7 +265,7 @@ TEST_F(Loop, ComputeTimeAboveTheDeadlineRaisesTheOverrunFlag) {
 // The zero-heap proof of the loop body: exactly the code the receive thread runs per wake-up and
 // per frame, over 10,000 samples with LOAD/PROCESS frames, faults, and a hot reload in between.
 TEST_F(Loop, LoopBodyAllocatesNothingOver10000Samples) {
-  constexpr int kSamples = 10'000;
+  constexpr int kSamples = 10'000;  // readme-tests: zero-heap 10,000
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> angle(-3.0, 3.0);
   std::vector<canproto::Frame> frames;
@@ -409,6 +409,7 @@ class Reload : public Loop {
   }
 };
 
+// readme-tests: hot-reload
 TEST_F(Reload, EveryAnswerAfterAReloadFollowsTheNewRulesAndARejectedFileKeepsThem) {
   const std::string shipped_text = read_text(kSource + "/rules/ur5e_stability.fcl");
   ASSERT_NE(shipped_text.find("THEN stability IS high"), std::string::npos);

@@ -240,7 +240,7 @@ struct Stats {
 Stats compare(const System& s, int count, std::uint64_t seed) {
   Diagnostic error;
   EXPECT_TRUE(validate(s, error)) << error.message();
-  fl::fuzzylite::setMachEps(0.0);
+  fl::fuzzylite::setMachEps(0.0);  // readme-tests: engine 0
   auto engine = to_fl(s);
   Workspace ws;
   reset(s, ws);
@@ -270,7 +270,7 @@ Stats compare(const System& s, int count, std::uint64_t seed) {
       stats.equal += y[o] == theirs ? 1 : 0;
       stats.defaults += (ws.output_flags[o] & kOutputNoRuleFired) != 0 ? 1 : 0;
       stats.worst = std::max(stats.worst, diff);
-      if (!(diff <= 1e-12)) {
+      if (!(diff <= 1e-12)) {  // readme-tests: engine 1e-12
         ADD_FAILURE() << "output " << o << " at k=" << k << ": ours " << y[o] << " fuzzylite "
                       << theirs << " (x0=" << x[0] << ", x1=" << x[1] << ")";
         return stats;
@@ -283,6 +283,7 @@ Stats compare(const System& s, int count, std::uint64_t seed) {
   return stats;
 }
 
+// readme-tests: engine 100
 void use_fuzzylite_sampling(System& s, std::uint32_t resolution = 100) {
   for (std::size_t o = 0; o < s.output_count; ++o) {
     s.outputs[o].weighting = SampleWeighting::kMidpoint;
@@ -296,7 +297,7 @@ TEST(Differential, ShippedSystemCentroid) {
   System s;
   test::build_shipped(s);
   use_fuzzylite_sampling(s);
-  compare(s, 5000, 1);
+  compare(s, 5000, 1);  // readme-tests: engine 5,000 count:systems
 }
 
 // Two inputs with every input shape; output terms of four shapes.
@@ -371,7 +372,7 @@ TEST(Differential, ProductProborBoundedSumCentroid) {
           Aggregation::kBoundedSum);
   mixed_rules(b);
   use_fuzzylite_sampling(b.get(), 200);
-  compare(b.get(), 5000, 2);
+  compare(b.get(), 5000, 2);  // readme-tests: engine 5,000 count:systems
 }
 
 TEST(Differential, BoundedOperatorsNormalizedSumBisector) {
@@ -381,7 +382,7 @@ TEST(Differential, BoundedOperatorsNormalizedSumBisector) {
           Aggregation::kNormalizedSum);
   mixed_rules(b);
   use_fuzzylite_sampling(b.get(), 100);
-  compare(b.get(), 5000, 3);
+  compare(b.get(), 5000, 3);  // readme-tests: engine 5,000 count:systems
 }
 
 TEST(Differential, ProbabilisticOrAggregationCentroidTwoBlocks) {
@@ -394,7 +395,7 @@ TEST(Differential, ProbabilisticOrAggregationCentroidTwoBlocks) {
   System& s = b.get();
   for (std::size_t r = 3; r < s.rule_count; ++r) s.rules[r].block = 1;
   use_fuzzylite_sampling(s, 150);
-  compare(s, 5000, 4);
+  compare(s, 5000, 4);  // readme-tests: engine 5,000 count:systems
 }
 
 TEST(Differential, SmallestAndLargestOfMaximumTwoOutputs) {
@@ -410,7 +411,7 @@ TEST(Differential, SmallestAndLargestOfMaximumTwoOutputs) {
   for (std::size_t r = 0; r < s.rule_count; ++r)
     Builder::then(s.rules[r], w, static_cast<int>(r % 2));
   use_fuzzylite_sampling(s, 100);
-  compare(s, 5000, 5);
+  compare(s, 5000, 5);  // readme-tests: engine 5,000 count:systems
 }
 
 TEST(Differential, MeanOfMaximumProductImplication) {
@@ -419,7 +420,7 @@ TEST(Differential, MeanOfMaximumProductImplication) {
   b.block(AndOperator::kMin, OrOperator::kMax, Implication::kProduct, Aggregation::kMax);
   mixed_rules(b);
   use_fuzzylite_sampling(b.get(), 300);
-  compare(b.get(), 5000, 6);
+  compare(b.get(), 5000, 6);  // readme-tests: engine 5,000 count:systems
 }
 
 TEST(Differential, WeightedAverageOfSingletons) {
@@ -451,7 +452,7 @@ TEST(Differential, WeightedAverageOfSingletons) {
     }
   }
   use_fuzzylite_sampling(b.get());
-  compare(b.get(), 5000, 7);
+  compare(b.get(), 5000, 7);  // readme-tests: engine 5,000 count:systems
 }
 
 TEST(Differential, GapsWhereNoRuleFiresGiveTheDefault) {
@@ -475,7 +476,7 @@ TEST(Differential, GapsWhereNoRuleFiresGiveTheDefault) {
   Builder::is(r2, x, 1);
   Builder::then(r2, z, 1);
   use_fuzzylite_sampling(b.get());
-  const Stats stats = compare(b.get(), 5000, 8);
+  const Stats stats = compare(b.get(), 5000, 8);  // readme-tests: engine 5,000 count:systems
   EXPECT_GT(stats.defaults, 500);
 }
 

@@ -510,12 +510,12 @@ TEST(ZeroHeap, TenThousandEvaluationsAllocateNothing) {
     stiffis::test::AllocationScope scope;
     reset(s, ws);
     double sum = 0;
-    for (int k = 0; k < 10000; ++k) {
+    for (int k = 0; k < 10000; ++k) {  // readme-tests: zero-heap 10,000
       ASSERT_EQ(evaluate(s, ws, inputs[static_cast<std::size_t>(k) % inputs.size()], y),
                 EvalStatus::kOk);
       sum += y[0];
     }
-    EXPECT_EQ(scope.count(), 0u);
+    EXPECT_EQ(scope.count(), 0u);  // readme-tests: zero-heap 0
     EXPECT_GT(sum, 0);
   }
 }
@@ -535,6 +535,7 @@ TEST(ExactCentroid, SampledCentroidConvergesToIt) {
   const double range = s.outputs[0].range.max - s.outputs[0].range.min;
   const std::array<std::array<Scalar, 3>, 4> points{
       {{700, 0.028, 0.05}, {1234, 0.017, 0.061}, {150, 0.05, 0.03}, {1000, 0.045, 0.04}}};
+  // readme-tests: exact-vs 101 1001 10001
   constexpr std::array<std::uint32_t, 3> kSamples{101u, 1001u, 10001u};
   for (const auto& x : points) {
     s.outputs[0].defuzzifier = Defuzzifier::kCentroidExact;
@@ -552,14 +553,18 @@ TEST(ExactCentroid, SampledCentroidConvergesToIt) {
         const double constant = trapezoid ? error[k] * cells * cells : error[k] * cells;
         std::printf("  N=%u %s %.3g (C %.3g)", kSamples[k], trapezoid ? "trapezoid" : "point",
                     error[k] * range, constant);
+        // readme-tests: exact-vs 1 0.5
         EXPECT_LE(constant, trapezoid ? 1.0 : 0.5) << "N = " << kSamples[k];
       }
       for (std::size_t k = trapezoid ? 1 : 0; k + 1 < kSamples.size(); ++k) {
         const double order = std::log10(error[k] / error[k + 1]);  // N grows tenfold
         if (trapezoid) {
+          // readme-tests: exact-vs 1.8
           EXPECT_GE(order, 1.8) << "N = " << kSamples[k] << " -> " << kSamples[k + 1];
         } else {
+          // readme-tests: exact-vs 0.9
           EXPECT_GE(order, 0.9) << "N = " << kSamples[k] << " -> " << kSamples[k + 1];
+          // readme-tests: exact-vs 1.1
           EXPECT_LE(order, 1.1) << "N = " << kSamples[k] << " -> " << kSamples[k + 1];
         }
       }

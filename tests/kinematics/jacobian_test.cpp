@@ -22,8 +22,8 @@
 namespace stiffis::kinematics {
 namespace {
 
-constexpr double kStep = 1e-7;
-constexpr double kFdTolerance = 1e-8;
+constexpr double kStep = 1e-7;         // readme-tests: jacobian 1e-7
+constexpr double kFdTolerance = 1e-8;  // readme-tests: jacobian 1e-8
 
 // vee(dR R^T): the angular velocity whose skew matrix is dR/dt R^T.
 Vector3 angular_velocity(const Matrix3& rotation_plus, const Matrix3& rotation_minus,
@@ -64,7 +64,7 @@ std::vector<RobotModel> arms_under_test() {
 }
 
 double tolerance_for(const Chain& chain) {
-  return kFdTolerance * std::max(chain.reach_m, 1.0);
+  return kFdTolerance * std::max(chain.reach_m, 1.0);  // readme-tests: jacobian 1
 }
 
 TEST(Jacobian, EveryColumnMatchesFiniteDifferenceOfForwardKinematics) {
@@ -179,6 +179,7 @@ TEST(Singularity, UrDeterminantFormulaEqualsTheNumericDeterminant) {
       const SingularityReport report = singularity_report(chain, q, jacobian, {});
       const double numeric = Eigen::PartialPivLU<Jacobian>(jacobian).determinant();
       // LU of a matrix with entries <= reach: det error ~ 6! eps reach^3.
+      // readme-tests: identities 1e-13
       ASSERT_NEAR(report.determinant, numeric, 1e-13 * std::pow(chain.reach_m, 3))
           << model.name_view();
       EXPECT_TRUE(report.closed_form);

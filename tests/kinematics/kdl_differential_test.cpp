@@ -23,8 +23,8 @@
 namespace stiffis::kinematics {
 namespace {
 
-constexpr int kPosturesPerArm = 4000;
-constexpr double kRelativeTolerance = 1e-12;
+constexpr int kPosturesPerArm = 4000;         // readme-tests: kinematics 4,000
+constexpr double kRelativeTolerance = 1e-12;  // readme-tests: kinematics 1e-12
 
 KDL::Chain kdl_chain(const RobotModel& model) {
   KDL::Chain chain;
@@ -104,7 +104,7 @@ void expect_agreement(const RobotModel& model, std::uint64_t seed) {
 }
 
 TEST(KdlDifferential, EveryUrPresetAtFlange) {
-  ASSERT_EQ(ur_presets().size(), 7u);
+  ASSERT_EQ(ur_presets().size(), 7u);  // readme-tests: kinematics 7
   std::uint64_t seed = 1;
   for (const RobotModel& preset : ur_presets()) expect_agreement(preset, seed++);
 }
@@ -121,7 +121,7 @@ TEST(KdlDifferential, EveryUrPresetWithTool) {
 
 TEST(KdlDifferential, RandomGeneralArmsWithOffsets) {
   std::mt19937_64 rng(42);
-  for (int arm = 0; arm < 10; ++arm) {
+  for (int arm = 0; arm < 10; ++arm) {  // readme-tests: kinematics 10
     RobotModel model = test::random_arm(rng);
     if (arm % 2 == 1) {
       model.has_tool = true;

@@ -62,6 +62,7 @@ TEST(FisTwin, BothTwinsLoadToTheSameSystemAndTheSameOutputs) {
   fuzzy::reset(*fis, *ws_fis);
   std::mt19937_64 random(2026);
   std::uniform_real_distribution<double> unit(-0.05, 1.05);  // a little outside: clamping too
+  // readme-tests: fcl-vs 5,000
   for (int i = 0; i < 5000; ++i) {
     const std::array<double, 3> in{unit(random) * 1600, unit(random) * 0.06,
                                    0.027 + unit(random) * 0.043};

@@ -175,7 +175,7 @@ TEST(FuzzyliteDifferential, ShippedSystemAgreesUnderFuzzylitesSampling) {
   std::mt19937_64 random(61131);
   std::uniform_real_distribution<double> unit(0, 1);
   double worst = 0;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 20000; ++i) {  // readme-tests: shipped-file 20,000
     const std::array<double, 3> in{unit(random) * 1600, unit(random) * 0.06,
                                    0.027 + unit(random) * 0.043};
     for (int v = 0; v < 3; ++v)
@@ -187,6 +187,7 @@ TEST(FuzzyliteDifferential, ShippedSystemAgreesUnderFuzzylitesSampling) {
     ASSERT_EQ(fuzzy::evaluate(*s, *ws, in, ours), fuzzy::EvalStatus::kOk);
     worst = std::max(worst, std::fabs(theirs - ours[0]));
     // Same sample points, same weights: only the order of floating-point additions differs.
+    // readme-tests: shipped-file 1e-9
     ASSERT_NEAR(ours[0], theirs, 1e-9) << in[0] << " " << in[1] << " " << in[2];
   }
   char worst_text[32];

@@ -47,7 +47,7 @@ TEST(MalformedCorpus, EveryFileFailsWithItsExactDiagnostic) {
     ++checked;
   }
   // The README's test table states the corpus size; a file lost or added must show here.
-  EXPECT_EQ(checked, 98u);
+  EXPECT_EQ(checked, 98u);  // readme-tests: rule-file 98
 }
 
 }  // namespace

@@ -188,7 +188,7 @@ TEST(RuleFormatProperty, RandomSystemsSurviveBothFormatsAndTheTwinsAgree) {
   auto ws_b = std::make_unique<fuzzy::Workspace>();
   fuzzy::Diagnostic error;
   int tested = 0;
-  for (int n = 0; n < 400; ++n) {
+  for (int n = 0; n < 400; ++n) {  // readme-tests: rule-file 400
     const bool flat = n % 2 == 0;
     random_system(random, *original, flat);
     ASSERT_TRUE(fuzzy::validate(*original, error)) << "generator: " << error.message();

@@ -23,7 +23,7 @@ namespace {
 using kinematics::find_ur_preset;
 using kinematics::RobotModel;
 
-constexpr double kStep = 1e-7;
+constexpr double kStep = 1e-7;  // readme-tests: jacobian 1e-7
 
 Matrix6 complementary_at(const kinematics::Chain& chain, const JointVector& q, const Vector6& w) {
   kinematics::JointFrames frames;
@@ -61,6 +61,7 @@ TEST(Cct, ComplementaryStiffnessMatchesFiniteDifferenceOfJointTorques) {
         numeric.col(k) = (tau_plus - tau_minus) / (2 * kStep);
       }
       const double error = (k_c - numeric).cwiseAbs().maxCoeff();
+      // readme-tests: jacobian 1e-8 1
       const double tolerance = 1e-8 * std::max(chain.reach_m, 1.0);
       worst = std::max(worst, error / tolerance);
       ASSERT_LE(error, tolerance) << robot.name_view();

@@ -222,10 +222,10 @@ void expect_flagged_and_finite(const Model& model, const JointVector& q, std::ui
   EXPECT_EQ(ws.near_singular, 1u);
 }
 
-// Steps towards a singular value: 1e-1 .. 1e-15 and exactly 0, from both sides.
+// Steps towards a singular value: 1e-2 .. 1e-16 and exactly 0, from both sides.
 std::vector<double> approach() {
-  std::vector<double> steps{0.0};
-  for (double e = 1e-2; e >= 1e-16; e /= 10) {
+  std::vector<double> steps{0.0};               // readme-tests: near-singular 0
+  for (double e = 1e-2; e >= 1e-16; e /= 10) {  // readme-tests: near-singular 1e-2
     steps.push_back(e);
     steps.push_back(-e);
   }
@@ -513,7 +513,7 @@ TEST(Kernel, ZeroHeapOverTenThousandRandomPosturesWithAndWithoutCct) {
     const Model model = make_model(*find_ur_preset("ur5e"), settings);
     std::mt19937_64 rng(34);
     std::vector<JointVector> postures;
-    for (int n = 0; n < 10000; ++n)
+    for (int n = 0; n < 10000; ++n)  // readme-tests: zero-heap 10,000
       postures.push_back(test::random_posture(model.chain.model, rng));
     postures.push_back(JointVector::Zero());  // singular
     postures.push_back(JointVector::Constant(std::numeric_limits<double>::quiet_NaN()));

@@ -2,6 +2,7 @@
 // $STIFFIS_CAN_IFACE). Other parties on the bus are plain raw sockets written here with
 // <linux/can.h> directly, and can-utils' cansend/candump, so the socket is checked against
 // independent clients, not against itself. Needs root on that kernel (ip/tc); the sandbox is.
+// readme-tests: transport
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <linux/can.h>
