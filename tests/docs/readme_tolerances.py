@@ -42,6 +42,7 @@ CODE_NUMBER = re.compile(r"(?<![\w.])(\d[\d']*(?:\.\d*)?(?:[eE][-+]?\d+)?)(?:[uU
 MEASURED = re.compile(r"measured|seen|about|~")
 CLAUSE_START = re.compile(r".*(?:[();:\[]|, )", re.S)
 SOURCE_EXTENSIONS = (".cpp", ".h", ".sh", ".py", ".txt", ".cmake")
+SELF = os.path.join("tests", "docs", os.path.basename(__file__))
 
 
 def slug(text):
@@ -110,7 +111,8 @@ def markers(source_dir):
         dirs[:] = sorted(d for d in dirs if d not in ("malformed", "seeds", "golden"))
         for name in sorted(files):
             path = os.path.join(root, name)
-            if os.path.abspath(path) == os.path.abspath(__file__) or not (
+            # This file's own examples are no markers.
+            if os.path.relpath(path, source_dir) == SELF or not (
                     name.endswith(SOURCE_EXTENSIONS) or name == "run" or "." not in name):
                 continue
             try:
