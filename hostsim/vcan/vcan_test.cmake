@@ -21,7 +21,8 @@
 # QEMU's TCG the Debug ASan firmware missed up to 141 supervision periods of 2 ms in a row and
 # never reported a sample ok within the 200 ms stale timeout (measured), which says nothing
 # about memory errors. So a TIMING test runs in the sanitizer build natively and under KVM,
-# and in the release build everywhere.
+# and in the release build everywhere; under TCG the sanitizer build runs the same bus paths
+# at 50 Hz with relaxed bounds instead, checked for correctness only (tests/e2e/e2e_sanitized.sh).
 
 set(STIFFIS_VCAN_SANDBOX ${CMAKE_CURRENT_LIST_DIR}/vcan-sandbox)
 

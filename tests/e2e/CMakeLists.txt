@@ -27,3 +27,10 @@ if(STIFFIS_VCAN_MODE_DETECTED MATCHES "^(native|qemu-kvm)$")
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_ten_thousand.sh ${CMAKE_BINARY_DIR}/bin
             ${PROJECT_SOURCE_DIR} 1000)
 endif()
+# The bus paths of both programs under ASan + UBSan in one guest boot, correctness only (every
+# fault, garbage, reloads, SIGUSR1, link down/up; see the script): in the sanitizer build only,
+# where under QEMU's TCG the timing-bound tests above are not registered.
+if(STIFFIS_SANITIZE)
+  stiffis_add_vcan_test(e2e_sanitized TIMEOUT 600
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_sanitized.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+endif()

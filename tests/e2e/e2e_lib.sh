@@ -66,6 +66,12 @@ e2e_fail() {
       waited=$((waited + 1))
     done
   fi
+  # A sanitizer report ends in its shadow-byte legend: name the finding before the tails.
+  local log
+  for log in "$E2E_FW_LOG" "$E2E_HS_LOG"; do
+    [ -f "$log" ] && grep -E -m4 'ERROR: [A-Za-z]+Sanitizer|runtime error:|^SUMMARY: ' "$log" |
+      sed "s|^|--- $(basename "$log" .log) sanitizer: |" >&2
+  done
   if [ -f "$E2E_FW_LOG" ]; then echo "--- firmware log (tail)" >&2; tail -20 "$E2E_FW_LOG" >&2; fi
   if [ -f "$E2E_FW_SUMMARY" ]; then
     echo "--- firmware summary (non-zero counters)" >&2
