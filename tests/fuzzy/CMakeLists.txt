@@ -25,3 +25,9 @@ list(TRANSFORM STIFFIS_FUZZY_SOURCES PREPEND ${STIFFIS_FUZZY_DIR}/)
 stiffis_add_core_library(stiffis_fuzzy_float ${STIFFIS_FUZZY_SOURCES})
 target_compile_definitions(stiffis_fuzzy_float PUBLIC STIFFIS_FUZZY_SCALAR=float)
 stiffis_add_test(fuzzy_float_test float_test.cpp LIBS stiffis_fuzzy_float)
+
+# Golden test against Octave's fuzzy-logic-toolkit 0.4.6: the goldens are committed
+# (tests/fuzzy/octave/regenerate rewrites them where Octave is installed; CI does not need it).
+stiffis_add_test(fuzzy_octave_golden_test octave_golden_test.cpp LIBS stiffis_ruleformat)
+target_compile_definitions(fuzzy_octave_golden_test
+                           PRIVATE STIFFIS_OCTAVE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/octave/goldens")

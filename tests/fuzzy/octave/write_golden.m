@@ -11,6 +11,10 @@
 ##   bisector/point                      first x_k with cumsum (mu) >= sum (mu) / 2 (MATLAB)
 ##   bisector/trapezoid                  first x_k whose trapezoid area from x_1 reaches half the
 ##                                       trapezoid total
+##   bisector/point-tie,                 1 when a sample's cumulative area is within 1e-12 of
+##   bisector/trapezoid-tie              the total from half (a symmetric set: the trapezoid
+##                                       area up to its centre sample is half), so rounding
+##                                       picks that sample or the next
 ##   nonzero                             1 when the aggregated set is above 0 at some sample
 ## The derived columns apply MATLAB's definitions to the toolkit's aggregated membership values,
 ## so the memberships stay the toolkit's while the arithmetic on them is the reference's.
@@ -91,6 +95,11 @@ function v = column_value (kind, x, mu)
       ## The uniform step cancels: areas in units of the step.
       cells = (mu(1 : end - 1) + mu(2 : end)) / 2;
       v = first_reaching (x, [0 cumsum(cells)], sum (cells) / 2);
+    case "bisector/point-tie"
+      v = is_tie (cumsum (mu), sum (mu));
+    case "bisector/trapezoid-tie"
+      cells = (mu(1 : end - 1) + mu(2 : end)) / 2;
+      v = is_tie ([0 cumsum(cells)], sum (cells));
     case "nonzero"
       v = any (mu > 0);
     otherwise
@@ -105,6 +114,10 @@ function v = first_reaching (x, cumulative, half)
     return;
   endif
   v = x(find (cumulative >= half, 1));
+endfunction
+
+function v = is_tie (cumulative, total)
+  v = total > 0 && any (abs (cumulative - total / 2) <= 1e-12 * total);
 endfunction
 
 function inputs = draw_inputs (fis, row_count, seed, grid_step)
