@@ -30,8 +30,13 @@
 // abscissae (linspace and lo + i step agree to an ulp); what differs is rounding: the order of
 // the sums (we add in 16 lanes, trapz left to right), t-norm folds and the membership formulas'
 // operation order, about 101 x 2^-52 ~ 2e-14 of the range at most. Worst seen (printed by the
-// test): 1.5e-15 of the range (centroid, both modes); the sample-valued methods (bisector, MoM,
-// SoM, LoM) agree exactly.
+// test, per column): centroid 1.64e-15 of the range (the shipped system, point weights; 1.2e-15
+// trapezoid), bisector 8.9e-17, MoM/SoM/LoM 0. The one exception is a bisector tie, where half
+// the area lies exactly at a sample (a clipped plateau of an even number of equal samples in the
+// point rule, a lone symmetric term in the trapezoid rule): there rounding, not the definition,
+// picks that sample or the next. The script marks those rows (`-tie` columns: cumulative area
+// within 1e-12 of the total from half; 25 of the 4,000 bisector comparisons) and only they
+// may be one sample (1/100 of the range) off.
 
 #include <gtest/gtest.h>
 
