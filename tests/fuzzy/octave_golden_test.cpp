@@ -57,7 +57,7 @@
 namespace stiffis::fuzzy {
 namespace {
 
-constexpr double kRelativeTolerance = 1e-12;
+constexpr double kRelativeTolerance = 1e-12;  // readme-tests: default 1e-12
 
 struct Golden {
   std::vector<std::string> columns;
@@ -291,18 +291,22 @@ void check_system(const Case& c) {
 }
 
 TEST(OctaveGolden, ShippedSystem) {
+  // readme-tests: default count:systems 1,200
   check_system({"rules/ur5e_stability.fis", "ur5e_stability.golden", 1200, 0});
 }
 
 TEST(OctaveGolden, EveryShapeProductAndProbabilisticOr) {
+  // readme-tests: default count:systems 1,000
   check_system({"tests/fuzzy/octave/octave_shapes.fis", "octave_shapes.golden", 1000, 20});
 }
 
 TEST(OctaveGolden, MaximaBisectorAndCentroidOfOneSet) {
+  // readme-tests: default count:systems 1,000
   check_system({"tests/fuzzy/octave/octave_maxima.fis", "octave_maxima.golden", 1000, 20});
 }
 
 TEST(OctaveGolden, BoundedSumAggregation) {
+  // readme-tests: default count:systems 1,000
   check_system({"tests/fuzzy/octave/octave_bounded.fis", "octave_bounded.golden", 1000, 20});
 }
 
