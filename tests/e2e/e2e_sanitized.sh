@@ -23,10 +23,11 @@ cmp -s "$shipped" "$swapped" && e2e_fail "the conclusions were not swapped"
 # and a 30 s drain so that an answer the emulator delays is still checked, never counted lost.
 # No stall is injected: whether a lagging firmware calls a stall stale is timing, which
 # e2e_faults and e2e_stale check in the release build; here the stale path runs at start-up.
+# readme-tests: bus-paths 50=50000/1000 1=1000000/1000000
 timing=(supervision_period_us=50000 stale_timeout_us=1000000 deadline_us=50000)
 conf=$(E2E_RULES=$rules e2e_config sanitized "${timing[@]}")
 conf_swapped=$(E2E_RULES=$swapped e2e_config expect_swapped "${timing[@]}")
-slow=(--rate 20 --drain-ms 30000)
+slow=(--rate 20 --drain-ms 30000)  # readme-tests: bus-paths 20
 # start_firmware CONFIG: as e2e_start_firmware, then waits for its first STATUS frame: the
 # sanitized start-up takes seconds here, and a signal sent before it would find no handler.
 start_firmware() {
@@ -104,6 +105,7 @@ kill -0 "$E2E_HS_PID" 2>/dev/null ||
 e2e_hostsim_wait
 expect_eq "garbage: mismatched samples" "$(hs mismatches)" 0
 expect_eq "garbage: lost answers" "$(hs lost)" 0
+# readme-tests: bus-paths 125
 expect_eq "garbage: frames of other senders seen" "$(hs other_senders_frames)" 125
 
 e2e_stop_firmware
