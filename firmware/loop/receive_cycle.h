@@ -110,11 +110,19 @@ class ReceiveCycle {
 /// CLOCK_REALTIME now, ns (the clock of SocketCAN's kernel timestamps).
 [[nodiscard]] std::int64_t realtime_ns();
 
+/// The clocks KernelTimeMapper reads. The defaults are the system's; a test passes its own to
+/// step the realtime clock, which it cannot do to the system's without privileges.
+struct ClockReaders {
+  std::int64_t (*monotonic)() = &monotonic_ns;  ///< CLOCK_MONOTONIC, ns
+  std::int64_t (*realtime)() = &realtime_ns;    ///< CLOCK_REALTIME, ns
+};
+
 /// CLOCK_REALTIME minus CLOCK_MONOTONIC, estimated from `pairs` back-to-back reads
 /// (monotonic, realtime, monotonic): the narrowest bracket wins, so a thread preempted during
 /// one read pair does not shift the estimate. `bracket_ns` receives that bracket's width (the
 /// estimate's uncertainty). Cost: 3 * pairs clock reads (vDSO); no heap.
-[[nodiscard]] std::int64_t realtime_offset_ns(int pairs, std::int64_t& bracket_ns);
+[[nodiscard]] std::int64_t realtime_offset_ns(int pairs, std::int64_t& bracket_ns,
+                                              const ClockReaders& clocks = {});
 
 /// Maps SocketCAN kernel receive timestamps (CLOCK_REALTIME) to CLOCK_MONOTONIC with ONE offset
 /// that changes only when the realtime clock is stepped. The sample assembler's spans and
@@ -123,6 +131,8 @@ class ReceiveCycle {
 /// preemption between the two clock reads move frames by milliseconds.
 class KernelTimeMapper {
  public:
+  KernelTimeMapper() = default;
+  explicit KernelTimeMapper(const ClockReaders& clocks) : clocks_(clocks) {}
   /// Estimate the offset now (start-up of the thread that owns the mapper).
   void calibrate();
   /// Call once per wake-up (cheap: re-estimates at most every kRecheckNs and adopts a new
@@ -142,6 +152,7 @@ class KernelTimeMapper {
   static constexpr std::int64_t kMaxBracketNs = 100'000;     ///< trusted estimate's width
 
  private:
+  ClockReaders clocks_{};
   std::int64_t offset_ns_ = 0;
   std::int64_t checked_ns_ = 0;
   std::uint64_t steps_ = 0;
