@@ -6,6 +6,10 @@ endif()
 stiffis_add_test(firmware_config_test config_test.cpp LIBS stiffis_loop_base)
 stiffis_add_test(firmware_loop_test loop_test.cpp LIBS stiffis_loop)
 
+# KernelTimeMapper on the system's clocks and on scripted ones (clock steps either way, slews
+# within the threshold, the re-check period, preempted estimates).
+stiffis_add_test(firmware_kernel_time_mapper_test kernel_time_mapper_test.cpp LIBS stiffis_loop)
+
 # The process itself, without a bus: --check accepts the shipped config and rules; a bad
 # config stops it with FILE:LINE and exit 1.
 add_test(NAME firmware_check_shipped_config

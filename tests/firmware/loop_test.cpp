@@ -224,30 +224,6 @@ TEST_F(Loop, APartlyQueuedAnswerCountsEachFrame) {
   EXPECT_EQ(cycle->counters().send_dropped, 1u);
 }
 
-// The kernel timestamps' offset is measured once and kept: frames stamped a known interval apart
-// map to exactly that interval (the assembler's spans equal the bus's), and re-checks without a
-// clock step never move it. Tolerance of the absolute mapping: 50 ms, because a preempted test
-// thread can sit between its own two reads for that long on a loaded CI machine.
-TEST(KernelTimeMapper, KeepsKernelTimestampDifferencesExactAndTracksTheClock) {
-  stiffis::test::AllocationScope scope;
-  KernelTimeMapper mapper;
-  mapper.calibrate();
-  const std::int64_t stamp = realtime_ns();
-  const std::int64_t mapped = mapper.to_monotonic(stamp);
-  EXPECT_NEAR(static_cast<double>(mapped), static_cast<double>(monotonic_ns()), 50e6);
-  EXPECT_EQ(mapper.to_monotonic(stamp + 987'654) - mapped, 987'654);
-  const std::int64_t offset = mapper.offset_ns();
-  for (int i = 0; i < 3; ++i) {
-    mapper.recheck(monotonic_ns() + (i + 1) * KernelTimeMapper::kRecheckNs);
-  }
-  EXPECT_EQ(mapper.offset_ns(), offset);
-  EXPECT_EQ(mapper.steps(), 0u);
-  std::int64_t bracket_ns = -1;
-  (void)realtime_offset_ns(4, bracket_ns);
-  EXPECT_GE(bracket_ns, 0);
-  EXPECT_EQ(scope.count(), 0u);
-}
-
 TEST_F(Loop, ComputeTimeAboveTheDeadlineRaisesTheOverrunFlag) {
   ReceiveSetup setup;
   setup.model = shipped.model.get();
