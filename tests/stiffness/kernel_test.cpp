@@ -206,6 +206,9 @@ TEST(Kernel, DefaultLoadIsTheStudys50NewtonsAlongBaseMinusY) {
   EXPECT_FALSE(settings.complementary_stiffness);
 }
 
+// With the CCT on, its compliance must be the one in use near a singularity too: K_theta - K_C
+// depends on dJ/dq and the load, not on J's rank, so under the study's 50 N it stays positive
+// definite and a fallback to the conventional compliance would hide a CCT path that broke there.
 void expect_flagged_and_finite(const Model& model, const JointVector& q, std::uint8_t flag) {
   Workspace ws;
   Output out;
@@ -214,6 +217,12 @@ void expect_flagged_and_finite(const Model& model, const JointVector& q, std::ui
   EXPECT_TRUE(all_finite(out)) << q.transpose();
   EXPECT_TRUE(out.flags & kFlagNearSingular);
   EXPECT_TRUE(out.singularity.flags & flag) << q.transpose();
+  if (model.settings.complementary_stiffness) {
+    EXPECT_TRUE(out.flags & kFlagCctApplied) << q.transpose();
+    EXPECT_FALSE(out.flags & kFlagCctNotPositiveDefinite) << q.transpose();
+  } else {
+    EXPECT_FALSE(out.flags & (kFlagCctApplied | kFlagCctNotPositiveDefinite)) << q.transpose();
+  }
   EXPECT_FALSE(out.flags & kFlagCartesianStiffnessValid);
   EXPECT_GE(out.condition_number, 1.0 - 1e-12);
   EXPECT_GT(out.min_stiffness_n_per_mm, 0);
@@ -232,58 +241,75 @@ std::vector<double> approach() {
   return steps;
 }
 
+// Every sweep runs with the conventional compliance and with the CCT.
+Model sweep_model(const RobotModel& robot, bool cct) {
+  Settings settings;
+  settings.complementary_stiffness = cct;
+  return make_model(robot, settings);
+}
+
 TEST(KernelSingular, ElbowSweepQ3ToZeroAndPi) {
-  for (const RobotModel& robot : kinematics::ur_presets()) {
-    Settings settings;
-    settings.complementary_stiffness = true;
-    const Model model = make_model(robot, settings);
-    for (double base : {0.0, 3.141592653589793}) {
-      for (double e : approach()) {
-        JointVector q = kRegular;
-        q(2) = base + e;
-        expect_flagged_and_finite(model, q, kinematics::kSingularElbow);
+  for (bool cct : {false, true}) {
+    SCOPED_TRACE(cct ? "CCT on" : "CCT off");
+    for (const RobotModel& robot : kinematics::ur_presets()) {
+      const Model model = sweep_model(robot, cct);
+      for (double base : {0.0, 3.141592653589793}) {
+        for (double e : approach()) {
+          JointVector q = kRegular;
+          q(2) = base + e;
+          expect_flagged_and_finite(model, q, kinematics::kSingularElbow);
+        }
       }
     }
   }
 }
 
 TEST(KernelSingular, WristSweepQ5ToZero) {
-  for (const RobotModel& robot : kinematics::ur_presets()) {
-    const Model model = make_model(robot);
-    for (double e : approach()) {
-      JointVector q = kRegular;
-      q(4) = e;
-      expect_flagged_and_finite(model, q, kinematics::kSingularWrist);
+  for (bool cct : {false, true}) {
+    SCOPED_TRACE(cct ? "CCT on" : "CCT off");
+    for (const RobotModel& robot : kinematics::ur_presets()) {
+      const Model model = sweep_model(robot, cct);
+      for (double e : approach()) {
+        JointVector q = kRegular;
+        q(4) = e;
+        expect_flagged_and_finite(model, q, kinematics::kSingularWrist);
+      }
     }
   }
 }
 
 TEST(KernelSingular, ShoulderSweepRadiusToZero) {
-  for (const RobotModel& robot : kinematics::ur_presets()) {
-    const Model model = make_model(robot);
-    const auto& j = robot.joints;
-    for (double e : approach()) {
-      const double target = e / 2;  // m; from 5 mm (threshold 10 mm) to exactly 0
-      JointVector q = kRegular;
-      q(1) = -1.5;
-      q(2) = 3.0;
-      const double s234 =
-          (target - j[1].a_m * std::cos(q(1)) - j[2].a_m * std::cos(q(1) + q(2))) / j[4].d_m;
-      ASSERT_LE(std::abs(s234), 1.0) << robot.name_view();
-      q(3) = std::asin(s234) - q(1) - q(2);
-      expect_flagged_and_finite(model, q, kinematics::kSingularShoulder);
+  for (bool cct : {false, true}) {
+    SCOPED_TRACE(cct ? "CCT on" : "CCT off");
+    for (const RobotModel& robot : kinematics::ur_presets()) {
+      const Model model = sweep_model(robot, cct);
+      const auto& j = robot.joints;
+      for (double e : approach()) {
+        const double target = e / 2;  // m; from 5 mm (threshold 10 mm) to exactly 0
+        JointVector q = kRegular;
+        q(1) = -1.5;
+        q(2) = 3.0;
+        const double s234 =
+            (target - j[1].a_m * std::cos(q(1)) - j[2].a_m * std::cos(q(1) + q(2))) / j[4].d_m;
+        ASSERT_LE(std::abs(s234), 1.0) << robot.name_view();
+        q(3) = std::asin(s234) - q(1) - q(2);
+        expect_flagged_and_finite(model, q, kinematics::kSingularShoulder);
+      }
     }
   }
 }
 
 TEST(KernelSingular, AllThreeAtOnceAndTheStretchedZeroPose) {
-  const Model model = make_model(*find_ur_preset("ur5e"));
-  expect_flagged_and_finite(model, JointVector::Zero(),
-                            kinematics::kSingularElbow | kinematics::kSingularWrist);
-  JointVector q = JointVector::Zero();
-  q(1) = -1.5707963267948966;
-  q(2) = 3.141592653589793;  // forearm folded back onto the upper arm
-  expect_flagged_and_finite(model, q, kinematics::kSingularElbow | kinematics::kSingularWrist);
+  for (bool cct : {false, true}) {
+    SCOPED_TRACE(cct ? "CCT on" : "CCT off");
+    const Model model = sweep_model(*find_ur_preset("ur5e"), cct);
+    expect_flagged_and_finite(model, JointVector::Zero(),
+                              kinematics::kSingularElbow | kinematics::kSingularWrist);
+    JointVector q = JointVector::Zero();
+    q(1) = -1.5707963267948966;
+    q(2) = 3.141592653589793;  // forearm folded back onto the upper arm
+    expect_flagged_and_finite(model, q, kinematics::kSingularElbow | kinematics::kSingularWrist);
+  }
 }
 
 TEST(KernelSingular, ThresholdsAreSettings) {
