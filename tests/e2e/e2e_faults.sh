@@ -16,6 +16,7 @@ in_base=$(($(sed -n 's/^input_base_id *= *//p' "$conf")))
 out_base=$(($(sed -n 's/^output_base_id *= *//p' "$conf")))
 bus_log="$E2E_TMP/bus.log"
 bus_stale_out="$E2E_TMP/bus-stale.txt"
+stale_exact_run=""  # the run whose stale count was checked exactly, if any
 
 # stale_on_bus: checks each change to STATUS "stale input" in the bus record against what the
 # firmware can have known then. The record's kernel timestamps are of one clock, taken as each
@@ -97,11 +98,13 @@ bus_stale() {
 # busy loop on this 2-core host, 3 of 3 runs were void).
 # Likewise a stale episode outside the stalls: the guest descheduled for longer than the timeout
 # (the sender: no input; or the firmware's receive thread: no answer) really is stale input,
-# and the firmware is right to say so. Such a run is void for the exact stale count, not failed,
-# but each of its episodes must still pass stale_on_bus. Measured under TCG while other builds
-# loaded this 2-core host (load average 3 to 11), 18 runs: 0 to 23 such episodes per run, 6 runs
-# with none, none of them early; the causes seen: the sender silent for up to 110 ms, and a
-# sample the host spread followed by a late answer. A void run is repeated, at most twice.
+# and the firmware is right to say so. Such a run is void for the exact stale count (checked in
+# each run without one), not failed, but each of its episodes must still pass stale_on_bus.
+# Measured under TCG while other builds loaded this 2-core host (load average 3 to 11), 24 runs:
+# 0 to 23 such episodes per run, 5 runs with none, none of the 189 episodes early (the closest
+# 51.5 ms after its sample); the causes seen: the sender silent (for up to 730 ms), and a sample
+# the host spread followed by a late answer.
+# A void run is repeated, at most twice.
 for attempt in 1 2 3; do
   e2e_start_firmware "$conf"
   e2e_hostsim --config "$conf" --rate 500 --trajectory postures,polish --hold 0.4 \
@@ -117,10 +120,15 @@ for attempt in 1 2 3; do
   expect_eq "stale episodes earlier than the firmware can have known (run $attempt)" \
     "$(bus_stale early)" 0
   spontaneous=$(($(hs stale_episodes) - $(hs stale_in_stalls)))
+  if [ "$spontaneous" = 0 ]; then
+    expect_eq "firmware: stale_events (start, the $stalls stalls, end; run $attempt)" \
+      "$(fw stale_events)" $((stalls + 2))
+    stale_exact_run=$attempt
+  fi
   spread_void=0
   if [ "$(hs injection_consistent)" = 2 ] && [ "$(hs bus_spread_samples)" -gt 0 ] &&
     [ "$(hs tx_failed)" = 0 ]; then spread_void=1; fi
-  [ $spread_void = 1 ] || [ $spontaneous -gt 0 ] || break
+  [ $spread_void = 1 ] || [ -z "$stale_exact_run" ] || break
   [ $attempt -lt 3 ] || break
   echo "void run $attempt: $(hs bus_spread_samples) clean sample(s) spread by the host," \
     "$spontaneous stale episode(s) outside the stalls; repeating"
@@ -157,11 +165,8 @@ expect_eq "stale episodes caused by the stalls" "$(hs stale_in_stalls)" $stalls
 expect_eq "stale episodes that ended, in the bus record (as the simulator)" \
   "$(bus_stale ended)" "$(hs stale_episodes)"
 expect_eq "firmware: stale_events (as the bus)" "$(fw stale_events)" "$(($(hs stale_episodes) + 2))"
-if [ "$spontaneous" = 0 ]; then
-  expect_eq "firmware: stale_events (start, the $stalls stalls, end)" "$(fw stale_events)" \
-    $((stalls + 2))
-else
-  echo "note: $attempt void runs: $spontaneous stale episode(s) outside the stalls, each later" \
+if [ -z "$stale_exact_run" ]; then
+  echo "note: $attempt void runs: stale episodes outside the stalls in each, every one later" \
     "than the firmware's timeout after its last answered sample (above)"
 fi
 expect_eq "firmware: results" "$(fw results)" "$(hs answered)"
