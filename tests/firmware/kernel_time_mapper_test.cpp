@@ -57,9 +57,9 @@ std::int64_t scripted_realtime() {
   return script.monotonic_ns + script.offset_ns;
 }
 
-class ScriptedClocks : public ::testing::Test {
+class KernelTimeMapperScripted : public ::testing::Test {
  protected:
-  ScriptedClocks() : mapper(ClockReaders{&scripted_monotonic, &scripted_realtime}) {
+  KernelTimeMapperScripted() : mapper(ClockReaders{&scripted_monotonic, &scripted_realtime}) {
     script = Script{};
     mapper.calibrate();
   }
@@ -76,13 +76,13 @@ class ScriptedClocks : public ::testing::Test {
   KernelTimeMapper mapper;
 };
 
-TEST_F(ScriptedClocks, CalibrationMeasuresTheOffsetExactly) {
+TEST_F(KernelTimeMapperScripted, CalibrationMeasuresTheOffsetExactly) {
   EXPECT_EQ(mapper.offset_ns(), script.offset_ns);
   EXPECT_EQ(mapping_error_ns(), 0);
   EXPECT_EQ(mapper.steps(), 0u);
 }
 
-TEST_F(ScriptedClocks, NoStepIsReportedWithoutOneEvenWhenTheClockSlews) {
+TEST_F(KernelTimeMapperScripted, NoStepIsReportedWithoutOneEvenWhenTheClockSlews) {
   stiffis::test::AllocationScope scope;
   const std::int64_t calibrated = mapper.offset_ns();
   // An hour of once-a-second re-checks with the realtime clock still.
@@ -100,7 +100,7 @@ TEST_F(ScriptedClocks, NoStepIsReportedWithoutOneEvenWhenTheClockSlews) {
   EXPECT_EQ(scope.count(), 0u);
 }
 
-TEST_F(ScriptedClocks, AStepEitherWayIsDetectedAndTheMappingRecalibrated) {
+TEST_F(KernelTimeMapperScripted, AStepEitherWayIsDetectedAndTheMappingRecalibrated) {
   const std::int64_t calibrated = mapper.offset_ns();
   // One nanosecond beyond the threshold is a step.
   script.offset_ns = calibrated + KernelTimeMapper::kStepNs + 1;
@@ -125,7 +125,7 @@ TEST_F(ScriptedClocks, AStepEitherWayIsDetectedAndTheMappingRecalibrated) {
 
 // Re-estimating costs 12 clock reads, so the loop's per-wake-up call does it at most once per
 // kRecheckNs: a step is seen within one re-check period, not at the first wake-up after it.
-TEST_F(ScriptedClocks, AStepIsSeenAtTheNextRecheckPeriod) {
+TEST_F(KernelTimeMapperScripted, AStepIsSeenAtTheNextRecheckPeriod) {
   const std::int64_t calibrated = mapper.offset_ns();
   advance_and_recheck(KernelTimeMapper::kRecheckNs);  // the re-check just before the step
   script.offset_ns = calibrated + 2'000'000'000;
@@ -140,7 +140,7 @@ TEST_F(ScriptedClocks, AStepIsSeenAtTheNextRecheckPeriod) {
 // A thread preempted inside every read pair measures the offset no better than the preemption:
 // such an estimate is not adopted (it could itself look like a step), and the next re-check
 // period tries again.
-TEST_F(ScriptedClocks, AnEstimateFromPreemptedReadsIsNotAdoptedButRetried) {
+TEST_F(KernelTimeMapperScripted, AnEstimateFromPreemptedReadsIsNotAdoptedButRetried) {
   const std::int64_t calibrated = mapper.offset_ns();
   script.offset_ns = calibrated + 500'000'000;
   script.read_ns = KernelTimeMapper::kMaxBracketNs;  // each pair brackets 2 * kMaxBracketNs
