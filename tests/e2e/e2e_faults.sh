@@ -35,31 +35,45 @@ stale_on_bus() {
     -v j3="$(printf %03X $((in_base + 2)))" -v result="$(printf %03X $out_base)" \
     -v status="$(printf %03X $((out_base + 1)))" '
     function ms(s) { return sprintf("%.1f ms", s * 1000) }
+    function byte(h) {
+      return (index(hex, substr(h, 1, 1)) - 1) * 16 + index(hex, substr(h, 2, 1)) - 1
+    }
+    # The 8-bit counter wraps every 256 samples (0.5 s at 500 Hz, less when the sender catches
+    # up) and an answer can come later than that: each counter is unwrapped to a sample number
+    # by the nearest one to `ref` (the sample before it in the same stream).
+    function unwrap(counter, ref) { return ref + (counter - ref % 256 + 384) % 256 - 128 }
+    BEGIN { hex = "0123456789ABCDEF" }
     {
       t = substr($1, 2, length($1) - 2) + 0
       split($3, frame, "#")
-      id = frame[1]; data = frame[2]; seq = substr(data, 13, 2)
+      id = frame[1]; counter = byte(substr(frame[2], 13, 2))
       if (id == j1 || id == j2 || id == j3) {
-        # The first frame of each ID with this counter since its sample was answered (a
-        # duplicate is later, never earlier). An entry left by a sample never answered makes
-        # the check below only more lenient; after 1 s it belongs to a later sample (the counter
-        # wraps every 256 samples: 0.5 s at 500 Hz, less when the sender catches up).
-        if (!((id, seq) in first) || t - first[id, seq] > 1) first[id, seq] = t
+        # A sample completes at the first frame of its last ID (a duplicate is later, never
+        # earlier; a sample a fault left partial never completes).
+        n = input_seen++ ? unwrap(counter, last_input_n) : counter + 256
+        last_input_n = n
+        if (!((id, n) in first)) {
+          first[id, n] = t
+          if (++parts[n] == 3) {
+            done = first[j1, n]
+            if (first[j2, n] > done) done = first[j2, n]
+            if (first[j3, n] > done) done = first[j3, n]
+            completed[n] = done
+          }
+        }
         if (last_input > 0 && t - last_input > silence) silence = t - last_input
         last_input = t
       } else if (id == result) {
-        if (!((j1, seq) in first) || !((j2, seq) in first) || !((j3, seq) in first)) {
+        n = result_seen++ ? unwrap(counter, last_result_n) : unwrap(counter, last_input_n)
+        last_result_n = n
+        if (!(n in completed)) {
           unmatched++
           next
         }
-        done = first[j1, seq]
-        if (first[j2, seq] > done) done = first[j2, seq]
-        if (first[j3, seq] > done) done = first[j3, seq]
-        older = newer; newer = done
-        delete first[j1, seq]; delete first[j2, seq]; delete first[j3, seq]
+        older = newer; newer = completed[n]
         last_result = t; silence = 0
       } else if (id == status) {
-        stale = substr(data, 1, 2) == "01"
+        stale = substr(frame[2], 1, 2) == "01"
         if (stale && !was_stale && fresh) {
           episodes++
           if (t - last_input > silence) silence = t - last_input
@@ -100,8 +114,8 @@ bus_stale() {
 # (the sender: no input; or the firmware's receive thread: no answer) really is stale input,
 # and the firmware is right to say so. Such a run is void for the exact stale count (checked in
 # each run without one), not failed, but each of its episodes must still pass stale_on_bus.
-# Measured under TCG while other builds loaded this 2-core host (load average 3 to 11), 24 runs:
-# 0 to 23 such episodes per run, 5 runs with none, none of the 189 episodes early (the closest
+# Measured under TCG while other builds loaded this 2-core host (load average 3 to 11), 29 runs:
+# 0 to 23 such episodes per run, 6 runs with none, none of the 238 episodes early (the closest
 # 51.5 ms after its sample); the causes seen: the sender silent (for up to 730 ms), and a sample
 # the host spread followed by a late answer.
 # A void run is repeated, at most twice.
