@@ -14,8 +14,10 @@ endif()
 if(NOT TARGET stiffis-hostsim OR NOT TARGET stiffis-firmware)
   message(FATAL_ERROR "tests/e2e: stiffis-hostsim or stiffis-firmware is not built")
 endif()
+# 600 s: e2e_faults repeats a run the host made void up to twice, which took 228 s on a loaded
+# 2-core host; a test that hangs still ends well within CI's budget.
 foreach(test ten_thousand faults stale reload link_down_up can_utils foreign garbage)
-  stiffis_add_vcan_test(e2e_${test} TIMING
+  stiffis_add_vcan_test(e2e_${test} TIMING TIMEOUT 600
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_${test}.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 endforeach()
 # The same at 1 kHz where the guest reaches it: natively and under KVM. Under QEMU's TCG the

@@ -11,6 +11,7 @@
 #include "allocation_counter.h"
 #include "loop/receive_cycle.h"
 
+// readme-tests: kernel-timestamp-mapping
 namespace stiffis::firmware {
 namespace {
 
