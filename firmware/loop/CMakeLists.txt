@@ -3,7 +3,10 @@
 #   stiffis_loop_base  config file, real-time set-up, signals, log ring (no kernel needed)
 #   stiffis_loop       rule loading and hand-over, set-up, the receive cycle, the supervision
 #                      tick, the summary
-# and the executable (process wiring: firmware.cpp, main.cpp) on top of the SocketCAN transport.
+# and, on top of the SocketCAN transport,
+#   stiffis_loop_threads  the two real-time threads on their sockets (realtime_threads.cpp),
+#                         shared by the executable and the socket-path zero-heap test
+# and the executable (process wiring: firmware.cpp, main.cpp).
 find_package(Threads REQUIRED)
 add_library(stiffis_loop_base STATIC config.cpp realtime.cpp log_ring.cpp signals.cpp)
 target_include_directories(stiffis_loop_base PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
@@ -27,7 +30,10 @@ target_link_libraries(stiffis_loop PUBLIC stiffis_loop_base stiffis_cycle stiffi
                       PRIVATE stiffis_hostio stiffis_warnings)
 
 if(TARGET stiffis_transport)
+  add_library(stiffis_loop_threads STATIC realtime_threads.cpp)
+  target_link_libraries(stiffis_loop_threads PUBLIC stiffis_loop stiffis_transport
+                        PRIVATE stiffis_warnings)
   add_executable(stiffis-firmware main.cpp firmware.cpp)
-  target_link_libraries(stiffis-firmware PRIVATE stiffis_loop stiffis_transport stiffis_hostio
+  target_link_libraries(stiffis-firmware PRIVATE stiffis_loop_threads stiffis_hostio
                         stiffis_warnings)
 endif()

@@ -3,12 +3,7 @@
 // real-time threads (receive cycle, supervision), the main thread (signals, hot reload, log
 // drain) and the summary at the end.
 //
-// Threads:
-//   stiffis-rx   SCHED_FIFO: poll(CAN socket, stop eventfd) -> per frame ReceiveCycle::on_frame;
-//                answers (RESULT, INDICES) go out in the same wake-up on the same socket.
-//   stiffis-sup  SCHED_FIFO: clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) on the period grid
-//                -> Supervisor::tick -> STATUS on its own send-only socket (CanSocket has one
-//                owner thread; two sockets keep the threads independent).
+// Threads: the two real-time ones of loop/realtime_threads.h (stiffis-rx, stiffis-sup), and
 //   main         normal priority: signalfd (SIGHUP reload, SIGUSR1 statistics, SIGINT/SIGTERM
 //                stop), rule loading into the spare slot, draining the threads' log rings to
 //                stderr, formatting the statistics the threads hand over (StatsHandoff).
