@@ -71,17 +71,17 @@ std::string bind_error_text(const std::string& path, const RuleBindings& binding
   return out;
 }
 
+bool read_rule_file(const std::string& path, std::string& text, std::string& error) {
+  std::string reason;
+  if (hostio::read_file(path, hostio::kRuleFileLimit, text, reason)) return true;
+  error.assign(path).append(": error: cannot read rule file: ").append(reason);
+  return false;
+}
+
 }  // namespace
 
-bool load_rule_set(const std::string& path, const RuleBindings& bindings, cycle::RuleSet& out,
-                   std::string& error) {
-  std::string text;
-  std::string reason;
-  if (!hostio::read_file(path, hostio::kRuleFileLimit, text, reason)) {
-    error.assign(path).append(": error: cannot read rule file: ").append(reason);
-    return false;
-  }
-
+bool load_rule_text(const std::string& path, std::string_view text, const RuleBindings& bindings,
+                    cycle::RuleSet& out, std::string& error) {
   fuzzy::Diagnostic diagnostic;
   const ruleformat::RuleFormat format = ruleformat::format_of(path);
   std::array<char, 512> buffer{};
@@ -99,12 +99,25 @@ bool load_rule_set(const std::string& path, const RuleBindings& bindings, cycle:
   return true;
 }
 
-bool reload_rule_set(const std::string& path, const RuleBindings& bindings, cycle::RuleSet& staging,
-                     RuleExchange& exchange, std::string& error) {
-  if (!load_rule_set(path, bindings, staging, error)) return false;
+bool load_rule_set(const std::string& path, const RuleBindings& bindings, cycle::RuleSet& out,
+                   std::string& error) {
+  std::string text;
+  return read_rule_file(path, text, error) && load_rule_text(path, text, bindings, out, error);
+}
+
+bool reload_rule_text(const std::string& path, std::string_view text, const RuleBindings& bindings,
+                      cycle::RuleSet& staging, RuleExchange& exchange, std::string& error) {
+  if (!load_rule_text(path, text, bindings, staging, error)) return false;
   exchange.spare() = staging;
   exchange.publish();
   return true;
+}
+
+bool reload_rule_set(const std::string& path, const RuleBindings& bindings, cycle::RuleSet& staging,
+                     RuleExchange& exchange, std::string& error) {
+  std::string text;
+  return read_rule_file(path, text, error) &&
+         reload_rule_text(path, text, bindings, staging, exchange, error);
 }
 
 }  // namespace stiffis::firmware

@@ -1,7 +1,9 @@
 #pragma once
 // Loading a rule file for the cycle, off the cycle: read the file, parse it as FCL or .fis (by
 // extension), bind its inputs to kernel quantities and find the stability output. Runs at
-// start-up and on SIGHUP in the main (non-real-time) thread; it may allocate (the file text).
+// start-up and on SIGHUP in the main (non-real-time) thread. Reading the file allocates (its
+// text); everything after it, from the text in memory to the published rule set, does not
+// unless the text is refused (the error message does).
 
 #include <cstdint>
 #include <span>
@@ -33,6 +35,12 @@ struct RuleBindings {
 [[nodiscard]] bool load_rule_set(const std::string& path, const RuleBindings& bindings,
                                  cycle::RuleSet& out, std::string& error);
 
+/// load_rule_set() of rule text already in memory: `text` is the contents of `path`, which names
+/// the format (by extension) and the file in messages. No heap unless it fails.
+[[nodiscard]] bool load_rule_text(const std::string& path, std::string_view text,
+                                  const RuleBindings& bindings, cycle::RuleSet& out,
+                                  std::string& error);
+
 /// A hot reload (SIGHUP): load `path` into `staging` (the reloader's own RuleSet, allocated at
 /// start-up) and, only if it loads, copy it into the exchange's spare and publish it. A rejected
 /// file never touches the exchange: loading straight into spare() would reclaim a reload that
@@ -40,5 +48,11 @@ struct RuleBindings {
 [[nodiscard]] bool reload_rule_set(const std::string& path, const RuleBindings& bindings,
                                    cycle::RuleSet& staging, RuleExchange& exchange,
                                    std::string& error);
+
+/// reload_rule_set() of rule text already in memory (see load_rule_text()). No heap unless the
+/// text is refused.
+[[nodiscard]] bool reload_rule_text(const std::string& path, std::string_view text,
+                                    const RuleBindings& bindings, cycle::RuleSet& staging,
+                                    RuleExchange& exchange, std::string& error);
 
 }  // namespace stiffis::firmware
