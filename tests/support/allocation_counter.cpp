@@ -1,5 +1,6 @@
 #include "allocation_counter.h"
 
+#include <atomic>
 #include <cstdlib>
 #include <new>
 
@@ -15,6 +16,8 @@ extern "C" void __libc_free(void*);
 namespace stiffis::test {
 namespace {
 thread_local AllocationScope* active_scope = nullptr;
+// Constant-initialised: counts correctly from the first allocation, before any constructor ran.
+std::atomic<std::size_t> process_total{0};
 
 void* raw_malloc(std::size_t n) {
 #if defined(STIFFIS_SANITIZED)
@@ -63,8 +66,11 @@ AllocationScope::AllocationScope() : outer_(active_scope) { active_scope = this;
 AllocationScope::~AllocationScope() { active_scope = outer_; }
 
 void note_allocation() {
+  process_total.fetch_add(1, std::memory_order_relaxed);
   if (active_scope != nullptr) ++active_scope->count_;
 }
+
+std::size_t process_allocations() { return process_total.load(std::memory_order_relaxed); }
 
 }  // namespace stiffis::test
 

@@ -1,5 +1,6 @@
 #pragma once
-// Counts heap allocations made by the current thread inside a scope. Linked into every test
+// Counts heap allocations made by the current thread inside a scope, and by the whole process
+// (process_allocations(): for windows across threads). Linked into every test
 // binary: it replaces the global operator new/delete family and, in non-sanitizer builds, also
 // interposes malloc/calloc/realloc/aligned_alloc/posix_memalign/memalign (glibc), so allocations
 // from C code and from libstdc++ are seen too. Under ASan the sanitizer owns malloc, so only
@@ -32,6 +33,11 @@ class AllocationScope {
   AllocationScope* outer_;
   std::size_t count_ = 0;
 };
+
+/// Allocations made by every thread of the process since it started (same functions counted as
+/// by AllocationScope). For a window spanning threads the test does not run its code on (the
+/// firmware's real-time threads): read it before and after; the difference is the window's.
+[[nodiscard]] std::size_t process_allocations();
 
 /// Called by the replaced allocation functions; public for the firmware's own loop test.
 void note_allocation();

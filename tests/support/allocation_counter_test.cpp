@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "allocation_counter.h"
 
@@ -32,6 +33,22 @@ TEST(AllocationCounter, CountsLibraryGrowthAndNothingElse) {
     s.assign(200, 'x');
     EXPECT_GE(scope.count(), 1u);
   }
+}
+
+TEST(AllocationCounter, ProcessCountSeesOtherThreads) {
+  std::size_t before = 0;
+  std::size_t inside = 0;
+  // The thread object's own state is allocated here, before the window; the thread's body
+  // allocates exactly once (a malloc the compiler cannot elide: it may drop an unused new).
+  std::thread thread([&] {
+    before = stiffis::test::process_allocations();
+    void* volatile p = ::operator new(64);
+    inside = stiffis::test::process_allocations() - before;
+    ::operator delete(p);
+  });
+  thread.join();
+  EXPECT_EQ(inside, 1u);
+  EXPECT_GE(stiffis::test::process_allocations(), before + 1);
 }
 
 }  // namespace
