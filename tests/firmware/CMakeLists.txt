@@ -23,3 +23,15 @@ stiffis_add_vcan_test(firmware_vcan TIMING
                       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware_vcan_test.sh
                               $<TARGET_FILE:stiffis-firmware> ${PROJECT_SOURCE_DIR}
                       TIMEOUT 300)
+
+# Zero heap over the real socket path: the firmware's own receive and supervision threads on a
+# real CAN interface, every fault class on every input ID and a hot reload of other rules from
+# text, allocations counted process-wide. One binary, one sandbox boot; not timing-bound.
+add_executable(firmware_socket_path_heap_test socket_path_heap_test.cpp)
+target_link_libraries(firmware_socket_path_heap_test PRIVATE
+                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_test_main
+                      stiffis_loop_threads GTest::gtest stiffis_warnings)
+target_compile_definitions(firmware_socket_path_heap_test PRIVATE
+                           STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+stiffis_add_vcan_test(firmware_socket_path_heap
+                      COMMAND $<TARGET_FILE:firmware_socket_path_heap_test> TIMEOUT 300)
