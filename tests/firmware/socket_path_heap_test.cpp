@@ -85,7 +85,7 @@ constexpr std::uint32_t kSampleSpanUs = 200'000;
 // Longer than the span: the foreign frames' probe is closed by the next stream frame.
 constexpr std::int64_t kProbeExpiryNs = 400'000'000;
 // Upper bound on any wait for the firmware (a hung firmware fails instead of hanging ctest).
-constexpr std::int64_t kWaitLimitNs = 120'000'000'000;
+constexpr std::int64_t kWaitLimitNs = 30'000'000'000;
 
 std::string iface() {
   const char* name = std::getenv("STIFFIS_CAN_IFACE");
