@@ -12,9 +12,10 @@
 // memory (reload_rule_text: parse, bind, copy into the spare slot, engine preparation, publish)
 // followed by the receive thread's adoption. Outside it: reading the config, robot and rule
 // files, the model and the first rules, opening the sockets and the eventfd, creating the
-// threads, and building the robot's script and the expected answers (set-up; the file reader
-// of a SIGHUP reload would be in the firmware's reload too, but it runs on the main thread,
-// before the text reaches the loader, and is not part of the control cycle or the CAN path).
+// threads, and building the robot's script and the expected answers. Reading a rule FILE is
+// also outside: on SIGHUP the firmware's main thread reads the file into a string
+// (hostio::read_file allocates it) and then runs this same reload_rule_text() on it; the read
+// is neither rule loading from a buffer nor the control cycle nor the CAN path.
 //
 // The traffic, twice (once per rule set): every decode failure on every input ID (wrong DLC 7
 // and 0, bad CRC, PROCESS reserved bytes, JOINTS angles beyond the decode limit), every
@@ -29,7 +30,7 @@
 // Not timing-bound: the robot waits for the firmware's counters, never for a time. The only
 // times in the test are lower bounds the test sleeps itself (a silence longer than the resync
 // time, a pause longer than the sample span) and generous upper bounds set in its config (a
-// sample span of 200 ms, a resync after 2 s of silence) so that a starved guest cannot turn a
+// sample span of 1 s, a resync after 5 s of silence) so that a starved guest cannot turn a
 // back-to-back frame burst into a fault.
 #include <gtest/gtest.h>
 #include <linux/can.h>
@@ -42,6 +43,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstdio>
@@ -76,14 +78,15 @@ const std::string kShippedRules = kSource + "/rules/ur5e_stability.fcl";
 
 // A silence longer than this restarts sequence tracking (one resync). The firmware uses the
 // assembler's 100 ms; the test waits for the firmware between phases, which in a starved guest
-// can take longer than that, so it sets 2 s and makes its one deliberate silence 2.5 s.
-constexpr std::int64_t kResyncAfterNs = 2'000'000'000;
-constexpr std::int64_t kSilenceNs = 2'500'000'000;
-// Sample span (config sample_span_us): a sample's three frames go out in one sendmmsg, but a
-// guest vCPU descheduled by the host in between would otherwise split it.
-constexpr std::uint32_t kSampleSpanUs = 200'000;
+// can take longer than that, so it sets 5 s and makes its one deliberate silence 6 s.
+constexpr std::int64_t kResyncAfterNs = 5'000'000'000;
+constexpr std::int64_t kSilenceNs = 6'000'000'000;
+// Sample span (config sample_span_us, its largest value): a sample's three frames go out in one
+// sendmmsg, but a guest vCPU the host deschedules in between stretches their kernel timestamps
+// apart (a 200 ms span lost one sample once, with the machine's load average at 10).
+constexpr std::uint32_t kSampleSpanUs = 1'000'000;
 // Longer than the span: the foreign frames' probe is closed by the next stream frame.
-constexpr std::int64_t kProbeExpiryNs = 400'000'000;
+constexpr std::int64_t kProbeExpiryNs = 1'200'000'000;
 // Upper bound on any wait for the firmware (a hung firmware fails instead of hanging ctest).
 constexpr std::int64_t kWaitLimitNs = 30'000'000'000;
 
@@ -256,7 +259,10 @@ class Script {
   void send(std::initializer_list<canproto::Frame> frames, bool delivered = true) {
     Step step;
     step.op = Step::Op::kSend;
-    for (const canproto::Frame& f : frames) step.frames[step.count++] = f;
+    EXPECT_LE(frames.size(), step.frames.size());
+    for (const canproto::Frame& f : frames) {
+      if (step.count < step.frames.size()) step.frames[step.count++] = f;
+    }
     if (delivered) injected_.socket.rx_frames += static_cast<std::uint32_t>(step.count);
     steps_.push_back(step);
   }
@@ -801,10 +807,12 @@ TEST_F(SocketPath, RealThreadsAllocateNothingThroughEveryFaultAndAReloadOfOtherR
   const std::size_t answers = want.answers.size();
   std::printf(
       "%zu allocations (malloc family %s) over %zu steps on %s: %llu frames to the "
-      "firmware, %zu answers, %zu STATUS, %u rule set(s) adopted\n",
+      "firmware (%u filtered out by the kernel), %u error frames, %u FD frames, %zu answers, "
+      "%zu STATUS, %u rule set(s) adopted\n",
       allocations, test::counts_malloc() ? "counted" : "not counted (sanitizer build)",
       script.steps().size(), iface().c_str(), static_cast<unsigned long long>(counters.frames),
-      heard.results.size(), heard.status_frames, static_cast<unsigned>(counters.rules_adopted));
+      want.filtered, want.socket.rx_error_frames, want.socket.rx_rejected_fd, heard.results.size(),
+      heard.status_frames, static_cast<unsigned>(counters.rules_adopted));
   EXPECT_EQ(allocations, 0u);
 
   // Answers: the right number, sent and heard, each equal to its rule set's.
@@ -816,12 +824,13 @@ TEST_F(SocketPath, RealThreadsAllocateNothingThroughEveryFaultAndAReloadOfOtherR
   EXPECT_EQ(counters.samples, want.assembler.samples_complete);
   EXPECT_EQ(counters.rules_adopted, 1u);
   EXPECT_EQ(counters.frames, want.socket.rx_frames);
-  ASSERT_EQ(heard.results.size(), answers);
-  ASSERT_EQ(heard.indices.size(), answers);
+  EXPECT_EQ(heard.results.size(), answers);
+  EXPECT_EQ(heard.indices.size(), answers);
   EXPECT_EQ(heard.overflow, 0u);
   std::size_t after_reload = 0;
   std::size_t differing = 0;
-  for (std::size_t i = 0; i < answers; ++i) {
+  const std::size_t comparable = std::min({answers, heard.results.size(), heard.indices.size()});
+  for (std::size_t i = 0; i < comparable; ++i) {
     EXPECT_EQ(heard.results[i], want.answers[i][0]) << "RESULT " << i;
     EXPECT_EQ(heard.indices[i], want.answers[i][1]) << "INDICES " << i;
     if (!want.after_reload[i]) continue;
