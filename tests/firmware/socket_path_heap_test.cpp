@@ -813,7 +813,7 @@ TEST_F(SocketPath, RealThreadsAllocateNothingThroughEveryFaultAndAReloadOfOtherR
       script.steps().size(), iface().c_str(), static_cast<unsigned long long>(counters.frames),
       want.filtered, want.socket.rx_error_frames, want.socket.rx_rejected_fd, heard.results.size(),
       heard.status_frames, static_cast<unsigned>(counters.rules_adopted));
-  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(allocations, 0u);  // readme-tests: zero-heap 0
 
   // Answers: the right number, sent and heard, each equal to its rule set's.
   EXPECT_GT(counters.results_sent, 0u);
