@@ -1281,7 +1281,8 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
   }
   hostio::ReplacementFile csv_file;
   hostio::ReplacementFile plot_file;
-  for (auto [file, path] : {std::pair{&csv_file, &o.csv_out}, std::pair{&plot_file, &o.plot_out}}) {
+  const std::array outputs{std::pair{&csv_file, &o.csv_out}, std::pair{&plot_file, &o.plot_out}};
+  for (auto [file, path] : outputs) {
     if (!path->empty() && !file->open(*path, error)) {
       std::fprintf(stderr, "stiffis-hostsim: %s: cannot write: %s\n", path->c_str(), error.c_str());
       return kExitSetup;
@@ -1421,7 +1422,7 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
     write_csv(csv_file.stream(), played, shared, verdicts, protocol);
   if (plot_file.stream() != nullptr)
     write_plot(plot_file.stream(), played, shared, records, protocol);
-  for (auto [file, path] : {std::pair{&csv_file, &o.csv_out}, std::pair{&plot_file, &o.plot_out}}) {
+  for (auto [file, path] : outputs) {
     if (file->stream() != nullptr && !file->commit(error)) {
       std::fprintf(stderr, "stiffis-hostsim: %s: cannot write: %s\n", path->c_str(), error.c_str());
       outputs_written = false;
