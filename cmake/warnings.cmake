@@ -11,9 +11,17 @@ add_library(stiffis_core_flags INTERFACE)
 target_compile_options(stiffis_core_flags INTERFACE -fno-exceptions -fno-rtti)
 target_link_libraries(stiffis_core_flags INTERFACE stiffis_warnings)
 
-# stiffis_add_core_library(NAME SOURCES...): a static library in lib/ with the core's flags.
-function(stiffis_add_core_library name)
-  add_library(${name} STATIC ${ARGN})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-  target_link_libraries(${name} PRIVATE stiffis_core_flags)
+# stiffis_add_core_library(MODULE SOURCES...): the static library stiffis_MODULE, also known as
+# stiffis::MODULE. Its contract is lib/MODULE/include/stiffis/MODULE/ (included as
+# <stiffis/MODULE/x.h>); everything in lib/MODULE/src/ is private to it. Per-module include roots
+# mean a module can only include another's headers if it links that module.
+function(stiffis_add_core_library module)
+  set(target stiffis_${module})
+  add_library(${target} STATIC ${ARGN})
+  add_library(stiffis::${module} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${module})
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:stiffis_core_flags>)
 endfunction()

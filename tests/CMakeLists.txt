@@ -16,6 +16,8 @@ function(stiffis_add_test name)
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>"
                         stiffis_test_main ${T_LIBS} GTest::gtest stiffis_warnings)
+  # A test may reach into a module's internals by path: #include "fuzzy/src/aggregate.h".
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib)
   target_compile_definitions(${name} PRIVATE STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              STIFFIS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

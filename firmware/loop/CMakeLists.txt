@@ -26,8 +26,9 @@ add_library(stiffis_loop STATIC
   supervisor.cpp
   summary.cpp
 )
+# The stats structs embed the transport's counters (firmware_stats.h), hence stiffis_transport.
 target_link_libraries(stiffis_loop PUBLIC stiffis_loop_base stiffis_cycle stiffis_ruleformat
-                      PRIVATE stiffis_hostio stiffis_warnings)
+                      stiffis_transport PRIVATE stiffis_hostio stiffis_warnings)
 
 if(TARGET stiffis_transport)
   add_library(stiffis_loop_threads STATIC realtime_threads.cpp)

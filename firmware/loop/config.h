@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "cycle/input_binding.h"
+#include <stiffis/cycle/input_binding.h>
 
 namespace stiffis::firmware {
 

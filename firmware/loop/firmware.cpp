@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-#include "canproto/protocol.h"
+#include <stiffis/canproto/protocol.h>
 #include "hostio/replace_file.h"
 #include "loop/config.h"
 #include "loop/firmware_stats.h"

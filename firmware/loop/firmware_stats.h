@@ -6,12 +6,12 @@
 // Memory: about 46 KiB for ReceiveStats (three latency histograms) and 16 KiB for
 // SupervisionStats. Copying one is a plain memcpy-sized copy; no heap.
 
-#include "canproto/sample_assembler.h"
-#include "cycle/latency_histogram.h"
-#include "cycle/pipeline.h"
+#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/cycle/latency_histogram.h>
+#include <stiffis/cycle/pipeline.h>
 #include "loop/receive_cycle.h"
 #include "loop/supervisor.h"
-#include "transport/can_socket.h"
+#include <stiffis/transport/can_socket.h>
 
 namespace stiffis::firmware {
 

@@ -12,7 +12,7 @@
 #include <span>
 #include <string>
 
-#include "canproto/protocol.h"
+#include <stiffis/canproto/protocol.h>
 #include "loop/realtime.h"
 
 namespace stiffis::firmware {

@@ -21,8 +21,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "cycle/pipeline.h"
-#include "cycle/rule_set.h"
+#include <stiffis/cycle/pipeline.h>
+#include <stiffis/cycle/rule_set.h>
 #include "loop/config.h"
 #include "loop/firmware_stats.h"
 #include "loop/log_ring.h"
@@ -32,7 +32,7 @@
 #include "loop/shared_state.h"
 #include "loop/stats_handoff.h"
 #include "loop/supervisor.h"
-#include "transport/can_socket.h"
+#include <stiffis/transport/can_socket.h>
 
 namespace stiffis::firmware {
 

@@ -16,10 +16,10 @@
 #include <cstdint>
 #include <span>
 
-#include "canproto/frame.h"
-#include "canproto/sample_assembler.h"
-#include "cycle/latency_histogram.h"
-#include "cycle/pipeline.h"
+#include <stiffis/canproto/frame.h>
+#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/cycle/latency_histogram.h>
+#include <stiffis/cycle/pipeline.h>
 #include "loop/rule_exchange.h"
 #include "loop/shared_state.h"
 

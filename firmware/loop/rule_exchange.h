@@ -21,8 +21,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "cycle/pipeline.h"
-#include "cycle/rule_set.h"
+#include <stiffis/cycle/pipeline.h>
+#include <stiffis/cycle/rule_set.h>
 
 namespace stiffis::firmware {
 

@@ -3,7 +3,7 @@
 #include <array>
 
 #include "hostio/read_file.h"
-#include "ruleformat/ruleformat.h"
+#include <stiffis/ruleformat/ruleformat.h>
 
 namespace stiffis::firmware {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "cycle/rule_set.h"
+#include <stiffis/cycle/rule_set.h>
 #include "loop/rule_exchange.h"
 
 namespace stiffis::firmware {

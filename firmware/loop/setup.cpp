@@ -5,8 +5,8 @@
 #include <array>
 
 #include "hostio/read_file.h"
-#include "kinematics/robot_file.h"
-#include "kinematics/ur_presets.h"
+#include <stiffis/kinematics/robot_file.h>
+#include <stiffis/kinematics/ur_presets.h>
 
 namespace stiffis::firmware {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "canproto/sample_assembler.h"
-#include "cycle/pipeline.h"
+#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/cycle/pipeline.h>
 #include "loop/config.h"
 #include "loop/rule_loader.h"
 

@@ -6,7 +6,7 @@
 #include <atomic>
 #include <cstdint>
 
-#include "canproto/messages.h"
+#include <stiffis/canproto/messages.h>
 
 namespace stiffis::firmware {
 

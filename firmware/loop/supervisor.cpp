@@ -1,6 +1,6 @@
 #include "loop/supervisor.h"
 
-#include "canproto/messages.h"
+#include <stiffis/canproto/messages.h>
 
 namespace stiffis::firmware {
 

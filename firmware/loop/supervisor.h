@@ -11,8 +11,8 @@
 
 #include <cstdint>
 
-#include "canproto/protocol.h"
-#include "cycle/latency_histogram.h"
+#include <stiffis/canproto/protocol.h>
+#include <stiffis/cycle/latency_histogram.h>
 #include "loop/receive_cycle.h"
 #include "loop/shared_state.h"
 

@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "args.h"
-#include "calibration/capacity.h"
-#include "calibration/fit.h"
+#include <stiffis/calibration/capacity.h>
+#include <stiffis/calibration/fit.h>
 #include "commands.h"
 #include "csv.h"
 #include "hostio/read_file.h"
-#include "kinematics/chain.h"
-#include "kinematics/ur_presets.h"
+#include <stiffis/kinematics/chain.h>
+#include <stiffis/kinematics/ur_presets.h>
 #include "robot_input.h"
 
 namespace stiffis::cli {

@@ -7,8 +7,8 @@
 #include "args.h"
 #include "commands.h"
 #include "csv.h"
-#include "fuzzy/engine.h"
-#include "fuzzy/membership.h"
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/fuzzy/membership.h>
 #include "lint/rule_view.h"
 #include "rule_file.h"
 

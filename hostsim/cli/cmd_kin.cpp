@@ -8,8 +8,8 @@
 #include "args.h"
 #include "commands.h"
 #include "csv.h"
-#include "kinematics/chain.h"
-#include "kinematics/forward_kinematics.h"
+#include <stiffis/kinematics/chain.h>
+#include <stiffis/kinematics/forward_kinematics.h>
 #include "robot_input.h"
 
 namespace stiffis::cli {

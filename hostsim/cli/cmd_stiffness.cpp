@@ -8,7 +8,7 @@
 #include "commands.h"
 #include "csv.h"
 #include "robot_input.h"
-#include "stiffness/kernel.h"
+#include <stiffis/stiffness/kernel.h>
 
 namespace stiffis::cli {
 

@@ -9,7 +9,7 @@
 
 #include "args.h"
 #include "hostio/standard_output.h"
-#include "ruleformat/text.h"
+#include <stiffis/ruleformat/text.h>
 
 namespace stiffis::cli {
 

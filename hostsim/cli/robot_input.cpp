@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "hostio/read_file.h"
-#include "kinematics/robot_file.h"
-#include "kinematics/ur_presets.h"
+#include <stiffis/kinematics/robot_file.h>
+#include <stiffis/kinematics/ur_presets.h>
 
 namespace stiffis::cli {
 

@@ -12,7 +12,7 @@
 
 #include "args.h"
 #include "csv.h"
-#include "kinematics/robot_model.h"
+#include <stiffis/kinematics/robot_model.h>
 
 namespace stiffis::cli {
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <string_view>
 
-#include "fuzzy/diagnostic.h"
-#include "fuzzy/system.h"
-#include "ruleformat/ruleformat.h"
+#include <stiffis/fuzzy/diagnostic.h>
+#include <stiffis/fuzzy/system.h>
+#include <stiffis/ruleformat/ruleformat.h>
 
 namespace stiffis::cli {
 

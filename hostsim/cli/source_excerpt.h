@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "fuzzy/diagnostic.h"
+#include <stiffis/fuzzy/diagnostic.h>
 
 namespace stiffis::cli {
 

@@ -11,7 +11,7 @@
 #include <span>
 #include <string>
 
-#include "canproto/frame.h"
+#include <stiffis/canproto/frame.h>
 
 namespace stiffis::hostsim {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "hostio/replace_file.h"
-#include "transport/candump_log.h"
+#include <stiffis/transport/candump_log.h>
 
 namespace stiffis::hostsim {
 

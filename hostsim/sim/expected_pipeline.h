@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "canproto/protocol.h"
-#include "canproto/sample_assembler.h"
-#include "cycle/pipeline.h"
-#include "cycle/rule_set.h"
+#include <stiffis/canproto/protocol.h>
+#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/cycle/pipeline.h>
+#include <stiffis/cycle/rule_set.h>
 #include "loop/config.h"
 #include "loop/setup.h"
 

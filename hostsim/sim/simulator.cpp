@@ -22,13 +22,13 @@
 #include <thread>
 #include <vector>
 
-#include "canproto/crc8.h"
-#include "canproto/messages.h"
-#include "canproto/sample_assembler.h"
-#include "cycle/pipeline.h"
+#include <stiffis/canproto/crc8.h>
+#include <stiffis/canproto/messages.h>
+#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/cycle/pipeline.h>
 #include "hostio/replace_file.h"
-#include "kinematics/chain.h"
-#include "kinematics/forward_kinematics.h"
+#include <stiffis/kinematics/chain.h>
+#include <stiffis/kinematics/forward_kinematics.h>
 #include "sim/bus_listener.h"
 #include "sim/bus_log.h"
 #include "sim/fault_plan.h"
@@ -36,7 +36,7 @@
 #include "sim/periodic_clock.h"
 #include "sim/svg_plot.h"
 #include "sim/trajectory.h"
-#include "transport/can_socket.h"
+#include <stiffis/transport/can_socket.h>
 
 namespace stiffis::hostsim {
 namespace {

@@ -1,1 +1,6 @@
-stiffis_add_core_library(stiffis_canproto crc8.cpp protocol.cpp messages.cpp sample_assembler.cpp)
+stiffis_add_core_library(canproto
+  src/crc8.cpp
+  src/protocol.cpp
+  src/messages.cpp
+  src/sample_assembler.cpp
+)

@@ -13,16 +13,16 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "canproto/messages.h"
-#include "canproto/sample_assembler.h"
-#include "cycle/pipeline.h"
-#include "cycle/rule_set.h"
-#include "fuzzy/engine.h"
-#include "kinematics/forward_kinematics.h"
-#include "kinematics/ur_presets.h"
-#include "ruleformat/fcl.h"
-#include "ruleformat/ruleformat.h"
-#include "stiffness/kernel.h"
+#include <stiffis/canproto/messages.h>
+#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/cycle/pipeline.h>
+#include <stiffis/cycle/rule_set.h>
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/ruleformat/fcl.h>
+#include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/stiffness/kernel.h>
 
 namespace stiffis::bench {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "allocation_counter.h"
-#include "calibration/fit.h"
+#include <stiffis/calibration/fit.h>
 #include "synthetic.h"
 
 namespace stiffis::calibration {

@@ -13,7 +13,7 @@
 #include <memory>
 
 #include "allocation_counter.h"
-#include "calibration/fit.h"
+#include <stiffis/calibration/fit.h>
 #include "synthetic.h"
 
 namespace stiffis::calibration {

@@ -1,5 +1,5 @@
 // --groups parsing: the accepted forms and every refusal, with the position it names.
-#include "calibration/joint_groups.h"
+#include <stiffis/calibration/joint_groups.h>
 
 #include <gtest/gtest.h>
 

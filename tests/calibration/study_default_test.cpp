@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "calibration/fit.h"
-#include "kinematics/ur5e_joint_stiffness.h"
+#include <stiffis/calibration/fit.h>
+#include <stiffis/kinematics/ur5e_joint_stiffness.h>
 #include "synthetic.h"
 
 namespace stiffis::calibration {

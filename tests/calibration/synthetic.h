@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "calibration/record_set.h"
-#include "kinematics/ur_presets.h"
-#include "stiffness/kernel.h"
+#include <stiffis/calibration/record_set.h>
+#include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/stiffness/kernel.h>
 
 namespace stiffis::calibration::test {
 

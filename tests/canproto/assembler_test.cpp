@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "allocation_counter.h"
-#include "canproto/crc8.h"
-#include "canproto/messages.h"
-#include "canproto/sample_assembler.h"
+#include <stiffis/canproto/crc8.h>
+#include <stiffis/canproto/messages.h>
+#include <stiffis/canproto/sample_assembler.h>
 
 namespace stiffis::canproto {
 namespace {

@@ -8,9 +8,9 @@
 #include <limits>
 #include <random>
 
-#include "canproto/crc8.h"
-#include "canproto/messages.h"
-#include "canproto/protocol.h"
+#include <stiffis/canproto/crc8.h>
+#include <stiffis/canproto/messages.h>
+#include <stiffis/canproto/protocol.h>
 
 namespace stiffis::canproto {
 namespace {

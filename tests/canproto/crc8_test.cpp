@@ -1,6 +1,6 @@
 // CRC-8 SAE J1850: the published check value, the AUTOSAR CRC-library vectors, a bitwise
 // reference (independent of the table), and the frame CRC's byte order.
-#include "canproto/crc8.h"
+#include <stiffis/canproto/crc8.h>
 
 #include <gtest/gtest.h>
 

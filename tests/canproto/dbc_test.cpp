@@ -14,9 +14,9 @@
 #include <sstream>
 #include <string>
 
-#include "canproto/crc8.h"
-#include "canproto/messages.h"
-#include "canproto/protocol.h"
+#include <stiffis/canproto/crc8.h>
+#include <stiffis/canproto/messages.h>
+#include <stiffis/canproto/protocol.h>
 
 namespace stiffis::canproto {
 namespace {

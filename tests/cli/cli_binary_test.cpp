@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "csv.h"
-#include "fuzzy/engine.h"
-#include "ruleformat/ruleformat.h"
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/ruleformat/ruleformat.h>
 #include "text_files.h"
 
 namespace fs = std::filesystem;

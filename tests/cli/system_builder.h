@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::test {
 

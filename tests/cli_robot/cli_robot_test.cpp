@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "allocation_counter.h"
-#include "kinematics/forward_kinematics.h"
-#include "kinematics/robot_file.h"
-#include "kinematics/ur5e_joint_stiffness.h"
-#include "kinematics/ur_presets.h"
-#include "stiffness/kernel.h"
+#include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/robot_file.h>
+#include <stiffis/kinematics/ur5e_joint_stiffness.h>
+#include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/stiffness/kernel.h>
 
 namespace {
 

@@ -1,6 +1,6 @@
 // LatencyHistogram: exact count/min/max, percentiles within one bucket (<= 1/32 above the true
 // order statistic, never below), bucket edges contiguous over all of uint64, no heap.
-#include "cycle/latency_histogram.h"
+#include <stiffis/cycle/latency_histogram.h>
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // fired / fault), flags and quantization follow the protocol; and the whole per-frame path
 // (decode -> assemble -> pipeline -> encode) allocates nothing.
 // readme-tests: hot-reload
-#include "cycle/pipeline.h"
+#include <stiffis/cycle/pipeline.h>
 
 #include <gtest/gtest.h>
 
@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "allocation_counter.h"
-#include "canproto/crc8.h"
-#include "fuzzy/membership.h"
-#include "kinematics/ur_presets.h"
-#include "ruleformat/fcl.h"
+#include <stiffis/canproto/crc8.h>
+#include <stiffis/fuzzy/membership.h>
+#include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/ruleformat/fcl.h>
 
 namespace stiffis::cycle {
 namespace {

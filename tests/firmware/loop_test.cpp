@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "allocation_counter.h"
-#include "canproto/crc8.h"
-#include "kinematics/ur_presets.h"
+#include <stiffis/canproto/crc8.h>
+#include <stiffis/kinematics/ur_presets.h>
 #include "loop/config.h"
 #include "loop/firmware_stats.h"
 #include "loop/log_ring.h"

@@ -59,15 +59,15 @@
 #include <vector>
 
 #include "allocation_counter.h"
-#include "canproto/crc8.h"
-#include "canproto/messages.h"
-#include "canproto/protocol.h"
-#include "cycle/pipeline.h"
+#include <stiffis/canproto/crc8.h>
+#include <stiffis/canproto/messages.h>
+#include <stiffis/canproto/protocol.h>
+#include <stiffis/cycle/pipeline.h>
 #include "loop/config.h"
 #include "loop/realtime_threads.h"
 #include "loop/rule_loader.h"
 #include "loop/setup.h"
-#include "transport/can_socket.h"
+#include <stiffis/transport/can_socket.h>
 
 namespace stiffis::firmware {
 namespace {
@@ -191,7 +191,7 @@ struct Injected {
 };
 
 /// Builds the robot's traffic and, alongside, the counters and answers it must cause, from the
-/// sample assembler's documented rules (lib/canproto/sample_assembler.h): R is the newest
+/// sample assembler's documented rules (lib/canproto/include/stiffis/canproto/sample_assembler.h): R is the newest
 /// sample answered, L the newest counter the stream started.
 class Script {
  public:

@@ -22,9 +22,9 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "canproto/crc8.h"
-#include "canproto/messages.h"
-#include "canproto/sample_assembler.h"
+#include <stiffis/canproto/crc8.h>
+#include <stiffis/canproto/messages.h>
+#include <stiffis/canproto/sample_assembler.h>
 
 namespace cp = stiffis::canproto;
 

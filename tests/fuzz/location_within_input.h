@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "fuzzy/diagnostic.h"
+#include <stiffis/fuzzy/diagnostic.h>
 
 namespace stiffis::fuzz {
 

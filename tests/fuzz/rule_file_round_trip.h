@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "location_within_input.h"
-#include "ruleformat/ruleformat.h"
+#include <stiffis/ruleformat/ruleformat.h>
 
 namespace stiffis::fuzz {
 

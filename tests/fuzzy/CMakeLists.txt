@@ -22,7 +22,10 @@ stiffis_add_test(fuzzy_closed_form_test closed_form_test.cpp LIBS stiffis_fuzzy)
 get_target_property(STIFFIS_FUZZY_SOURCES stiffis_fuzzy SOURCES)
 get_target_property(STIFFIS_FUZZY_DIR stiffis_fuzzy SOURCE_DIR)
 list(TRANSFORM STIFFIS_FUZZY_SOURCES PREPEND ${STIFFIS_FUZZY_DIR}/)
-stiffis_add_core_library(stiffis_fuzzy_float ${STIFFIS_FUZZY_SOURCES})
+add_library(stiffis_fuzzy_float STATIC ${STIFFIS_FUZZY_SOURCES})
+target_include_directories(stiffis_fuzzy_float PUBLIC ${STIFFIS_FUZZY_DIR}/include
+                           PRIVATE ${STIFFIS_FUZZY_DIR}/src)
+target_link_libraries(stiffis_fuzzy_float PRIVATE stiffis_core_flags)
 target_compile_definitions(stiffis_fuzzy_float PUBLIC STIFFIS_FUZZY_SCALAR=float)
 stiffis_add_test(fuzzy_float_test float_test.cpp LIBS stiffis_fuzzy_float)
 

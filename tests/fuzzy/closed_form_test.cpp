@@ -16,11 +16,11 @@
 #include <random>
 
 #include "allocation_counter.h"
-#include "fuzzy/aggregate.h"
-#include "fuzzy/engine.h"
-#include "fuzzy/linear_envelope.h"
-#include "fuzzy/membership.h"
-#include "fuzzy/operators.h"
+#include "fuzzy/src/aggregate.h"
+#include <stiffis/fuzzy/engine.h>
+#include "fuzzy/src/linear_envelope.h"
+#include <stiffis/fuzzy/membership.h>
+#include <stiffis/fuzzy/operators.h>
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzzy/engine.h"
+#include <stiffis/fuzzy/engine.h>
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {

@@ -2,7 +2,7 @@
 // hand-computed cases, evalfis semantics (clamping, NaN, defaults), zero heap, sizes, and the
 // exact centroid's convergence.
 
-#include "fuzzy/engine.h"
+#include <stiffis/fuzzy/engine.h>
 
 #include <gtest/gtest.h>
 
@@ -14,8 +14,8 @@
 #include <string>
 
 #include "allocation_counter.h"
-#include "fuzzy/aggregate.h"
-#include "fuzzy/membership.h"
+#include "fuzzy/src/aggregate.h"
+#include <stiffis/fuzzy/membership.h>
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {

@@ -7,7 +7,7 @@
 #include <type_traits>
 
 #include "allocation_counter.h"
-#include "fuzzy/engine.h"
+#include <stiffis/fuzzy/engine.h>
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {

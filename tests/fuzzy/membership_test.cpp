@@ -1,12 +1,12 @@
 // Membership functions, connectives and hedges against hand-computed values.
 
-#include "fuzzy/membership.h"
+#include <stiffis/fuzzy/membership.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "fuzzy/operators.h"
+#include <stiffis/fuzzy/operators.h>
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {

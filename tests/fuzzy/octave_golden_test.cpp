@@ -51,8 +51,8 @@
 #include <string_view>
 #include <vector>
 
-#include "fuzzy/engine.h"
-#include "ruleformat/fis.h"
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/ruleformat/fis.h>
 
 namespace stiffis::fuzzy {
 namespace {

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "allocation_counter.h"
-#include "fuzzy/engine.h"
+#include <stiffis/fuzzy/engine.h>
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {

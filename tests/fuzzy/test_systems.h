@@ -8,8 +8,8 @@
 #include <string_view>
 #include <utility>
 
-#include "fuzzy/engine.h"
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::fuzzy::test {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {

@@ -14,9 +14,9 @@
 #include <cstdio>
 
 #include "allocation_counter.h"
-#include "kinematics/forward_kinematics.h"
-#include "kinematics/ur_presets.h"
-#include "kinematics/ur_singularity.h"
+#include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/kinematics/ur_singularity.h>
 #include "random_postures.h"
 
 namespace stiffis::kinematics {

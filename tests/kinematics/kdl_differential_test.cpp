@@ -16,8 +16,8 @@
 #include <kdl/jntarray.hpp>
 
 #include "allocation_counter.h"
-#include "kinematics/forward_kinematics.h"
-#include "kinematics/ur_presets.h"
+#include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/ur_presets.h>
 #include "random_postures.h"
 
 namespace stiffis::kinematics {

@@ -4,9 +4,9 @@
 
 #include <numbers>
 
-#include "kinematics/chain.h"
-#include "kinematics/ur5e_joint_stiffness.h"
-#include "kinematics/ur_presets.h"
+#include <stiffis/kinematics/chain.h>
+#include <stiffis/kinematics/ur5e_joint_stiffness.h>
+#include <stiffis/kinematics/ur_presets.h>
 
 namespace stiffis::kinematics {
 namespace {

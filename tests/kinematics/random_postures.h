@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "kinematics/robot_model.h"
+#include <stiffis/kinematics/robot_model.h>
 
 namespace stiffis::test {
 

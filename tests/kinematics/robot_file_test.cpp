@@ -2,7 +2,7 @@
 // write_robot_file() parse back to the same model, and each kind of malformed file gets its
 // exact FILE:LINE message.
 
-#include "kinematics/robot_file.h"
+#include <stiffis/kinematics/robot_file.h>
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "allocation_counter.h"
-#include "kinematics/ur_presets.h"
+#include <stiffis/kinematics/ur_presets.h>
 #include "random_postures.h"
 
 namespace stiffis::kinematics {

@@ -1,6 +1,6 @@
 // FCL reader and writer: the shipped files, the dialects (IEC, jFuzzyLogic, fuzzylite), the
 // stiffis extensions, round trips and zero-heap loading.
-#include "ruleformat/fcl.h"
+#include <stiffis/ruleformat/fcl.h>
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "allocation_counter.h"
-#include "ruleformat/ruleformat.h"
+#include <stiffis/ruleformat/ruleformat.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

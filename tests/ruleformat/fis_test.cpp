@@ -1,6 +1,6 @@
 // .fis reader and writer: the committed twin is the exporter's output, both twins load to the
 // same System and evaluate identically, MATLAB's codes (NOT, don't care, hedges, weights).
-#include "ruleformat/fis.h"
+#include <stiffis/ruleformat/fis.h>
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <string>
 
 #include "allocation_counter.h"
-#include "fuzzy/engine.h"
-#include "ruleformat/fcl.h"
-#include "ruleformat/ruleformat.h"
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/ruleformat/fcl.h>
+#include <stiffis/ruleformat/ruleformat.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

@@ -13,10 +13,10 @@
 #include <random>
 #include <string>
 
-#include "fuzzy/engine.h"
-#include "fuzzy/membership.h"
-#include "ruleformat/fcl.h"
-#include "ruleformat/fis.h"
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/fuzzy/membership.h>
+#include <stiffis/ruleformat/fcl.h>
+#include <stiffis/ruleformat/fis.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "../fuzz/location_within_input.h"
-#include "ruleformat/ruleformat.h"
+#include <stiffis/ruleformat/ruleformat.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

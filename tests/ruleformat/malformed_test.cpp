@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ruleformat/ruleformat.h"
+#include <stiffis/ruleformat/ruleformat.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <string>
 
-#include "fuzzy/engine.h"
-#include "ruleformat/fcl.h"
-#include "ruleformat/fis.h"
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/ruleformat/fcl.h>
+#include <stiffis/ruleformat/fis.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::ruleformat::test {
 

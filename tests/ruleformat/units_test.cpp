@@ -9,7 +9,7 @@
 #include <map>
 #include <string>
 
-#include "ruleformat/ruleformat.h"
+#include <stiffis/ruleformat/ruleformat.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

@@ -11,14 +11,15 @@ target_include_directories(stiffness_cct_test PRIVATE ${PROJECT_SOURCE_DIR}/test
 # so this test compiles the kernel's sources itself with both (whatever the build type).
 set(kernel_sources)
 foreach(src robot_model ur_presets chain forward_kinematics ur_singularity robot_file)
-  list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/kinematics/${src}.cpp)
+  list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/kinematics/src/${src}.cpp)
 endforeach()
 foreach(src symmetric_eigen3 compliance kernel)
-  list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/stiffness/${src}.cpp)
+  list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/stiffness/src/${src}.cpp)
 endforeach()
 stiffis_add_test(stiffness_eigen_no_malloc_test eigen_no_malloc_test.cpp ${kernel_sources}
                  LIBS Eigen3::Eigen)
-target_include_directories(stiffness_eigen_no_malloc_test PRIVATE ${PROJECT_SOURCE_DIR}/lib
-                           ${PROJECT_SOURCE_DIR}/tests/kinematics)
+target_include_directories(stiffness_eigen_no_malloc_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/lib/kinematics/include ${PROJECT_SOURCE_DIR}/lib/stiffness/include
+  ${PROJECT_SOURCE_DIR}/lib/stiffness/src ${PROJECT_SOURCE_DIR}/tests/kinematics)
 target_compile_definitions(stiffness_eigen_no_malloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(stiffness_eigen_no_malloc_test PRIVATE -UNDEBUG)

@@ -13,9 +13,9 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "kinematics/ur_presets.h"
+#include <stiffis/kinematics/ur_presets.h>
 #include "random_postures.h"
-#include "stiffness/kernel.h"
+#include <stiffis/stiffness/kernel.h>
 
 namespace stiffis::stiffness {
 namespace {

@@ -7,9 +7,9 @@
 #include <Eigen/Core>
 
 #include "allocation_counter.h"
-#include "kinematics/ur_presets.h"
+#include <stiffis/kinematics/ur_presets.h>
 #include "random_postures.h"
-#include "stiffness/kernel.h"
+#include <stiffis/stiffness/kernel.h>
 
 #ifndef EIGEN_RUNTIME_NO_MALLOC
 #error "this test must be compiled with EIGEN_RUNTIME_NO_MALLOC"

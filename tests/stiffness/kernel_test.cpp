@@ -2,7 +2,7 @@
 // definition, the identities of the compliance model, near-singular sweeps, input rejection
 // that keeps the last good output, and zero heap over 10,000 random postures.
 
-#include "stiffness/kernel.h"
+#include <stiffis/stiffness/kernel.h>
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "allocation_counter.h"
-#include "kinematics/ur_presets.h"
+#include <stiffis/kinematics/ur_presets.h>
 #include "random_postures.h"
 
 namespace stiffis::stiffness {

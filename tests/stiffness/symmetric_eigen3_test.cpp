@@ -6,7 +6,7 @@
 // of eps to sqrt(eps) ~ 1.5e-8 in phi, so the pair is good to ~1e-8 x the spread
 // (lambda_max - lambda_min); the bound used is 3e-8 x spread + 1e-14 x max|lambda|.
 
-#include "stiffness/symmetric_eigen3.h"
+#include "stiffness/src/symmetric_eigen3.h"
 
 #include <gtest/gtest.h>
 

@@ -25,8 +25,8 @@
 #include <thread>
 
 #include "allocation_counter.h"
-#include "transport/can_socket.h"
-#include "transport/candump_log.h"
+#include <stiffis/transport/can_socket.h>
+#include <stiffis/transport/candump_log.h>
 
 namespace stiffis::transport {
 namespace {

@@ -1,6 +1,6 @@
 // The candump -l line format: parse/format round trips, candump's own spelling, and a precise
 // refusal for every kind of line the protocol does not use.
-#include "transport/candump_log.h"
+#include <stiffis/transport/candump_log.h>
 
 #include <gtest/gtest.h>
 

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 #include "trend_spec.h"
 
 namespace stiffis::cli {

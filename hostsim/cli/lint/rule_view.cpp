@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "ruleformat/text.h"
+#include <stiffis/ruleformat/text.h>
 
 namespace stiffis::cli {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::cli {
 

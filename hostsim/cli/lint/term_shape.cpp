@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "fuzzy/membership.h"
+#include <stiffis/fuzzy/membership.h>
 
 namespace stiffis::cli {
 

@@ -3,7 +3,7 @@
 // fuzzy::membership, in double), and where it sits on its axis (for ranking terms low -> high).
 // Used by `check` and `surface --mf`.
 
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::cli {
 

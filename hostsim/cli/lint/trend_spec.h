@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::cli {
 

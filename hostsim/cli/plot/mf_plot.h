@@ -6,7 +6,7 @@
 #include <string>
 
 #include "canvas.h"
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::cli::plot {
 

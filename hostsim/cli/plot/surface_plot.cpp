@@ -8,7 +8,7 @@
 #include "axis_ticks.h"
 #include "colormap.h"
 #include "figure_frame.h"
-#include "fuzzy/engine.h"
+#include <stiffis/fuzzy/engine.h>
 
 namespace stiffis::cli::plot {
 

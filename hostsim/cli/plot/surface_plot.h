@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "canvas.h"
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::cli::plot {
 

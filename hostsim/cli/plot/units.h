@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "fuzzy/system.h"
+#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::cli::plot {
 

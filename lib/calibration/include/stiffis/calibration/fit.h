@@ -1,0 +1,103 @@
+#pragma once
+// Joint-stiffness identification from a RecordSet (Dumas et al. 2011): finds joint compliances
+// x >= 0 (rad/Nm, one value per joint group) so that the model deflections A x match the
+// measurements in the least-squares sense.
+//
+//  - Only deflection vectors: the problem is linear. Solved as non-negative linear least squares
+//    (Lawson-Hanson active set, at most 3 * unknowns outer iterations) on the QR factor of the
+//    stacked equations (Givens rotations, one pass; the stacked matrix is never stored).
+//  - Any record with only a magnitude: |A_t x| = |dp| is non-linear. Solved by projected
+//    Levenberg-Marquardt on 0 <= x <= 1e6 x0 (x0 the best single common value; a value held on
+//    its bound is reported in at_bound_joint_mask: 0 means the data call that joint rigid),
+//    from 1 + 2 * unknowns deterministic starting points (x0, and each group x10 and /10);
+//    the lowest cost wins.
+// Residuals are in SI units, metres for translations and radians for rotations (1 m weighs as
+// 1 rad: fine for arms of about 1 m reach). Unknowns are scaled to unit column norm first, so the
+// reported condition number does not depend on units.
+//
+// Before fitting, the problem is checked: a group that changes no measured value, fewer equations
+// than unknowns, or a rank-deficient stacked sensitivity (relative singular value below
+// FitOptions::rank_tolerance) is refused, with what is needed in FitResult (see
+// describe_fit()). A magnitude fit is also checked at its solution.
+//
+// Cost: O(records * unknowns^2) per pass; NNLS is one pass, LM up to
+// (1 + 2 * unknowns) * max_iterations passes. No heap (Eigen fixed-size and fixed-capacity types
+// only); re-entrant. FitResult is ~4.5 KB.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include <stiffis/calibration/joint_groups.h>
+#include <stiffis/calibration/record_set.h>
+
+namespace stiffis::calibration {
+
+/// Outcome of fit_joint_stiffness().
+enum class FitStatus : std::uint8_t {
+  kOk,                 ///< fitted; values and residuals valid
+  kInvalidGroups,      ///< group_count outside 1..6 or a joint's group >= group_count
+  kNoRecords,          ///< the record set is empty
+  kZeroDeflection,     ///< every measured deflection is zero (nothing to identify)
+  kJointUnobservable,  ///< no record puts torque on some group's joints (unobservable_joint_mask)
+  kTooFewEquations,    ///< fewer equations than unknowns (more_records_needed)
+  kRankDeficient,      ///< enough equations, but some combination is undetermined
+  kNotConverged,       ///< LM hit max_iterations; values are the best found, not a minimum
+};
+
+/// Which solver produced the values.
+enum class FitMethod : std::uint8_t {
+  kNone,                     ///< refused before solving
+  kNonNegativeLeastSquares,  ///< every record a vector: linear, global optimum
+  kLevenbergMarquardt,       ///< some magnitude-only record: non-linear, local optimum
+};
+
+/// Tuning of the fit; the defaults suit measured data in SI units.
+struct FitOptions {
+  int max_iterations = 200;      ///< LM iterations per starting point
+  double rank_tolerance = 1e-9;  ///< singular value / largest one below this: not identifiable
+};
+
+/// Everything the fit found or why it refused.
+struct FitResult {
+  FitStatus status = FitStatus::kNoRecords;  ///< outcome
+  FitMethod method = FitMethod::kNone;       ///< solver used
+  int unknowns = 0;                          ///< number of joint groups
+  int equations = 0;  ///< scalar equations: 3 per translation, 6 per twist, 1 per magnitude
+  int independent_equations = 0;  ///< numerical rank of the (linearised) problem
+  int more_records_needed = 0;    ///< kTooFewEquations/kRankDeficient: at least this many more
+  /// Bit j: joint j+1's compliance changes no measured value: no record loads it (J_i^T w = 0),
+  /// or only translations are measured at a point on its axis (joint 6 at the flange origin).
+  std::uint8_t unobservable_joint_mask = 0;
+  std::uint8_t undetermined_joint_mask = 0;  ///< bit j: joint j+1 in an undetermined combination
+  std::uint8_t at_bound_joint_mask = 0;      ///< bit j: joint j+1's value ended on a bound
+  JointVector compliance_rad_per_nm = JointVector::Zero();  ///< fitted 1/k per joint
+  JointVector stiffness_nm_per_rad = JointVector::Zero();   ///< fitted k (inf when 1/k = 0)
+  /// Per record: vectors the norm of (predicted - measured) (m, rad); magnitudes the signed
+  /// predicted - measured |dp| (m).
+  std::array<double, kMaxRecords> residual{};
+  std::array<double, kMaxRecords> predicted_magnitude_m{};  ///< per record: model |dp|, m
+  /// Per joint: standard error of its group's compliance relative to the value,
+  /// sqrt(s^2 [(J^T J)^-1]_kk) / x_k with s^2 = sum of squared residuals / (equations - unknowns)
+  /// and J the residuals' Jacobian at the solution (to first order also the relative error of k).
+  /// Large (> 1) means the data hardly determine that value. NaN when equations == unknowns
+  /// (no redundancy to estimate the noise from); inf when the value is 0 or J^T J is singular.
+  JointVector relative_standard_error = JointVector::Zero();
+  double rms_residual = 0;      ///< sqrt(sum of squared residuals / equations), m (rad)
+  double condition_number = 0;  ///< of the column-scaled (linearised) problem at the solution
+  int iterations = 0;           ///< LM iterations of the winning start (0 for NNLS)
+};
+
+/// Fits one compliance per group of `groups` to `records`. Returns result.status.
+FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& groups,
+                              const FitOptions& options, FitResult& result);
+
+/// Short English description of a status, e.g. "too few equations for the unknowns".
+[[nodiscard]] const char* to_string(FitStatus status);
+
+/// Writes a one-paragraph English explanation of `result` (why it was refused and what would
+/// make the fit determined: how many more records, which grouping) into `buffer`, NUL-terminated
+/// and truncated to `size`. Returns the length the full text would have (like snprintf).
+int describe_fit(const FitResult& result, char* buffer, std::size_t size);
+
+}  // namespace stiffis::calibration

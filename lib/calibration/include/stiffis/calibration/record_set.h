@@ -1,0 +1,118 @@
+#pragma once
+// Measurement records for joint-stiffness identification (Dumas, Caro, Garnier, Furet 2011,
+// "Joint stiffness identification of six-revolute industrial serial robots").
+//
+// Model: with joint compliances x = (1/k_1 .. 1/k_6) (rad/Nm), the Cartesian deflection of the
+// loaded point under an external wrench w is dX = J K^-1 J^T w = A(q, w) x, where column i of
+// the 6x6 sensitivity A is J_i (J_i^T w): the twist of joint i times the torque w puts on it.
+// The Jacobian must be the base-frame geometric Jacobian whose reference point is where the load
+// acts and the deflection is measured (flange or TCP origin); w = (fx, fy, fz, mx, my, mz) in
+// the base frame, N and Nm, moments about that point. Deflections are (dx, dy, dz) in metres and
+// (rx, ry, rz) small rotations in radians, base frame.
+//
+// A RecordSet is the Model of the calibration (read by fit_joint_stiffness()): fixed capacity
+// kMaxRecords, no heap, ~100 KB; not thread-safe while being filled, read-only afterwards.
+
+#include <array>
+#include <cstdint>
+
+#include <stiffis/calibration/capacity.h>
+#include <stiffis/kinematics/chain.h>
+#include <stiffis/kinematics/types.h>
+
+namespace stiffis::calibration {
+
+using kinematics::Jacobian;
+using kinematics::JointVector;
+using kinematics::Matrix6;
+using kinematics::Vector6;
+
+/// What was measured for a record.
+enum class MeasuredQuantity : std::uint8_t {
+  kTranslation,  ///< the deflection vector (dx, dy, dz): three equations
+  kTwist,        ///< translation and small rotation (dx, dy, dz, rx, ry, rz): six equations
+  kMagnitude,    ///< only |(dx, dy, dz)|: one (non-linear) equation
+};
+
+/// One measured deflection.
+struct Measurement {
+  MeasuredQuantity quantity = MeasuredQuantity::kMagnitude;  ///< which fields below are used
+  Vector6 deflection = Vector6::Zero();  ///< (m, m, m, rad, rad, rad), base frame
+  double magnitude_m = 0;                ///< |translation|, m (kMagnitude only)
+};
+
+/// Number of scalar equations a measurement contributes (3, 6 or 1).
+[[nodiscard]] int equation_count(MeasuredQuantity quantity);
+
+/// One record: the posture's sensitivity and what was measured there.
+struct Record {
+  /// Column i: deflection (m, rad) per unit compliance (rad/Nm) of joint i, = J_i (J_i^T w).
+  Matrix6 sensitivity = Matrix6::Zero();
+  Measurement measured{};  ///< the measured deflection
+};
+
+/// The scale a measurement must have. A linear compliance model holds for small deflections:
+/// beyond 1 m or 1 rad the arm is not deflecting, it is moving (or the unit is wrong). Below 1 nm
+/// no gauge resolves a deflection, and the fit's products approach underflow. 0 (rigid) is
+/// accepted. Loads above 1e6 N or N m (a hundred tonnes) are as far from any calibration rig.
+inline constexpr double kMinDeflectionM = 1e-9;  ///< smallest |dp| other than 0, m
+inline constexpr double kMaxDeflectionM = 1;     ///< largest |dp|, m
+inline constexpr double kMaxRotationRad = 1;     ///< largest |(rx, ry, rz)|, rad
+inline constexpr double kMaxLoadN = 1e6;         ///< largest |F| (N) and |M| (N m)
+
+/// Relative tolerance between a record's |dp| column and the norm of its (dx, dy, dz): 5 %, ten
+/// times the rounding of a magnitude printed to 3 digits and five times a dial gauge's 1 %
+/// error, far below a column that contradicts the vector.
+inline constexpr double kMagnitudeTolerance = 0.05;
+
+/// |magnitude - |vector|| / max(magnitude, |vector|): 0 when they agree, 1 (100 %) when one is 0
+/// and the other not, 0 when both are 0. Norm scaled first: no overflow or underflow.
+[[nodiscard]] double magnitude_disagreement(double magnitude_m,
+                                            const kinematics::Vector3& vector_m);
+
+/// Why a record was refused.
+enum class AddStatus : std::uint8_t {
+  kOk,                    ///< stored
+  kCapacityExceeded,      ///< already kMaxRecords records
+  kNotFinite,             ///< NaN/inf in the Jacobian, wrench or measurement
+  kNegativeMagnitude,     ///< a measured magnitude below zero
+  kDeflectionOutOfScale,  ///< |dp| not 0 and outside [kMinDeflectionM, kMaxDeflectionM], or a
+                          ///< rotation above kMaxRotationRad
+  kLoadOutOfScale,        ///< |F| or |M| above kMaxLoadN
+};
+
+/// Short English description of a status, e.g. "more than 256 records (the most one fit takes)".
+[[nodiscard]] const char* to_string(AddStatus status);
+
+/// The sensitivity A(q, w) from a base-frame Jacobian and the wrench: column i = J_i (J_i^T w).
+[[nodiscard]] Matrix6 sensitivity_matrix(const Jacobian& jacobian_base, const Vector6& wrench);
+
+/// Deflection predicted by the model for joint compliances `compliance_rad_per_nm`: A x.
+[[nodiscard]] Vector6 predicted_deflection(const Record& record,
+                                           const JointVector& compliance_rad_per_nm);
+
+/// The measurements of one calibration problem (fixed capacity, no heap).
+class RecordSet {
+ public:
+  /// Adds a record from a base-frame Jacobian at the loaded point. O(1).
+  AddStatus add(const Jacobian& jacobian_base, const Vector6& wrench_n_nm,
+                const Measurement& measured);
+  /// Adds a record from a posture: computes the Jacobian of `chain` at `q_rad` (end frame:
+  /// flange, or TCP when the model has a tool). O(1).
+  AddStatus add(const kinematics::Chain& chain, const JointVector& q_rad,
+                const Vector6& wrench_n_nm, const Measurement& measured);
+  /// Number of stored records.
+  [[nodiscard]] int size() const { return count_; }
+  /// Record `index` (0-based, < size()).
+  [[nodiscard]] const Record& operator[](int index) const {
+    return records_[static_cast<std::size_t>(index)];
+  }
+  /// Removes every record.
+  void clear() { count_ = 0; }
+
+ private:
+  std::array<Record, kMaxRecords> records_{};
+  int count_ = 0;
+};
+
+}  // namespace stiffis::calibration

@@ -1,0 +1,180 @@
+#pragma once
+// The control cycle for one joint sample, in one place: stiffness kernel -> fuzzy engine ->
+// the numbers RESULT / INDICES / STATUS carry. The firmware runs it on every complete sample;
+// the host simulator runs the same code to know the answer it must receive.
+//
+//   cycle::Model model;                                  // once, at start-up
+//   if (cycle::prepare(settings, model) != cycle::SetupError::kNone) ...refuse to start...
+//   cycle::Workspace ws;                                 // once per thread (~6 KiB)
+//   ...per complete joint sample (assembler.push(...) == kSampleReady):
+//   cycle::Result result;
+//   if (cycle::process(model, rules, ws, sample, assembler.force_n(),
+//                      assembler.damping_ratio(), result) == cycle::CycleStatus::kPublished) {
+//     cycle::ResultFrames frames;
+//     cycle::encode(result, protocol, frames);           // RESULT + INDICES, sealed
+//   }
+//
+// Model (read-only: robot, default load, normal, thresholds) vs Workspace (per-instance: the
+// kernel and fuzzy workspaces, the kernel model for the latched load, counters). The RuleSet is
+// passed per call so that a hot reload swaps it between two calls; the Workspace notices a new
+// RuleSet (address or generation) and resets its fuzzy state.
+//
+// Cost: one kernel compute (+ one kernel re-preparation when the latched force changed), one
+// fuzzy evaluation, a term-membership pass over the stability output. Bounded, no heap, no
+// exceptions, no OS calls. Re-entrant: Model and RuleSet are read-only; one Workspace per thread.
+
+#include <array>
+#include <cstdint>
+
+#include <stiffis/canproto/frame.h>
+#include <stiffis/canproto/messages.h>
+#include <stiffis/canproto/protocol.h>
+#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/cycle/rule_set.h>
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/kinematics/robot_model.h>
+#include <stiffis/stiffness/kernel.h>
+
+namespace stiffis::cycle {
+
+/// Everything the pipeline is set up with (from the firmware config).
+struct Settings {
+  kinematics::RobotModel robot{};  ///< the arm, joint stiffness included
+  /// Kernel options; working_wrench is the default load (used until a LOAD frame arrives, and
+  /// the shape of the wrench for later ones: LOAD replaces its force part).
+  stiffness::Settings kernel{};
+  double default_damping_ratio = 0.05;  ///< damping until a PROCESS frame arrives
+};
+
+/// Why prepare() refused.
+enum class SetupError : std::uint8_t {
+  kNone,
+  kRobotInvalid,     ///< kinematics::validate_robot_model() failed (see Model::robot_check)
+  kSettingsInvalid,  ///< a kernel setting refused by prepare_model (see Model::settings_error)
+  kDampingInvalid,   ///< default damping ratio NaN/inf or negative
+};
+
+/// The read-only model of one pipeline.
+struct Model {
+  Settings settings{};                   ///< as given to prepare()
+  stiffness::Model kernel{};             ///< prepared with the default load
+  kinematics::ModelCheck robot_check{};  ///< details when prepare() said kRobotInvalid
+  /// Details when prepare() said kSettingsInvalid (stiffness::to_string names the bound).
+  stiffness::SettingsError settings_error = stiffness::SettingsError::kNone;
+};
+
+/// Validate `settings` and fill `model` (untouched on error).
+[[nodiscard]] SetupError prepare(const Settings& settings, Model& model);
+
+/// Static English text of a SetupError.
+[[nodiscard]] const char* to_string(SetupError error);
+
+/// What process() produced.
+enum class CycleStatus : std::uint8_t {
+  kPublished,       ///< Result complete: publish RESULT and INDICES (state says ok/singular/...)
+  kJointsRejected,  ///< the kernel refused the angles (robot limits, not finite): nothing to
+                    ///< publish, Result::state = kFault
+  kLoadRejected,    ///< the latched force or damping is not finite: nothing to publish, kFault
+  kEngineFault,     ///< the fuzzy engine refused its inputs: nothing to publish, kFault
+};
+
+/// Static English text of a CycleStatus.
+[[nodiscard]] const char* to_string(CycleStatus status);
+
+/// The answer to one joint sample, in engineering units before quantization.
+struct Result {
+  std::uint8_t sequence = 0;                     ///< of the joint sample answered
+  canproto::State state = canproto::State::kOk;  ///< ok / singular / no rule fired / fault
+  canproto::StabilityClass stability_class = canproto::StabilityClass::kLess;  ///< STATUS byte 1
+  std::uint8_t status_flags = 0;  ///< canproto::StatusFlag bits this sample raised (clamped)
+  double working_stiffness_n_per_mm = 0;  ///< RESULT: |F| / |dp|
+  double deformation_um = 0;              ///< RESULT: |dp|, micrometres
+  double stability = 0;                   ///< RESULT: the stability output's crisp value
+  double normal_stiffness_n_per_mm = 0;   ///< INDICES: k_n along the surface normal
+  double min_stiffness_n_per_mm = 0;      ///< INDICES: smallest translational stiffness
+  double condition_number = 0;            ///< INDICES: Frobenius condition number of C_t
+  std::array<fuzzy::Scalar, fuzzy::kMaxInputs> fuzzy_inputs{};  ///< what the engine received
+  stiffness::Status kernel_status = stiffness::Status::kOk;     ///< the kernel's verdict
+  fuzzy::EvalStatus engine_status = fuzzy::EvalStatus::kOk;     ///< the engine's verdict
+};
+
+/// Per-cause counters of one Workspace (uint32, wrap after 2^32).
+struct Counters {
+  std::uint32_t samples = 0;          ///< process() calls
+  std::uint32_t published = 0;        ///< kPublished
+  std::uint32_t singular = 0;         ///< published with state kSingular
+  std::uint32_t no_rule_fired = 0;    ///< published with state kNoRuleFired
+  std::uint32_t inputs_clamped = 0;   ///< published with at least one fuzzy input clamped
+  std::uint32_t joints_rejected = 0;  ///< kJointsRejected
+  std::uint32_t load_rejected = 0;    ///< kLoadRejected
+  std::uint32_t engine_faults = 0;    ///< kEngineFault
+  std::uint32_t load_changes = 0;     ///< kernel re-prepared for a new latched force
+  std::uint32_t rule_changes = 0;     ///< a new RuleSet was adopted (fuzzy state reset)
+};
+
+/// Per-instance working memory (the "Data"). Construct once; reusable for any Model.
+struct Workspace {
+  stiffness::Model loaded_kernel{};        ///< kernel model for the force last seen
+  std::array<double, 3> loaded_force_n{};  ///< that force (N, base frame)
+  const Model* loaded_for = nullptr;       ///< model loaded_kernel was derived from
+  stiffness::Workspace kernel{};           ///< kernel counters and frames
+  stiffness::Output kernel_output{};       ///< the last accepted posture's full kernel output
+  fuzzy::Workspace fuzzy{};                ///< engine memory for a plain RuleSet (not Prepared)
+  const RuleSet* rules = nullptr;          ///< RuleSet the fuzzy workspace was reset for
+  std::uint32_t rules_generation = 0;      ///< its generation
+  Counters counters{};                     ///< per-cause counters
+};
+
+/// Answer one complete joint sample with the latched force (N, base frame) and damping ratio.
+/// `out` is fully written for every status (state kFault when nothing is to be published).
+/// A RuleSet not seen before (address or generation) first costs a fuzzy::reset() of
+/// ws.fuzzy inside this call; a real-time cycle that hot-reloads uses PreparedRules instead.
+[[nodiscard]] CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
+                                  const canproto::JointSample& sample,
+                                  const std::array<double, 3>& force_n, double damping_ratio,
+                                  Result& out);
+
+/// A RuleSet with the fuzzy engine already prepared for it: what a hot reload hands to a
+/// real-time cycle, so that adopting new rules is a pointer swap. prepare_rules() does the
+/// expensive part (fuzzy::reset: output-term sampling and exact-centroid tables) on the
+/// reloader's thread; once adopted, `fuzzy` is the cycle's engine memory (one thread at a time).
+struct PreparedRules {
+  RuleSet rules{};           ///< the rules (read-only while in use)
+  fuzzy::Workspace fuzzy{};  ///< prepared for rules.system by prepare_rules()
+};
+
+/// Prepare `p.fuzzy` for `p.rules.system`; call after every change of p.rules (and after a copy:
+/// the preparation refers to the System by address). Cost as fuzzy::reset(); no heap.
+void prepare_rules(PreparedRules& p);
+
+/// process() with rules prepared off the cycle: never prepares the engine, whatever changed. A
+/// `rules.fuzzy` not prepared for `rules.rules.system` is refused as kEngineFault (counted).
+[[nodiscard]] CycleStatus process(const Model& model, PreparedRules& rules, Workspace& ws,
+                                  const canproto::JointSample& sample,
+                                  const std::array<double, 3>& force_n, double damping_ratio,
+                                  Result& out);
+
+/// The kernel quantity `q` of the last kernel output (units as documented in Quantity).
+[[nodiscard]] double quantity_value(Quantity q, const stiffness::Output& kernel,
+                                    double damping_ratio);
+
+/// Stability class of a crisp `value` of output `rules.stability_output`: the class of the term
+/// of greatest membership at `value` (the first such term on ties).
+[[nodiscard]] canproto::StabilityClass stability_class(const RuleSet& rules, double value);
+
+/// The two per-sample frames, sealed with the sample's sequence.
+struct ResultFrames {
+  canproto::Frame result{};   ///< RESULT (output base + 0)
+  canproto::Frame indices{};  ///< INDICES (output base + 2)
+};
+
+/// Quantize `result` into RESULT and INDICES frames (saturating). Returns canproto EncodeFlag
+/// bits of both encodings ORed (kEncodeClamped: a value was outside its field's range).
+[[nodiscard]] std::uint8_t encode(const Result& result, const canproto::ProtocolConfig& protocol,
+                                  ResultFrames& frames);
+
+/// The STATUS message for `result` as seen at a supervision tick (the firmware adds the state
+/// kStaleInput, the flags accumulated since the previous STATUS and the compute time).
+[[nodiscard]] canproto::StatusMessage status_for(const Result& result);
+
+}  // namespace stiffis::cycle

@@ -1,0 +1,80 @@
+#pragma once
+// Plain-text robot file: any 6R arm in standard DH. Parsed from a caller-owned buffer, no heap,
+// no file access (the caller reads the file). Format (one statement per line, '#' starts a
+// comment, tokens separated by spaces/tabs, numbers in C locale, e.g. 0.1625, -2.5e-3):
+//
+//   stiffis-robot 1                 # required first statement: format name and version
+//   name ur5e                       # required, [A-Za-z0-9_.-]{1,31}
+//   length-unit m                   # required before joints/tool: m | mm
+//   angle-unit deg                  # required before joints/tool: rad | deg
+//   #     i  a        d       alpha  theta_offset  min   max   stiffness_nm_per_rad
+//   joint 1  0        0.1625  90     0             -360  360   3.2e5
+//   ...                             # joints 1..6, each exactly once, in order
+//   tool  0 0 0.05  0 0 0           # optional: x y z (length unit) roll pitch yaw (angle unit)
+//   end                             # required last statement
+//
+// The tool rotation is R = Rz(yaw) Ry(pitch) Rx(roll) (fixed axes X, then Y, then Z). Joint
+// stiffness is always in Nm/rad, regardless of the units chosen. Limits are joint angles
+// (what the kernel receives), before the theta offset is added.
+// Degrees are converted as (deg / 180) * pi, so 90, 180 and 360 give exactly the doubles pi/2,
+// pi and 2 pi of the presets. The parsed model is validated (validate_robot_model) before it is
+// returned.
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include <stiffis/kinematics/robot_model.h>
+
+namespace stiffis::kinematics {
+
+/// Longest accepted line, characters (a clear error beyond it, never a truncation).
+inline constexpr std::size_t kMaxRobotFileLineLength = 256;
+/// Longest token copied into a RobotFileError for the message.
+inline constexpr std::size_t kMaxErrorTokenLength = 39;
+
+/// What is wrong with a robot file.
+enum class RobotFileErrorCode : std::uint8_t {
+  kNone,
+  kMissingHeader,       ///< first statement is not `stiffis-robot 1`
+  kUnsupportedVersion,  ///< `stiffis-robot N` with N != 1
+  kUnknownKeyword,      ///< a statement that is none of the keywords
+  kDuplicateStatement,  ///< name/units/tool/end given twice
+  kBadName,             ///< empty, too long or with characters outside [A-Za-z0-9_.-]
+  kBadUnit,             ///< unit is not m/mm or rad/deg
+  kUnitsMissing,        ///< joint/tool before length-unit and angle-unit
+  kBadNumber,           ///< a token that is not a finite number
+  kWrongFieldCount,     ///< too few or too many fields in a statement
+  kJointOutOfOrder,     ///< joint index not the next expected (1..6 in order)
+  kMissingJoints,       ///< fewer than six joints before `end`
+  kMissingName,         ///< no `name` before `end`
+  kMissingEnd,          ///< the buffer ends before `end`
+  kTextAfterEnd,        ///< a statement after `end`
+  kLineTooLong,         ///< a line longer than kMaxRobotFileLineLength
+  kInvalidModel,        ///< parsed, but validate_robot_model() failed (see model_error)
+};
+
+/// First error found: where and what.
+struct RobotFileError {
+  RobotFileErrorCode code = RobotFileErrorCode::kNone;  ///< kNone on success
+  std::uint32_t line = 0;                               ///< 1-based line number, 0 if none
+  std::array<char, kMaxErrorTokenLength + 1> token{};   ///< offending token (NUL-terminated)
+  ModelCheck model_error{};                             ///< details when kInvalidModel
+};
+
+/// Parses `text` into `model`. On error returns false, fills `error` and leaves `model`
+/// untouched. O(text length), no heap, re-entrant.
+[[nodiscard]] bool parse_robot_file(std::string_view text, RobotModel& model,
+                                    RobotFileError& error);
+
+/// Writes "FILE:LINE: <message> '<token>'" into `buffer` (snprintf, always NUL-terminated).
+/// Returns the number of characters that the full message needs (as snprintf).
+int format_robot_file_error(const RobotFileError& error, std::string_view file_name, char* buffer,
+                            std::size_t buffer_size);
+
+/// Writes `model` in the robot file format (radians and metres, %.17g, so that parsing it back
+/// gives the same DH doubles; a tool rotation goes through roll/pitch/yaw, exact to ~1e-16).
+/// Returns the characters needed (as snprintf).
+int write_robot_file(const RobotModel& model, char* buffer, std::size_t buffer_size);
+
+}  // namespace stiffis::kinematics

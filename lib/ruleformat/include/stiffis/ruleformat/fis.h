@@ -1,0 +1,45 @@
+#pragma once
+// MATLAB Fuzzy Logic Toolbox `.fis` files: read into a fuzzy::System, write one back.
+//
+// Contract: as ruleformat/fcl.h (no heap, no exceptions, no OS calls, re-entrant, linear cost).
+//
+// Read: [System] Name, Type ('mamdani' only), Version, NumInputs, NumOutputs, NumRules,
+// AndMethod min|prod|bounded_difference, OrMethod max|probor|bounded_sum, ImpMethod min|prod,
+// AggMethod max|probor|bounded_sum|normalized_sum, DefuzzMethod centroid|bisector|mom|som|lom;
+// [InputN]/[OutputN] Name, Range=[min max], NumMFs, MFk='name':'type',[params] with trimf [a b c],
+// trapmf [a b c d], gaussmf [sigma c], gauss2mf [sigma1 c1 sigma2 c2], gbellmf [a b c],
+// sigmf [a c], discretemf [x1 y1 x2 y2 ...] (fuzzylite's point list); [Rules] one rule a line:
+// `i1 i2 ..., o1 ... (weight) : connective` with 0 = don't care, negative = NOT, and the hedge
+// as the fraction (.05 somewhat, .2 very, .3 extremely, .4 very very, as Octave's toolkit);
+// connective 1 = AND, 2 = OR. Lines starting with % or # are comments. Rule k gets number k.
+// MATLAB's AggMethod 'sum' (unbounded) is refused with a message: the engine has no such
+// aggregation.
+//
+// Write: the same layout. A System that .fis cannot express is refused with a message naming
+// what (more than one rule block, a rule mixing AND and OR or using parentheses or NOT on a
+// group, an input used twice in a rule, singletons, weighted average, DEFAULT values, sample
+// counts other than 101 or non-point weighting); nothing is silently dropped.
+
+#include <string_view>
+
+#include <stiffis/fuzzy/diagnostic.h>
+#include <stiffis/fuzzy/system.h>
+#include <stiffis/ruleformat/sink.h>
+#include <stiffis/ruleformat/units.h>
+
+namespace stiffis::ruleformat {
+
+/// Parse .fis `text` into `out` (fully overwritten). True on success; on failure `out` is
+/// unspecified and `error` names the first problem with its line and column.
+[[nodiscard]] bool load_fis(std::string_view text, fuzzy::System& out, fuzzy::Diagnostic& error);
+
+/// Write `system` as .fis that load_fis() reads back to an equal System (names of rule blocks
+/// and locations aside). False on sink overflow or when the System cannot be expressed.
+[[nodiscard]] bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error);
+
+/// As above, and the non-empty `units` in the comments `stiffis surface` reads back
+/// (ruleformat/units.h); false, writing nothing, when a unit cannot be written so.
+[[nodiscard]] bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error,
+                             const VariableUnits& units);
+
+}  // namespace stiffis::ruleformat

@@ -1,0 +1,49 @@
+#pragma once
+// Format-independent entry points: pick FCL or .fis by file extension, load, write, and print a
+// Diagnostic compiler style. Contract as ruleformat/fcl.h: no heap, no OS calls, re-entrant.
+//
+//   char message[256];
+//   if (!ruleformat::load(ruleformat::format_of(path), text, system, error))
+//     fputs(ruleformat::format_diagnostic(path, error, message).data(), stderr);
+//   // -> rules/x.fcl:12:20: error: unknown term 'hihg' of input 'stiffness'
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include <stiffis/fuzzy/diagnostic.h>
+#include <stiffis/fuzzy/system.h>
+#include <stiffis/ruleformat/fcl.h>
+#include <stiffis/ruleformat/fis.h>
+#include <stiffis/ruleformat/sink.h>
+
+namespace stiffis::ruleformat {
+
+enum class RuleFormat : std::uint8_t {
+  kUnknown,  ///< neither extension
+  kFcl,      ///< IEC 61131-7 FCL (`.fcl`)
+  kFis,      ///< MATLAB Fuzzy Logic Toolbox (`.fis`)
+};
+
+/// The format named by `file_name`'s extension (case-insensitive), or kUnknown.
+[[nodiscard]] RuleFormat format_of(std::string_view file_name);
+
+/// load_fcl() or load_fis(); kUnknown fails with a message naming the accepted extensions.
+[[nodiscard]] bool load(RuleFormat format, std::string_view text, fuzzy::System& out,
+                        fuzzy::Diagnostic& error);
+
+/// write_fcl() or write_fis(); kUnknown fails with a message.
+[[nodiscard]] bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink,
+                         fuzzy::Diagnostic& error);
+
+/// write() with the variables' units carried in comments (ruleformat/units.h), so that a
+/// conversion keeps the axis labels of `stiffis surface`.
+[[nodiscard]] bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink,
+                         fuzzy::Diagnostic& error, const VariableUnits& units);
+
+/// `FILE:LINE:COL: error: MESSAGE` (or `FILE: error: MESSAGE` when the diagnostic has no line)
+/// into `buffer`, NUL-terminated, cut to fit; returns the text written (without the NUL).
+std::string_view format_diagnostic(std::string_view file_name, const fuzzy::Diagnostic& error,
+                                   std::span<char> buffer);
+
+}  // namespace stiffis::ruleformat
