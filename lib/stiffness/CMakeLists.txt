@@ -1,6 +1,5 @@
 # The Jacobian stiffness kernel: compliance, deflection, posture indices, CCT. No heap.
 stiffis_add_core_library(stiffness
-  src/symmetric_eigen3.cpp
   src/compliance.cpp
   src/kernel.cpp
 )

@@ -27,7 +27,8 @@ target_link_libraries(stiffis-bench PRIVATE stiffis_bench_workloads benchmark::b
                       "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_warnings)
 add_executable(stiffis-bench-ops instructions_main.cpp)
 target_link_libraries(stiffis-bench-ops PRIVATE stiffis_bench_workloads stiffis_warnings)
-# The kernel's 3x3 eigenvalues, own closed form against Eigen's computeDirect (issue 10).
+# The kernel's 3x3 eigenvalues (Eigen's computeDirect) against bare computeDirect and Eigen's
+# iterative solver.
 add_executable(stiffis-bench-eigen3 eigen3_solver_bench.cpp)
 target_include_directories(stiffis-bench-eigen3 PRIVATE ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(stiffis-bench-eigen3 PRIVATE stiffis_stiffness benchmark::benchmark

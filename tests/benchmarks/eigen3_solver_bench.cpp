@@ -1,8 +1,10 @@
-// Eigenvalues of the kernel's 3x3 translational compliance: the closed form the kernel used
-// (stiffness/src/symmetric_eigen3) against Eigen's SelfAdjointEigenSolver::computeDirect, in
-// one run on the same inputs, so the ratio is free of machine drift. The iterative solver is
-// the scale both are read against. Inputs are compliance-like: random rotations of positive
-// eigenvalues spread over three decades, a fresh matrix each op so that no branch is learned.
+// Eigenvalues of the kernel's 3x3 translational compliance: the kernel's call
+// (stiffness/src/symmetric_eigen3: symmetric part, diagonal shortcut, Eigen's computeDirect)
+// against bare computeDirect and Eigen's iterative solver, in one run on the same inputs, so the
+// ratios are free of machine drift. This file first compared the kernel's hand-written closed
+// form with computeDirect; Eigen's was faster, so the own solver went (docs/decisions.md). Inputs
+// are compliance-like: random rotations of positive eigenvalues spread over three decades, a fresh
+// matrix each op so that no branch is learned.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Eigenvalues>
@@ -46,7 +48,7 @@ void run(benchmark::State& state, Solve solve) {
   }
 }
 
-void BM_Eigen3Own(benchmark::State& state) {
+void BM_Eigen3Kernel(benchmark::State& state) {
   run(state, [](const Matrix3& m) { return stiffis::stiffness::symmetric_eigenvalues3(m); });
 }
 
@@ -64,7 +66,7 @@ void BM_Eigen3EigenIterative(benchmark::State& state) {
   });
 }
 
-BENCHMARK(BM_Eigen3Own);
+BENCHMARK(BM_Eigen3Kernel);
 BENCHMARK(BM_Eigen3EigenDirect);
 BENCHMARK(BM_Eigen3EigenIterative);
 

@@ -3,7 +3,8 @@
 # runtime malloc check).
 stiffis_add_test(stiffness_kernel_test kernel_test.cpp LIBS stiffis_stiffness)
 target_include_directories(stiffness_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
-stiffis_add_test(stiffness_eigen3_test symmetric_eigen3_test.cpp LIBS stiffis_stiffness)
+stiffis_add_test(stiffness_eigenvalues_test kernel_eigenvalues_test.cpp LIBS stiffis_stiffness)
+target_include_directories(stiffness_eigenvalues_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
 stiffis_add_test(stiffness_cct_test cct_test.cpp LIBS stiffis_stiffness)
 target_include_directories(stiffness_cct_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
 
@@ -13,7 +14,7 @@ set(kernel_sources)
 foreach(src robot_model ur_presets chain forward_kinematics ur_singularity robot_file)
   list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/kinematics/src/${src}.cpp)
 endforeach()
-foreach(src symmetric_eigen3 compliance kernel)
+foreach(src compliance kernel)
   list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/stiffness/src/${src}.cpp)
 endforeach()
 stiffis_add_test(stiffness_eigen_no_malloc_test eigen_no_malloc_test.cpp ${kernel_sources}

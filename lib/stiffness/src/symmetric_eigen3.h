@@ -1,16 +1,15 @@
 #pragma once
-// Eigenvalues of a symmetric 3x3 matrix in closed form (the trigonometric solution of the
-// characteristic cubic, Smith 1961): no iteration, fixed cost (one acos, one cos/sin pair, one
-// sqrt, ~80 flops), no heap. Chosen over cyclic Jacobi, which was accurate to a few ulps but cost
-// ~10 rotations (20 square roots, 285 ns) per call: a third of the whole kernel.
-//
-// Accuracy (tests/stiffness/symmetric_eigen3_test.cpp): absolute error ~1e-15 x the largest
-// |eigenvalue| for distinct eigenvalues; for an (almost) exactly repeated pair the acos of a
-// value rounded near +-1 costs half the digits, ~1e-8 x the spread of the eigenvalues. Both are
-// orders below the uncertainty of any joint-stiffness model. The input is scaled by its largest
-// entry first, so any finite magnitude (1e-300 .. 1e300) is handled without overflow.
+// Eigenvalues of a symmetric 3x3 matrix: Eigen's closed form (SelfAdjointEigenSolver::
+// computeDirect, the trigonometric solution of the characteristic cubic on the shifted and
+// scaled matrix). No iteration, fixed cost, no heap; any finite magnitude is handled because
+// Eigen scales by the largest entry first. Eigen's own solver replaced a hand-written copy of
+// the same method: tests/benchmarks/eigen3_solver_bench.cpp measured it no slower, and the
+// accuracy tests (tests/stiffness/kernel_eigenvalues_test.cpp) hold it to the same bounds.
 
 #include <stiffis/kinematics/types.h>
+
+#include <Eigen/Eigenvalues>
+#include <utility>
 
 namespace stiffis::stiffness {
 
@@ -18,7 +17,21 @@ using kinematics::Matrix3;
 using kinematics::Scalar;
 using kinematics::Vector3;
 
-/// Eigenvalues of the symmetric part of `m`, ascending. Zero matrix -> zeros. Finite for finite m.
-[[nodiscard]] Vector3 symmetric_eigenvalues3(const Matrix3& m);
+/// Eigenvalues of the symmetric part of `m`, ascending. Zero matrix -> zeros. Finite for finite
+/// m. A diagonal input returns its sorted diagonal exactly: computeDirect's shift and scale
+/// would round entries that need no solving.
+[[nodiscard]] inline Vector3 symmetric_eigenvalues3(const Matrix3& m) {
+  const Matrix3 symmetric = Scalar{0.5} * (m + m.transpose());
+  if (symmetric(0, 1) == 0 && symmetric(0, 2) == 0 && symmetric(1, 2) == 0) {
+    Scalar e0 = symmetric(0, 0), e1 = symmetric(1, 1), e2 = symmetric(2, 2);
+    if (e0 > e1) std::swap(e0, e1);
+    if (e1 > e2) std::swap(e1, e2);
+    if (e0 > e1) std::swap(e0, e1);
+    return Vector3(e0, e1, e2);
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix3> solver;
+  solver.computeDirect(symmetric, Eigen::EigenvaluesOnly);
+  return solver.eigenvalues();
+}
 
 }  // namespace stiffis::stiffness
