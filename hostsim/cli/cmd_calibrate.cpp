@@ -1,22 +1,21 @@
 // `stiffis calibrate FILE.csv [--groups G] [--robot NAME|--robot-file F] [--degrees]`: identify
 // joint stiffness from measured deflections (Dumas et al. 2011) and print the fit report.
+#include <stiffis/calibration/fit.h>
+#include <stiffis/kinematics/chain.h>
+#include <stiffis/kinematics/ur_presets.h>
+
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "args.h"
-#include <stiffis/calibration/capacity.h>
-#include <stiffis/calibration/fit.h>
 #include "commands.h"
 #include "csv.h"
 #include "hostio/read_file.h"
-#include <stiffis/kinematics/chain.h>
-#include <stiffis/kinematics/ur_presets.h>
 #include "robot_input.h"
 
 namespace stiffis::cli {
@@ -343,7 +342,7 @@ int run_calibrate(int argc, char** argv) {
     CsvReader in(stream, path == "-" ? "stdin" : path);
     const Layout layout = read_layout(in, args.has("degrees"));
 
-    auto records = std::make_unique<calibration::RecordSet>();
+    calibration::RecordSet records;
     std::vector<RecordInfo> info;
     CsvRow row;
     while (in.next(row)) {
@@ -404,12 +403,7 @@ int run_calibrate(int argc, char** argv) {
         throw CsvError(in.source() + ":" + std::to_string(row.line) +
                        ": no measurement in this row (dx, dy, dz or d empty)");
       }
-      const calibration::AddStatus added = records->add(chain, q, wrench, m);
-      if (added == calibration::AddStatus::kCapacityExceeded) {
-        throw CsvError(in.source() + ":" + std::to_string(row.line) + ": more than " +
-                       std::to_string(calibration::kMaxRecords) +
-                       " records; a fit takes at most that many");
-      }
+      const calibration::AddStatus added = records.add(chain, q, wrench, m);
       if (added != calibration::AddStatus::kOk) {
         throw CsvError(in.source() + ":" + std::to_string(row.line) + ": " +
                        calibration::to_string(added));
@@ -417,17 +411,17 @@ int run_calibrate(int argc, char** argv) {
       info.push_back(record_info);
     }
 
-    auto fit = std::make_unique<calibration::FitResult>();
+    calibration::FitResult fit;
     const calibration::FitStatus status =
-        calibration::fit_joint_stiffness(*records, groups, calibration::FitOptions{}, *fit);
+        calibration::fit_joint_stiffness(records, groups, calibration::FitOptions{}, fit);
     char message[1024];
-    (void)calibration::describe_fit(*fit, message, sizeof message);
+    (void)calibration::describe_fit(fit, message, sizeof message);
     if (status != calibration::FitStatus::kOk && status != calibration::FitStatus::kNotConverged) {
       std::fprintf(stderr, "stiffis calibrate: %s: %s\n", in.source().c_str(), message);
       return 1;
     }
-    print_report(in.source(), std::string(robot.name_view()), groups_text, groups, *records, info,
-                 *fit);
+    print_report(in.source(), std::string(robot.name_view()), groups_text, groups, records, info,
+                 fit);
     if (status == calibration::FitStatus::kNotConverged) {
       std::fflush(stdout);
       std::fprintf(stderr, "stiffis calibrate: %s\n", message);

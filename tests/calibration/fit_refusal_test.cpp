@@ -171,7 +171,7 @@ TEST_F(Refusal, InvalidGroupsStructure) {
   EXPECT_EQ(fit_joint_stiffness(*records_, groups, {}, *result_), FitStatus::kInvalidGroups);
 }
 
-TEST(RecordSet, RefusesBadRecordsAndTheRecordAfterCapacity) {
+TEST(RecordSet, RefusesBadRecordsAndTakesMoreThan256) {
   auto records = std::make_unique<RecordSet>();
   const Jacobian j = Jacobian::Identity();
   const Vector6 w = Vector6::Ones();
@@ -187,12 +187,14 @@ TEST(RecordSet, RefusesBadRecordsAndTheRecordAfterCapacity) {
   bad(3, 3) = std::numeric_limits<double>::infinity();
   EXPECT_EQ(records->add(bad, w, m), AddStatus::kNotFinite);
   EXPECT_EQ(records->size(), 0);
-  stiffis::test::AllocationScope scope;
-  for (int i = 0; i < kMaxRecords; ++i) ASSERT_EQ(records->add(j, w, m), AddStatus::kOk);
-  EXPECT_EQ(records->add(j, w, m), AddStatus::kCapacityExceeded);
-  EXPECT_EQ(scope.count(), 0u);
-  EXPECT_EQ(records->size(), kMaxRecords);
-  EXPECT_NE(std::string(to_string(AddStatus::kCapacityExceeded)).find("256"), std::string::npos);
+  // The core's set refused record 257; the host one keeps every record, in order.
+  for (int i = 0; i < 1000; ++i) {
+    m.magnitude_m = 1e-5 * (1 + i);
+    ASSERT_EQ(records->add(j, w, m), AddStatus::kOk);
+  }
+  EXPECT_EQ(records->size(), 1000);
+  EXPECT_EQ((*records)[999].measured.magnitude_m, 1e-5 * 1000);
+  EXPECT_EQ((*records)[256].measured.magnitude_m, 1e-5 * 257);
 }
 
 // Issue 9: deflections of 1e300 or 1e-300 were stored and the fit then called the problem
@@ -235,8 +237,6 @@ TEST(RecordSet, DeflectionsAndLoadsOutOfScaleAreRefusedNamingTheScale) {
   EXPECT_EQ(std::string(to_string(AddStatus::kDeflectionOutOfScale)),
             "deflection out of scale: |dp| must be 0 or within [1e-9, 1] m and a rotation at most "
             "1 rad (a small elastic deflection; is the unit right?)");
-  EXPECT_EQ(std::string(to_string(AddStatus::kCapacityExceeded)),
-            "more than 256 records (the most one fit takes)");
 }
 
 // A |dp| column that contradicts the vector by 100 % was ignored silently; the disagreement is

@@ -3,8 +3,9 @@
 // without noise. Tolerances:
 //  - noise-free vectors: 1e-9 relative (a direct QR solve; the kernel and the calibration
 //    build J K^-1 J^T w in different orders, agreeing to ~1e-13);
-//  - noise-free magnitudes: 1e-7 relative (LM stops on a relative step of 1e-13 or a relative
-//    cost decrease of 1e-14, i.e. values converged to ~1e-7 of the cost's curvature scale);
+//  - noise-free magnitudes: 1e-7 relative (Eigen's LM is set to stop on a relative step of
+//    1e-13 or a relative cost decrease of 1e-14, i.e. values converged to ~1e-7 of the cost's
+//    curvature scale);
 //  - noisy data: within 4 of the fit's own standard errors, and those errors must be small
 //    (< 5 %) and not zero, so the test checks both the estimate and its error bar.
 #include <gtest/gtest.h>
@@ -12,7 +13,6 @@
 #include <cmath>
 #include <memory>
 
-#include "allocation_counter.h"
 #include <stiffis/calibration/fit.h>
 #include "synthetic.h"
 
@@ -40,7 +40,8 @@ JointGroups groups_from(const char* text) {
   return groups;
 }
 
-// Fills `p` with `count` records of `quantity` and fits; the fit itself must not allocate.
+// Fills `p` with `count` records of `quantity` and fits. (The fit is host code since issue 10:
+// dynamic Eigen, so it allocates; the zero-heap check it had here went with the core.)
 FitStatus run(Problem& p, const JointVector& truth, int count, MeasuredQuantity quantity,
               bool with_moments, double relative_noise, const JointGroups& groups, unsigned seed,
               bool study_load = false) {
@@ -54,10 +55,7 @@ FitStatus run(Problem& p, const JointVector& truth, int count, MeasuredQuantity 
     EXPECT_EQ(p.records->add(chain, s.q_rad, s.wrench, measure(s, quantity, relative_noise, gen)),
               AddStatus::kOk);
   }
-  stiffis::test::AllocationScope scope;
-  const FitStatus status = fit_joint_stiffness(*p.records, groups, FitOptions{}, *p.result);
-  EXPECT_EQ(scope.count(), 0u) << "the fit allocated";
-  return status;
+  return fit_joint_stiffness(*p.records, groups, FitOptions{}, *p.result);
 }
 
 void expect_recovered(const FitResult& result, const JointVector& truth, double relative) {
@@ -158,6 +156,37 @@ TEST(CalibrationMagnitudes, NoisyWithinStandardError) {
                 JointGroups::each_joint_alone(), 8),
             FitStatus::kOk);
   expect_within_standard_error(*p.result, kTrue);
+}
+
+// The core's RecordSet stopped at 256 records; the host one has no cap. Four times the records
+// of the 250-record case above must fit, stay within the standard errors, and shrink them by
+// about sqrt(4) = 2 (checked with slack: > 1.5 times smaller).
+TEST(CalibrationMagnitudes, MoreThan256RecordsFitAndNarrowTheStandardErrors) {
+  Problem few;
+  ASSERT_EQ(run(few, kTrue, 250, MeasuredQuantity::kMagnitude, true, 0.002,
+                JointGroups::each_joint_alone(), 8),
+            FitStatus::kOk);
+  Problem many;
+  ASSERT_EQ(run(many, kTrue, 1000, MeasuredQuantity::kMagnitude, true, 0.002,
+                JointGroups::each_joint_alone(), 8),
+            FitStatus::kOk);
+  EXPECT_EQ(many.records->size(), 1000);
+  EXPECT_EQ(many.result->equations, 1000);
+  EXPECT_EQ(many.result->residual.size(), 1000u);
+  expect_within_standard_error(*many.result, kTrue);
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_LT(many.result->relative_standard_error(j) * 1.5, few.result->relative_standard_error(j))
+        << "joint " << j + 1;
+  }
+}
+
+TEST(CalibrationVectors, MoreThan256RecordsRecoverExactly) {
+  Problem p;
+  ASSERT_EQ(run(p, kTrue, 600, MeasuredQuantity::kTranslation, true, 0.0,
+                JointGroups::each_joint_alone(), 13),
+            FitStatus::kOk);
+  EXPECT_EQ(p.result->equations, 1800);
+  expect_recovered(*p.result, kTrue, 1e-9);
 }
 
 TEST(CalibrationMagnitudes, NoisyGroupedWithinStandardError) {

@@ -2,9 +2,13 @@
 
 namespace stiffis::calibration {
 
+namespace {
+constexpr int kJoints = static_cast<int>(kinematics::kJointCount);
+}  // namespace
+
 std::uint8_t JointGroups::joint_mask(int group) const {
   unsigned mask = 0;
-  for (int j = 0; j < kJointCount; ++j) {
+  for (int j = 0; j < kJoints; ++j) {
     if (group_of_joint[static_cast<std::size_t>(j)] == group) mask |= 1u << j;
   }
   return static_cast<std::uint8_t>(mask);
@@ -23,7 +27,7 @@ int read_joint(std::string_view text, std::size_t& pos) {
   int value = 0;
   while (pos < text.size() && text[pos] >= '0' && text[pos] <= '9') {
     value = value * 10 + (text[pos] - '0');
-    if (value > kJointCount) return 0;
+    if (value > kJoints) return 0;
     ++pos;
   }
   while (pos < text.size() && is_blank(text[pos])) ++pos;
@@ -79,7 +83,7 @@ GroupsParse parse_joint_groups(std::string_view text, JointGroups& groups) {
     ++pos;
     if (pos >= text.size()) return {GroupsError::kEmptyGroup, pos, 0};
   }
-  for (int j = 0; j < kJointCount; ++j) {
+  for (int j = 0; j < kJoints; ++j) {
     if (parsed.group_of_joint[static_cast<std::size_t>(j)] == kUnassigned) {
       return {GroupsError::kJointMissing, text.size(), j + 1};
     }

@@ -1,108 +1,73 @@
 #include <stiffis/calibration/fit.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <unsupported/Eigen/LevenbergMarquardt>
 
 namespace stiffis::calibration {
 
 namespace {
 
-using Vector = Eigen::Matrix<double, kJointCount, 1>;
-using Square = Eigen::Matrix<double, kJointCount, kJointCount>;
-// Problems with n < 6 unknowns use the top-left n x n block of fixed 6x6 types; the unused
-// diagonal is padded with 1 where a decomposition needs a regular matrix. (Eigen's dynamic
-// types, even with a fixed maximum size, may take temporaries from the heap.)
+using Matrix = Eigen::MatrixXd;
+using Vector = Eigen::VectorXd;
+using Index = Eigen::Index;
+
+constexpr int kJoints = static_cast<int>(kinematics::kJointCount);
 
 // Largest compliance the non-linear fit may reach, as a multiple of the best common value: a
 // joint a million times softer than the average is a data problem, not a joint.
 constexpr double kUpperBoundFactor = 1e6;
 
-std::size_t at(int index) {
+std::size_t at(Index index) {
   return static_cast<std::size_t>(index);
 }
 
-// Upper-triangular factor R and Q^T b of a stacked least-squares system, built one row at a
-// time with Givens rotations: the stacked matrix itself is never stored.
-class TriangularAccumulator {
- public:
-  explicit TriangularAccumulator(int unknowns) : n_(unknowns) {}
+// Rows of a record used as equations (vectors) or as the linear surrogate (magnitudes: the
+// three translational rows, whose rank bounds what the magnitude can determine).
+int rows_of(const Record& record) {
+  return record.measured.quantity == MeasuredQuantity::kTwist ? 6 : 3;
+}
 
-  void add_row(Vector row, double rhs) {
-    for (int k = 0; k < n_; ++k) {
-      if (row(k) == 0.0) continue;
-      const double radius = std::hypot(r_(k, k), row(k));
-      const double cosine = r_(k, k) / radius;
-      const double sine = row(k) / radius;
-      for (int j = k; j < n_; ++j) {
-        const double upper = r_(k, j);
-        r_(k, j) = cosine * upper + sine * row(j);
-        row(j) = -sine * upper + cosine * row(j);
-      }
-      const double upper_rhs = c_(k);
-      c_(k) = cosine * upper_rhs + sine * rhs;
-      rhs = -sine * upper_rhs + cosine * rhs;
-    }
-    residual_squared_ += rhs * rhs;
-  }
-
-  [[nodiscard]] const Square& r() const { return r_; }
-  [[nodiscard]] const Vector& c() const { return c_; }
-  // R with the unused diagonal set to 1. With unit-norm columns the largest singular value of R
-  // is >= 1 and the smallest <= 1, so the padding changes neither rank nor condition number.
-  [[nodiscard]] Square padded_r() const {
-    Square padded = r_;
-    for (int k = n_; k < kJointCount; ++k) padded(k, k) = 1;
-    return padded;
-  }
-  // Back substitution R z = c; a zero pivot gives 0 for that unknown.
-  [[nodiscard]] Vector solve() const {
-    Vector z = Vector::Zero();
-    for (int k = n_ - 1; k >= 0; --k) {
-      double sum = c_(k);
-      for (int j = k + 1; j < n_; ++j) sum -= r_(k, j) * z(j);
-      z(k) = r_(k, k) != 0 ? sum / r_(k, k) : 0.0;
-    }
-    return z;
-  }
-
- private:
-  int n_;
-  Square r_ = Square::Zero();
-  Vector c_ = Vector::Zero();
-  double residual_squared_ = 0;
-};
-
-// Rank, condition number and the joints involved in undetermined directions of R.
+// Rank, condition number and the groups involved in undetermined directions.
 struct RankReport {
   int rank = 0;
   double condition_number = 0;
   std::uint8_t undetermined_group_mask = 0;
 };
 
-RankReport rank_of(const Square& padded_r, int n, double tolerance) {
+// Of a stacked (linearised) problem, its columns normalised first. Fewer rows than columns are
+// padded with zero rows, so that the missing directions count as singular values of 0.
+RankReport rank_of(Matrix stacked, double tolerance) {
   RankReport report;
+  const Index n = stacked.cols();
   if (n == 0) return report;
-  const Eigen::JacobiSVD<Square, Eigen::NoQRPreconditioner> svd(padded_r, Eigen::ComputeFullV);
-  const Vector sigma = svd.singularValues();
+  for (Index k = 0; k < n; ++k) {
+    const double norm = stacked.col(k).norm();
+    if (norm > 0) stacked.col(k) /= norm;
+  }
+  if (stacked.rows() < n) stacked.conservativeResizeLike(Matrix::Zero(n, n));
+  const Eigen::JacobiSVD<Matrix> svd(stacked, Eigen::ComputeThinV);
+  const Vector& sigma = svd.singularValues();
   const double largest = sigma(0);
-  const double smallest = sigma(kJointCount - 1);
+  const double smallest = sigma(n - 1);
   report.condition_number =
       smallest > 0 ? largest / smallest : std::numeric_limits<double>::infinity();
   unsigned mask = 0;
-  for (int i = 0; i < kJointCount; ++i) {
+  for (Index i = 0; i < n; ++i) {
     if (largest > 0 && sigma(i) > tolerance * largest) {
       ++report.rank;
       continue;
     }
-    // Groups that take part noticeably in this undetermined direction (padding excluded).
-    for (int k = 0; k < n; ++k) {
+    // Groups that take part noticeably in this undetermined direction.
+    for (Index k = 0; k < n; ++k) {
       if (std::abs(svd.matrixV()(k, i)) > 0.1) mask |= 1u << k;
     }
   }
-  report.rank -= kJointCount - n;  // the padding's singular values are 1, always counted
   report.undetermined_group_mask = static_cast<std::uint8_t>(mask);
   return report;
 }
@@ -115,67 +80,124 @@ std::uint8_t joints_of_groups(const JointGroups& groups, unsigned group_mask) {
   return static_cast<std::uint8_t>(mask);
 }
 
-// Rows of a record used as equations (vectors) or as the linear surrogate (magnitudes: the
-// three translational rows, whose rank bounds what the magnitude can determine).
-int rows_of(const Record& record) {
-  return record.measured.quantity == MeasuredQuantity::kTwist ? 6 : 3;
-}
-
 // The problem in scaled group unknowns u (u_k = scale_k * y_k, y the group compliances): each
 // record's B = A G diag(1/scale), so that every column has unit norm over the stacked rows.
+// All six rows of every record are kept (6 * records x groups); rows_of() says which are used.
 class ScaledProblem {
  public:
   ScaledProblem(const RecordSet& records, const JointGroups& groups)
-      : records_(records), groups_(groups) {
-    Vector column_sq = Vector::Zero();
+      : records_(records), b_(Matrix::Zero(6 * Index{records.size()}, groups.group_count)) {
     for (int r = 0; r < records.size(); ++r) {
-      const Eigen::Matrix<double, 6, kJointCount> b = grouped(records[r]);
-      for (int row = 0; row < rows_of(records[r]); ++row) {
-        column_sq += b.row(row).transpose().cwiseAbs2();
+      for (int j = 0; j < kJoints; ++j) {
+        b_.block<6, 1>(6 * Index{r}, groups.group_of_joint[at(j)]) += records[r].sensitivity.col(j);
       }
     }
-    scale_ = Vector::Ones();
-    for (int k = 0; k < groups.group_count; ++k) {
-      if (column_sq(k) > 0) scale_(k) = std::sqrt(column_sq(k));
+    column_norm_sq_ = Vector::Zero(b_.cols());
+    for (int r = 0; r < records.size(); ++r) {
+      column_norm_sq_ += record(r).topRows(rows_of(records[r])).colwise().squaredNorm().transpose();
     }
-    column_norm_sq_ = column_sq;
+    scale_ = Vector::Ones(b_.cols());
+    for (Index k = 0; k < b_.cols(); ++k) {
+      if (column_norm_sq_(k) > 0) scale_(k) = std::sqrt(column_norm_sq_(k));
+    }
+    b_ = b_ * scale_.cwiseInverse().asDiagonal();
   }
 
-  // A G: column k the sum of the sensitivity columns of the joints in group k.
-  [[nodiscard]] Eigen::Matrix<double, 6, kJointCount> grouped(const Record& record) const {
-    Eigen::Matrix<double, 6, kJointCount> b = Eigen::Matrix<double, 6, kJointCount>::Zero();
-    for (int j = 0; j < kJointCount; ++j) {
-      b.col(groups_.group_of_joint[at(j)]) += record.sensitivity.col(j);
-    }
-    return b;
-  }
-  [[nodiscard]] Eigen::Matrix<double, 6, kJointCount> scaled(int index) const {
-    Eigen::Matrix<double, 6, kJointCount> b = grouped(records_[index]);
-    for (int k = 0; k < kJointCount; ++k) b.col(k) /= scale_(k);
-    return b;
+  // The scaled 6 x groups block of record r.
+  [[nodiscard]] Eigen::Block<const Matrix, 6, Eigen::Dynamic> record(int r) const {
+    return b_.middleRows<6>(6 * Index{r});
   }
   [[nodiscard]] const Vector& column_norm_sq() const { return column_norm_sq_; }
   [[nodiscard]] const Vector& scale() const { return scale_; }
-  [[nodiscard]] int unknowns() const { return groups_.group_count; }
+  [[nodiscard]] int unknowns() const { return static_cast<int>(b_.cols()); }
   [[nodiscard]] const RecordSet& records() const { return records_; }
+  [[nodiscard]] int equations() const {
+    int count = 0;
+    for (int r = 0; r < records_.size(); ++r)
+      count += equation_count(records_[r].measured.quantity);
+    return count;
+  }
+
+  // The used rows stacked, and the measured values of the vector rows (0 for magnitudes'
+  // surrogate rows): the linear least-squares problem min |B u - d|.
+  void linear(Matrix& b, Vector& d) const {
+    Index rows = 0;
+    for (int r = 0; r < records_.size(); ++r) rows += rows_of(records_[r]);
+    b.resize(rows, b_.cols());
+    d.resize(rows);
+    Index row = 0;
+    for (int r = 0; r < records_.size(); ++r) {
+      const Record& record_r = records_[r];
+      const int used = rows_of(record_r);
+      b.middleRows(row, used) = record(r).topRows(used);
+      if (record_r.measured.quantity == MeasuredQuantity::kMagnitude) {
+        d.segment(row, used).setZero();
+      } else {
+        d.segment(row, used) = record_r.measured.deflection.head(used);
+      }
+      row += used;
+    }
+  }
+
+  // Residuals (predicted - measured, one per equation) at u and, if wanted, their Jacobian
+  // d(residuals)/du. A magnitude's row is the unit predicted translation times B's top rows.
+  void residuals(const Vector& u, Vector& residual, Matrix* jacobian) const {
+    residual.resize(equations());
+    if (jacobian != nullptr) jacobian->setZero(residual.size(), b_.cols());
+    Index row = 0;
+    for (int r = 0; r < records_.size(); ++r) {
+      const Record& record_r = records_[r];
+      const auto b = record(r);
+      const Vector6 predicted = b * u;
+      if (record_r.measured.quantity == MeasuredQuantity::kMagnitude) {
+        const double magnitude = predicted.head<3>().norm();
+        residual(row) = magnitude - record_r.measured.magnitude_m;
+        if (jacobian != nullptr && magnitude > 0) {
+          jacobian->row(row) = predicted.head<3>().transpose() * b.topRows<3>() / magnitude;
+        }
+        ++row;
+      } else {
+        const int used = rows_of(record_r);
+        residual.segment(row, used) = (predicted - record_r.measured.deflection).head(used);
+        if (jacobian != nullptr) jacobian->middleRows(row, used) = b.topRows(used);
+        row += used;
+      }
+    }
+  }
 
  private:
   const RecordSet& records_;
-  const JointGroups& groups_;
-  Vector scale_ = Vector::Ones();
-  Vector column_norm_sq_ = Vector::Zero();
+  Matrix b_;
+  Vector scale_;
+  Vector column_norm_sq_;
 };
 
-// Lawson-Hanson NNLS on min |R u - c|, u >= 0, R upper triangular n x n of full rank.
-Vector solve_nonnegative(const Square& r, const Vector& c, int n) {
-  Vector u = Vector::Zero();
-  std::array<bool, kJointCount> passive{};
-  const double tolerance = 1e-12 * (r.topLeftCorner(n, n).norm() * c.head(n).norm() + 1e-300);
-  for (int outer = 0; outer < 3 * n; ++outer) {
+// Least squares on the columns `passive` of r (the others held at 0), by Householder QR.
+Vector solve_on(const Matrix& r, const Vector& c, const std::vector<Index>& passive) {
+  Vector z = Vector::Zero(r.cols());
+  if (passive.empty()) return z;
+  const Matrix sub = r(Eigen::all, passive);
+  const Vector z_passive = sub.householderQr().solve(c);
+  for (std::size_t i = 0; i < passive.size(); ++i) z(passive[i]) = z_passive(Index(i));
+  return z;
+}
+
+// Lawson-Hanson NNLS, min |B u - d| with u >= 0, B of full column rank. One Householder QR
+// reduces it to the n x n triangular R and c = (Q^T d)_1..n: |B u - d|^2 = |R u - c|^2 + const,
+// so the active-set iterations work on n rows, not on every equation.
+Vector solve_nonnegative(const Matrix& b, const Vector& d) {
+  const Index n = b.cols();
+  const Eigen::HouseholderQR<Matrix> qr(b);
+  const Matrix r = qr.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+  const Vector c = (qr.householderQ().transpose() * d).head(n);
+  Vector u = Vector::Zero(n);
+  std::vector<bool> passive(at(n), false);
+  const double tolerance = 1e-12 * (r.norm() * c.norm() + 1e-300);
+  for (Index outer = 0; outer < 3 * n; ++outer) {
     const Vector gradient = r.transpose() * (c - r * u);
-    int best = -1;
+    Index best = -1;
     double best_value = tolerance;
-    for (int k = 0; k < n; ++k) {
+    for (Index k = 0; k < n; ++k) {
       if (!passive[at(k)] && gradient(k) > best_value) {
         best = k;
         best_value = gradient(k);
@@ -183,37 +205,25 @@ Vector solve_nonnegative(const Square& r, const Vector& c, int n) {
     }
     if (best < 0) break;
     passive[at(best)] = true;
-    for (int inner = 0; inner <= n; ++inner) {
-      // Unconstrained least squares on the passive columns.
-      std::array<int, kJointCount> column{};
-      int m = 0;
-      for (int k = 0; k < n; ++k) {
-        if (passive[at(k)]) column[at(m++)] = k;
+    for (Index inner = 0; inner <= n; ++inner) {
+      std::vector<Index> columns;
+      for (Index k = 0; k < n; ++k) {
+        if (passive[at(k)]) columns.push_back(k);
       }
-      TriangularAccumulator sub(m);
-      for (int row = 0; row < n; ++row) {
-        Vector packed = Vector::Zero();
-        for (int i = 0; i < m; ++i) packed(i) = r(row, column[at(i)]);
-        sub.add_row(packed, c(row));
-      }
-      const Vector z_passive = sub.solve();
-      Vector z = Vector::Zero();
-      for (int i = 0; i < m; ++i) z(column[at(i)]) = z_passive(i);
+      const Vector z = solve_on(r, c, columns);
       bool feasible = true;
-      for (int i = 0; i < m; ++i) feasible = feasible && z(column[at(i)]) > 0;
+      for (const Index k : columns) feasible = feasible && z(k) > 0;
       if (feasible) {
         u = z;
         break;
       }
       // Step towards z until the first passive variable hits zero; it becomes active.
       double alpha = 1;
-      for (int i = 0; i < m; ++i) {
-        const int k = column[at(i)];
+      for (const Index k : columns) {
         if (z(k) <= 0) alpha = std::min(alpha, u(k) / (u(k) - z(k)));
       }
       u += alpha * (z - u);
-      for (int i = 0; i < m; ++i) {
-        const int k = column[at(i)];
+      for (const Index k : columns) {
         if (u(k) <= 1e-15 * u.cwiseAbs().maxCoeff()) {
           u(k) = 0;
           passive[at(k)] = false;
@@ -224,157 +234,125 @@ Vector solve_nonnegative(const Square& r, const Vector& c, int n) {
   return u;
 }
 
-// Residuals of the scaled problem at u: the cost (sum of squares) and the Gauss-Newton normal
-// equations J^T J, J^T r with J = d(residuals)/du.
-struct Evaluation {
-  double cost = 0;
-  Square normal = Square::Zero();
-  Vector gradient = Vector::Zero();
-};
+// The residuals as a function of the free unknowns (the held ones fixed), for Eigen's LM.
+struct FreeResiduals : Eigen::DenseFunctor<double> {
+  FreeResiduals(const ScaledProblem& problem, const Vector& fixed, std::vector<Index> free)
+      : Eigen::DenseFunctor<double>(static_cast<int>(free.size()), problem.equations()),
+        problem_(problem),
+        fixed_(fixed),
+        free_(std::move(free)) {}
 
-Evaluation evaluate(const ScaledProblem& problem, const Vector& u) {
-  Evaluation e;
-  const RecordSet& records = problem.records();
-  for (int r = 0; r < records.size(); ++r) {
-    const Record& record = records[r];
-    const Eigen::Matrix<double, 6, kJointCount> b = problem.scaled(r);
-    const Vector6 predicted = b * u;
-    if (record.measured.quantity == MeasuredQuantity::kMagnitude) {
-      const double magnitude = predicted.head<3>().norm();
-      const double residual = magnitude - record.measured.magnitude_m;
-      e.cost += residual * residual;
-      if (magnitude > 0) {
-        const Vector row =
-            (predicted.head<3>().transpose() * b.topRows<3>()).transpose() / magnitude;
-        e.normal += row * row.transpose();
-        e.gradient += row * residual;
-      }
-    } else {
-      for (int i = 0; i < rows_of(record); ++i) {
-        const double residual = predicted(i) - record.measured.deflection(i);
-        e.cost += residual * residual;
-        const Vector row = b.row(i).transpose();
-        e.normal += row * row.transpose();
-        e.gradient += row * residual;
-      }
-    }
+  [[nodiscard]] Vector expand(const InputType& v) const {
+    Vector u = fixed_;
+    for (std::size_t i = 0; i < free_.size(); ++i) u(free_[i]) = v(Index(i));
+    return u;
   }
-  return e;
-}
+  int operator()(const InputType& v, ValueType& residual) const {
+    problem_.residuals(expand(v), residual, nullptr);
+    return 0;
+  }
+  int df(const InputType& v, JacobianType& jacobian) const {
+    Vector residual;
+    Matrix full;
+    problem_.residuals(expand(v), residual, &full);
+    jacobian = full(Eigen::all, free_);
+    return 0;
+  }
+
+  const ScaledProblem& problem_;
+  Vector fixed_;
+  std::vector<Index> free_;
+};
 
 struct LmOutcome {
-  Vector u = Vector::Zero();
+  Vector u;
   double cost = 0;
   int iterations = 0;
-  bool converged = false;
+  bool converged = true;
 };
 
-// Projected Levenberg-Marquardt on lower <= u <= upper: variables on a bound whose gradient
-// pushes them outwards are held there (active set), the others take the damped Gauss-Newton
-// step, clipped to the box. Terminates on a tiny step, a negligible decrease, a vanishing
-// projected gradient, or when no damping gives descent; otherwise after max_iterations.
-LmOutcome levenberg_marquardt(const ScaledProblem& problem, Vector u, const Vector& upper,
-                              int max_iterations) {
-  const int n = problem.unknowns();
+// Eigen's LM inside an active set for 0 <= u <= upper: each round minimises over the free
+// unknowns; a minimiser outside the box is cut back, along the segment from the feasible start,
+// to where the first unknown reaches its bound, which is then held; when the minimiser is
+// inside, a held unknown whose gradient points into the box is released. Each round holds or
+// releases at least one unknown, and the rounds are bounded by 3 * unknowns.
+LmOutcome bounded_levenberg_marquardt(const ScaledProblem& problem, Vector u, const Vector& upper,
+                                      int max_evaluations) {
+  const Index n = problem.unknowns();
   LmOutcome out;
-  double lambda = 1e-3;
-  Evaluation current = evaluate(problem, u);
-  const double initial_cost = current.cost;
-  for (out.iterations = 0; out.iterations < max_iterations; ++out.iterations) {
-    std::array<bool, kJointCount> held{};
-    double projected_gradient = 0;
-    for (int k = 0; k < n; ++k) {
-      held[at(k)] =
-          (u(k) <= 0 && current.gradient(k) > 0) || (u(k) >= upper(k) && current.gradient(k) < 0);
-      if (!held[at(k)])
-        projected_gradient = std::max(projected_gradient, std::abs(current.gradient(k)));
+  std::vector<bool> held(at(n), false);
+  for (Index round = 0; round < 3 * n; ++round) {
+    std::vector<Index> free;
+    for (Index k = 0; k < n; ++k) {
+      if (!held[at(k)]) free.push_back(k);
     }
-    if (projected_gradient <= 1e-15 * std::sqrt(current.normal.trace() * (initial_cost + 1e-300))) {
-      out.converged = true;
-      break;
-    }
-    bool accepted = false;
-    Evaluation trial;
-    Vector u_trial = u;
-    double step_size = 0;
-    // Bounded: lambda grows by 4 per rejection and is capped at 1e12.
-    while (lambda <= 1e12) {
-      Square system = current.normal;
-      Vector rhs = -current.gradient;
-      for (int k = 0; k < kJointCount; ++k) {
-        if (k >= n || held[at(k)]) {
-          system.row(k).setZero();
-          system.col(k).setZero();
-          system(k, k) = 1;
-          rhs(k) = 0;
-        } else {
-          system(k, k) = system(k, k) * (1 + lambda) + 1e-300;
+    if (!free.empty()) {
+      FreeResiduals functor(problem, u, free);
+      Eigen::LevenbergMarquardt<FreeResiduals> lm(functor);
+      // MINPACK's own stopping rules, tightened to a relative step of 1e-13 and a relative
+      // cost decrease of 1e-14: the values then converge to ~1e-7 of the cost's curvature.
+      lm.setXtol(1e-13);
+      lm.setFtol(1e-14);
+      lm.setGtol(0);
+      lm.setMaxfev(max_evaluations);
+      Vector v = u(free);
+      const Eigen::LevenbergMarquardtSpace::Status status = lm.minimize(v);
+      out.iterations += static_cast<int>(lm.iterations());
+      if (status == Eigen::LevenbergMarquardtSpace::TooManyFunctionEvaluation) {
+        out.converged = false;
+      }
+      const Vector candidate = functor.expand(v);
+      double alpha = 1;
+      for (const Index k : free) {
+        if (candidate(k) < 0) alpha = std::min(alpha, u(k) / (u(k) - candidate(k)));
+        if (candidate(k) > upper(k))
+          alpha = std::min(alpha, (upper(k) - u(k)) / (candidate(k) - u(k)));
+      }
+      if (alpha < 1) {
+        u += alpha * (candidate - u);
+        for (const Index k : free) {
+          if (u(k) <= 1e-15 * upper(k)) {
+            u(k) = 0;
+            held[at(k)] = true;
+          } else if (u(k) >= upper(k) * (1 - 1e-15)) {
+            u(k) = upper(k);
+            held[at(k)] = true;
+          }
         }
+        continue;
       }
-      const Vector step = system.ldlt().solve(rhs);
-      u_trial = (u + step).cwiseMax(0.0).cwiseMin(upper);
-      step_size = (u_trial - u).cwiseAbs().maxCoeff();
-      trial = evaluate(problem, u_trial);
-      if (trial.cost < current.cost) {
-        accepted = true;
-        break;
+      u = candidate;
+    }
+    // Inside the box: release the held unknown whose gradient most wants it back inside.
+    Vector residual;
+    Matrix jacobian;
+    problem.residuals(u, residual, &jacobian);
+    const Vector gradient = jacobian.transpose() * residual;
+    const double scale = 1e-12 * jacobian.norm() * residual.norm();
+    Index release = -1;
+    double strongest = scale;
+    for (Index k = 0; k < n; ++k) {
+      if (!held[at(k)]) continue;
+      const double inward = u(k) <= 0 ? -gradient(k) : gradient(k);
+      if (inward > strongest) {
+        release = k;
+        strongest = inward;
       }
-      lambda *= 4;
     }
-    if (!accepted) {  // no damping gives descent: a minimum to machine precision
-      out.converged = true;
-      break;
-    }
-    const double decrease = current.cost - trial.cost;
-    u = u_trial;
-    current = trial;
-    lambda = std::max(lambda / 3, 1e-12);
-    if (step_size <= 1e-13 * u.cwiseAbs().maxCoeff() || decrease <= 1e-14 * trial.cost) {
-      out.converged = true;
-      ++out.iterations;
-      break;
-    }
+    if (release < 0) break;
+    held[at(release)] = false;
   }
+  Vector residual;
+  problem.residuals(u, residual, nullptr);
   out.u = u;
-  out.cost = current.cost;
+  out.cost = residual.squaredNorm();
   return out;
-}
-
-// Condition and rank of the Jacobian of the residuals with respect to the scaled compliances
-// u at the solution (columns normalised), the local identifiability of a non-linear fit.
-RankReport local_rank(const ScaledProblem& problem, const Vector& u, double tolerance) {
-  const RecordSet& records = problem.records();
-  const int n = problem.unknowns();
-  Vector column_sq = Vector::Zero();
-  auto for_each_row = [&](auto&& visit) {
-    for (int r = 0; r < records.size(); ++r) {
-      const Record& record = records[r];
-      const Eigen::Matrix<double, 6, kJointCount> b = problem.scaled(r);
-      if (record.measured.quantity == MeasuredQuantity::kMagnitude) {
-        const Eigen::Matrix<double, 3, 1> predicted = b.topRows<3>() * u;
-        const double magnitude = predicted.norm();
-        Vector row = Vector::Zero();
-        if (magnitude > 0) row = (predicted.transpose() * b.topRows<3>()).transpose() / magnitude;
-        visit(row);
-      } else {
-        for (int i = 0; i < rows_of(record); ++i) visit(Vector(b.row(i).transpose()));
-      }
-    }
-  };
-  for_each_row([&](const Vector& row) { column_sq += row.cwiseAbs2(); });
-  TriangularAccumulator acc(n);
-  for_each_row([&](const Vector& row) {
-    Vector normalised = Vector::Zero();
-    for (int k = 0; k < n; ++k) {
-      normalised(k) = column_sq(k) > 0 ? row(k) / std::sqrt(column_sq(k)) : 0.0;
-    }
-    acc.add_row(normalised, 0);
-  });
-  return rank_of(acc.padded_r(), n, tolerance);
 }
 
 void fill_residuals(const RecordSet& records, FitResult& result) {
   double sum_sq = 0;
+  result.residual.assign(at(records.size()), 0.0);
+  result.predicted_magnitude_m.assign(at(records.size()), 0.0);
   for (int r = 0; r < records.size(); ++r) {
     const Record& record = records[r];
     const Vector6 predicted = predicted_deflection(record, result.compliance_rad_per_nm);
@@ -396,27 +374,22 @@ void fill_residuals(const RecordSet& records, FitResult& result) {
 void set_standard_errors(const ScaledProblem& problem, const JointGroups& groups, const Vector& u,
                          FitResult& result) {
   const int n = problem.unknowns();
-  const Evaluation at_solution = evaluate(problem, u);
+  Vector residual;
+  Matrix jacobian;
+  problem.residuals(u, residual, &jacobian);
   const int redundancy = result.equations - n;
-  const double variance =
-      redundancy > 0 ? at_solution.cost / redundancy : std::numeric_limits<double>::quiet_NaN();
-  Square normal = at_solution.normal;
-  for (int k = n; k < kJointCount; ++k) normal(k, k) = 1;
-  const Eigen::LDLT<Square> factor(normal);
-  double smallest_pivot = std::numeric_limits<double>::infinity();
-  double largest_pivot = 0;
-  for (int k = 0; k < kJointCount; ++k) {
-    smallest_pivot = std::min(smallest_pivot, factor.vectorD()(k));
-    largest_pivot = std::max(largest_pivot, factor.vectorD()(k));
-  }
+  const double variance = redundancy > 0 ? residual.squaredNorm() / redundancy
+                                         : std::numeric_limits<double>::quiet_NaN();
+  const Matrix normal = jacobian.transpose() * jacobian;
+  const Eigen::LDLT<Matrix> factor(normal);
+  const double smallest_pivot = factor.vectorD().minCoeff();
+  const double largest_pivot = factor.vectorD().maxCoeff();
   const bool invertible = factor.info() == Eigen::Success && smallest_pivot > 1e-14 * largest_pivot;
-  for (int j = 0; j < kJointCount; ++j) {
+  for (int j = 0; j < kJoints; ++j) {
     const int g = groups.group_of_joint[at(j)];
     double relative = std::numeric_limits<double>::infinity();
     if (invertible && u(g) > 0) {
-      Vector unit = Vector::Zero();
-      unit(g) = 1;
-      const double covariance = factor.solve(unit)(g);
+      const double covariance = factor.solve(Vector::Unit(n, g))(g);
       relative = std::sqrt(variance * covariance) / u(g);
     }
     result.relative_standard_error(j) = relative;
@@ -426,7 +399,7 @@ void set_standard_errors(const ScaledProblem& problem, const JointGroups& groups
 // Fills the per-joint values from scaled group values u.
 void set_values(const ScaledProblem& problem, const JointGroups& groups, const Vector& u,
                 FitResult& result) {
-  for (int j = 0; j < kJointCount; ++j) {
+  for (int j = 0; j < kJoints; ++j) {
     const int g = groups.group_of_joint[at(j)];
     const double compliance = u(g) / problem.scale()(g);
     result.compliance_rad_per_nm(j) = compliance;
@@ -442,8 +415,8 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   result = FitResult{};
   const int n = groups.group_count;
   result.unknowns = n;
-  bool groups_valid = n >= 1 && n <= kJointCount;
-  for (int j = 0; j < kJointCount; ++j) {
+  bool groups_valid = n >= 1 && n <= kJoints;
+  for (int j = 0; j < kJoints; ++j) {
     groups_valid = groups_valid && groups.group_of_joint[at(j)] < n;
   }
   if (!groups_valid) return result.status = FitStatus::kInvalidGroups;
@@ -469,8 +442,7 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   // A group whose column is zero in every measured row changes nothing that was measured.
   {
     unsigned unloaded = 0;
-    double largest = 0;
-    for (int k = 0; k < n; ++k) largest = std::max(largest, problem.column_norm_sq()(k));
+    const double largest = problem.column_norm_sq().maxCoeff();
     for (int k = 0; k < n; ++k) {
       if (!(problem.column_norm_sq()(k) > 1e-24 * largest)) unloaded |= groups.joint_mask(k);
     }
@@ -478,15 +450,10 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   }
 
   // Rank of the stacked linear sensitivity, columns normalised.
-  TriangularAccumulator linear(n);
-  for (int r = 0; r < records.size(); ++r) {
-    const Eigen::Matrix<double, 6, kJointCount> b = problem.scaled(r);
-    const bool vector = records[r].measured.quantity != MeasuredQuantity::kMagnitude;
-    for (int i = 0; i < rows_of(records[r]); ++i) {
-      linear.add_row(b.row(i).transpose(), vector ? records[r].measured.deflection(i) : 0.0);
-    }
-  }
-  const RankReport linear_rank = rank_of(linear.padded_r(), n, options.rank_tolerance);
+  Matrix linear_b;
+  Vector linear_d;
+  problem.linear(linear_b, linear_d);
+  const RankReport linear_rank = rank_of(linear_b, options.rank_tolerance);
   result.independent_equations = std::min(linear_rank.rank, result.equations);
   result.condition_number = linear_rank.condition_number;
 
@@ -507,7 +474,7 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
 
   if (all_vectors) {
     result.method = FitMethod::kNonNegativeLeastSquares;
-    const Vector u = solve_nonnegative(linear.r(), linear.c(), n);
+    const Vector u = solve_nonnegative(linear_b, linear_d);
     set_values(problem, groups, u, result);
     for (int k = 0; k < n; ++k) {
       if (u(k) == 0) result.at_bound_joint_mask |= groups.joint_mask(k);
@@ -524,7 +491,7 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   double denominator = 0;
   double fallback_numerator = 0;
   for (int r = 0; r < records.size(); ++r) {
-    const Vector6 unit_prediction = problem.scaled(r) * Vector::Ones();
+    const Vector6 unit_prediction = problem.record(r).rowwise().sum();
     const Record& record = records[r];
     if (record.measured.quantity == MeasuredQuantity::kMagnitude) {
       const double p = unit_prediction.head<3>().norm();
@@ -540,19 +507,17 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
     }
   }
   const double common = numerator > 0 ? numerator / denominator : fallback_numerator / denominator;
-  Vector upper = Vector::Zero();
-  upper.head(n).setConstant(common * kUpperBoundFactor);
+  const Vector upper = Vector::Constant(n, common * kUpperBoundFactor);
 
   LmOutcome best;
   best.cost = std::numeric_limits<double>::infinity();
   for (int start = 0; start < 1 + 2 * n; ++start) {
-    Vector u0 = Vector::Zero();
-    u0.head(n).setConstant(common);
+    Vector u0 = Vector::Constant(n, common);
     if (start > 0) u0((start - 1) / 2) *= start % 2 == 1 ? 10.0 : 0.1;
-    const LmOutcome outcome = levenberg_marquardt(problem, u0, upper, options.max_iterations);
-    if (outcome.cost < best.cost) best = outcome;
+    LmOutcome outcome = bounded_levenberg_marquardt(problem, u0, upper, options.max_evaluations);
+    if (outcome.cost < best.cost) best = std::move(outcome);
   }
-  const Vector u = best.u;
+  const Vector& u = best.u;
   for (int k = 0; k < n; ++k) {
     if (u(k) <= 0 || u(k) >= upper(k)) result.at_bound_joint_mask |= groups.joint_mask(k);
   }
@@ -560,7 +525,10 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   result.iterations = best.iterations;
   fill_residuals(records, result);
   set_standard_errors(problem, groups, u, result);
-  const RankReport at_solution = local_rank(problem, u, options.rank_tolerance);
+  Vector residual;
+  Matrix jacobian;
+  problem.residuals(u, residual, &jacobian);
+  const RankReport at_solution = rank_of(jacobian, options.rank_tolerance);
   result.condition_number = at_solution.condition_number;
   result.independent_equations = at_solution.rank;
   if (at_solution.rank < n) {
@@ -598,9 +566,9 @@ namespace {
 // Appends "4, 5 and 6" for the joints in `mask`.
 int append_joints(char* buffer, std::size_t size, int used, std::uint8_t mask) {
   int count = 0;
-  for (int j = 0; j < kJointCount; ++j) count += (mask >> j) & 1;
+  for (int j = 0; j < kJoints; ++j) count += (mask >> j) & 1;
   int written = 0;
-  for (int j = 0; j < kJointCount; ++j) {
+  for (int j = 0; j < kJoints; ++j) {
     if (!((mask >> j) & 1)) continue;
     const char* separator = written == 0 ? "" : (written == count - 1 ? " and " : ", ");
     const std::size_t offset = used < 0 || at(used) >= size ? size : at(used);

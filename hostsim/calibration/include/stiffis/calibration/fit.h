@@ -4,32 +4,39 @@
 // measurements in the least-squares sense.
 //
 //  - Only deflection vectors: the problem is linear. Solved as non-negative linear least squares
-//    (Lawson-Hanson active set, at most 3 * unknowns outer iterations) on the QR factor of the
-//    stacked equations (Givens rotations, one pass; the stacked matrix is never stored).
-//  - Any record with only a magnitude: |A_t x| = |dp| is non-linear. Solved by projected
-//    Levenberg-Marquardt on 0 <= x <= 1e6 x0 (x0 the best single common value; a value held on
-//    its bound is reported in at_bound_joint_mask: 0 means the data call that joint rigid),
-//    from 1 + 2 * unknowns deterministic starting points (x0, and each group x10 and /10);
-//    the lowest cost wins.
+//    (Lawson-Hanson active set, at most 3 * unknowns outer iterations) on the triangular factor
+//    of one Householder QR of the stacked equations (Eigen::HouseholderQR). Non-negativity is a
+//    constraint, not a clamp: a joint whose unconstrained value would be negative ends at 0 with
+//    the Karush-Kuhn-Tucker conditions met (tests/calibration/fit_synthetic_test.cpp).
+//  - Any record with only a magnitude: |A_t x| = |dp| is non-linear. Solved by Eigen's
+//    LevenbergMarquardt (unsupported module; MINPACK's lmder) inside an active set for the box
+//    0 <= x <= 1e6 x0 (x0 the best single common value): a value that would leave the box is
+//    held on the bound it reaches and the rest refitted; a held value whose gradient points
+//    into the box is released. A value ending on a bound is reported in at_bound_joint_mask
+//    (0 means the data call that joint rigid). Started from 1 + 2 * unknowns deterministic
+//    points (x0, and each group x10 and /10); the lowest cost wins.
 // Residuals are in SI units, metres for translations and radians for rotations (1 m weighs as
 // 1 rad: fine for arms of about 1 m reach). Unknowns are scaled to unit column norm first, so the
 // reported condition number does not depend on units.
 //
 // Before fitting, the problem is checked: a group that changes no measured value, fewer equations
 // than unknowns, or a rank-deficient stacked sensitivity (relative singular value below
-// FitOptions::rank_tolerance) is refused, with what is needed in FitResult (see
-// describe_fit()). A magnitude fit is also checked at its solution.
+// FitOptions::rank_tolerance, Eigen::JacobiSVD) is refused, with what is needed in FitResult
+// (see describe_fit()). A magnitude fit is also checked at its solution.
 //
-// Cost: O(records * unknowns^2) per pass; NNLS is one pass, LM up to
-// (1 + 2 * unknowns) * max_iterations passes. No heap (Eigen fixed-size and fixed-capacity types
-// only); re-entrant. FitResult is ~4.5 KB.
-
-#include <array>
-#include <cstddef>
-#include <cstdint>
+// Cost: O(equations * unknowns^2) per QR or SVD of the stacked problem; NNLS is one QR plus
+// O(unknowns^4) on the triangular factor; LM up to (1 + 2 * unknowns) starts of at most
+// FitOptions::max_evaluations evaluations (each O(equations * unknowns^2) for its QR), times the
+// bound rounds. Memory: host heap, O(equations * unknowns) doubles for the stacked problem and
+// O(records) in FitResult. Re-entrant: no shared state; records and groups are only read.
+// Errors: every refusal is a FitStatus; nothing is thrown but std::bad_alloc.
 
 #include <stiffis/calibration/joint_groups.h>
 #include <stiffis/calibration/record_set.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace stiffis::calibration {
 
@@ -42,7 +49,7 @@ enum class FitStatus : std::uint8_t {
   kJointUnobservable,  ///< no record puts torque on some group's joints (unobservable_joint_mask)
   kTooFewEquations,    ///< fewer equations than unknowns (more_records_needed)
   kRankDeficient,      ///< enough equations, but some combination is undetermined
-  kNotConverged,       ///< LM hit max_iterations; values are the best found, not a minimum
+  kNotConverged,       ///< LM hit max_evaluations; values are the best found, not a minimum
 };
 
 /// Which solver produced the values.
@@ -54,7 +61,8 @@ enum class FitMethod : std::uint8_t {
 
 /// Tuning of the fit; the defaults suit measured data in SI units.
 struct FitOptions {
-  int max_iterations = 200;      ///< LM iterations per starting point
+  /// Residual evaluations per LM run (Eigen's maxfev), per starting point and bound round.
+  int max_evaluations = 400;
   double rank_tolerance = 1e-9;  ///< singular value / largest one below this: not identifiable
 };
 
@@ -75,8 +83,8 @@ struct FitResult {
   JointVector stiffness_nm_per_rad = JointVector::Zero();   ///< fitted k (inf when 1/k = 0)
   /// Per record: vectors the norm of (predicted - measured) (m, rad); magnitudes the signed
   /// predicted - measured |dp| (m).
-  std::array<double, kMaxRecords> residual{};
-  std::array<double, kMaxRecords> predicted_magnitude_m{};  ///< per record: model |dp|, m
+  std::vector<double> residual;
+  std::vector<double> predicted_magnitude_m;  ///< per record: model |dp|, m
   /// Per joint: standard error of its group's compliance relative to the value,
   /// sqrt(s^2 [(J^T J)^-1]_kk) / x_k with s^2 = sum of squared residuals / (equations - unknowns)
   /// and J the residuals' Jacobian at the solution (to first order also the relative error of k).
@@ -85,10 +93,11 @@ struct FitResult {
   JointVector relative_standard_error = JointVector::Zero();
   double rms_residual = 0;      ///< sqrt(sum of squared residuals / equations), m (rad)
   double condition_number = 0;  ///< of the column-scaled (linearised) problem at the solution
-  int iterations = 0;           ///< LM iterations of the winning start (0 for NNLS)
+  int iterations = 0;           ///< LM iterations of the winning start, all rounds (0 for NNLS)
 };
 
-/// Fits one compliance per group of `groups` to `records`. Returns result.status.
+/// Fits one compliance per group of `groups` to `records`; overwrites `result` entirely.
+/// Returns result.status.
 FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& groups,
                               const FitOptions& options, FitResult& result);
 
@@ -98,6 +107,7 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
 /// Writes a one-paragraph English explanation of `result` (why it was refused and what would
 /// make the fit determined: how many more records, which grouping) into `buffer`, NUL-terminated
 /// and truncated to `size`. Returns the length the full text would have (like snprintf).
+/// No heap; O(length).
 int describe_fit(const FitResult& result, char* buffer, std::size_t size);
 
 }  // namespace stiffis::calibration

@@ -10,15 +10,18 @@
 // the base frame, N and Nm, moments about that point. Deflections are (dx, dy, dz) in metres and
 // (rx, ry, rz) small rotations in radians, base frame.
 //
-// A RecordSet is the Model of the calibration (read by fit_joint_stiffness()): fixed capacity
-// kMaxRecords, no heap, ~100 KB; not thread-safe while being filled, read-only afterwards.
+// A RecordSet is the Model of the calibration (read by fit_joint_stiffness()). Host code: the
+// records live in a std::vector (no cap; add() may allocate, reserve() first to avoid repeated
+// growth). Not thread-safe while being filled; concurrent const use (fits) is safe afterwards.
+// Errors are returned as AddStatus, never thrown by this code (std::bad_alloc from the vector
+// is the only exception that can leave add()).
 
-#include <array>
-#include <cstdint>
-
-#include <stiffis/calibration/capacity.h>
 #include <stiffis/kinematics/chain.h>
 #include <stiffis/kinematics/types.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace stiffis::calibration {
 
@@ -73,7 +76,6 @@ inline constexpr double kMagnitudeTolerance = 0.05;
 /// Why a record was refused.
 enum class AddStatus : std::uint8_t {
   kOk,                    ///< stored
-  kCapacityExceeded,      ///< already kMaxRecords records
   kNotFinite,             ///< NaN/inf in the Jacobian, wrench or measurement
   kNegativeMagnitude,     ///< a measured magnitude below zero
   kDeflectionOutOfScale,  ///< |dp| not 0 and outside [kMinDeflectionM, kMaxDeflectionM], or a
@@ -81,38 +83,41 @@ enum class AddStatus : std::uint8_t {
   kLoadOutOfScale,        ///< |F| or |M| above kMaxLoadN
 };
 
-/// Short English description of a status, e.g. "more than 256 records (the most one fit takes)".
+/// Short English description of a status, e.g. "NaN or infinite value".
 [[nodiscard]] const char* to_string(AddStatus status);
 
 /// The sensitivity A(q, w) from a base-frame Jacobian and the wrench: column i = J_i (J_i^T w).
+/// O(36), no heap.
 [[nodiscard]] Matrix6 sensitivity_matrix(const Jacobian& jacobian_base, const Vector6& wrench);
 
-/// Deflection predicted by the model for joint compliances `compliance_rad_per_nm`: A x.
+/// Deflection predicted by the model for joint compliances `compliance_rad_per_nm`: A x (m, rad).
 [[nodiscard]] Vector6 predicted_deflection(const Record& record,
                                            const JointVector& compliance_rad_per_nm);
 
-/// The measurements of one calibration problem (fixed capacity, no heap).
+/// The measurements of one calibration problem, in the order added.
 class RecordSet {
  public:
-  /// Adds a record from a base-frame Jacobian at the loaded point. O(1).
+  /// Adds a record from a base-frame Jacobian at the loaded point. Amortised O(1); a refused
+  /// record leaves the set unchanged.
   AddStatus add(const Jacobian& jacobian_base, const Vector6& wrench_n_nm,
                 const Measurement& measured);
   /// Adds a record from a posture: computes the Jacobian of `chain` at `q_rad` (end frame:
-  /// flange, or TCP when the model has a tool). O(1).
+  /// flange, or TCP when the model has a tool). Amortised O(1).
   AddStatus add(const kinematics::Chain& chain, const JointVector& q_rad,
                 const Vector6& wrench_n_nm, const Measurement& measured);
   /// Number of stored records.
-  [[nodiscard]] int size() const { return count_; }
-  /// Record `index` (0-based, < size()).
+  [[nodiscard]] int size() const { return static_cast<int>(records_.size()); }
+  /// Record `index` (0-based, < size(); not checked).
   [[nodiscard]] const Record& operator[](int index) const {
     return records_[static_cast<std::size_t>(index)];
   }
-  /// Removes every record.
-  void clear() { count_ = 0; }
+  /// Makes room for `count` records, so that adding up to that many does not reallocate.
+  void reserve(std::size_t count) { records_.reserve(count); }
+  /// Removes every record (keeps the storage).
+  void clear() { records_.clear(); }
 
  private:
-  std::array<Record, kMaxRecords> records_{};
-  int count_ = 0;
+  std::vector<Record> records_;
 };
 
 }  // namespace stiffis::calibration

@@ -4,20 +4,25 @@
 //
 // Text form (the CLI's --groups): groups separated by ','; a group is joints or ranges joined by
 // '+': "1-3,4-6", "1+2,3,4-6", "1,2,3,4,5,6". Every joint 1..6 must appear exactly once; blanks
-// are ignored. Groups are numbered in order of appearance. Parsing is O(length), no heap.
+// are ignored. Groups are numbered in order of appearance.
+//
+// Cost: parsing is O(text length), joint_mask() O(joints). Memory: no heap, values only.
+// Re-entrant: no shared state. Errors: a refused text leaves the output untouched.
+
+#include <stiffis/kinematics/types.h>
 
 #include <array>
 #include <cstdint>
 #include <string_view>
 
-#include <stiffis/calibration/capacity.h>
-
 namespace stiffis::calibration {
 
 /// Assignment of each joint to a group of joints sharing one stiffness value.
 struct JointGroups {
-  std::array<std::uint8_t, kJointCount> group_of_joint{0, 1, 2, 3, 4, 5};  ///< 0-based group
-  int group_count = kJointCount;  ///< number of distinct groups (unknowns of the fit)
+  /// 0-based group of each joint.
+  std::array<std::uint8_t, kinematics::kJointCount> group_of_joint{0, 1, 2, 3, 4, 5};
+  /// Number of distinct groups (unknowns of the fit).
+  int group_count = static_cast<int>(kinematics::kJointCount);
 
   /// Every joint its own value (six unknowns): the default.
   [[nodiscard]] static JointGroups each_joint_alone() { return JointGroups{}; }

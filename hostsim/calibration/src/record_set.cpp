@@ -1,8 +1,7 @@
 #include <stiffis/calibration/record_set.h>
+#include <stiffis/kinematics/forward_kinematics.h>
 
 #include <cmath>
-
-#include <stiffis/kinematics/forward_kinematics.h>
 
 namespace stiffis::calibration {
 
@@ -26,8 +25,6 @@ const char* to_string(AddStatus status) {
   switch (status) {
     case AddStatus::kOk:
       return "ok";
-    case AddStatus::kCapacityExceeded:
-      return "more than 256 records (the most one fit takes)";
     case AddStatus::kNotFinite:
       return "NaN or infinite value";
     case AddStatus::kNegativeMagnitude:
@@ -50,7 +47,7 @@ double magnitude_disagreement(double magnitude_m, const kinematics::Vector3& vec
 
 Matrix6 sensitivity_matrix(const Jacobian& jacobian_base, const Vector6& wrench) {
   Matrix6 a;
-  for (int i = 0; i < kJointCount; ++i) {
+  for (Eigen::Index i = 0; i < a.cols(); ++i) {
     const double torque_nm = jacobian_base.col(i).dot(wrench);
     a.col(i) = jacobian_base.col(i) * torque_nm;
   }
@@ -63,7 +60,6 @@ Vector6 predicted_deflection(const Record& record, const JointVector& compliance
 
 AddStatus RecordSet::add(const Jacobian& jacobian_base, const Vector6& wrench_n_nm,
                          const Measurement& measured) {
-  if (count_ >= kMaxRecords) return AddStatus::kCapacityExceeded;
   if (!jacobian_base.allFinite() || !wrench_n_nm.allFinite() || !measured.deflection.allFinite() ||
       !std::isfinite(measured.magnitude_m)) {
     return AddStatus::kNotFinite;
@@ -86,10 +82,7 @@ AddStatus RecordSet::add(const Jacobian& jacobian_base, const Vector6& wrench_n_
       kinematics::scaled_norm(wrench_n_nm.tail<3>()) > kMaxLoadN) {
     return AddStatus::kLoadOutOfScale;
   }
-  Record& record = records_[static_cast<std::size_t>(count_)];
-  record.sensitivity = sensitivity_matrix(jacobian_base, wrench_n_nm);
-  record.measured = measured;
-  ++count_;
+  records_.push_back(Record{sensitivity_matrix(jacobian_base, wrench_n_nm), measured});
   return AddStatus::kOk;
 }
 
