@@ -9,11 +9,11 @@
 //  - noisy data: within 4 of the fit's own standard errors, and those errors must be small
 //    (< 5 %) and not zero, so the test checks both the estimate and its error bar.
 #include <gtest/gtest.h>
+#include <stiffis/calibration/fit.h>
 
 #include <cmath>
 #include <memory>
 
-#include <stiffis/calibration/fit.h>
 #include "synthetic.h"
 
 namespace stiffis::calibration {
@@ -281,6 +281,59 @@ TEST(CalibrationNnls, NonNegativeSolutionSatisfiesOptimalityConditions) {
       EXPECT_GT(scaled, 0.0);
     } else {
       EXPECT_NEAR(scaled, 0.0, 1e-9) << "joint " << j + 1;
+    }
+  }
+}
+
+TEST(CalibrationMagnitudes, BoundIsAConstraintWithOptimalityConditions) {
+  // Magnitudes from compliances with a negative entry: the unconstrained minimum lies outside
+  // x >= 0, so the bounded fit must end with that joint held at 0 (rigid) and meet the KKT
+  // conditions of the magnitude cost: zero gradient on the free joints, one pointing out of the
+  // box (positive) on the held joint. Clamping the unconstrained solution would leave the free
+  // joints off their optimum.
+  const kinematics::RobotModel robot = test::ur5e_with(kTrue, true);
+  kinematics::Chain chain;
+  ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
+  SampleGenerator gen(robot, 14);
+  JointVector compliance = kTrue.cwiseInverse();
+  compliance(2) = -0.5 * compliance(2);
+  Problem p;
+  for (int i = 0; i < 40; ++i) {
+    const Sample s = gen.next(true);
+    Measurement m;
+    m.magnitude_m =
+        (sensitivity_matrix(kinematics::jacobian_base(chain, s.q_rad), s.wrench) * compliance)
+            .head<3>()
+            .norm();
+    ASSERT_EQ(p.records->add(chain, s.q_rad, s.wrench, m), AddStatus::kOk);
+  }
+  ASSERT_EQ(fit_joint_stiffness(*p.records, JointGroups::each_joint_alone(), {}, *p.result),
+            FitStatus::kOk);
+  EXPECT_EQ(p.result->method, FitMethod::kLevenbergMarquardt);
+  EXPECT_EQ(p.result->compliance_rad_per_nm(2), 0.0);
+  EXPECT_EQ(p.result->at_bound_joint_mask, 1 << 2);
+  // Gradient of 0.5 sum (|A_t x| - d)^2 per joint, column-scaled, relative to the residual.
+  JointVector gradient = JointVector::Zero();
+  JointVector column_norm = JointVector::Zero();
+  double residual_sq = 0;
+  for (int r = 0; r < p.records->size(); ++r) {
+    const Record& record = (*p.records)[r];
+    const Vector6 predicted = predicted_deflection(record, p.result->compliance_rad_per_nm);
+    const double residual = predicted.head<3>().norm() - record.measured.magnitude_m;
+    const JointVector row = (predicted.head<3>().transpose() * record.sensitivity.topRows<3>() /
+                             predicted.head<3>().norm())
+                                .transpose();
+    gradient += residual * row;
+    column_norm += row.cwiseAbs2();
+    residual_sq += residual * residual;
+  }
+  ASSERT_GT(residual_sq, 0.0);
+  for (int j = 0; j < 6; ++j) {
+    const double scaled = gradient(j) / std::sqrt(column_norm(j) * residual_sq);
+    if (j == 2) {
+      EXPECT_GT(scaled, 0.0);
+    } else {
+      EXPECT_NEAR(scaled, 0.0, 1e-6) << "joint " << j + 1;
     }
   }
 }
