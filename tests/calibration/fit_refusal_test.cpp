@@ -1,6 +1,7 @@
 // Underdetermined or unusable problems are refused with a status, the counts that explain it
 // and a message saying what would make the fit determined.
 #include <gtest/gtest.h>
+#include <stiffis/calibration.h>  // the umbrella, so that it is compiled
 
 #include <cmath>
 #include <limits>
@@ -8,7 +9,6 @@
 #include <string>
 
 #include "allocation_counter.h"
-#include <stiffis/calibration/fit.h>
 #include "synthetic.h"
 
 namespace stiffis::calibration {

@@ -10,8 +10,9 @@
 // 1e-14 x max|lambda|.
 
 #include <gtest/gtest.h>
-#include <stiffis/kinematics/ur_presets.h>
-#include <stiffis/stiffness/kernel.h>
+// Through the umbrella headers, so that they are compiled (and stay self-contained).
+#include <stiffis/kinematics.h>
+#include <stiffis/stiffness.h>
 
 #include <Eigen/Eigenvalues>
 #include <random>

@@ -1,8 +1,10 @@
 #pragma once
 // A RobotModel prepared for computation: the constant trigonometry of every link (cos/sin of
 // alpha) computed once, and whether the arm has the Universal Robots structure for which the
-// closed-form singularity factors apply. Read-only after prepare_chain(); share it freely
-// between threads. ~700 bytes, no heap.
+// closed-form singularity factors apply.
+//
+// Memory: a plain value (fixed-size members only, no heap, no pointers), caller-owned.
+// Re-entrancy: read-only after prepare_chain(); share one Chain freely between threads.
 
 #include <stiffis/kinematics/robot_model.h>
 

@@ -11,7 +11,10 @@
 //    J_end = [R^T 0; 0 R^T] J_base, R the end frame's rotation.
 // Joint angles are NOT range-checked here (the stiffness kernel does that); they must be finite.
 //
-// Cost: six sincos plus ~300 flops for pose and Jacobian together; no heap; re-entrant.
+// Cost: O(joints), fixed: one sincos per joint and a fixed number of 3x3/3-vector products per
+// joint; no data-dependent loop. Memory: no heap; results go to caller-owned values.
+// Re-entrancy: pure functions of their arguments; any number of threads may share one Chain.
+// Errors: none reported; finite angles give finite results (non-finite ones propagate).
 
 #include <stiffis/kinematics/chain.h>
 
@@ -27,7 +30,7 @@ struct JointFrames {
   JointVector sin_theta = JointVector::Zero();  ///< sin(q_i + theta_offset_i)
 };
 
-/// Pose of the end frame. ~6 sincos + ~200 flops.
+/// Pose of the end frame. O(joints).
 [[nodiscard]] Pose forward_kinematics(const Chain& chain, const JointVector& q_rad);
 
 /// Pose of every frame 1..6 (flange, before the tool) in the base frame; frames[5] = 0T6.
@@ -60,7 +63,7 @@ void pose_and_jacobian(const Chain& chain, const JointVector& q_rad, JointFrames
 ///   k <= i: d z_{i-1} = z_{k-1} x z_{i-1},  d r_i = z_{k-1} x r_i
 ///   k >  i: d z_{i-1} = 0,                  d r_i = z_{k-1} x r_k
 /// and d(J_v,i) = d z x r + z x d r. Result: derivative[k] = dJ/dq_{k+1} (k = 0..5).
-/// ~650 flops; no heap.
+/// O(joints^2) cross products; no heap.
 void jacobian_derivative(const JointFrames& frames, std::array<Jacobian, kJointCount>& derivative);
 
 }  // namespace stiffis::kinematics

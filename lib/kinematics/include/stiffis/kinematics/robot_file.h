@@ -19,12 +19,16 @@
 // Degrees are converted as (deg / 180) * pi, so 90, 180 and 360 give exactly the doubles pi/2,
 // pi and 2 pi of the presets. The parsed model is validated (validate_robot_model) before it is
 // returned.
+//
+// Cost: O(text length) to parse, O(1) to format or write. Memory: no heap, no file access;
+// output buffers are caller-owned and never overrun (snprintf semantics). Re-entrant.
+// Errors: the first problem, with its line and token (RobotFileError); nothing is thrown.
+
+#include <stiffis/kinematics/robot_model.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
-
-#include <stiffis/kinematics/robot_model.h>
 
 namespace stiffis::kinematics {
 

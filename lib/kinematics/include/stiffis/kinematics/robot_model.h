@@ -4,15 +4,18 @@
 // optionally followed by a constant tool transform (TCP) on the flange. This is the same
 // convention as KDL::Frame::DH(a, alpha, d, theta) and Universal Robots' published tables.
 //
-// A RobotModel is a plain value (no heap, 472 bytes). Build one from a preset
-// (kinematics/ur_presets.h) or a robot file (kinematics/robot_file.h), check it with
+// A RobotModel is a plain value: fixed-size members, no heap, trivially copyable. Build one from
+// a preset (kinematics/ur_presets.h) or a robot file (kinematics/robot_file.h), check it with
 // validate_robot_model(), and turn it into a Chain (kinematics/chain.h) for computation.
+// Units: metres and radians for the geometry, Nm/rad for joint stiffness.
+// Re-entrancy: the functions only read their argument (or write *this); no shared state.
+// Errors: a model is refused by value (ModelCheck), never by assertion.
+
+#include <stiffis/kinematics/types.h>
 
 #include <array>
 #include <cstdint>
 #include <string_view>
-
-#include <stiffis/kinematics/types.h>
 
 namespace stiffis::kinematics {
 

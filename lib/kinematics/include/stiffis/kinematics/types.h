@@ -4,7 +4,8 @@
 // twists (vx, vy, vz, wx, wy, wz), wrenches (fx, fy, fz, mx, my, mz).
 //
 // Only Eigen fixed-size types are used, so every value here lives on the stack or inside its
-// owner: no heap, trivially copyable, usable in the control cycle.
+// owner: no heap, trivially copyable, usable in the control cycle. scaled_norm() is O(size),
+// pure and re-entrant.
 
 #include <Eigen/Core>
 #include <cstddef>

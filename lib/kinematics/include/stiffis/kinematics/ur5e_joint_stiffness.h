@@ -4,20 +4,14 @@
 //
 // Produced by (tests/calibration/study_default_test.cpp refits it and checks these numbers):
 //   stiffis calibrate rules/calibration/ur5e_study_fea.csv --groups 1-3,4-6
-// Dumas et al. (2011) model dX = J K^-1 J^T w, magnitudes only (50 N along base -Y at the
-// flange, FE |dD| 0.0375-0.0556 mm), the UR's two joint sizes as two unknowns, posture 2 read
-// with q3 = +7.5 deg (rms 0.00956 mm; -7.5 deg gives 0.0109 mm), angles in UR's DH zero.
+// Dumas et al. (2011) model dX = J K^-1 J^T w, magnitudes only (the study's load, 50 N along
+// base -Y at the flange), the UR's two joint sizes as two unknowns, angles in UR's DH zero.
 //
-// Fit quality, read before relying on these values:
-//  - rms residual 0.00956 mm, i.e. the joint-compliance model misses the FE deformations by up
-//    to -32 % .. +17 % per posture (the FE model also bends the links, which joint compliance
-//    cannot represent); working stiffness at the five postures: 1327, 991, 1474, 1156, 1136 N/mm
-//    vs the study's 899, 1124, 1289, 1334, 1334 N/mm.
-//  - joints 1-3: relative standard error 29 %. joints 4-6: 6070 %, i.e. NOT determined: a force
-//    at the flange barely loads the wrist, and any wrist value >= the shoulder value gives the
-//    same rms to 3 digits. The wrist figure below is simply where the optimum fell; it affects
-//    the study's postures little, but loads with moments or a long tool depend on it.
+// Read the fit's quality before relying on these values (docs/kinematics-and-stiffness.md):
+// joints 4-6 are NOT determined by that data (a force at the flange barely loads the wrist), so
+// the wrist value is where the optimum fell; loads with moments or a long tool depend on it.
 // Calibrate your own arm (`stiffis calibrate`, deflection vectors if you can measure them).
+// Units: Nm/rad. Memory: static constant data.
 
 #include <array>
 

@@ -19,21 +19,24 @@
 // The others are NOT official either: the UR5e values scaled by rated payload / 5 kg
 // (ur3/ur3e x0.6, ur5 x1, ur10 x2, ur10e x2.5, ur16e x3.2), a first guess for users to calibrate.
 
+#include <stiffis/kinematics/robot_model.h>
+
 #include <span>
 #include <string_view>
 
-#include <stiffis/kinematics/robot_model.h>
-
 namespace stiffis::kinematics {
 
-/// All seven presets, in the table's order. Static storage; no heap.
+/// All seven presets, in the table's order. Static storage, built on the first call (C++'s
+/// thread-safe static initialisation): no heap, safe from any thread; O(presets) the first
+/// time, O(1) after.
 [[nodiscard]] std::span<const RobotModel> ur_presets();
 
 /// The preset named `name` ("ur3", "ur5", "ur10", "ur3e", "ur5e", "ur10e", "ur16e"; exact,
-/// lower case), or nullptr. Returned pointer refers to static storage.
+/// lower case), or nullptr. Returned pointer refers to static storage. O(presets x name length),
+/// re-entrant.
 [[nodiscard]] const RobotModel* find_ur_preset(std::string_view name);
 
-/// Comma-separated list of the preset names, for help and error messages.
+/// Comma-separated list of the preset names, for help and error messages (static string).
 [[nodiscard]] const char* ur_preset_names();
 
 }  // namespace stiffis::kinematics

@@ -7,10 +7,14 @@
 // The determinant is independent of the reference point and of the frame the Jacobian is
 // expressed in, so the same value holds for the base and end-frame Jacobians and with a tool.
 // For other arms only the numeric determinant is available.
-
-#include <cstdint>
+//
+// Units: metres (shoulder radius), m^3 (det J); sines dimensionless. Cost: O(1) (three sincos
+// or none when frames are given; a fixed-size 6x6 LU for other arms). Memory: no heap.
+// Re-entrancy: pure functions. Errors: none; always finite for finite inputs.
 
 #include <stiffis/kinematics/forward_kinematics.h>
+
+#include <cstdint>
 
 namespace stiffis::kinematics {
 

@@ -1,12 +1,16 @@
 #pragma once
 // The finer calls of the stiffness kernel, for tools and tests (the cycle uses
 // stiffness/kernel.h, which calls these). All SI: compliance in m/N (translational block),
-// rad/(N m) (rotational block) and mixed off-diagonal; stiffness in N/m. Pure functions, no
-// heap, re-entrant.
-
-#include <array>
+// rad/(N m) (rotational block) and mixed off-diagonal; stiffness in N/m.
+//
+// Cost: each call is O(1), a fixed number of 3x3/6x6 products (no iteration, no
+// data-dependent loop). Memory: no heap; results in caller-owned values. Re-entrancy: pure
+// functions. Errors: a numerically singular or non-positive-definite input is reported by the
+// bool result (outputs untouched), never by assertion.
 
 #include <stiffis/kinematics/forward_kinematics.h>
+
+#include <array>
 
 namespace stiffis::stiffness {
 
@@ -18,18 +22,18 @@ using kinematics::Scalar;
 using kinematics::Vector3;
 using kinematics::Vector6;
 
-/// C = J diag(1/k) J^T (J never inverted). ~250 flops. Symmetric PSD by construction.
+/// C = J diag(1/k) J^T (J never inverted). Symmetric PSD by construction.
 [[nodiscard]] Matrix6 cartesian_compliance(const Jacobian& jacobian,
                                            const JointVector& joint_stiffness_nm_per_rad);
 
-/// Inverse of a 3x3 matrix (symmetric or not) by the adjugate, ~50 flops. Returns false (out
+/// Inverse of a 3x3 matrix (symmetric or not) by the adjugate. Returns false (out
 /// untouched) when |det| <= relative_floor * ||m||_F^3 (numerically singular).
 [[nodiscard]] bool invert_symmetric3(const Matrix3& m, Matrix3& inverse,
                                      Scalar relative_floor = 1e-14);
 
 /// Inverse of a 6x6 compliance (symmetric or not) by 3x3 blocks: with C = [A B; E D] and the
 /// given A^-1 (e.g. K_t), S = D - E A^-1 B and K = [A^-1 + A^-1 B S^-1 E A^-1, -A^-1 B S^-1;
-/// -S^-1 E A^-1, S^-1]. ~250 flops instead of a 6x6 LU. Returns false (out untouched) when S
+/// -S^-1 E A^-1, S^-1]: 3x3 work only, no 6x6 LU. Returns false (out untouched) when S
 /// is numerically singular (relative_floor as above) or the result is not finite.
 [[nodiscard]] bool invert_compliance6(const Matrix6& compliance,
                                       const Matrix3& translational_inverse, Matrix6& stiffness,

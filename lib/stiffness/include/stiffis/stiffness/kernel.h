@@ -3,7 +3,7 @@
 //
 //   stiffness::Model model;                                   // once, at start-up
 //   stiffness::Settings settings;                             // defaults: the study's load
-//   if (stiffness::prepare_model(*kinematics::find_ur_preset("ur5e"), settings, model).error
+//   if (stiffness::prepare_model(*kinematics::find_ur_preset("ur5e"), settings, model).robot.error
 //       != kinematics::ModelError::kNone) { ...refuse to start... }
 //   stiffness::Workspace ws;                                  // one per thread/instance
 //   stiffness::Output out;
@@ -12,17 +12,24 @@
 //
 // Model (read-only: chain + settings) vs Workspace (per-instance counters and the last frames);
 // Output is the caller's and is written only when the input is accepted, so a rejected cycle
-// keeps the last good output. Cost: fixed, no data-dependent loop (closed-form 3x3 eigenvalues);
-// no heap, no exceptions, no OS calls; re-entrant (one Workspace per thread). See README for
-// measured cost. Memory (x86-64): Model 880 bytes, Workspace 512 bytes, Output 1296 bytes.
+// keeps the last good output.
+//
+// Cost: O(1) per compute(), fixed: one forward pass over the six joints, fixed-size products,
+// Eigen's closed-form 3x3 eigenvalues (SelfAdjointEigenSolver::computeDirect); no iteration and
+// no data-dependent loop (the CCT adds a fixed O(joints^2) term). Measured cost and sizes:
+// docs/performance.md. Memory: Model, Workspace and Output are caller-owned plain values of
+// fixed size; no heap, no exceptions, no OS calls. Re-entrancy: compute() only reads the Model
+// (share it between threads) and writes its Workspace and Output (one of each per thread).
+// Errors: refused input is a Status (the Output keeps the last good values); refused models or
+// settings are a ModelStatus from prepare_model(); every output is finite for accepted input.
 //
 // Units: inputs and matrices SI (rad, m, N, N m; compliance m/N); the scalar indices the rules
 // consume are in the study's units: deflection mm, stiffness N/mm.
 
-#include <cstdint>
-
 #include <stiffis/kinematics/ur_singularity.h>
 #include <stiffis/stiffness/compliance.h>
+
+#include <cstdint>
 
 namespace stiffis::stiffness {
 
@@ -36,10 +43,11 @@ struct Settings {
   /// study's load axis, so k_n equals k_F with the default load.
   Vector3 surface_normal = Vector3(0, 1, 0);
   kinematics::SingularityThresholds singularity{};  ///< see kinematics/ur_singularity.h
-  /// Compute K_X = C^-1 = J^-T K_theta J^-1 (by 3x3 blocks of C reusing K_t, ~250 flops) when
-  /// not near-singular.
+  /// Compute K_X = C^-1 = J^-T K_theta J^-1 (by 3x3 blocks of C reusing K_t) when not
+  /// near-singular.
   bool cartesian_stiffness = true;
-  /// Use the CCT compliance C = J (K_theta - K_C)^-1 J^T for the working wrench (~1500 flops).
+  /// Use the CCT compliance C = J (K_theta - K_C)^-1 J^T for the working wrench (adds the
+  /// Jacobian's derivative and a 6x6 Cholesky, still fixed cost).
   bool complementary_stiffness = false;
 };
 
@@ -79,7 +87,8 @@ struct Model {
   Vector3 force_direction = Vector3(0, -1, 0);  ///< working force / |force| (0 if no force)
 };
 
-/// Validates `robot` and `settings` and fills `model`; on error `model` is untouched.
+/// Validates `robot` and `settings` and fills `model`; on error `model` is untouched. O(1), no
+/// heap; call it at start-up, not in the cycle (it also prepares the chain).
 [[nodiscard]] ModelStatus prepare_model(const kinematics::RobotModel& robot,
                                         const Settings& settings, Model& model);
 
@@ -96,7 +105,7 @@ enum OutputFlag : std::uint32_t {
   kFlagNearSingular = 1u << 0,             ///< any singularity flag set (see singularity.flags)
   kFlagCartesianStiffnessValid = 1u << 1,  ///< cartesian_stiffness holds K_X
   kFlagTranslationalSingular = 1u << 2,    ///< C_t numerically singular: K_t zero, max stiffness
-                                           ///< and condition capped (see README)
+                                           ///< and condition capped (kMaxReported...)
   kFlagNoWorkingForce = 1u << 3,           ///< |F| = 0: working/directional stiffness are 0
   kFlagCctApplied = 1u << 4,               ///< compliance is the CCT one
   kFlagCctNotPositiveDefinite = 1u << 5,   ///< K_theta - K_C not PD: conventional C used
@@ -139,11 +148,12 @@ struct Workspace {
 };
 
 /// One cycle: checks q, then pose, Jacobian, compliance, deflection and indices. See Status.
+/// O(1) fixed cost, no heap; writes `ws` always (counters) and `out` only when accepted.
 [[nodiscard]] Status compute(const Model& model, Workspace& ws, const JointVector& q_rad,
                              Output& out);
 
 /// Checks q against the model's limits without computing: kOk or a rejection status;
-/// `joint` gets the 1-based offending joint (0 when accepted).
+/// `joint` gets the 1-based offending joint (0 when accepted). O(joints), pure.
 [[nodiscard]] Status check_joint_angles(const Model& model, const JointVector& q_rad,
                                         std::uint8_t& joint);
 

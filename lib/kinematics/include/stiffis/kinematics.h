@@ -1,0 +1,13 @@
+#pragma once
+// stiffis::kinematics: 6R arms in standard DH (presets and robot files), forward kinematics,
+// the geometric Jacobian and its derivative, and singularity measures. SI units, fixed-size
+// values, no heap, re-entrant; each header states its own contract.
+
+#include <stiffis/kinematics/chain.h>
+#include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/robot_file.h>
+#include <stiffis/kinematics/robot_model.h>
+#include <stiffis/kinematics/types.h>
+#include <stiffis/kinematics/ur5e_joint_stiffness.h>
+#include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/kinematics/ur_singularity.h>
