@@ -239,25 +239,34 @@ TEST(CalibrationResiduals, PerRecordResidualsMatchTheKernelWithTheFittedStiffnes
   EXPECT_NEAR(p.result->rms_residual, std::sqrt(sum_sq / 10), 1e-15);
 }
 
+// `count` records of `quantity` at random postures with moments, measured exactly from
+// `compliance` through the calibration's own sensitivity (so it may be unphysical, e.g. < 0).
+void add_exact_records(Problem& p, const JointVector& compliance, MeasuredQuantity quantity,
+                       int count, unsigned seed) {
+  const kinematics::RobotModel robot = test::ur5e_with(kTrue, true);
+  kinematics::Chain chain;
+  ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
+  SampleGenerator gen(robot, seed);
+  for (int i = 0; i < count; ++i) {
+    const Sample s = gen.next(true);
+    const Vector6 deflection =
+        sensitivity_matrix(kinematics::jacobian_base(chain, s.q_rad), s.wrench) * compliance;
+    Measurement m;
+    m.quantity = quantity;
+    m.deflection = deflection;
+    m.magnitude_m = deflection.head<3>().norm();
+    ASSERT_EQ(p.records->add(chain, s.q_rad, s.wrench, m), AddStatus::kOk);
+  }
+}
+
 TEST(CalibrationNnls, NonNegativeSolutionSatisfiesOptimalityConditions) {
   // Measurements from compliances with a negative entry (no physical arm): the unconstrained
   // solution is infeasible, so NNLS must hold that joint at 0 (rigid) and satisfy the KKT
   // conditions: zero gradient on the free joints, a non-negative one on the held joint.
-  const kinematics::RobotModel robot = test::ur5e_with(kTrue, true);
-  kinematics::Chain chain;
-  ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
-  SampleGenerator gen(robot, 12);
   JointVector compliance = kTrue.cwiseInverse();
   compliance(2) = -0.5 * compliance(2);
   Problem p;
-  for (int i = 0; i < 10; ++i) {
-    const Sample s = gen.next(true);
-    Measurement m;
-    m.quantity = MeasuredQuantity::kTranslation;
-    m.deflection =
-        sensitivity_matrix(kinematics::jacobian_base(chain, s.q_rad), s.wrench) * compliance;
-    ASSERT_EQ(p.records->add(chain, s.q_rad, s.wrench, m), AddStatus::kOk);
-  }
+  add_exact_records(p, compliance, MeasuredQuantity::kTranslation, 10, 12);
   ASSERT_EQ(fit_joint_stiffness(*p.records, JointGroups::each_joint_alone(), {}, *p.result),
             FitStatus::kOk);
   EXPECT_EQ(p.result->compliance_rad_per_nm(2), 0.0);
@@ -291,22 +300,10 @@ TEST(CalibrationMagnitudes, BoundIsAConstraintWithOptimalityConditions) {
   // conditions of the magnitude cost: zero gradient on the free joints, one pointing out of the
   // box (positive) on the held joint. Clamping the unconstrained solution would leave the free
   // joints off their optimum.
-  const kinematics::RobotModel robot = test::ur5e_with(kTrue, true);
-  kinematics::Chain chain;
-  ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
-  SampleGenerator gen(robot, 14);
   JointVector compliance = kTrue.cwiseInverse();
   compliance(2) = -0.5 * compliance(2);
   Problem p;
-  for (int i = 0; i < 40; ++i) {
-    const Sample s = gen.next(true);
-    Measurement m;
-    m.magnitude_m =
-        (sensitivity_matrix(kinematics::jacobian_base(chain, s.q_rad), s.wrench) * compliance)
-            .head<3>()
-            .norm();
-    ASSERT_EQ(p.records->add(chain, s.q_rad, s.wrench, m), AddStatus::kOk);
-  }
+  add_exact_records(p, compliance, MeasuredQuantity::kMagnitude, 40, 14);
   ASSERT_EQ(fit_joint_stiffness(*p.records, JointGroups::each_joint_alone(), {}, *p.result),
             FitStatus::kOk);
   EXPECT_EQ(p.result->method, FitMethod::kLevenbergMarquardt);

@@ -4,7 +4,6 @@
 stiffis_add_test(stiffness_kernel_test kernel_test.cpp LIBS stiffis_stiffness)
 target_include_directories(stiffness_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
 stiffis_add_test(stiffness_eigenvalues_test kernel_eigenvalues_test.cpp LIBS stiffis_stiffness)
-target_include_directories(stiffness_eigenvalues_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
 stiffis_add_test(stiffness_cct_test cct_test.cpp LIBS stiffis_stiffness)
 target_include_directories(stiffness_cct_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
 

@@ -1,7 +1,7 @@
 // The kernel's 3x3 eigenvalues (Eigen's closed-form computeDirect, through the kernel's
-// symmetric_eigenvalues3) against Eigen's iterative SelfAdjointEigenSolver, against matrices
-// built from known eigenvalues (distinct, repeated, zero and widely spread), and, through
-// stiffness::compute, against the characteristic polynomial of the kernel's own C_t.
+// symmetric_eigenvalues3) against Eigen's iterative SelfAdjointEigenSolver and against matrices
+// built from known eigenvalues (distinct, repeated, zero and widely spread). The kernel's own
+// outputs are checked against the characteristic polynomial of its C_t in kernel_test.cpp.
 //
 // Tolerances (unchanged from the hand-written solver these tests were written for): distinct
 // eigenvalues 1e-14 x max|lambda| (a few ulps). An (almost) repeated pair puts the cubic's angle
@@ -18,7 +18,6 @@
 #include <random>
 
 #include "allocation_counter.h"
-#include "random_postures.h"
 #include "stiffness/src/symmetric_eigen3.h"
 
 namespace stiffis::stiffness {
@@ -103,40 +102,6 @@ TEST(KernelEigenvalues, AllocatesNothing) {
   const Vector3 e = symmetric_eigenvalues3(m);
   EXPECT_EQ(scope.count(), 0u);
   EXPECT_NEAR(e.sum(), 15, 1e-13);  // trace
-}
-
-// The eigenvalues the kernel reports are the roots of det(C_t - lambda I), ascending: checked
-// through the three invariants of the cubic (trace, sum of principal 2x2 minors, determinant)
-// and the residual of the polynomial at each root, on the kernel's own C_t over random postures
-// of every preset.
-TEST(KernelEigenvalues, KernelOutputsAreTheRootsOfTheCharacteristicPolynomialInOrder) {
-  for (const kinematics::RobotModel& robot : kinematics::ur_presets()) {
-    Model model;
-    ASSERT_EQ(prepare_model(robot, Settings{}, model).robot.error, kinematics::ModelError::kNone);
-    Workspace ws;
-    Output out;
-    std::mt19937_64 rng(41);
-    for (int n = 0; n < 500; ++n) {
-      const JointVector q = test::random_posture(robot, rng);
-      const Status status = compute(model, ws, q, out);
-      ASSERT_TRUE(status == Status::kOk || status == Status::kNearSingular);
-      const Matrix3& c = out.translational_compliance;
-      const Vector3& lambda = out.compliance_eigenvalues;
-      ASSERT_LE(lambda(0), lambda(1));
-      ASSERT_LE(lambda(1), lambda(2));
-      const double scale = c.cwiseAbs().maxCoeff();
-      const double minors = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0) + c(0, 0) * c(2, 2) -
-                            c(0, 2) * c(2, 0) + c(1, 1) * c(2, 2) - c(1, 2) * c(2, 1);
-      EXPECT_NEAR(lambda.sum(), c.trace(), 1e-14 * scale);
-      EXPECT_NEAR(lambda(0) * lambda(1) + lambda(0) * lambda(2) + lambda(1) * lambda(2), minors,
-                  1e-14 * scale * scale);
-      EXPECT_NEAR(lambda.prod(), c.determinant(), 1e-14 * scale * scale * scale);
-      for (int k = 0; k < 3; ++k) {
-        const double p = (c - lambda(k) * Matrix3::Identity()).determinant();
-        EXPECT_LE(std::abs(p), 1e-14 * scale * scale * scale) << "root " << k << " at n " << n;
-      }
-    }
-  }
 }
 
 }  // namespace

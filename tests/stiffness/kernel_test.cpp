@@ -2,16 +2,15 @@
 // definition, the identities of the compliance model, near-singular sweeps, input rejection
 // that keeps the last good output, and zero heap over 10,000 random postures.
 
-#include <stiffis/stiffness/kernel.h>
-
 #include <gtest/gtest.h>
+#include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/stiffness/kernel.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <limits>
 
 #include "allocation_counter.h"
-#include <stiffis/kinematics/ur_presets.h>
 #include "random_postures.h"
 
 namespace stiffis::stiffness {
@@ -66,6 +65,27 @@ bool same_output(const Output& a, const Output& b) {
          a.singularity.flags == b.singularity.flags && a.flags == b.flags;
 }
 
+// The eigenvalues the kernel reports (Eigen's computeDirect) are the roots of
+// det(C_t - lambda I), ascending: the three invariants of the cubic (trace, sum of principal 2x2
+// minors, determinant) and the polynomial's residual at each root, relative to |C_t|'s scale.
+void expect_roots_of_characteristic_polynomial(const Output& out) {
+  const Matrix3& c = out.translational_compliance;
+  const Vector3& lambda = out.compliance_eigenvalues;
+  EXPECT_LE(lambda(0), lambda(1));
+  EXPECT_LE(lambda(1), lambda(2));
+  const double scale = c.cwiseAbs().maxCoeff();
+  const double minors = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0) + c(0, 0) * c(2, 2) -
+                        c(0, 2) * c(2, 0) + c(1, 1) * c(2, 2) - c(1, 2) * c(2, 1);
+  EXPECT_NEAR(lambda.sum(), c.trace(), 1e-14 * scale);
+  EXPECT_NEAR(lambda(0) * lambda(1) + lambda(0) * lambda(2) + lambda(1) * lambda(2), minors,
+              1e-14 * scale * scale);
+  EXPECT_NEAR(lambda.prod(), c.determinant(), 1e-14 * scale * scale * scale);
+  for (int k = 0; k < 3; ++k) {
+    const double p = (c - lambda(k) * Matrix3::Identity()).determinant();
+    EXPECT_LE(std::abs(p), 1e-14 * scale * scale * scale) << "root " << k;
+  }
+}
+
 TEST(Kernel, EveryOutputMatchesItsDefinition) {
   Settings settings;
   settings.surface_normal = Vector3(1, 2, 2);  // normalised by prepare_model to (1, 2, 2)/3
@@ -100,6 +120,7 @@ TEST(Kernel, EveryOutputMatchesItsDefinition) {
       EXPECT_NEAR(out.normal_stiffness_n_per_mm, k_n, 1e-12 * k_n);
       const Vector3 lambda = Eigen::SelfAdjointEigenSolver<Matrix3>(ct).eigenvalues();
       EXPECT_NEAR(out.min_stiffness_n_per_mm, 1e-3 / lambda(2), 1e-11 * 1e-3 / lambda(2));
+      expect_roots_of_characteristic_polynomial(out);
       if (!(out.flags & kFlagTranslationalSingular)) {
         EXPECT_NEAR(out.max_stiffness_n_per_mm, 1e-3 / lambda(0), 1e-9 * 1e-3 / lambda(0));
         const double cond = ct.norm() * ct.inverse().norm() / 3;
