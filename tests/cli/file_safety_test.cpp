@@ -419,16 +419,18 @@ TEST(Messages, FirmwareRefusesACpuTheProcessCannotUse) {
       << r.err;
 }
 
-TEST(Messages, CalibrateCapacityWithoutInternalNames) {
+// The core's RecordSet refused record 257 ("more than 256 records"); the host calibration has
+// no cap: the study's five rows 52 times over are one fit, reported in full.
+TEST(Messages, CalibrateTakesMoreThan256Records) {
   const fs::path dir = scratch();
   const std::string study = read_text(kSource + "/rules/calibration/ur5e_study_fea.csv");
   const std::string header = study.substr(0, study.find('\n') + 1);
-  const std::string row =
-      study.substr(header.size(), study.find('\n', header.size()) + 1 - header.size());
   std::string many = header;
-  for (int i = 0; i < 257; ++i) many += row;
+  for (int i = 0; i < 52; ++i) many += study.substr(header.size());
   write_text(dir / "many.csv", many);
-  expect_fails(dir, "\"$STIFFIS\" calibrate many.csv",
-               "stiffis calibrate: many.csv:258: more than 256 records; a fit takes at most that "
-               "many\n");
+  const Outcome r = sh(dir, "\"$STIFFIS\" calibrate many.csv --groups 1-3,4-6");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("records: 260 ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n260     "), std::string::npos) << r.out;  // the last record's row
 }
