@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
-"""Every command example in a Markdown file, run, and its output compared with the text shown.
+"""Every command example in the docs, run, and its output compared with the text shown.
 
-    readme_examples.py BIN_DIR SOURCE_DIR FILE.md...
+    readme_examples.py BIN_DIR SOURCE_DIR FILE.md|DIR...
+
+A DIR (relative to SOURCE_DIR, like the files) stands for every `*.md` file in it, so a page
+added to docs/ is checked without a CMake change.
 
 In a fenced code block, a line `$ COMMAND` is run with bash in SOURCE_DIR (`build/bin/` in it
 means BIN_DIR), stdout and stderr together; the lines after it, up to the next `$ ` line or the
@@ -11,6 +14,7 @@ naming the file, the line and the first difference when a shown output is not wh
 prints, so the docs cannot drift from the binaries.
 """
 # readme-tests: docs
+import os
 import subprocess
 import sys
 
@@ -47,10 +51,23 @@ def matches(shown, actual):
     return len(actual) in reachable
 
 
+def markdown_files(source_dir, names):
+    """The names, each directory replaced by its `*.md` files (sorted, for a stable report)."""
+    files = []
+    for name in names:
+        if os.path.isdir(os.path.join(source_dir, name)):
+            files += sorted(os.path.join(name, f) for f in os.listdir(os.path.join(source_dir, name))
+                            if f.endswith(".md"))
+        else:
+            files.append(name)
+    return files
+
+
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
-    bin_dir, source_dir, files = sys.argv[1], sys.argv[2], sys.argv[3:]
+    bin_dir, source_dir = sys.argv[1], sys.argv[2]
+    files = markdown_files(source_dir, sys.argv[3:])
     failures = total = 0
     for name in files:
         path = f"{source_dir}/{name}"

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""The README's test table, checked number by number against the test sources.
+"""The docs' test table, checked number by number against the test sources.
 
-    readme_tolerances.py SOURCE_DIR README.md
+    readme_tolerances.py SOURCE_DIR docs/testing.md
 
-The table under `## Tests` (`| what | how | tolerance and why |`) states what each test asserts.
+The table headed `| what | how | tolerance and why |` (one per file; docs/testing.md holds it)
+states what each test asserts. Below, "the README" is that file.
 A test source ties itself to a row with a marker comment (`//` or `#`):
 
     constexpr double kTolerance = 1e-12;  // readme-tests: engine 1e-12
@@ -54,16 +55,10 @@ def value(text):
 
 
 def readme_rows(path):
-    """[(line number, slug of the first cell, [cells])] of the table under `## Tests`."""
-    rows, section, in_table = [], None, False
+    """[(line number, slug of the first cell, [cells])] of the first test table in the file."""
+    rows, in_table = [], False
     for number, line in enumerate(open(path, encoding="utf-8").read().splitlines(), 1):
-        if line.startswith("## "):
-            section = line[3:].strip()
-            in_table = False
-            continue
-        if section != "Tests":
-            continue
-        if line.startswith("| what | how | tolerance and why |"):
+        if not rows and line.startswith("| what | how | tolerance and why |"):
             in_table = True
             continue
         if in_table and line.startswith("|---"):
@@ -148,7 +143,7 @@ def main():
     source_dir, readme = sys.argv[1], sys.argv[2]
     rows = readme_rows(os.path.join(source_dir, readme))
     if not rows:
-        sys.exit(f"no `| what | how | tolerance and why |` table under `## Tests` in {readme}")
+        sys.exit(f"no `| what | how | tolerance and why |` table in {readme}")
     failures = []
     backed = {key: set() for _, key, _ in rows}
     counts = {}

@@ -441,13 +441,16 @@ TEST(Semantics, WorkspaceWithoutResetGivesTheSameResultOnTheFly) {
   }
 }
 
-// The README states the footprint three times (the memory table tests/benchmarks/report
-// writes, the engine section, the targets table); each must be the real figure, so a capacity
-// change fails here until the README says what the build is.
+// The docs state the footprint three times (docs/performance.md: the memory table
+// tests/benchmarks/report writes and the targets table; docs/engine.md: the capacities); each
+// must be the real figure, so a capacity change fails here until the docs say what the build is.
 std::string readme() {
-  std::ifstream in(std::string(STIFFIS_SOURCE_DIR) + "/README.md");
   std::stringstream text;
-  text << in.rdbuf();
+  for (const char* page : {"/docs/performance.md", "/docs/engine.md"}) {
+    std::ifstream in(std::string(STIFFIS_SOURCE_DIR) + page);
+    if (!in) return {};  // a page gone is a failure, not a pass on the other one
+    text << in.rdbuf();
+  }
   return text.str();
 }
 
