@@ -14,6 +14,9 @@ import os
 import re
 import sys
 
+sys.dont_write_bytecode = True  # the helper imported below leaves no __pycache__ in the tree
+from markdown_files import markdown_files  # noqa: E402
+
 LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)(?:\s+\"[^\"]*\")?\)")
 SCHEME = re.compile(r"^[a-z][a-z0-9+.-]*:", re.I)
 
@@ -39,16 +42,6 @@ def anchors(path):
     return {anchor(line.lstrip("#")) for _, line in prose_lines(path, blank_code=False)
             if line.startswith("#")}
 
-
-def markdown_files(source_dir, names):
-    files = []
-    for name in names:
-        full = os.path.join(source_dir, name)
-        if os.path.isdir(full):
-            files += sorted(os.path.join(name, f) for f in os.listdir(full) if f.endswith(".md"))
-        else:
-            files.append(name)
-    return files
 
 
 def main():

@@ -14,9 +14,11 @@ naming the file, the line and the first difference when a shown output is not wh
 prints, so the docs cannot drift from the binaries.
 """
 # readme-tests: docs
-import os
 import subprocess
 import sys
+
+sys.dont_write_bytecode = True  # the helper imported below leaves no __pycache__ in the tree
+from markdown_files import markdown_files  # noqa: E402
 
 
 def examples(path):
@@ -50,17 +52,6 @@ def matches(shown, actual):
             return False
     return len(actual) in reachable
 
-
-def markdown_files(source_dir, names):
-    """The names, each directory replaced by its `*.md` files (sorted, for a stable report)."""
-    files = []
-    for name in names:
-        if os.path.isdir(os.path.join(source_dir, name)):
-            files += sorted(os.path.join(name, f) for f in os.listdir(os.path.join(source_dir, name))
-                            if f.endswith(".md"))
-        else:
-            files.append(name)
-    return files
 
 
 def main():
