@@ -1,7 +1,7 @@
 # Benchmarks side by side with the anchors (fuzzylite 6.0, Orocos KDL) on the same inputs:
 #   stiffis-bench      Google Benchmark: ns/op and heap allocations per op
 #   stiffis-bench-ops  runs N ops of one workload, for callgrind instruction counts
-# tests/benchmarks/report prints the README's table; `report --check` is CI's regression guard.
+# tests/benchmarks/report prints docs/performance.md's tables; `report --check` is CI's guard.
 if(STIFFIS_SANITIZE)
   return()  # timings and instruction counts of sanitized code would measure the sanitizer
 endif()

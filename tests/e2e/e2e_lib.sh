@@ -9,7 +9,7 @@ set -euo pipefail
 E2E_BIN=${1:?usage: source e2e_lib.sh BIN_DIR SOURCE_DIR}
 E2E_SRC=${2:?usage: source e2e_lib.sh BIN_DIR SOURCE_DIR}
 # Absolute, because the configs written below live in the scratch folder and the firmware reads
-# a relative rule_file from its config's folder (`soak.sh build/bin .` as the README shows it).
+# a relative rule_file from its config's folder (`soak.sh build/bin .` as docs/testing.md shows it).
 E2E_BIN=$(cd "$E2E_BIN" 2>/dev/null && pwd || echo "$E2E_BIN")
 E2E_SRC=$(cd "$E2E_SRC" 2>/dev/null && pwd || echo "$E2E_SRC")
 E2E_TMP=$(mktemp -d "${TMPDIR:-/tmp}/stiffis-e2e.XXXXXX")

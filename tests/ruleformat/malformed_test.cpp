@@ -46,7 +46,7 @@ TEST(MalformedCorpus, EveryFileFailsWithItsExactDiagnostic) {
     EXPECT_EQ(got.substr(1), expected) << name;  // drop the ':' after the empty file name
     ++checked;
   }
-  // The README's test table states the corpus size; a file lost or added must show here.
+  // docs/testing.md's test table states the corpus size; a file lost or added must show here.
   EXPECT_EQ(checked, 98u);  // readme-tests: rule-file 98
 }
 
