@@ -82,13 +82,13 @@ std::string flags_text(const fuzzy::System& s, const fuzzy::Workspace& ws) {
   std::string flags;
   const auto add = [&](const std::string& word) { flags += (flags.empty() ? "" : "|") + word; };
   for (std::size_t i = 0; i < s.input_count; ++i) {
-    if (ws.input_flags[i] & fuzzy::kInputClamped) add("clamped:" + name_of(s.inputs[i].name));
+    if (ws.report().input_flags[i] & fuzzy::kInputClamped) add("clamped:" + name_of(s.inputs[i].name));
   }
   for (std::size_t o = 0; o < s.output_count; ++o) {
-    if (ws.output_flags[o] & fuzzy::kOutputNoRuleFired) {
+    if (ws.report().output_flags[o] & fuzzy::kOutputNoRuleFired) {
       add("no-rule-fired:" + name_of(s.outputs[o].name));
     }
-    if (ws.output_flags[o] & fuzzy::kOutputZeroArea) {
+    if (ws.report().output_flags[o] & fuzzy::kOutputZeroArea) {
       add("zero-area:" + name_of(s.outputs[o].name));
     }
   }
@@ -101,10 +101,10 @@ void explain(const fuzzy::System& s, const fuzzy::Workspace& ws, const std::vect
   for (std::size_t i = 0; i < s.input_count; ++i) {
     const auto& v = s.inputs[i];
     std::printf("  %s = %.17g%s\n   ", name_of(v.name).c_str(), in[i],
-                (ws.input_flags[i] & fuzzy::kInputClamped) ? " (clamped to its range)" : "");
+                (ws.report().input_flags[i] & fuzzy::kInputClamped) ? " (clamped to its range)" : "");
     for (std::size_t t = 0; t < v.term_count; ++t) {
       std::printf(" %s %.6f", name_of(v.terms[t].name).c_str(),
-                  static_cast<double>(ws.input_membership[i][t]));
+                  static_cast<double>(ws.report().input_membership[i][t]));
     }
     std::printf("\n");
   }
@@ -112,7 +112,7 @@ void explain(const fuzzy::System& s, const fuzzy::Workspace& ws, const std::vect
   std::printf("  %4s %5s  %-9s %s\n", "rule", "line", "strength", "");
   for (std::size_t r = 0; r < s.rule_count; ++r) {
     std::printf("  %4d %5u  %.6f  %s\n", rule_label(s, r), s.rules[r].where.line,
-                static_cast<double>(ws.rule_strength[r]), rule_text(s, s.rules[r]).c_str());
+                static_cast<double>(ws.report().rule_strength[r]), rule_text(s, s.rules[r]).c_str());
   }
   std::printf("\noutputs:\n");
   for (std::size_t o = 0; o < s.output_count; ++o) {
@@ -123,8 +123,8 @@ void explain(const fuzzy::System& s, const fuzzy::Workspace& ws, const std::vect
       std::printf("  (mostly '%s')",
                   name_of(v.terms[static_cast<std::size_t>(dominant)].name).c_str());
     }
-    if (ws.output_flags[o] & fuzzy::kOutputNoRuleFired) std::printf("  [no rule fired: default]");
-    if (ws.output_flags[o] & fuzzy::kOutputZeroArea) {
+    if (ws.report().output_flags[o] & fuzzy::kOutputNoRuleFired) std::printf("  [no rule fired: default]");
+    if (ws.report().output_flags[o] & fuzzy::kOutputZeroArea) {
       std::printf("  [rules fired, but zero area at the samples: default]");
     }
     std::printf("\n");
@@ -166,7 +166,7 @@ int eval_once(const ParsedArgs& args, const fuzzy::System& s) {
     std::printf("%s=%.17g\n", name_of(s.outputs[o].name).c_str(), out[o]);
   }
   for (std::size_t i = 0; i < s.input_count; ++i) {
-    if (ws.input_flags[i] & fuzzy::kInputClamped) {
+    if (ws.report().input_flags[i] & fuzzy::kInputClamped) {
       std::fprintf(stderr, "stiffis eval: note: %s=%.17g is outside [%.17g, %.17g]; clamped\n",
                    name_of(s.inputs[i].name).c_str(), in[i],
                    static_cast<double>(s.inputs[i].range.min),
@@ -174,11 +174,11 @@ int eval_once(const ParsedArgs& args, const fuzzy::System& s) {
     }
   }
   for (std::size_t o = 0; o < s.output_count; ++o) {
-    if (ws.output_flags[o] & fuzzy::kOutputNoRuleFired) {
+    if (ws.report().output_flags[o] & fuzzy::kOutputNoRuleFired) {
       std::fprintf(stderr, "stiffis eval: note: no rule fired for %s; it is its default\n",
                    name_of(s.outputs[o].name).c_str());
     }
-    if (ws.output_flags[o] & fuzzy::kOutputZeroArea) {
+    if (ws.report().output_flags[o] & fuzzy::kOutputZeroArea) {
       std::fprintf(stderr,
                    "stiffis eval: note: rules fired for %s, but its set is 0 at every sample (a "
                    "term narrower than the sample step?); it is its default\n",
@@ -235,7 +235,7 @@ int eval_csv(const ParsedArgs& args, const fuzzy::System& s) {
       writer.field(flags_text(s, ws));
       if (with_rules) {
         for (std::size_t r = 0; r < s.rule_count; ++r) {
-          writer.field(static_cast<double>(ws.rule_strength[r]));
+          writer.field(static_cast<double>(ws.report().rule_strength[r]));
         }
       }
       writer.end_row();

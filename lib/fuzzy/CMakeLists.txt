@@ -7,6 +7,7 @@ stiffis_add_core_library(fuzzy
   src/membership.cpp
   src/aggregate.cpp
   src/linear_envelope.cpp
+  src/plan.cpp
   src/engine.cpp
   src/term_centroid.cpp
 )

@@ -540,7 +540,8 @@ TEST(RuleExchangeTest, PublishedRulesAreAdoptedOnceAndTheSpareIsNeverTheLiveSlot
   EXPECT_FALSE(changed);
   EXPECT_EQ(live->rules.system.rule_count, 1);
   EXPECT_EQ(live->rules.generation, 1u);
-  EXPECT_EQ(live->fuzzy.prepared, &live->rules.system) << "the initial rules come prepared";
+  EXPECT_TRUE(stiffis::fuzzy::is_reset_for(live->fuzzy, live->rules.system))
+      << "the initial rules come prepared";
 
   cycle::RuleSet& a = exchange.spare();
   EXPECT_NE(&a, &live->rules);
@@ -551,7 +552,8 @@ TEST(RuleExchangeTest, PublishedRulesAreAdoptedOnceAndTheSpareIsNeverTheLiveSlot
   EXPECT_TRUE(changed);
   EXPECT_EQ(&live->rules, &a);
   EXPECT_EQ(live->rules.generation, 2u);
-  EXPECT_EQ(live->fuzzy.prepared, &a.system) << "published rules are prepared before adoption";
+  EXPECT_TRUE(stiffis::fuzzy::is_reset_for(live->fuzzy, a.system))
+      << "published rules are prepared before adoption";
   EXPECT_EQ(&exchange.adopt(changed)->rules, &a);
   EXPECT_FALSE(changed);
 
@@ -587,7 +589,7 @@ TEST(RuleExchangeTest, ConcurrentReloadsNeverTouchTheLiveSlot) {
     while (!done.load(std::memory_order_relaxed)) {
       const cycle::PreparedRules* live = exchange.adopt(changed);
       if (changed) adoptions.fetch_add(1);
-      if (live->fuzzy.prepared != &live->rules.system) torn.fetch_add(1);  // adopted unprepared
+      if (!stiffis::fuzzy::is_reset_for(live->fuzzy, live->rules.system)) torn.fetch_add(1);  // adopted unprepared
       const auto mark = live->rules.system.rule_count;
       for (int repeat = 0; repeat < 50; ++repeat) {
         for (const cycle::Quantity q : live->rules.input_quantity) {

@@ -8,6 +8,9 @@
 // order of rounding (~1e-16 per operation, N <= 10001 terms in the reference sum).
 
 #include <gtest/gtest.h>
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/fuzzy/membership.h>
+#include <stiffis/fuzzy/operators.h>
 
 #include <algorithm>
 #include <array>
@@ -17,10 +20,8 @@
 
 #include "allocation_counter.h"
 #include "fuzzy/src/aggregate.h"
-#include <stiffis/fuzzy/engine.h>
 #include "fuzzy/src/linear_envelope.h"
-#include <stiffis/fuzzy/membership.h>
-#include <stiffis/fuzzy/operators.h>
+#include "fuzzy/src/workspace_access.h"
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {
@@ -387,7 +388,8 @@ TEST(ClosedForm, EngineCentroidMatchesPerSampleDefinition) {
         const Scalar xi = out.range.min + static_cast<Scalar>(i) * step;
         Scalar mu = 0;
         for (std::size_t t = 0; t < out.term_count; ++t) {
-          mu = max_of(mu, min_of(ws.term_activation[0][t], membership(s, out.terms[t].mf, xi)));
+          mu = max_of(
+              mu, min_of(ws.report().term_activation[0][t], membership(s, out.terms[t].mf, xi)));
         }
         area += mu;
         moment += xi * mu;
@@ -410,12 +412,12 @@ TEST(ClosedForm, EngineCentroidMatchesPerSampleDefinition) {
   System& z = b.get();
   ASSERT_TRUE(validate(z, error)) << error.message();
   reset(z, ws);
-  ASSERT_EQ(ws.samples_count[0], 256u) << "expected the cached grid";
+  ASSERT_EQ(detail::WorkspaceAccess::plan(ws).samples_count[0], 256u) << "expected the cached grid";
   std::array<Scalar, 1> x{0.95}, y{};
   ASSERT_EQ(evaluate(z, ws, x, y), EvalStatus::kOk);
   {
     const OutputVariable& zo = z.outputs[0];
-    const Scalar level = ws.term_activation[0][0];
+    const Scalar level = ws.report().term_activation[0][0];
     EXPECT_NEAR(level, 0.5, 1e-12);
     Scalar area = 0, moment = 0;
     for (std::size_t i = 0; i < 256; ++i) {
@@ -429,7 +431,7 @@ TEST(ClosedForm, EngineCentroidMatchesPerSampleDefinition) {
   x[0] = 0.2;
   ASSERT_EQ(evaluate(z, ws, x, y), EvalStatus::kOk);
   EXPECT_EQ(y[0], 5);
-  EXPECT_NE(ws.output_flags[0] & kOutputNoRuleFired, 0);
+  EXPECT_NE(ws.report().output_flags[0] & kOutputNoRuleFired, 0);
 }
 
 }  // namespace

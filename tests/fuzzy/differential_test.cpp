@@ -17,6 +17,7 @@
 
 #include <fl/Headers.h>
 #include <gtest/gtest.h>
+#include <stiffis/fuzzy/engine.h>
 
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include <stiffis/fuzzy/engine.h>
+#include "fuzzy/src/workspace_access.h"
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {
@@ -268,7 +269,7 @@ Stats compare(const System& s, int count, std::uint64_t seed) {
       const double diff = std::abs(y[o] - theirs) / range;
       ++stats.total;
       stats.equal += y[o] == theirs ? 1 : 0;
-      stats.defaults += (ws.output_flags[o] & kOutputNoRuleFired) != 0 ? 1 : 0;
+      stats.defaults += (ws.report().output_flags[o] & kOutputNoRuleFired) != 0 ? 1 : 0;
       stats.worst = std::max(stats.worst, diff);
       if (!(diff <= 1e-12)) {  // readme-tests: engine 1e-12
         ADD_FAILURE() << "output " << o << " at k=" << k << ": ours " << y[o] << " fuzzylite "
@@ -498,7 +499,8 @@ TEST(Differential, ShippedSystemExactCentroidAgainstFineSampling) {
   ASSERT_TRUE(validate(s, error)) << error.message();
   Workspace ws;
   reset(s, ws);
-  ASSERT_NE(ws.exact_groups[0], 0u) << "the shipped output should get an exact-centroid table";
+  ASSERT_NE(detail::WorkspaceAccess::plan(ws).exact_groups[0], 0u)
+      << "the shipped output should get an exact-centroid table";
   std::mt19937_64 rng(9);
   double worst = 0;
   for (int k = 0; k < 40; ++k) {

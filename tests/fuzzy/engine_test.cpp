@@ -2,9 +2,9 @@
 // hand-computed cases, evalfis semantics (clamping, NaN, defaults), zero heap, sizes, and the
 // exact centroid's convergence.
 
-#include <stiffis/fuzzy/engine.h>
-
 #include <gtest/gtest.h>
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/fuzzy/membership.h>
 
 #include <cmath>
 #include <cstdio>
@@ -15,7 +15,7 @@
 
 #include "allocation_counter.h"
 #include "fuzzy/src/aggregate.h"
-#include <stiffis/fuzzy/membership.h>
+#include "fuzzy/src/workspace_access.h"
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {
@@ -86,7 +86,7 @@ TEST(Engine, ShippedSystemValidatesAndMatchesTheNaiveReference) {
     worst = std::max(worst, std::abs(y[0] - ref));
     // Same formula, summed in 16 lanes instead of one: a few ulps of the range.
     ASSERT_NEAR(y[0], ref, 1e-12) << x[0] << " " << x[1] << " " << x[2];
-    EXPECT_EQ(ws.output_flags[0], 0);
+    EXPECT_EQ(ws.report().output_flags[0], 0);
   }
   std::printf("shipped vs naive reference: worst |diff| = %.3g\n", worst);
 }
@@ -109,7 +109,7 @@ TEST(Engine, ShippedSystemAtTheCentreIsModerate) {
     for (std::size_t v = 0; v < 3; ++v)
       if (term[v] != 1) expected = std::min(expected, off[v]);
     // exp() and the engine's Gaussian differ in rounding only: a few ulps of 1.
-    EXPECT_NEAR(ws.rule_strength[i], expected, 4e-16) << "rule " << i + 1;
+    EXPECT_NEAR(ws.report().rule_strength[i], expected, 4e-16) << "rule " << i + 1;
     const std::size_t t = s.rules[i].consequents[0].term;
     height[t] = std::max(height[t], expected);
   }
@@ -148,10 +148,10 @@ TEST(Engine, RuleStrengthsAreTheMinOfTheMemberships) {
   test::build_shipped(s);
   Workspace ws;
   (void)eval1(s, {400, 0.015, 0.04}, &ws);
-  const double ms = membership(s, s.inputs[0].terms[1].mf, 400);    // stiffness medium
-  const double dl = membership(s, s.inputs[1].terms[0].mf, 0.015);  // deformation low
-  const double ph = membership(s, s.inputs[2].terms[2].mf, 0.04);   // damping high
-  EXPECT_EQ(ws.rule_strength[9 + 0 + 2], std::min({ms, dl, ph}));   // rule MLH
+  const double ms = membership(s, s.inputs[0].terms[1].mf, 400);            // stiffness medium
+  const double dl = membership(s, s.inputs[1].terms[0].mf, 0.015);          // deformation low
+  const double ph = membership(s, s.inputs[2].terms[2].mf, 0.04);           // damping high
+  EXPECT_EQ(ws.report().rule_strength[9 + 0 + 2], std::min({ms, dl, ph}));  // rule MLH
 }
 
 // One input x in [0, 1] with a ramp; one output z in [0, 10] with the triangle (0, 0, 10).
@@ -292,13 +292,14 @@ TEST(Semantics, NoRuleFiredGivesTheDefaultAndFlagsIt) {
     std::array<Scalar, 1> x{1}, y{-1};
     ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
     EXPECT_EQ(y[0], policy == DefaultPolicy::kValue ? 7.5 : 5.0);
-    EXPECT_EQ(ws.output_flags[0] & kOutputNoRuleFired, kOutputNoRuleFired);
+    EXPECT_EQ(ws.report().output_flags[0] & kOutputNoRuleFired, kOutputNoRuleFired);
   }
 }
 
 // Issue 9 item 5: a term narrower than the sample step (0..100, 101 points, a triangle 0.6 wide
 // between samples) is 0 at every sample although its rule fires at strength 1. That is its own
-// flag, for every sampled method and weighting, prepared or not; the exact centroid finds it.
+// flag, for every sampled method and weighting, fast strategy or general; the exact centroid
+// finds it.
 TEST(Semantics, AFiredRuleWhoseSetMissesEverySampleIsFlaggedZeroAreaNotNoRuleFired) {
   const Defuzzifier sampled[] = {Defuzzifier::kCentroid, Defuzzifier::kBisector,
                                  Defuzzifier::kMeanOfMaximum, Defuzzifier::kSmallestOfMaximum,
@@ -328,13 +329,17 @@ TEST(Semantics, AFiredRuleWhoseSetMissesEverySampleIsFlaggedZeroAreaNotNoRuleFir
         Diagnostic e;
         ASSERT_TRUE(validate(s, e)) << e.message();
         Workspace ws;
-        if (prepared) reset(s, ws);
+        if (prepared) {
+          reset(s, ws);
+        } else {
+          detail::reset_reference(s, ws);
+        }
         std::array<Scalar, 1> in{0.5}, y{-1};
         ASSERT_EQ(evaluate(s, ws, in, y), EvalStatus::kOk);
         const int m = static_cast<int>(method), w = static_cast<int>(weighting);
-        EXPECT_EQ(ws.rule_strength[0], 1) << m << " " << w;
+        EXPECT_EQ(ws.report().rule_strength[0], 1) << m << " " << w;
         EXPECT_EQ(y[0], 42) << m << " " << w;
-        EXPECT_EQ(ws.output_flags[0], kOutputZeroArea) << m << " " << w << " " << prepared;
+        EXPECT_EQ(ws.report().output_flags[0], kOutputZeroArea) << m << " " << w << " " << prepared;
       }
     }
   }
@@ -352,7 +357,7 @@ TEST(Semantics, AFiredRuleWhoseSetMissesEverySampleIsFlaggedZeroAreaNotNoRuleFir
   std::array<Scalar, 1> in{0.5}, y{-1};
   ASSERT_EQ(evaluate(b.get(), ws, in, y), EvalStatus::kOk);
   EXPECT_NEAR(y[0], 10.5, 1e-9);
-  EXPECT_EQ(ws.output_flags[0], 0);
+  EXPECT_EQ(ws.report().output_flags[0], 0);
 }
 
 TEST(Semantics, NoChangeKeepsTheLastValue) {
@@ -363,11 +368,11 @@ TEST(Semantics, NoChangeKeepsTheLastValue) {
   ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
   const Scalar fired = y[0];
   EXPECT_NEAR(fired, 8.0, 1e-12);
-  EXPECT_EQ(ws.output_flags[0], 0);
+  EXPECT_EQ(ws.report().output_flags[0], 0);
   x[0] = 0;
   ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
   EXPECT_EQ(y[0], fired);
-  EXPECT_EQ(ws.output_flags[0], kOutputNoRuleFired);
+  EXPECT_EQ(ws.report().output_flags[0], kOutputNoRuleFired);
   // Right after reset (no value yet) NC reads the midpoint.
   reset(s, ws);
   ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
@@ -382,13 +387,13 @@ TEST(Semantics, OutOfRangeInputsAreClampedAndFlagged) {
   std::array<Scalar, 3> inside{1600, 0.0, 0.05}, outside{2500, -0.5, 0.05};
   std::array<Scalar, 1> a{}, b{};
   ASSERT_EQ(evaluate(s, ws, inside, a), EvalStatus::kOk);
-  EXPECT_EQ(ws.output_flags[0], 0);
+  EXPECT_EQ(ws.report().output_flags[0], 0);
   ASSERT_EQ(evaluate(s, ws, outside, b), EvalStatus::kOk);
   EXPECT_EQ(a[0], b[0]);
-  EXPECT_EQ(ws.input_flags[0], kInputClamped);
-  EXPECT_EQ(ws.input_flags[1], kInputClamped);
-  EXPECT_EQ(ws.input_flags[2], 0);
-  EXPECT_EQ(ws.output_flags[0], kOutputInputClamped);
+  EXPECT_EQ(ws.report().input_flags[0], kInputClamped);
+  EXPECT_EQ(ws.report().input_flags[1], kInputClamped);
+  EXPECT_EQ(ws.report().input_flags[2], 0);
+  EXPECT_EQ(ws.report().output_flags[0], kOutputInputClamped);
 }
 
 TEST(Semantics, NonFiniteInputsAreRefusedAndOutputsUntouched) {
@@ -400,15 +405,15 @@ TEST(Semantics, NonFiniteInputsAreRefusedAndOutputsUntouched) {
   std::array<Scalar, 1> y{};
   ASSERT_EQ(evaluate(s, ws, good, y), EvalStatus::kOk);
   const Scalar before = y[0];
-  const auto strengths = ws.rule_strength;
+  const auto strengths = ws.report().rule_strength;
   for (Scalar bad : {NAN, INFINITY, -INFINITY}) {
     std::array<Scalar, 3> in{800, bad, 0.05};
     y[0] = before;
     EXPECT_EQ(evaluate(s, ws, in, y), EvalStatus::kInputNotFinite);
     EXPECT_EQ(y[0], before);
-    EXPECT_EQ(ws.input_flags[1], kInputNotFinite);
-    EXPECT_EQ(ws.input_flags[0], 0);
-    EXPECT_EQ(ws.rule_strength, strengths);
+    EXPECT_EQ(ws.report().input_flags[1], kInputNotFinite);
+    EXPECT_EQ(ws.report().input_flags[0], 0);
+    EXPECT_EQ(ws.report().rule_strength, strengths);
   }
 }
 
@@ -424,11 +429,38 @@ TEST(Semantics, ArityMismatchIsRefused) {
   EXPECT_EQ(evaluate(s, ws, three, std::span<Scalar>(y.data(), 0)), EvalStatus::kArityMismatch);
 }
 
-TEST(Semantics, WorkspaceWithoutResetGivesTheSameResultOnTheFly) {
+// reset() is mandatory: a Workspace never reset, or last reset for another System, is refused
+// before anything is read or written, and the same Workspace runs once reset for this System.
+TEST(Semantics, EvaluateWithoutResetForThisSystemIsRefused) {
+  System s, other;
+  test::build_shipped(s);
+  test::build_shipped(other);
+  std::array<Scalar, 3> x{800, 0.03, 0.05};
+  std::array<Scalar, 1> y{-1};
+  Workspace ws;
+  EXPECT_FALSE(is_reset_for(ws, s));
+  EXPECT_EQ(evaluate(s, ws, x, y), EvalStatus::kNotReset);
+  EXPECT_EQ(y[0], -1);
+  EXPECT_EQ(ws.report().rule_strength[0], 0);
+  reset(other, ws);
+  EXPECT_FALSE(is_reset_for(ws, s));
+  EXPECT_EQ(evaluate(s, ws, x, y), EvalStatus::kNotReset);
+  EXPECT_EQ(y[0], -1);
+  reset(s, ws);
+  EXPECT_TRUE(is_reset_for(ws, s));
+  ASSERT_EQ(evaluate(s, ws, x, y), EvalStatus::kOk);
+  EXPECT_NE(y[0], -1);
+  EXPECT_GT(ws.report().rule_strength[0] + ws.report().rule_strength[13], 0);
+}
+
+// The fast strategies reset() picks for the shipped system agree with the general ones (the
+// reference plan: RPN rules, the aggregated set evaluated at each sample).
+TEST(Semantics, FastStrategiesGiveTheSameResultAsTheGeneralOnes) {
   System s;
   test::build_shipped(s);
   Workspace prepared, cold;
   reset(s, prepared);
+  detail::reset_reference(s, cold);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   for (int k = 0; k < 200; ++k) {
@@ -496,7 +528,8 @@ TEST(Footprint, ShippedSystemPlusWorkspaceFitIn16KiBAsTheReadmeStates) {
   test::build_shipped(s);
   Workspace ws;
   reset(s, ws);
-  EXPECT_EQ(ws.samples_count[0], 101u) << "the shipped output's samples must fit the cache";
+  EXPECT_EQ(detail::WorkspaceAccess::plan(ws).samples_count[0], 101u)
+      << "the shipped output's samples must fit the cache";
 }
 
 TEST(ZeroHeap, TenThousandEvaluationsAllocateNothing) {
@@ -587,13 +620,17 @@ TEST(ExactCentroid, PreparedTableAgreesWithTheBreakpointWalk) {
   s.outputs[0].defuzzifier = Defuzzifier::kCentroidExact;
   Workspace prepared, cold;
   reset(s, prepared);
-  EXPECT_EQ(prepared.exact_groups[0], 5u) << "less, moderate, high, less+moderate, moderate+high";
+  detail::reset_reference(s, cold);
+  EXPECT_EQ(detail::WorkspaceAccess::plan(prepared).exact_groups[0], 5u)
+      << "less, moderate, high, less+moderate, moderate+high";
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0, 1);
   for (Implication imp : {Implication::kMin, Implication::kProduct}) {
     s.blocks[0].implication = imp;
     reset(s, prepared);
-    EXPECT_EQ(prepared.exact_groups[0] != 0, imp == Implication::kMin);
+    detail::reset_reference(s, cold);
+    EXPECT_EQ(detail::WorkspaceAccess::plan(prepared).exact_groups[0] != 0,
+              imp == Implication::kMin);
     for (int k = 0; k < 300; ++k) {
       // Some inputs beyond the ranges (clamped), some on the terms' centres.
       std::array<Scalar, 3> x{1700 * u(rng) - 50, 0.07 * u(rng) - 0.005, 0.02 + 0.06 * u(rng)};

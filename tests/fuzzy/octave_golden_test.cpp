@@ -39,6 +39,8 @@
 // may be one sample (1/100 of the range) off.
 
 #include <gtest/gtest.h>
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/ruleformat/fis.h>
 
 #include <cmath>
 #include <cstdio>
@@ -50,9 +52,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <stiffis/fuzzy/engine.h>
-#include <stiffis/ruleformat/fis.h>
 
 namespace stiffis::fuzzy {
 namespace {
@@ -226,7 +225,7 @@ void check_system(const Case& c) {
       for (std::size_t i = 0; i < inputs; ++i) {
         const bool outside =
             row[i] < system->inputs[i].range.min || row[i] > system->inputs[i].range.max;
-        EXPECT_EQ((ws->input_flags[i] & kInputClamped) != 0, outside) << "row " << r;
+        EXPECT_EQ((ws->report().input_flags[i] & kInputClamped) != 0, outside) << "row " << r;
       }
       for (std::size_t o = 0; o < system->output_count; ++o) {
         const OutputVariable& ov = system->outputs[o];
@@ -235,7 +234,8 @@ void check_system(const Case& c) {
         const double width = static_cast<double>(ov.range.max - ov.range.min);
         const double expected = row[static_cast<std::size_t>(at)];
         const bool empty = row[static_cast<std::size_t>(column(o, "nonzero"))] == 0;
-        const bool flagged = (ws->output_flags[o] & (kOutputNoRuleFired | kOutputZeroArea)) != 0;
+        const bool flagged =
+            (ws->report().output_flags[o] & (kOutputNoRuleFired | kOutputZeroArea)) != 0;
         EXPECT_EQ(flagged, empty) << "row " << r << " output " << o;
         if (empty) {
           // MATLAB's value where the toolkit's is undefined (see the top of the file).

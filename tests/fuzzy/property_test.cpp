@@ -4,13 +4,14 @@
 // and nothing allocates.
 
 #include <gtest/gtest.h>
+#include <stiffis/fuzzy/engine.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "allocation_counter.h"
-#include <stiffis/fuzzy/engine.h>
+#include "fuzzy/src/workspace_access.h"
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {
@@ -180,6 +181,7 @@ void expect_finite_in_range_deterministic(bool extreme) {
     Workspace a, b, cold;
     reset(s, a);
     reset(s, b);
+    detail::reset_reference(s, cold);
     for (int k = 0; k < 40; ++k) {
       std::array<Scalar, kMaxInputs> x{};
       for (std::size_t i = 0; i < s.input_count; ++i) {
@@ -203,7 +205,8 @@ void expect_finite_in_range_deterministic(bool extreme) {
       for (std::size_t o = 0; o < s.output_count; ++o) {
         const Range& r = s.outputs[o].range;
         ++evaluations;
-        defaults += (a.output_flags[o] & (kOutputNoRuleFired | kOutputZeroArea)) != 0 ? 1u : 0u;
+        defaults +=
+            (a.report().output_flags[o] & (kOutputNoRuleFired | kOutputZeroArea)) != 0 ? 1u : 0u;
         ASSERT_TRUE(std::isfinite(ya[o])) << "system " << n << " output " << o;
         // Sums and the exact integral may round a hair past an end of the range (or, at 1e12,
         // a few units in the last place of its ends).
@@ -216,8 +219,9 @@ void expect_finite_in_range_deterministic(bool extreme) {
         // method may pick a different sample when two are equal to within rounding.
         // DEFAULT := NC reads the previous value: the midpoint after reset(), 0 in a workspace
         // never reset.
-        const bool kept_last = s.outputs[o].default_policy == DefaultPolicy::kKeepLast &&
-                               (a.output_flags[o] & (kOutputNoRuleFired | kOutputZeroArea)) != 0;
+        const bool kept_last =
+            s.outputs[o].default_policy == DefaultPolicy::kKeepLast &&
+            (a.report().output_flags[o] & (kOutputNoRuleFired | kOutputZeroArea)) != 0;
         if (!kept_last && (s.outputs[o].defuzzifier == Defuzzifier::kCentroid ||
                            s.outputs[o].defuzzifier == Defuzzifier::kCentroidExact ||
                            s.outputs[o].defuzzifier == Defuzzifier::kWeightedAverage)) {

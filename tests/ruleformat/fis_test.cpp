@@ -70,7 +70,7 @@ TEST(FisTwin, BothTwinsLoadToTheSameSystemAndTheSameOutputs) {
     ASSERT_EQ(fuzzy::evaluate(*fcl, *ws_fcl, in, a), fuzzy::EvalStatus::kOk);
     ASSERT_EQ(fuzzy::evaluate(*fis, *ws_fis, in, b), fuzzy::EvalStatus::kOk);
     ASSERT_EQ(a[0], b[0]) << in[0] << " " << in[1] << " " << in[2];  // bit-identical
-    ASSERT_EQ(ws_fcl->output_flags[0], ws_fis->output_flags[0]);
+    ASSERT_EQ(ws_fcl->report().output_flags[0], ws_fis->report().output_flags[0]);
   }
 }
 

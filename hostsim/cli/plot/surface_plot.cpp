@@ -97,15 +97,15 @@ SurfaceGrid compute_surface(const fuzzy::System& s, const SurfaceSpec& spec) {
       g.z.push_back(static_cast<double>(out[o]));
       std::string flags;
       for (std::size_t i = 0; i < s.input_count; ++i) {
-        if (ws.input_flags[i] & fuzzy::kInputClamped) {
+        if (ws.report().input_flags[i] & fuzzy::kInputClamped) {
           add_flag(flags, "clamped", s.inputs[i].name.view());
         }
       }
-      if (ws.output_flags[o] & fuzzy::kOutputNoRuleFired) {
+      if (ws.report().output_flags[o] & fuzzy::kOutputNoRuleFired) {
         add_flag(flags, "no-rule-fired", s.outputs[o].name.view());
         ++g.no_rule_fired;
       }
-      if (ws.output_flags[o] & fuzzy::kOutputZeroArea) {
+      if (ws.report().output_flags[o] & fuzzy::kOutputZeroArea) {
         add_flag(flags, "zero-area", s.outputs[o].name.view());
         ++g.zero_area;
       }

@@ -197,7 +197,7 @@ CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Worksp
 
   bool clamped = false;
   for (std::size_t i = 0; i < input_count; ++i) {
-    clamped = clamped || (engine.input_flags[i] & fuzzy::kInputClamped) != 0;
+    clamped = clamped || (engine.report().input_flags[i] & fuzzy::kInputClamped) != 0;
   }
   if (clamped) {
     out.status_flags |= canproto::kFlagInputClamped;
@@ -207,7 +207,7 @@ CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Worksp
   // Precedence when several hold: singular posture says more than "no rule fired". A fired rule
   // whose set has no area at the samples also sends the default, which is what the wire's
   // kNoRuleFired state means ("default output sent").
-  const bool no_rule_fired = (engine.output_flags[rules.stability_output] &
+  const bool no_rule_fired = (engine.report().output_flags[rules.stability_output] &
                               (fuzzy::kOutputNoRuleFired | fuzzy::kOutputZeroArea)) != 0;
   if (kernel_status == stiffness::Status::kNearSingular) {
     out.state = State::kSingular;
@@ -241,7 +241,7 @@ CycleStatus process(const Model& model, PreparedRules& rules, Workspace& ws,
                     double damping_ratio, Result& out) {
   begin_result(sample, ws, out);
   (void)note_rules(rules.rules, ws);
-  if (rules.fuzzy.prepared != &rules.rules.system) {
+  if (!fuzzy::is_reset_for(rules.fuzzy, rules.rules.system)) {
     ++ws.counters.engine_faults;
     out.state = State::kFault;
     return CycleStatus::kEngineFault;

@@ -2,10 +2,12 @@
 
 #include "aggregate.h"
 
-#include <cmath>
-
 #include <stiffis/fuzzy/membership.h>
 #include <stiffis/fuzzy/operators.h>
+
+#include <cmath>
+
+#include "breakpoints.h"
 
 namespace stiffis::fuzzy::detail {
 namespace {
@@ -21,24 +23,11 @@ Scalar contribution_at(const System& system, const Contribution& c, Scalar x) {
 
 constexpr std::size_t kMaxBreakpoints = 256;
 
-struct Breakpoints {
-  std::array<Scalar, kMaxBreakpoints> x;  // [0, count) in use; not zeroed (hot path)
-  std::size_t count = 0;
-  bool overflow = false;
-  Scalar lo = 0, hi = 0;
-  void add(Scalar v) {
-    if (!(v > lo && v < hi)) return;  // also drops NaN
-    if (count == kMaxBreakpoints) {
-      overflow = true;
-      return;
-    }
-    x[count++] = v;
-  }
-};
+using Breaks = Breakpoints<kMaxBreakpoints>;
 
 // Where a membership function of this kind reaches `level` (0 < level < 1), analytically.
 void add_level_crossings(const System& system, const MembershipFunction& mf, Scalar level,
-                         Breakpoints& bp) {
+                         Breaks& bp) {
   const auto& p = mf.params;
   switch (mf.kind) {
     case MembershipKind::kTriangle:
@@ -86,7 +75,7 @@ void add_level_crossings(const System& system, const MembershipFunction& mf, Sca
   }
 }
 
-void add_shape_points(const System& system, const MembershipFunction& mf, Breakpoints& bp) {
+void add_shape_points(const System& system, const MembershipFunction& mf, Breaks& bp) {
   const auto& p = mf.params;
   switch (mf.kind) {
     case MembershipKind::kTriangle:
@@ -114,20 +103,6 @@ void add_shape_points(const System& system, const MembershipFunction& mf, Breakp
       for (std::size_t i = 0; i < mf.point_count; ++i) bp.add(system.points[mf.first_point + i].x);
       break;
   }
-}
-
-void sort_unique(Breakpoints& bp) {
-  for (std::size_t i = 1; i < bp.count; ++i) {
-    const Scalar v = bp.x[i];
-    std::size_t j = i;
-    for (; j > 0 && bp.x[j - 1] > v; --j) bp.x[j] = bp.x[j - 1];
-    bp.x[j] = v;
-  }
-  std::size_t out = 0;
-  for (std::size_t i = 0; i < bp.count; ++i) {
-    if (out == 0 || bp.x[i] != bp.x[out - 1]) bp.x[out++] = bp.x[i];
-  }
-  bp.count = out;
 }
 
 // Closed-form moments of the linear function through (p, fp), (q, fq).
@@ -349,7 +324,7 @@ Scalar AggregatedSet::at(Scalar x) const {
 }
 
 Moments exact_moments(const AggregatedSet& set, Scalar lo, Scalar hi) {
-  Breakpoints bp;
+  Breaks bp;
   bp.lo = lo;
   bp.hi = hi;
   bool linear = set.aggregation != Aggregation::kProbabilisticOr;
@@ -380,7 +355,7 @@ Moments exact_moments(const AggregatedSet& set, Scalar lo, Scalar hi) {
     }
   }
   linear = linear && !bp.overflow;
-  sort_unique(bp);
+  bp.sort_unique();
   Moments total;
   const Scalar width = hi - lo;
   const Scalar moment_scale = max_of(std::abs(lo), std::abs(hi));

@@ -2,10 +2,10 @@
 // Internal to the engine (not part of the contract): the aggregated fuzzy set of one output,
 // described as a list of rule contributions, and the integrals the defuzzifiers need.
 
+#include <stiffis/fuzzy/engine.h>
+
 #include <array>
 #include <cstddef>
-
-#include <stiffis/fuzzy/engine.h>
 
 namespace stiffis::fuzzy::detail {
 

@@ -1,74 +1,41 @@
-// evaluate(): fuzzify each input once, fire every rule once (RPN over the memberships), then per
-// output build the aggregated set and defuzzify it. The sampled defuzzifiers run in fixed blocks
-// of kSampleBlock samples over term samples cached by reset(), so the inner loops have constant
-// trip counts and vectorise.
+// evaluate(): fuzzify each input once, fire every rule once, then per output run the one
+// strategy reset() compiled into the plan (plan.cpp). The sampled strategies run in fixed
+// blocks of kSampleBlock samples over term samples cached by reset(), so the inner loops have
+// constant trip counts and vectorise.
 
 #include <stiffis/fuzzy/engine.h>
+#include <stiffis/fuzzy/membership.h>
+#include <stiffis/fuzzy/operators.h>
 
 #include <cmath>
 #include <cstring>
 
 #include "aggregate.h"
 #include "linear_envelope.h"
-#include <stiffis/fuzzy/membership.h>
-#include <stiffis/fuzzy/operators.h>
+#include "output_grid.h"
+#include "workspace_access.h"
 
 namespace stiffis::fuzzy {
 namespace {
 
+using detail::Grid;
+using detail::grid_of;
+using detail::OutputStrategy;
+using detail::padded;
+using detail::Plan;
+using detail::RuleForm;
+
 constexpr std::size_t kBlock = kSampleBlock;
-// Cached sample counts from which the closed-form sampled centroid beats the vector loop
-// (measured with callgrind on the shipped system: the loop costs ~15 instructions a sample).
-constexpr std::uint32_t kClosedFormMinSamples = 256;
-
-std::size_t padded(std::size_t n) {
-  return (n + kBlock - 1) / kBlock * kBlock;
-}
-
-// The sample grid of a sampled defuzzifier: x_i = lo + (i + offset) * step.
-struct Grid {
-  Scalar lo = 0;
-  Scalar hi = 0;
-  Scalar step = 0;
-  Scalar offset = 0;
-  std::uint32_t n = 0;
-  [[nodiscard]] Scalar x(std::size_t i) const {
-    return lo + (static_cast<Scalar>(i) + offset) * step;
-  }
-};
-
-Grid grid_of(const OutputVariable& out) {
-  Grid g;
-  g.lo = out.range.min;
-  g.hi = out.range.max;
-  g.n = out.sample_count;
-  if (out.weighting == SampleWeighting::kMidpoint) {
-    g.step = (out.range.max - out.range.min) / static_cast<Scalar>(g.n);
-    g.offset = Scalar(0.5);
-  } else {
-    g.step = (out.range.max - out.range.min) / static_cast<Scalar>(g.n - 1);
-  }
-  return g;
-}
-
-bool is_sampled(Defuzzifier d) {
-  return d != Defuzzifier::kCentroidExact && d != Defuzzifier::kWeightedAverage;
-}
-
-Scalar default_of(const OutputVariable& out) {
-  return out.default_policy == DefaultPolicy::kValue ? out.default_value
-                                                     : (out.range.min + out.range.max) / Scalar(2);
-}
 
 // Antecedent of one rule, in RPN over the fuzzified inputs.
-Scalar fire(const Rule& rule, const RuleBlock& block, const Workspace& ws) {
+Scalar fire(const Rule& rule, const RuleBlock& block, const EvalReport& report) {
   std::array<Scalar, kMaxRuleTokens> stack;
   std::size_t top = 0;
   for (std::size_t k = 0; k < rule.token_count; ++k) {
     const RuleToken& tok = rule.tokens[k];
     switch (tok.kind) {
       case TokenKind::kTerm:
-        stack[top++] = apply_hedge(tok.hedge, ws.input_membership[tok.variable][tok.term]);
+        stack[top++] = apply_hedge(tok.hedge, report.input_membership[tok.variable][tok.term]);
         break;
       case TokenKind::kAnd:
         --top;
@@ -196,15 +163,15 @@ Scalar hsum(Vec v) {
 // The default configuration's hot path: centroid of max-aggregated, per-term clipped (or
 // scaled) cached rows, skipping blocks outside every active term's support. Sums mu_i and
 // i mu_i; sum x_i mu_i / sum mu_i = lo + step (sum i mu_i / sum mu_i + offset).
-Defuzzified centroid_cached(const SampledSet& s, const Workspace& ws, std::size_t o,
+Defuzzified centroid_cached(const SampledSet& s, const Plan& plan, std::size_t o,
                             SampleWeighting weighting) {
   const Grid& g = s.grid;
   // Only the blocks in the union of the active terms' supports can hold mass.
   std::size_t lo_block = ~std::size_t{0}, hi_block = 0;
   for (std::size_t t = 0; t < s.term_count; ++t) {
-    if (!(s.activation[t] > 0) || ws.support_begin[o][t] >= ws.support_end[o][t]) continue;
-    lo_block = ws.support_begin[o][t] < lo_block ? ws.support_begin[o][t] : lo_block;
-    hi_block = ws.support_end[o][t] > hi_block ? ws.support_end[o][t] : hi_block;
+    if (!(s.activation[t] > 0) || plan.support_begin[o][t] >= plan.support_end[o][t]) continue;
+    lo_block = plan.support_begin[o][t] < lo_block ? plan.support_begin[o][t] : lo_block;
+    hi_block = plan.support_end[o][t] > hi_block ? plan.support_end[o][t] : hi_block;
   }
   if (lo_block >= hi_block) return {};
   // Block by block, the block's mu in registers: each active term whose support touches the
@@ -221,7 +188,7 @@ Defuzzified centroid_cached(const SampledSet& s, const Workspace& ws, std::size_
   for (std::size_t b = lo_block; b < hi_block; ++b) {
     std::array<Vec, kVecPerBlock> mu{};
     for (std::size_t t = 0; t < s.term_count; ++t) {
-      if (!(s.activation[t] > 0) || b < ws.support_begin[o][t] || b >= ws.support_end[o][t]) {
+      if (!(s.activation[t] > 0) || b < plan.support_begin[o][t] || b >= plan.support_end[o][t]) {
         continue;
       }
       const Vec level = splat(s.activation[t]);
@@ -349,226 +316,43 @@ Defuzzified maximum(const SampledSet& s, Defuzzifier method, SampleWeighting wei
   return {x_sum / static_cast<Scalar>(count), false};
 }
 
-// Cache rows of output o: row t holds m_t(x_i), i < N, then zeros up to the padded stride.
-void fill_cache(const System& system, const OutputVariable& out, Scalar* rows) {
-  const Grid g = grid_of(out);
-  const std::size_t stride = padded(g.n);
-  for (std::size_t t = 0; t < out.term_count; ++t) {
-    for (std::size_t i = 0; i < stride; ++i) {
-      rows[t * stride + i] = i < g.n ? membership(system, out.terms[t].mf, g.x(i)) : Scalar(0);
-    }
-  }
-}
-
-constexpr std::size_t kOneSlot = kMaxInputs * kMaxTermsPerVariable;  // fuzzified[] == 1
-constexpr std::size_t kZeroSlot = kOneSlot + 1;                      // fuzzified[] == 0
-
-// The folded form of a rule (see Workspace::rule_form), or 0 for the general RPN.
-std::uint8_t rule_form_of(const Rule& rule, const RuleBlock& block) {
-  if (rule.token_count == 0 || rule.token_count % 2 == 0) return 0;
-  if ((std::size_t{rule.token_count} + 1) / 2 > kMaxAntecedentsPerRule) return 0;
-  TokenKind op = TokenKind::kAnd;
-  for (std::size_t k = 0; k < rule.token_count; ++k) {
-    const RuleToken& tok = rule.tokens[k];
-    const bool want_term = k == 0 || k % 2 == 1;
-    if (want_term) {
-      if (tok.kind != TokenKind::kTerm || tok.hedge != Hedge::kNone) return 0;
-    } else {
-      if (tok.kind != TokenKind::kAnd && tok.kind != TokenKind::kOr) return 0;
-      if (k == 2) op = tok.kind;
-      if (tok.kind != op) return 0;
-    }
-  }
-  if (op == TokenKind::kAnd) {
-    // Padding with 1 is exact for min and product, not for the bounded difference.
-    if (block.and_operator == AndOperator::kMin) return 1;
-    if (block.and_operator == AndOperator::kProduct) return 2;
-    return 0;
-  }
-  switch (block.or_operator) {
-    case OrOperator::kMax:
-      return 3;
-    case OrOperator::kProbabilisticOr:
-      return 4;
-    case OrOperator::kBoundedSum:
-      return 5;
-  }
-  return 0;
-}
-
 static_assert(kMaxAntecedentsPerRule <= 8, "fold_rule unrolls the operands");
 
-Scalar fire_folded(const Workspace& ws, std::size_t r, std::uint8_t form) {
-  const Scalar* m = ws.fuzzified.data();
-  const auto& idx = ws.rule_operands[r];
+Scalar fire_folded(const Plan& plan, const Scalar* m, std::size_t r, RuleForm form) {
+  const auto& idx = plan.rule_operands[r];
   Scalar v = m[idx[0]];
   switch (form) {
-    case 1:
+    case RuleForm::kAndMin:
       for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = min_of(v, m[idx[k]]);
       return v;
-    case 2:
+    case RuleForm::kAndProduct:
       for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = v * m[idx[k]];
       return v;
-    case 3:
+    case RuleForm::kOrMax:
       for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = max_of(v, m[idx[k]]);
       return v;
     default: {
-      const OrOperator op = form == 4 ? OrOperator::kProbabilisticOr : OrOperator::kBoundedSum;
+      const OrOperator op = form == RuleForm::kOrProbabilistic ? OrOperator::kProbabilisticOr
+                                                               : OrOperator::kBoundedSum;
       for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = apply_or(op, v, m[idx[k]]);
       return v;
     }
   }
 }
 
-// Static properties of output o's rules (see Workspace::output_clip_per_term).
-bool clip_per_term(const System& system, std::size_t o, Implication& implication) {
-  bool first = true;
-  for (std::size_t r = 0; r < system.rule_count; ++r) {
-    const Rule& rule = system.rules[r];
-    const RuleBlock& block = system.blocks[rule.block];
-    for (std::size_t c = 0; c < rule.consequent_count; ++c) {
-      const Consequent& con = rule.consequents[c];
-      if (con.variable != o) continue;
-      if (first) {
-        implication = block.implication;
-        first = false;
-      }
-      if (block.aggregation != Aggregation::kMax || block.implication != implication ||
-          con.negated || con.hedge != Hedge::kNone) {
-        return false;
-      }
-    }
-  }
-  return true;
-}
+// ---- Fuzzification and rule firing --------------------------------------------------------
 
-}  // namespace
-
-void reset(const System& system, Workspace& ws) {
-  ws.rule_strength.fill(0);
-  ws.input_flags.fill(0);
-  ws.output_flags.fill(0);
-  for (auto& row : ws.input_membership) row.fill(0);
-  for (auto& row : ws.term_activation) row.fill(0);
-  ws.samples_count.fill(0);
-  ws.samples_offset.fill(0);
-  ws.exact_groups.fill(0);
-  ws.output_inputs.fill(0);
-  ws.rule_form.fill(0);
-  ws.fuzzified.fill(0);
-  ws.fuzzified[kOneSlot] = 1;
-  ws.fuzzified[kZeroSlot] = 0;
-  ws.output_clip_per_term.fill(0);
-  std::size_t used = 0;
-  for (std::size_t o = 0; o < system.output_count && o < kMaxOutputs; ++o) {
-    const OutputVariable& out = system.outputs[o];
-    ws.last_output[o] = default_of(out);
-    ws.samples_weighting[o] = out.weighting;
-    Implication implication = Implication::kMin;
-    ws.output_clip_per_term[o] = clip_per_term(system, o, implication) ? 1 : 0;
-    ws.output_implication[o] = implication;
-    if (out.defuzzifier == Defuzzifier::kCentroidExact) {
-      // Clipped terms of max-aggregated rules: the exact centroid's table where it fits.
-      if (ws.output_clip_per_term[o] == 0 || implication != Implication::kMin) continue;
-      std::size_t groups = 0;
-      const std::size_t need = detail::prepare_exact_table(
-          system, out, ws.term_samples.data() + used, kSampleCacheScalars - used, groups);
-      if (need == 0) continue;
-      ws.samples_offset[o] = static_cast<std::uint16_t>(used);
-      ws.exact_groups[o] = static_cast<std::uint16_t>(groups);
-      used += need;
-      continue;
-    }
-    if (!is_sampled(out.defuzzifier) || out.sample_count < 2) continue;
-    const std::size_t need = padded(out.sample_count) * out.term_count;
-    if (used + need > kSampleCacheScalars) continue;
-    const Scalar* rows = ws.term_samples.data() + used;
-    fill_cache(system, out, ws.term_samples.data() + used);
-    const std::size_t stride = padded(out.sample_count);
-    for (std::size_t t = 0; t < out.term_count; ++t) {
-      std::size_t begin = stride, end = 0;
-      for (std::size_t i = 0; i < stride; ++i) {
-        if (rows[t * stride + i] > 0) {
-          begin = i < begin ? i : begin;
-          end = i + 1;
-        }
-      }
-      ws.support_begin[o][t] = static_cast<std::uint16_t>(begin / kBlock);
-      ws.support_end[o][t] =
-          static_cast<std::uint16_t>(begin < end ? (end + kBlock - 1) / kBlock : 0);
-    }
-    ws.samples_offset[o] = static_cast<std::uint16_t>(used);
-    ws.samples_count[o] = out.sample_count;
-    used += need;
-  }
-  for (std::size_t r = 0; r < system.rule_count && r < kMaxRules; ++r) {
-    const Rule& rule = system.rules[r];
-    const std::uint8_t form =
-        rule.block < system.block_count ? rule_form_of(rule, system.blocks[rule.block]) : 0;
-    ws.rule_form[r] = form;
-    ws.rule_operands[r].fill(static_cast<std::uint8_t>(form <= 2 ? kOneSlot : kZeroSlot));
-    for (std::size_t k = 0; form != 0 && k < rule.token_count; k += (k == 0 ? 1 : 2)) {
-      ws.rule_operands[r][k == 0 ? 0 : (k + 1) / 2] = static_cast<std::uint8_t>(
-          rule.tokens[k].variable * kMaxTermsPerVariable + rule.tokens[k].term);
-    }
-    std::uint32_t inputs = 0;
-    for (std::size_t k = 0; k < rule.token_count && k < kMaxRuleTokens; ++k) {
-      if (rule.tokens[k].kind == TokenKind::kTerm && rule.tokens[k].variable < 32) {
-        inputs |= std::uint32_t{1} << rule.tokens[k].variable;
-      }
-    }
-    for (std::size_t c = 0; c < rule.consequent_count && c < kMaxOutputs; ++c) {
-      if (rule.consequents[c].variable < kMaxOutputs) {
-        ws.output_inputs[rule.consequents[c].variable] |= inputs;
-      }
-    }
-  }
-  ws.rules_form = system.rule_count > 0 ? ws.rule_form[0] : std::uint8_t{0};
-  for (std::size_t r = 1; r < system.rule_count && r < kMaxRules; ++r) {
-    if (ws.rule_form[r] != ws.rules_form) ws.rules_form = 0;
-  }
-  ws.rules_single_consequent = 1;
-  std::size_t operands = 1;
-  for (std::size_t r = 0; r < system.rule_count && r < kMaxRules; ++r) {
-    const Rule& rule = system.rules[r];
-    const std::size_t terms = (std::size_t{rule.token_count} + 1) / 2;
-    operands = terms > operands ? terms : operands;
-    if (rule.consequent_count != 1) {
-      ws.rules_single_consequent = 0;
-      continue;
-    }
-    ws.rule_slot[r] =
-        static_cast<std::uint8_t>(rule.consequents[0].variable << 4 | rule.consequents[0].term);
-  }
-  ws.rules_operand_count = static_cast<std::uint8_t>(
-      operands < kMaxAntecedentsPerRule ? operands : kMaxAntecedentsPerRule);
-  ws.prepared = &system;
-}
-
-EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar> inputs,
-                    std::span<Scalar> outputs) {
-  if (inputs.size() != system.input_count || outputs.size() < system.output_count) {
-    return EvalStatus::kArityMismatch;
-  }
-  // Refuse NaN/inf before any arithmetic: the outputs keep their last good values.
-  bool finite = true;
-  for (std::size_t i = 0; i < system.input_count; ++i) {
-    const bool ok = std::isfinite(inputs[i]);
-    ws.input_flags[i] = ok ? 0 : kInputNotFinite;
-    finite = finite && ok;
-  }
-  if (!finite) {
-    for (std::size_t o = 0; o < system.output_count; ++o) ws.output_flags[o] = 0;
-    return EvalStatus::kInputNotFinite;
-  }
-
+// Memberships of every input term, into the report and the flat operand array of the folded
+// rules. Returns bit i set for each clamped input i.
+std::uint32_t fuzzify(const System& system, std::span<const Scalar> inputs, EvalReport& report,
+                      Scalar* fuzzified) {
   std::uint32_t clamped = 0;
   for (std::size_t i = 0; i < system.input_count; ++i) {
     const InputVariable& in = system.inputs[i];
     Scalar x = inputs[i];
     if (x < in.range.min || x > in.range.max) {
       x = x < in.range.min ? in.range.min : in.range.max;
-      ws.input_flags[i] = kInputClamped;
+      report.input_flags[i] = kInputClamped;
       clamped |= std::uint32_t{1} << i;
     }
     for (std::size_t t = 0; t < in.term_count; ++t) {
@@ -578,204 +362,308 @@ EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar>
       const Scalar mu = mf.kind == MembershipKind::kGaussian
                             ? std::exp((-d * d) / (Scalar(2) * mf.params[1] * mf.params[1]))
                             : membership(system, mf, x);
-      ws.input_membership[i][t] = mu;
-      ws.fuzzified[i * kMaxTermsPerVariable + t] = mu;
+      report.input_membership[i][t] = mu;
+      fuzzified[i * kMaxTermsPerVariable + t] = mu;
     }
   }
+  return clamped;
+}
 
-  // Term activations: the strongest rule per output term (exact for max aggregation because
-  // min(s, mu) and s * mu are monotone in s); also the introspection view.
-  const bool prepared = ws.prepared == &system;
-  for (std::size_t o = 0; o < system.output_count; ++o) ws.term_activation[o].fill(0);
-  auto activate = [&ws](const Rule& rule, Scalar strength) {
-    for (std::size_t c = 0; c < rule.consequent_count; ++c) {
-      Scalar& a = ws.term_activation[rule.consequents[c].variable][rule.consequents[c].term];
-      a = max_of(a, strength);
-    }
-  };
-  static_assert(kMaxOutputs <= 16 && kMaxTermsPerVariable <= 16, "rule_slot packs two nibbles");
+// Term activations are the strongest rule per output term: exact for max aggregation because
+// min(s, mu) and s * mu are monotone in s, and the report's view for every aggregation.
+void activate(const Rule& rule, Scalar strength, EvalReport& report) {
+  for (std::size_t c = 0; c < rule.consequent_count; ++c) {
+    Scalar& a = report.term_activation[rule.consequents[c].variable][rule.consequents[c].term];
+    a = max_of(a, strength);
+  }
+}
+
+// FiringStrategy::kAndMinOneConsequent (the shipped shape): one branch-free pass, activations
+// written through the precomputed slot.
+void fire_and_min_one_consequent(const System& system, const Plan& plan, const Scalar* m,
+                                 EvalReport& report) {
   constexpr std::size_t kSecond = kMaxAntecedentsPerRule > 1 ? 1 : 0;
   constexpr std::size_t kThird = kMaxAntecedentsPerRule > 2 ? 2 : kSecond;
-  if (prepared && ws.rules_form == 1 && ws.rules_single_consequent != 0 &&
-      ws.rules_operand_count <= 3) {
-    // The shipped shape (AND = min of up to three plain terms, one conclusion per rule): one
-    // branch-free pass, activations written through the precomputed slot.
-    const Scalar* m = ws.fuzzified.data();
-    for (std::size_t r = 0; r < system.rule_count; ++r) {
-      const auto& idx = ws.rule_operands[r];
-      const Scalar v = min_of(min_of(m[idx[0]], m[idx[kSecond]]), m[idx[kThird]]);
-      const Scalar strength = system.rules[r].weight * v;
-      ws.rule_strength[r] = strength;
-      const std::uint8_t slot = ws.rule_slot[r];
-      Scalar& a = ws.term_activation[slot >> 4][slot & 15u];
-      a = max_of(a, strength);
+  for (std::size_t r = 0; r < system.rule_count; ++r) {
+    const auto& idx = plan.rule_operands[r];
+    const Scalar v = min_of(min_of(m[idx[0]], m[idx[kSecond]]), m[idx[kThird]]);
+    const Scalar strength = system.rules[r].weight * v;
+    report.rule_strength[r] = strength;
+    const std::uint8_t slot = plan.rule_slot[r];
+    Scalar& a = report.term_activation[slot >> 4][slot & 15u];
+    a = max_of(a, strength);
+  }
+}
+
+// FiringStrategy::kAndMin: every rule an AND = min chain of plain terms, branch-free.
+void fire_and_min(const System& system, const Plan& plan, const Scalar* m, EvalReport& report) {
+  for (std::size_t r = 0; r < system.rule_count; ++r) {
+    const auto& idx = plan.rule_operands[r];
+    Scalar v = m[idx[0]];
+    for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = min_of(v, m[idx[k]]);
+    const Scalar strength = system.rules[r].weight * v;
+    report.rule_strength[r] = strength;
+    activate(system.rules[r], strength, report);
+  }
+}
+
+// FiringStrategy::kPerRule: each rule folded where it can be, by its RPN otherwise.
+void fire_per_rule(const System& system, const Plan& plan, const Scalar* m, EvalReport& report) {
+  for (std::size_t r = 0; r < system.rule_count; ++r) {
+    const Rule& rule = system.rules[r];
+    const RuleForm form = plan.rule_form[r];
+    const Scalar strength =
+        rule.weight * (form != RuleForm::kRpn ? fire_folded(plan, m, r, form)
+                                              : fire(rule, system.blocks[rule.block], report));
+    report.rule_strength[r] = strength;
+    activate(rule, strength, report);
+  }
+}
+
+// ---- One function per output strategy ------------------------------------------------------
+
+bool any_active(const OutputVariable& out, const std::array<Scalar, kMaxTermsPerVariable>& a) {
+  bool any = false;
+  for (std::size_t t = 0; t < out.term_count; ++t) any = any || a[t] > 0;
+  return any;
+}
+
+// The aggregated set of output o as contributions: one per active term when clipping per term
+// is exact, else one per firing rule conclusion.
+void aggregated_set(const System& system, const Plan& plan, const EvalReport& report, std::size_t o,
+                    detail::AggregatedSet& set) {
+  const OutputVariable& out = system.outputs[o];
+  set.system = &system;
+  set.count = 0;
+  if (plan.clip_per_term[o] != 0) {
+    set.aggregation = Aggregation::kMax;
+    for (std::size_t t = 0; t < out.term_count; ++t) {
+      const Scalar a = report.term_activation[o][t];
+      if (a > 0) {
+        set.contributions[set.count++] = {&out.terms[t].mf, a, plan.implication[o], Hedge::kNone,
+                                          false};
+      }
     }
-  } else if (prepared && ws.rules_form == 1) {
-    // The common case (AND = min over plain terms, e.g. the shipped system): branch-free.
-    const Scalar* m = ws.fuzzified.data();
-    for (std::size_t r = 0; r < system.rule_count; ++r) {
-      const auto& idx = ws.rule_operands[r];
-      Scalar v = m[idx[0]];
-      for (std::size_t k = 1; k < kMaxAntecedentsPerRule; ++k) v = min_of(v, m[idx[k]]);
-      const Scalar strength = system.rules[r].weight * v;
-      ws.rule_strength[r] = strength;
-      activate(system.rules[r], strength);
+    return;
+  }
+  for (std::size_t r = 0; r < system.rule_count; ++r) {
+    const Rule& rule = system.rules[r];
+    const RuleBlock& block = system.blocks[rule.block];
+    for (std::size_t c = 0; c < rule.consequent_count; ++c) {
+      const Consequent& con = rule.consequents[c];
+      if (con.variable != o) continue;
+      set.aggregation = block.aggregation;
+      const Scalar strength = report.rule_strength[r];
+      if (strength > 0) {
+        set.contributions[set.count++] = {&out.terms[con.term].mf, strength, block.implication,
+                                          con.hedge, con.negated};
+      }
     }
-  } else {
-    for (std::size_t r = 0; r < system.rule_count; ++r) {
-      const Rule& rule = system.rules[r];
-      const std::uint8_t form = prepared ? ws.rule_form[r] : std::uint8_t{0};
-      const Scalar strength = rule.weight * (form != 0 ? fire_folded(ws, r, form)
-                                                       : fire(rule, system.blocks[rule.block], ws));
-      ws.rule_strength[r] = strength;
-      activate(rule, strength);
+  }
+}
+
+// OutputStrategy::kWeightedAverage: per rule, as MATLAB's wtaver and fuzzylite's
+// WeightedAverage.
+Defuzzified weighted_average(const System& system, const EvalReport& report, std::size_t o) {
+  const OutputVariable& out = system.outputs[o];
+  Scalar weights = 0, sum = 0;
+  for (std::size_t r = 0; r < system.rule_count; ++r) {
+    const Rule& rule = system.rules[r];
+    for (std::size_t c = 0; c < rule.consequent_count; ++c) {
+      if (rule.consequents[c].variable != o) continue;
+      const Scalar w = report.rule_strength[r];
+      sum += w * out.terms[rule.consequents[c].term].mf.params[0];
+      weights += w;
     }
+  }
+  if (!(weights > 0)) return {};
+  return {sum / weights, false};
+}
+
+Defuzzified from_moments(const detail::Moments& m) {
+  if (!(m.area > 0)) return {};
+  return {m.moment / m.area, false};
+}
+
+// OutputStrategy::kExactTable: the exact centroid from the table reset() wrote
+// (linear_envelope.h).
+Defuzzified exact_table(const System& system, const Plan& plan, const EvalReport& report,
+                        std::size_t o) {
+  const auto& activation = report.term_activation[o];
+  if (!any_active(system.outputs[o], activation)) return {};
+  return from_moments(detail::exact_table_moments(plan.term_samples.data() + plan.samples_offset[o],
+                                                  plan.exact_groups[o], activation.data()));
+}
+
+// OutputStrategy::kExactGeneral: breakpoints of the aggregated set, closed form between them
+// where it is linear, Gauss-Kronrod where it is not (aggregate.h).
+Defuzzified exact_general(const System& system, const Plan& plan, const EvalReport& report,
+                          std::size_t o) {
+  const OutputVariable& out = system.outputs[o];
+  if (!any_active(out, report.term_activation[o])) return {};
+  detail::AggregatedSet set;
+  aggregated_set(system, plan, report, o, set);
+  return from_moments(detail::exact_moments(set, out.range.min, out.range.max));
+}
+
+// The cached rows of output o as a SampledSet (max of clipped or scaled rows).
+SampledSet cached_set(const System& system, const Plan& plan, const EvalReport& report,
+                      std::size_t o) {
+  const OutputVariable& out = system.outputs[o];
+  SampledSet sampled;
+  sampled.grid = grid_of(out);
+  sampled.cached_fast = true;
+  sampled.implication = plan.implication[o];
+  sampled.rows = plan.term_samples.data() + plan.samples_offset[o];
+  sampled.stride = padded(out.sample_count);
+  sampled.activation = report.term_activation[o].data();
+  sampled.term_count = out.term_count;
+  return sampled;
+}
+
+// OutputStrategy::kCentroidCached: the vector loop over the cached rows.
+Defuzzified centroid_from_cache(const System& system, const Plan& plan, const EvalReport& report,
+                                std::size_t o) {
+  const OutputVariable& out = system.outputs[o];
+  if (!any_active(out, report.term_activation[o])) return {};
+  return centroid_cached(cached_set(system, plan, report, o), plan, o, out.weighting);
+}
+
+// OutputStrategy::kCentroidLinear: the sampled centroid of clipped or scaled piecewise-linear
+// terms piece by piece (linear_envelope.h), instead of sample by sample.
+Defuzzified centroid_linear(const System& system, const Plan& plan, const EvalReport& report,
+                            std::size_t o) {
+  const OutputVariable& out = system.outputs[o];
+  const auto& activation = report.term_activation[o];
+  const bool cached = plan.samples_count[o] != 0;
+  std::array<detail::LinearTerm, kMaxTermsPerVariable> terms;
+  std::size_t count = 0;
+  for (std::size_t t = 0; t < out.term_count; ++t) {
+    if (!(activation[t] > 0)) continue;
+    terms[count++] = {
+        &out.terms[t].mf, activation[t],
+        cached ? plan.term_samples.data() + plan.samples_offset[o] + t * padded(out.sample_count)
+               : nullptr};
+  }
+  if (count == 0) return {};
+  const Grid g = grid_of(out);
+  detail::SampleGrid grid;
+  grid.lo = g.lo;
+  grid.step = g.step;
+  grid.offset = g.offset;
+  grid.n = g.n;
+  grid.trapezoid = out.weighting == SampleWeighting::kTrapezoid;
+  const detail::SampleSums sums =
+      detail::linear_sample_sums(system, terms.data(), count, plan.implication[o], grid, g.hi);
+  if (!(sums.area > 0)) return {};
+  return {g.lo + g.step * (sums.moment / sums.area + g.offset), false};
+}
+
+Defuzzified sampled_method(const SampledSet& sampled, const OutputVariable& out) {
+  switch (out.defuzzifier) {
+    case Defuzzifier::kCentroid:
+      return centroid(sampled, out.weighting);
+    case Defuzzifier::kBisector:
+      return bisector(sampled, out.weighting);
+    default:
+      return maximum(sampled, out.defuzzifier, out.weighting);
+  }
+}
+
+// OutputStrategy::kSampledCached: bisector and maxima over the cached rows.
+Defuzzified sampled_from_cache(const System& system, const Plan& plan, const EvalReport& report,
+                               std::size_t o) {
+  const OutputVariable& out = system.outputs[o];
+  if (!any_active(out, report.term_activation[o])) return {};
+  return sampled_method(cached_set(system, plan, report, o), out);
+}
+
+// OutputStrategy::kSampledGeneral: any sampled method, the aggregated set evaluated at each
+// sample.
+Defuzzified sampled_general(const System& system, const Plan& plan, const EvalReport& report,
+                            std::size_t o) {
+  const OutputVariable& out = system.outputs[o];
+  if (!any_active(out, report.term_activation[o])) return {};
+  detail::AggregatedSet set;
+  aggregated_set(system, plan, report, o, set);
+  SampledSet sampled;
+  sampled.set = &set;
+  sampled.grid = grid_of(out);
+  return sampled_method(sampled, out);
+}
+
+Defuzzified defuzzify(const System& system, const Plan& plan, const EvalReport& report,
+                      std::size_t o) {
+  switch (plan.output_strategy[o]) {
+    case OutputStrategy::kWeightedAverage:
+      return weighted_average(system, report, o);
+    case OutputStrategy::kExactTable:
+      return exact_table(system, plan, report, o);
+    case OutputStrategy::kExactGeneral:
+      return exact_general(system, plan, report, o);
+    case OutputStrategy::kCentroidCached:
+      return centroid_from_cache(system, plan, report, o);
+    case OutputStrategy::kCentroidLinear:
+      return centroid_linear(system, plan, report, o);
+    case OutputStrategy::kSampledCached:
+      return sampled_from_cache(system, plan, report, o);
+    case OutputStrategy::kSampledGeneral:
+      return sampled_general(system, plan, report, o);
+  }
+  return {};
+}
+
+}  // namespace
+
+EvalStatus evaluate(const System& system, Workspace& ws, std::span<const Scalar> inputs,
+                    std::span<Scalar> outputs) {
+  using Access = detail::WorkspaceAccess;
+  const Plan& plan = Access::plan(ws);
+  if (plan.system != &system) return EvalStatus::kNotReset;
+  if (inputs.size() != system.input_count || outputs.size() < system.output_count) {
+    return EvalStatus::kArityMismatch;
+  }
+  EvalReport& report = Access::report(ws);
+  detail::Scratch& scratch = Access::scratch(ws);
+  // Refuse NaN/inf before any arithmetic: the outputs keep their last good values.
+  bool finite = true;
+  for (std::size_t i = 0; i < system.input_count; ++i) {
+    const bool ok = std::isfinite(inputs[i]);
+    report.input_flags[i] = ok ? 0 : kInputNotFinite;
+    finite = finite && ok;
+  }
+  if (!finite) {
+    for (std::size_t o = 0; o < system.output_count; ++o) report.output_flags[o] = 0;
+    return EvalStatus::kInputNotFinite;
+  }
+
+  const std::uint32_t clamped = fuzzify(system, inputs, report, scratch.fuzzified.data());
+  for (std::size_t o = 0; o < system.output_count; ++o) report.term_activation[o].fill(0);
+  switch (plan.firing) {
+    case detail::FiringStrategy::kAndMinOneConsequent:
+      fire_and_min_one_consequent(system, plan, scratch.fuzzified.data(), report);
+      break;
+    case detail::FiringStrategy::kAndMin:
+      fire_and_min(system, plan, scratch.fuzzified.data(), report);
+      break;
+    case detail::FiringStrategy::kPerRule:
+      fire_per_rule(system, plan, scratch.fuzzified.data(), report);
+      break;
   }
 
   for (std::size_t o = 0; o < system.output_count; ++o) {
     const OutputVariable& out = system.outputs[o];
-    // Without reset() the input-to-output map is unknown: any clamped input flags every output.
-    const std::uint32_t feeding = prepared ? ws.output_inputs[o] : ~std::uint32_t{0};
-    std::uint8_t flags = (clamped & feeding) != 0 ? kOutputInputClamped : 0;
-    Defuzzified result;
-    if (out.defuzzifier == Defuzzifier::kWeightedAverage) {
-      Scalar weights = 0, sum = 0;
-      for (std::size_t r = 0; r < system.rule_count; ++r) {
-        const Rule& rule = system.rules[r];
-        for (std::size_t c = 0; c < rule.consequent_count; ++c) {
-          if (rule.consequents[c].variable != o) continue;
-          const Scalar w = ws.rule_strength[r];
-          sum += w * out.terms[rule.consequents[c].term].mf.params[0];
-          weights += w;
-        }
-      }
-      if (weights > 0) result = {sum / weights, false};
-    } else if (out.defuzzifier == Defuzzifier::kCentroidExact && prepared &&
-               ws.exact_groups[o] != 0) {
-      // The exact centroid from the table reset() prepared (linear_envelope.h).
-      const auto& activation = ws.term_activation[o];
-      bool any = false;
-      for (std::size_t t = 0; t < out.term_count; ++t) any = any || activation[t] > 0;
-      if (any) {
-        const detail::Moments m = detail::exact_table_moments(
-            ws.term_samples.data() + ws.samples_offset[o], ws.exact_groups[o], activation.data());
-        if (m.area > 0) result = {m.moment / m.area, false};
-      }
-    } else {
-      const auto& activation = ws.term_activation[o];
-      Implication implication = Implication::kMin;
-      const bool per_term =
-          prepared ? ws.output_clip_per_term[o] != 0 : clip_per_term(system, o, implication);
-      if (prepared) implication = ws.output_implication[o];
-      bool any = false;
-      for (std::size_t t = 0; t < out.term_count; ++t) any = any || activation[t] > 0;
-      const bool cached = per_term && prepared && ws.samples_count[o] == out.sample_count &&
-                          ws.samples_weighting[o] == out.weighting;
-      // Max aggregation of clipped / scaled piecewise-linear terms: both centroids in closed
-      // form, piece by piece (linear_envelope.h), instead of sample by sample.
-      std::array<detail::LinearTerm, kMaxTermsPerVariable> linear_terms;
-      std::size_t linear_count = 0;
-      // The sampled centroid takes it when the samples are not cached or so many that the
-      // piece walk (about 2,000 instructions for three clipped triangles, whatever N) is cheaper.
-      const bool sampled_closed_form = out.defuzzifier == Defuzzifier::kCentroid &&
-                                       (!cached || out.sample_count >= kClosedFormMinSamples);
-      bool closed_form = any && per_term &&
-                         (sampled_closed_form || out.defuzzifier == Defuzzifier::kCentroidExact);
-      for (std::size_t t = 0; closed_form && t < out.term_count; ++t) {
-        if (!(activation[t] > 0)) continue;
-        closed_form = is_piecewise_linear(out.terms[t].mf.kind);
-        linear_terms[linear_count++] = {
-            &out.terms[t].mf, activation[t],
-            cached ? ws.term_samples.data() + ws.samples_offset[o] + t * padded(out.sample_count)
-                   : nullptr};
-      }
-      if (closed_form) {
-        if (out.defuzzifier == Defuzzifier::kCentroidExact) {
-          const detail::Moments m = detail::linear_exact_moments(
-              system, linear_terms.data(), linear_count, implication, out.range.min, out.range.max);
-          if (m.area > 0) result = {m.moment / m.area, false};
-        } else {
-          const Grid g = grid_of(out);
-          detail::SampleGrid grid;
-          grid.lo = g.lo;
-          grid.step = g.step;
-          grid.offset = g.offset;
-          grid.n = g.n;
-          grid.trapezoid = out.weighting == SampleWeighting::kTrapezoid;
-          const detail::SampleSums sums = detail::linear_sample_sums(
-              system, linear_terms.data(), linear_count, implication, grid, out.range.max);
-          if (sums.area > 0) result = {g.lo + g.step * (sums.moment / sums.area + g.offset), false};
-        }
-      }
-      // The aggregated set as contributions, unless the cached per-term path needs none.
-      detail::AggregatedSet set;
-      set.system = &system;
-      if (any && !closed_form && !(cached && is_sampled(out.defuzzifier))) {
-        if (per_term) {
-          set.aggregation = Aggregation::kMax;
-          for (std::size_t t = 0; t < out.term_count; ++t) {
-            if (activation[t] > 0) {
-              set.contributions[set.count++] = {&out.terms[t].mf, activation[t], implication,
-                                                Hedge::kNone, false};
-            }
-          }
-        } else {
-          for (std::size_t r = 0; r < system.rule_count; ++r) {
-            const Rule& rule = system.rules[r];
-            const RuleBlock& block = system.blocks[rule.block];
-            for (std::size_t c = 0; c < rule.consequent_count; ++c) {
-              const Consequent& con = rule.consequents[c];
-              if (con.variable != o) continue;
-              set.aggregation = block.aggregation;
-              const Scalar strength = ws.rule_strength[r];
-              if (strength > 0) {
-                set.contributions[set.count++] = {&out.terms[con.term].mf, strength,
-                                                  block.implication, con.hedge, con.negated};
-              }
-            }
-          }
-        }
-      }
-      if (any && !closed_form) {
-        if (out.defuzzifier == Defuzzifier::kCentroidExact) {
-          const detail::Moments m = detail::exact_moments(set, out.range.min, out.range.max);
-          if (m.area > 0) result = {m.moment / m.area, false};
-        } else {
-          SampledSet sampled;
-          sampled.set = &set;
-          sampled.grid = grid_of(out);
-          sampled.cached_fast = cached;
-          sampled.implication = implication;
-          sampled.rows = ws.term_samples.data() + ws.samples_offset[o];
-          sampled.stride = padded(out.sample_count);
-          sampled.activation = activation.data();
-          sampled.term_count = out.term_count;
-          switch (out.defuzzifier) {
-            case Defuzzifier::kCentroid:
-              result = cached ? centroid_cached(sampled, ws, o, out.weighting)
-                              : centroid(sampled, out.weighting);
-              break;
-            case Defuzzifier::kBisector:
-              result = bisector(sampled, out.weighting);
-              break;
-            default:
-              result = maximum(sampled, out.defuzzifier, out.weighting);
-              break;
-          }
-        }
-      }
-    }
+    std::uint8_t flags = (clamped & plan.output_inputs[o]) != 0 ? kOutputInputClamped : 0;
+    const Defuzzified result = defuzzify(system, plan, report, o);
     Scalar value = result.value;
     if (result.empty) {
-      bool fired = false;
-      for (std::size_t t = 0; t < out.term_count; ++t)
-        fired = fired || ws.term_activation[o][t] > 0;
-      flags |= fired ? kOutputZeroArea : kOutputNoRuleFired;
-      value = out.default_policy == DefaultPolicy::kKeepLast ? ws.last_output[o] : default_of(out);
+      flags |= any_active(out, report.term_activation[o]) ? kOutputZeroArea : kOutputNoRuleFired;
+      value = out.default_policy == DefaultPolicy::kKeepLast ? scratch.last_output[o]
+                                                             : detail::default_of(out);
     }
     outputs[o] = value;
-    ws.last_output[o] = value;
-    ws.output_flags[o] = flags;
+    scratch.last_output[o] = value;
+    report.output_flags[o] = flags;
   }
   return EvalStatus::kOk;
 }

@@ -2,14 +2,16 @@
 
 #include "linear_envelope.h"
 
+#include <stiffis/fuzzy/membership.h>
+#include <stiffis/fuzzy/operators.h>
+
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-#include <stiffis/fuzzy/membership.h>
-#include <stiffis/fuzzy/operators.h>
+#include "breakpoints.h"
 
 namespace stiffis::fuzzy::detail {
 namespace {
@@ -18,18 +20,11 @@ namespace {
 // or the two clip crossings), and per point-list vertex the vertex and one clip crossing.
 constexpr std::size_t kMaxBreakpoints = 4 * kMaxTermsPerVariable + 2 * kMaxPoints;
 
-struct Breakpoints {
-  std::array<Scalar, kMaxBreakpoints> x;  // [0, count) in use; not zeroed (hot path)
-  std::size_t count = 0;
-  Scalar lo = 0, hi = 0;
-  void add(Scalar v) {
-    // Only interior points split the range; the bound above makes the guard unreachable.
-    if (v > lo && v < hi && count < kMaxBreakpoints) x[count++] = v;
-  }
-};
+// The bound above holds every point, so Breakpoints::overflow never rises here.
+using Breaks = Breakpoints<kMaxBreakpoints>;
 
 [[gnu::always_inline]] inline void add_breakpoints(const System& system, const LinearTerm& term,
-                                                   bool clip, Breakpoints& bp) {
+                                                   bool clip, Breaks& bp) {
   const auto& p = term.mf->params;
   const Scalar s = term.level;
   switch (term.mf->kind) {
@@ -71,22 +66,6 @@ struct Breakpoints {
     default:
       break;
   }
-}
-
-void sort_unique(Breakpoints& bp) {
-  // Insertion sort: the terms of a variable are usually declared in order, so the input is
-  // nearly sorted.
-  for (std::size_t i = 1; i < bp.count; ++i) {
-    const Scalar v = bp.x[i];
-    std::size_t j = i;
-    for (; j > 0 && bp.x[j - 1] > v; --j) bp.x[j] = bp.x[j - 1];
-    bp.x[j] = v;
-  }
-  std::size_t out = 0;
-  for (std::size_t i = 0; i < bp.count; ++i) {
-    if (out == 0 || bp.x[i] != bp.x[out - 1]) bp.x[out++] = bp.x[i];
-  }
-  bp.count = out;
 }
 
 // The line of the term's membership on (u, v), an interval without a vertex inside, as its
@@ -238,14 +217,14 @@ void emit_envelope(const Scalar* fu, const Scalar* fv, std::size_t n, Scalar u, 
 template <class Sink>
 void walk(const System& system, const LinearTerm* terms, std::size_t count, Implication implication,
           Scalar lo, Scalar hi, Sink& sink) {
-  Breakpoints bp;
+  Breaks bp;
   bp.lo = lo;
   bp.hi = hi;
   const bool clip_all = implication == Implication::kMin;
   for (std::size_t t = 0; t < count; ++t) {
     add_breakpoints(system, terms[t], clip_all && terms[t].level < 1, bp);
   }
-  sort_unique(bp);
+  bp.sort_unique();
   std::array<Scalar, kMaxTermsPerVariable> fu, fv, support_lo, support_hi;
   for (std::size_t t = 0; t < count; ++t) {
     const MembershipFunction& mf = *terms[t].mf;
@@ -423,13 +402,13 @@ bool append_lower_envelope(const Scalar* fu, const Scalar* fv, std::size_t n, Sc
 // false when there are more than kMaxSubsetPieces.
 bool subset_pieces(const System& system, const OutputVariable& out, std::uint32_t mask,
                    std::array<Piece, kMaxSubsetPieces>& pieces, std::size_t& count) {
-  Breakpoints bp;
+  Breaks bp;
   bp.lo = out.range.min;
   bp.hi = out.range.max;
   for (std::size_t t = 0; t < out.term_count; ++t) {
     if ((mask >> t & 1u) != 0) add_breakpoints(system, {&out.terms[t].mf, 1, nullptr}, false, bp);
   }
-  sort_unique(bp);
+  bp.sort_unique();
   count = 0;
   std::array<Scalar, kMaxTermsPerVariable> fu, fv;
   Scalar u = bp.lo;

@@ -25,10 +25,11 @@
 // with coefficients computed at reset(). Terms that never overlap three at a time (the usual
 // fuzzy partition) give K singletons plus the neighbour pairs.
 
+#include <stiffis/fuzzy/system.h>
+
 #include <cstddef>
 
 #include "aggregate.h"
-#include <stiffis/fuzzy/system.h>
 
 namespace stiffis::fuzzy::detail {
 

@@ -2,28 +2,34 @@
 // Evaluation of a loaded System: the per-cycle entry point of the fuzzy engine.
 //
 //   fuzzy::Workspace ws;                 // once, per thread / per engine instance
-//   fuzzy::reset(system, ws);
+//   fuzzy::reset(system, ws);            // mandatory: compiles the plan for this System
 //   ...every cycle:
 //   auto status = fuzzy::evaluate(system, ws, inputs, outputs);
+//   ws.report().rule_strength[r] ...     // which rules fired, read-only
 //
-// Cost: bounded by the capacities (no loop depends on input values), no heap, no exceptions, no
-// OS calls. Re-entrant: the System is read-only; each thread uses its own Workspace.
+// Units: inputs and outputs in their variables' units (the System's ranges); memberships,
+// strengths and activations are dimensionless in [0, 1].
+// Memory: everything lives in the caller-owned Workspace (fixed size, set by capacity.h); no
+// heap, no exceptions, no OS calls, no static state.
+// Thread-safety: the System is read-only and may be shared; a Workspace is used by one thread at
+// a time. Distinct Workspaces are independent.
+
+#include <stiffis/fuzzy/detail/plan.h>
+#include <stiffis/fuzzy/system.h>
 
 #include <array>
 #include <cstdint>
 #include <span>
 
-#include <stiffis/fuzzy/system.h>
-
 namespace stiffis::fuzzy {
 
-/// Bits of Workspace::input_flags[i], set per evaluation.
+/// Bits of EvalReport::input_flags[i], set per evaluation.
 enum InputFlag : std::uint8_t {
   kInputClamped = 1u << 0,    ///< outside its range; clamped to the nearer end (as evalfis)
   kInputNotFinite = 1u << 1,  ///< NaN or infinite; the evaluation was refused
 };
 
-/// Bits of Workspace::output_flags[o], set per evaluation.
+/// Bits of EvalReport::output_flags[o], set per evaluation.
 enum OutputFlag : std::uint8_t {
   kOutputNoRuleFired = 1u << 0,   ///< no rule reached the output: the DefaultPolicy value
   kOutputInputClamped = 1u << 1,  ///< computed from at least one clamped input
@@ -38,81 +44,71 @@ enum class EvalStatus : std::uint8_t {
   kOk,              ///< outputs written (flags may still say clamped / no rule fired)
   kInputNotFinite,  ///< an input was NaN/inf: outputs untouched, that input flagged
   kArityMismatch,   ///< inputs.size() != input_count or outputs.size() < output_count
+  /// The Workspace was not reset() for this System (never, or last for another one): nothing
+  /// read or written, outputs and report untouched.
+  kNotReset,
 };
 
-/// Per-instance working memory (the "Data" of the Model/Data split). Public fields are the
-/// introspection view of the last evaluation; scratch fields are the engine's own.
-struct Workspace {
-  std::array<Scalar, kMaxRules> rule_strength{};         ///< per rule: antecedent x weight
+/// What the last evaluate() found: which rules fired and how strongly. Written by every
+/// evaluate() that returns kOk (input_flags also on kInputNotFinite), zeroed by reset(); entries
+/// past the System's counts stay 0. Read-only for the caller.
+struct EvalReport {
+  /// Per rule, in file order: antecedent x weight, in [0, 1]; 0 = the rule did not fire.
+  std::array<Scalar, kMaxRules> rule_strength{};
+  /// Per input term: membership of the (clamped) input.
+  std::array<std::array<Scalar, kMaxTermsPerVariable>, kMaxInputs> input_membership{};
+  /// Per output term: the greatest strength of the rules concluding it (0: none fired). The
+  /// clip level (or scale) of that term when its output aggregates with max.
+  std::array<std::array<Scalar, kMaxTermsPerVariable>, kMaxOutputs> term_activation{};
   std::array<std::uint8_t, kMaxInputs> input_flags{};    ///< InputFlag bits per input
   std::array<std::uint8_t, kMaxOutputs> output_flags{};  ///< OutputFlag bits per output
-  std::array<Scalar, kMaxOutputs> last_output{};         ///< previous crisp outputs (for NC)
-
-  // Scratch: memberships of every input term, activation of every output term.
-  std::array<std::array<Scalar, kMaxTermsPerVariable>, kMaxInputs> input_membership{};
-  std::array<std::array<Scalar, kMaxTermsPerVariable>, kMaxOutputs> term_activation{};
-
-  // Prepared by reset(), read by evaluate(); stale if the System changes without a reset().
-  const System* prepared = nullptr;  ///< the System the fields below were computed for
-  /// Term samples m_t(x_i) of outputs whose grid fits: term_count rows of stride
-  /// round_up(N, kSampleBlock) each, zero beyond N.
-  std::array<Scalar, kSampleCacheScalars> term_samples{};
-  /// First Scalar of output o's rows, or of its exact-centroid table (linear_envelope.h).
-  std::array<std::uint16_t, kMaxOutputs> samples_offset{};
-  /// Subsets of terms in output o's exact-centroid table in term_samples (0: no table).
-  std::array<std::uint16_t, kMaxOutputs> exact_groups{};
-  std::array<std::uint32_t, kMaxOutputs> samples_count{};  ///< N cached for output o (0: none)
-  std::array<SampleWeighting, kMaxOutputs> samples_weighting{};  ///< grid cached for output o
-  std::array<std::uint32_t, kMaxOutputs> output_inputs{};        ///< bit i: input i feeds output o
-  /// Per rule: 0 = general RPN; else `t1 t2 OP t3 OP ...` of unhedged terms, one OP throughout,
-  /// folded over rule_operands without a stack (same order, same result): 1 AND min, 2 AND
-  /// product, 3 OR max, 4 OR probabilistic, 5 OR bounded sum.
-  std::array<std::uint8_t, kMaxRules> rule_form{};
-  std::uint8_t rules_form = 0;  ///< the rule_form shared by every rule, 0 when they differ
-  /// 1 when every rule has exactly one consequent: rule_slot then names its term_activation
-  /// entry (output << 4 | term), so the firing loop needs no inner loop.
-  std::uint8_t rules_single_consequent = 0;
-  std::array<std::uint8_t, kMaxRules> rule_slot{};  ///< see rules_single_consequent
-  /// Antecedent operands the folded rules actually use (<= kMaxAntecedentsPerRule).
-  std::uint8_t rules_operand_count = kMaxAntecedentsPerRule;
-  /// Folded rules' operands as indices into `fuzzified`, padded with the operator's identity.
-  std::array<std::array<std::uint8_t, kMaxAntecedentsPerRule>, kMaxRules> rule_operands{};
-  /// Memberships flat, [input * kMaxTermsPerVariable + term], then 1 and 0 (AND / OR identity).
-  std::array<Scalar, kMaxInputs * kMaxTermsPerVariable + 2> fuzzified{};
-  /// Per output: 1 when every rule concluding it uses max aggregation, one implication, and no
-  /// hedge or NOT in the conclusion, so one clip (or scale) per term by the strongest rule is
-  /// exact.
-  std::array<std::uint8_t, kMaxOutputs> output_clip_per_term{};
-  std::array<Implication, kMaxOutputs> output_implication{};  ///< that one implication
-  /// Per cached output term: blocks [begin, end) of kSampleBlock samples where its row is > 0.
-  std::array<std::array<std::uint16_t, kMaxTermsPerVariable>, kMaxOutputs> support_begin{};
-  std::array<std::array<std::uint16_t, kMaxTermsPerVariable>, kMaxOutputs>
-      support_end{};  ///< see above
 };
 
-/// Prepare `ws` for `system` (a validated one): clears flags; last_output = each output's default
-/// (the range midpoint when none, and for DefaultPolicy::kKeepLast); samples the output terms
-/// into the cache where they fit, and writes there the exact-centroid table of each exact output
-/// of clipped, max-aggregated piecewise-linear terms. Call once after loading, after a hot
-/// reload and after any change to the System. Cost: O(terms x samples) membership evaluations,
-/// O(2^terms x vertices) for a table; no heap.
+/// Per-instance working memory (the "Data" of the Model/Data split): the plan reset() compiles,
+/// the report of the last evaluation and the engine's scratch. Default-constructed it is bound
+/// to no System: evaluate() refuses it with kNotReset. Copyable (a copy keeps the binding).
+class Workspace {
+ public:
+  /// The introspection view of the last evaluation. O(1); valid until the next reset/evaluate.
+  [[nodiscard]] const EvalReport& report() const { return report_; }
+
+ private:
+  friend struct detail::WorkspaceAccess;
+  EvalReport report_{};
+  detail::Plan plan_{};
+  detail::Scratch scratch_{};
+};
+
+/// Compile the plan of `system` (a validated one) into `ws` and bind `ws` to it: zeroes the
+/// report; last output of each output = its default (the range midpoint when none, and for
+/// DefaultPolicy::kKeepLast); picks per output one centroid/defuzzifier strategy and for the
+/// rules one firing strategy; samples the output terms into the Workspace where they fit and
+/// writes there the exact-centroid table of each exact output of clipped, max-aggregated
+/// piecewise-linear terms. Call once after loading, after a hot reload and after any change to
+/// the System (the binding is by address: a System changed in place is not detected).
+/// Cost: O(terms x samples) membership evaluations per sampled output, O(2^terms x vertices)
+/// per table, O(rules x tokens); off the cycle. No heap, no failure.
 void reset(const System& system, Workspace& ws);
 
+/// True when `ws` was last reset() for `system` (the same object), i.e. evaluate() will run.
+/// O(1).
+[[nodiscard]] bool is_reset_for(const Workspace& ws, const System& system);
+
 /// Evaluate all outputs for `inputs` (in the System's input order, one per input). Writes
-/// outputs[0 .. output_count). See EvalStatus for failure semantics. MATLAB evalfis semantics:
-/// inputs outside a range are clamped (kInputClamped); NaN/inf inputs are refused before any
-/// arithmetic; an output whose aggregated set is empty reads its DefaultPolicy value, flagged
-/// kOutputNoRuleFired when no rule fired, kOutputZeroArea when one did but no sample (or, exact,
-/// no interval) is above 0. Rule strength = weight x antecedent.
-/// Cost: fuzzify every input term once, fire every rule once, then per output either the
-/// exact centroid from the reset() table (clipped terms: one pass over its pieces, about 40
-/// instructions each, no division), the closed-form piece walk (max aggregation of clipped or
-/// scaled piecewise-linear terms: exact centroid without a table, sampled centroid when
-/// N >= 256 or the samples are not cached; O(vertices x active terms), independent of N, same
-/// sums as sample by sample up to rounding) or O(active terms x samples) vector operations over
-/// the reset() cache. Shipped system at -O3, g++ 12, x86-64: about 2,950 instructions (101
-/// points), 2,080 (exact). Other shapes: bounded Gauss-Kronrod for curved terms in the exact
-/// centroid. Stack: about 8 KiB at most.
+/// outputs[0 .. output_count). MATLAB evalfis semantics: inputs outside a range are clamped
+/// (kInputClamped); NaN/inf inputs are refused before any arithmetic; an output whose
+/// aggregated set is empty reads its DefaultPolicy value, flagged kOutputNoRuleFired when no
+/// rule fired, kOutputZeroArea when one did but no sample (or, exact, no interval) is above 0.
+/// Rule strength = weight x antecedent.
+/// Errors, checked in this order, each leaving outputs untouched: kNotReset, kArityMismatch,
+/// kInputNotFinite (see EvalStatus).
+/// Cost: fuzzify every input term once, fire every rule once, then per output the strategy
+/// reset() chose: cached sampled centroid O(active terms x samples in their supports) vector
+/// operations; closed-form centroid (sampled or exact, linear terms) O(vertices x active terms),
+/// independent of the sample count; exact-centroid table O(table pieces), no division; general
+/// paths O(contributions x samples), or for the exact centroid of curved terms a bounded
+/// Gauss-Kronrod quadrature. No loop depends on input values beyond these bounds. Stack: a few
+/// KiB (the aggregated set of the general paths).
 [[nodiscard]] EvalStatus evaluate(const System& system, Workspace& ws,
                                   std::span<const Scalar> inputs, std::span<Scalar> outputs);
 
