@@ -1,11 +1,13 @@
 // The closed-form centroid of max-aggregated piecewise-linear terms (fuzzy/linear_envelope.h)
 // against straightforward references: the sampled sums against summing every one of the N
-// samples (the MATLAB definition itself), the exact integrals against the engine's independent
-// breakpoint integrator (aggregate.h). Random systems of triangles (degenerate ones included),
+// samples (the MATLAB definition itself), the exact-centroid table against the engine's
+// independent breakpoint integrator (aggregate.h), and that integrator against aligned midpoint
+// sums. Random systems of triangles (degenerate ones included),
 // trapezoids and point lists, partly outside the range, on grids whose points hit vertices.
 //
-// Tolerance 1e-12 relative: both sides compute the same definition and differ only in the
-// order of rounding (~1e-16 per operation, N <= 10001 terms in the reference sum).
+// Tolerance 1e-12 relative unless a test says otherwise: both sides compute the same definition and
+// differ only in the order of rounding (~1e-16 per operation, N <= 10001 terms in the reference
+// sum).
 
 #include <gtest/gtest.h>
 #include <stiffis/fuzzy/engine.h>
@@ -181,8 +183,19 @@ TEST(ClosedForm, SampledSumsAgreeWithEverySampleSummed) {
   EXPECT_GT(empty, 0) << "the generator should produce some all-zero sample sets";
 }
 
-TEST(ClosedForm, ExactMomentsAgreeWithTheBreakpointIntegrator) {
+// The breakpoint integrator (the exact centroid's general strategy; the piece walk that was
+// checked against it here is gone, its one caller now being this integrator) against midpoint
+// sums on cells aligned with the cases' lattice: vertices sit on multiples of a 40th of the
+// range and clip levels on eighths, so every vertex and clip crossing is a cell boundary when
+// the cell count is a multiple of 320. On a cell without a breakpoint inside, the midpoint rule
+// is exact for a line; only the pairwise crossings of two implied terms (continuous kinks) fall
+// inside cells, each costing at most h^2 |slope change| / 4 <= 20 h^2 / width (slopes up to 40
+// / width). With 64,000 cells and at most 91 crossings that is below 5e-7 of the range: the
+// tolerance.
+TEST(ClosedForm, BreakpointIntegratorAgreesWithAlignedMidpointSums) {
   std::mt19937_64 rng(7);
+  constexpr std::size_t kCells = 320 * 200;
+  double worst = 0;
   for (int k = 0; k < 400; ++k) {
     Case c;
     random_case(rng, c);
@@ -193,28 +206,19 @@ TEST(ClosedForm, ExactMomentsAgreeWithTheBreakpointIntegrator) {
       set.contributions[set.count++] = {c.terms[t].mf, c.terms[t].level, c.implication,
                                         Hedge::kNone, false};
     }
-    const detail::Moments want = detail::exact_moments(set, c.lo, c.hi);
-    const detail::Moments got =
-        detail::linear_exact_moments(c.system, c.terms.data(), c.count, c.implication, c.lo, c.hi);
+    const detail::Moments got = detail::exact_moments(set, c.lo, c.hi);
+    const SampleGrid g = grid_of(c, kCells, SampleWeighting::kMidpoint);
+    const detail::SampleSums fine = reference_sums(c, g);
+    // sum over cells of h mu_i and of h x_i mu_i, x_i = lo + (i + 1/2) h.
+    const Scalar area = fine.area * g.step;
+    const Scalar moment = g.step * (c.lo * fine.area + g.step * (fine.moment + fine.area / 2));
     const Scalar scale = c.hi - c.lo;
-    if (std::abs(got.area - want.area) > 1e-9) {
-      const SampleGrid g = grid_of(c, 200000, SampleWeighting::kMidpoint);
-      const detail::SampleSums fine = reference_sums(c, g);
-      std::printf("case %d: closed %.9g integrator %.9g midpoint-sum %.9g\n", k, got.area,
-                  want.area, fine.area * g.step);
-      for (std::size_t t = 0; t < c.count; ++t) {
-        const MembershipFunction& mf = *c.terms[t].mf;
-        std::printf("  kind %d level %g params %g %g %g %g pts", static_cast<int>(mf.kind),
-                    c.terms[t].level, mf.params[0], mf.params[1], mf.params[2], mf.params[3]);
-        for (std::size_t i = 0; mf.kind == MembershipKind::kPointList && i < mf.point_count; ++i)
-          std::printf(" (%g,%g)", c.system.points[mf.first_point + i].x,
-                      c.system.points[mf.first_point + i].y);
-        std::printf("\n");
-      }
-    }
-    EXPECT_NEAR(got.area, want.area, 1e-12 * scale) << "case " << k;
-    EXPECT_NEAR(got.moment, want.moment, 1e-12 * scale * 3) << "case " << k;
+    const Scalar reach = std::max(std::abs(c.lo), std::abs(c.hi));
+    worst = std::max(worst, static_cast<double>(std::abs(got.area - area) / scale));
+    EXPECT_NEAR(got.area, area, 5e-7 * scale) << "case " << k;
+    EXPECT_NEAR(got.moment, moment, 5e-7 * scale * reach) << "case " << k;
   }
+  std::printf("worst area difference %.3g of the range\n", worst);
 }
 
 // The exact-centroid table (max-min inclusion-exclusion over fixed polylines, prepared once)

@@ -1,4 +1,5 @@
-// Closed-form centroid moments of max-aggregated piecewise-linear terms (see linear_envelope.h).
+// Closed-form sampled centroid sums and exact-centroid tables of max-aggregated piecewise-linear
+// terms (see linear_envelope.h).
 
 #include "linear_envelope.h"
 
@@ -261,16 +262,6 @@ void walk(const System& system, const LinearTerm* terms, std::size_t count, Impl
   }
 }
 
-struct IntegralSink {
-  Moments total;
-  void piece(Scalar p, Scalar fp, Scalar q, Scalar fq) {
-    if (fp == 0 && fq == 0) return;
-    const Scalar h = q - p;
-    total.area += h * (fp + fq) / Scalar(2);
-    total.moment += h * (fp * (Scalar(2) * p + q) + fq * (p + Scalar(2) * q)) / Scalar(6);
-  }
-};
-
 struct SampleSink {
   const System* system = nullptr;
   const LinearTerm* terms = nullptr;
@@ -521,20 +512,6 @@ Moments exact_table_moments(const Scalar* table, std::size_t groups, const Scala
     table += pieces * kExactPieceScalars;
   }
   return {area, moment};
-}
-
-bool all_piecewise_linear(const LinearTerm* terms, std::size_t count) {
-  for (std::size_t t = 0; t < count; ++t) {
-    if (!is_piecewise_linear(terms[t].mf->kind)) return false;
-  }
-  return true;
-}
-
-Moments linear_exact_moments(const System& system, const LinearTerm* terms, std::size_t count,
-                             Implication implication, Scalar lo, Scalar hi) {
-  IntegralSink sink;
-  walk(system, terms, count, implication, lo, hi, sink);
-  return sink.total;
 }
 
 SampleSums linear_sample_sums(const System& system, const LinearTerm* terms, std::size_t count,

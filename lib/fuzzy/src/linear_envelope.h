@@ -1,16 +1,16 @@
 #pragma once
-// Internal to the engine (not part of the contract): centroid moments of a max-aggregated set of
-// piecewise-linear output terms (triangle, trapezoid, point list), each clipped (min) or scaled
-// (product) by one level, computed segment by segment in closed form.
+// Internal to the engine (not part of the contract): the sampled centroid sums of a
+// max-aggregated set of piecewise-linear output terms (triangle, trapezoid, point list), each
+// clipped (min) or scaled (product) by one level, computed segment by segment in closed form;
+// and the exact-centroid table of clipped such terms.
 //
 // The aggregated set is piecewise linear with breakpoints at the terms' vertices, the clip
 // crossings and the pairwise crossings of the implied terms. On each linear piece the sampled
 // sums sum(mu_i) and sum(i mu_i) over the evenly spaced samples that fall in it are arithmetic
-// series, and the integrals of mu and x mu are those of a line, so both centroids cost
-// O(pieces) instead of O(samples). The sampled result is the same definition as summing every
-// sample (MATLAB's evalfis); only the rounding differs. Samples that sit exactly on a piece
-// boundary (where a vertical flank may jump) and the two end samples are evaluated pointwise
-// from the term formulas, as the per-sample path does.
+// series, so the sampled centroid costs O(pieces) instead of O(samples). The sampled result is the
+// same definition as summing every sample (MATLAB's evalfis); only the rounding differs. Samples
+// that sit exactly on a piece boundary (where a vertical flank may jump) and the two end samples
+// are evaluated pointwise from the term formulas, as the per-sample path does.
 //
 // Cost: an insertion sort of B breakpoints (<= 4 per triangle or trapezoid, <= 2 per
 // point-list vertex) plus O(B x T) line evaluations for T active terms, independent of the
@@ -54,14 +54,6 @@ struct SampleSums {
   Scalar area = 0;    ///< sum of weighted samples
   Scalar moment = 0;  ///< sum of index-weighted samples
 };
-
-/// True when every kind can take the closed-form path.
-[[nodiscard]] bool all_piecewise_linear(const LinearTerm* terms, std::size_t count);
-
-/// Exact integrals of the max-aggregated set over [lo, hi].
-[[nodiscard]] Moments linear_exact_moments(const System& system, const LinearTerm* terms,
-                                           std::size_t count, Implication implication, Scalar lo,
-                                           Scalar hi);
 
 /// Scalars per piece of an exact-centroid table.
 inline constexpr std::size_t kExactPieceScalars = 10;

@@ -3,10 +3,12 @@
 // by these; a rule file that needs more is refused at load time with a diagnostic naming the
 // limit (never truncated). Override with -DSTIFFIS_FUZZY_<NAME>=N for a bigger or smaller build.
 //
-// The defaults keep sizeof(System) + sizeof(Workspace) under 16 KiB (16,096 bytes with double)
-// while the shipped ur5e_stability system (3 inputs x 3 terms, 27 rules of 3 antecedents, one
-// output of 3 terms, 101 samples = 303 cached Scalars) uses under half of each limit but inputs.
-// A complete 4-input x 3-term grid needs 81 rules: build with STIFFIS_FUZZY_MAX_RULES=81+.
+// The defaults are chosen so that sizeof(System) + sizeof(Workspace) stays under 16 KiB with
+// double (the measured sizes are in docs/performance.md), while the shipped ur5e_stability
+// system (3 inputs x 3 terms, 27 rules of 3 antecedents, one output of 3 terms, 101 samples =
+// 303 cached Scalars) uses under half of each limit but inputs. A complete 4-input x 3-term
+// grid needs 81 rules: build with STIFFIS_FUZZY_MAX_RULES=81+. Every cost bound in engine.h is
+// in terms of these constants.
 
 #include <cstddef>
 

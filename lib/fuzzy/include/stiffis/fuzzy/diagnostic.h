@@ -1,5 +1,7 @@
 #pragma once
-// A load-time error, compiler style: `FILE:LINE:COL: error: message`. Fixed size, no heap.
+// A load-time error, compiler style: `FILE:LINE:COL: error: message`. Fixed size, no heap: a
+// plain value the caller owns; set() writes only that object (O(message length)), so distinct
+// Diagnostics may be filled from different threads.
 
 #include <array>
 #include <cstdint>

@@ -1,7 +1,8 @@
 #pragma once
 // The fuzzy connectives as branch-light inline functions, shared by the engine and its tests.
 // All take and return memberships in [0, 1] (aggregations may exceed 1 only for kNormalizedSum,
-// whose normalisation cancels in every defuzzifier, see engine.h). No state, no heap.
+// whose normalisation cancels in every defuzzifier, see engine.h). Each is O(1) (hedges: one
+// pow at most), without state or heap, so re-entrant; no error cases (NaN in gives NaN out).
 
 #include <cmath>
 

@@ -2,14 +2,20 @@
 // The read-only description of a fuzzy inference system (the "Model" of the Model/Data split):
 // variables, terms, rule blocks and rules, all in fixed-size arrays. Filled once by a loader
 // (ruleformat/fcl.h, ruleformat/fis.h) or a test, checked by validate(), then shared read-only by
-// any number of Workspaces and threads. sizeof(System) is a compile-time constant.
+// any number of Workspaces and threads.
+//
+// Memory: every array is sized by capacity.h; sizeof(System) is a compile-time constant and no
+// member allocates. Loaders fill a caller-owned System (large: keep it static or on the heap of
+// the host program, not on a small stack). Thread-safety: nothing here has state; a System that
+// no one writes may be read from any number of threads. Cost: find_input / find_output compare
+// names, O(variables x kMaxNameLength); validate() is O(size of the System).
+
+#include <stiffis/fuzzy/capacity.h>
+#include <stiffis/fuzzy/diagnostic.h>
 
 #include <array>
 #include <cstdint>
 #include <string_view>
-
-#include <stiffis/fuzzy/capacity.h>
-#include <stiffis/fuzzy/diagnostic.h>
 
 namespace stiffis::fuzzy {
 
@@ -116,20 +122,30 @@ struct OutputVariable {
   std::uint8_t term_count = 0;                          ///< terms in use
   Defuzzifier defuzzifier = Defuzzifier::kCentroid;     ///< method
   SampleWeighting weighting = SampleWeighting::kPoint;  ///< for sampled methods
-  std::uint32_t sample_count =
-      101;  ///< sampled methods: points (kMidpoint: cells), 2..kMaxOutputSamples
+  /// Sampled methods: points (kMidpoint: cells), 2 .. kMaxOutputSamples.
+  std::uint32_t sample_count = 101;
   DefaultPolicy default_policy = DefaultPolicy::kRangeMidpoint;  ///< when no rule fires
   Scalar default_value = 0;                                      ///< for DefaultPolicy::kValue
   SourceLocation where{};                                        ///< declaration
 };
 
-enum class AndOperator : std::uint8_t { kMin, kProduct, kBoundedDifference };  ///< max(0, a+b-1)
+/// T-norm of AND.
+enum class AndOperator : std::uint8_t {
+  kMin,                ///< min(a, b)
+  kProduct,            ///< a b
+  kBoundedDifference,  ///< max(0, a + b - 1)
+};
+/// S-norm of OR.
 enum class OrOperator : std::uint8_t {
-  kMax,
-  kProbabilisticOr,
-  kBoundedSum
-};                                                         ///< a+b-ab; min(1,a+b)
-enum class Implication : std::uint8_t { kMin, kProduct };  ///< clip or scale
+  kMax,              ///< max(a, b)
+  kProbabilisticOr,  ///< a + b - a b
+  kBoundedSum,       ///< min(1, a + b)
+};
+/// ACT: how a rule's strength shapes its consequent term.
+enum class Implication : std::uint8_t {
+  kMin,      ///< clip the term at the strength
+  kProduct,  ///< scale the term by the strength
+};
 /// ACCU. kNormalizedSum is IEC 61131-7 NSUM, the sum divided by max(1, its supremum): that
 /// constant cancels in every defuzzifier, so the engine accumulates the plain sum.
 enum class Aggregation : std::uint8_t { kMax, kBoundedSum, kNormalizedSum, kProbabilisticOr };

@@ -1,8 +1,9 @@
 #pragma once
 // Where an output term sits on its axis: the centroid of its membership over the output's range,
 // by the engine's exact integration. Ranks terms low to high whatever order they are declared in
-// (the STATUS stability class, cycle/rule_set.h). Off the cycle: a bounded quadrature for curved
-// shapes, no heap, re-entrant.
+// (the STATUS stability class, cycle/rule_set.h). Cost: closed form for piecewise-linear terms
+// (O(vertices)), a bounded Gauss-Kronrod quadrature for curved ones; meant for load time, not
+// the cycle. No heap, no state: re-entrant.
 
 #include <cstddef>
 
