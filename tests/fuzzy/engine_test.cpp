@@ -15,6 +15,7 @@
 
 #include "allocation_counter.h"
 #include "fuzzy/src/aggregate.h"
+#include "fuzzy/src/breakpoints.h"
 #include "fuzzy/src/workspace_access.h"
 #include "test_systems.h"
 
@@ -643,6 +644,34 @@ TEST(ExactCentroid, PreparedTableAgreesWithTheBreakpointWalk) {
       EXPECT_NEAR(a[0], b[0], 1e-12 * 32.6) << "input " << k;
     }
   }
+}
+
+// The one Breakpoints of the exact integrator and the piecewise-linear walks: only interior
+// points (never NaN, never an end), sorted without repeats, and past the capacity dropped with
+// `overflow` raised so that the caller can fall back.
+TEST(Breakpoints, KeepInteriorPointsSortedOnceAndFlagOverflow) {
+  detail::Breakpoints<4> bp;
+  bp.lo = 0;
+  bp.hi = 10;
+  for (Scalar v :
+       {Scalar(0), Scalar(10), Scalar(-1), Scalar(NAN), Scalar(7), Scalar(3), Scalar(7)}) {
+    bp.add(v);
+  }
+  EXPECT_EQ(bp.count, 3u);
+  EXPECT_FALSE(bp.overflow);
+  bp.sort_unique();
+  ASSERT_EQ(bp.count, 2u);
+  EXPECT_EQ(bp.x[0], 3);
+  EXPECT_EQ(bp.x[1], 7);
+  bp.add(5);
+  bp.add(1);
+  EXPECT_FALSE(bp.overflow);
+  bp.add(2);
+  EXPECT_TRUE(bp.overflow);
+  EXPECT_EQ(bp.count, 4u);
+  bp.sort_unique();
+  EXPECT_EQ(bp.x[0], 1);
+  EXPECT_EQ(bp.x[3], 7);
 }
 
 TEST(ExactCentroid, GaussianMomentsByQuadrature) {
