@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "aggregate.h"
+#include "conclusions.h"
 #include "linear_envelope.h"
 #include "output_grid.h"
 #include "workspace_access.h"
@@ -429,10 +430,11 @@ bool any_active(const OutputVariable& out, const std::array<Scalar, kMaxTermsPer
 }
 
 // The aggregated set of output o as contributions: one per active term when clipping per term
-// is exact, else one per firing rule conclusion.
-void aggregated_set(const System& system, const Plan& plan, const EvalReport& report, std::size_t o,
+// is exact, else one per firing rule conclusion. False (set unfilled) when no term is active.
+bool aggregated_set(const System& system, const Plan& plan, const EvalReport& report, std::size_t o,
                     detail::AggregatedSet& set) {
   const OutputVariable& out = system.outputs[o];
+  if (!any_active(out, report.term_activation[o])) return false;
   set.system = &system;
   set.count = 0;
   if (plan.clip_per_term[o] != 0) {
@@ -444,22 +446,19 @@ void aggregated_set(const System& system, const Plan& plan, const EvalReport& re
                                           false};
       }
     }
-    return;
+    return true;
   }
-  for (std::size_t r = 0; r < system.rule_count; ++r) {
-    const Rule& rule = system.rules[r];
-    const RuleBlock& block = system.blocks[rule.block];
-    for (std::size_t c = 0; c < rule.consequent_count; ++c) {
-      const Consequent& con = rule.consequents[c];
-      if (con.variable != o) continue;
-      set.aggregation = block.aggregation;
-      const Scalar strength = report.rule_strength[r];
-      if (strength > 0) {
-        set.contributions[set.count++] = {&out.terms[con.term].mf, strength, block.implication,
-                                          con.hedge, con.negated};
-      }
-    }
-  }
+  detail::for_each_conclusion(
+      system, o, [&](std::size_t r, const RuleBlock& block, const Consequent& con) {
+        set.aggregation = block.aggregation;
+        const Scalar strength = report.rule_strength[r];
+        if (strength > 0) {
+          set.contributions[set.count++] = {&out.terms[con.term].mf, strength, block.implication,
+                                            con.hedge, con.negated};
+        }
+        return true;
+      });
+  return true;
 }
 
 // OutputStrategy::kWeightedAverage: per rule, as MATLAB's wtaver and fuzzylite's
@@ -467,15 +466,13 @@ void aggregated_set(const System& system, const Plan& plan, const EvalReport& re
 Defuzzified weighted_average(const System& system, const EvalReport& report, std::size_t o) {
   const OutputVariable& out = system.outputs[o];
   Scalar weights = 0, sum = 0;
-  for (std::size_t r = 0; r < system.rule_count; ++r) {
-    const Rule& rule = system.rules[r];
-    for (std::size_t c = 0; c < rule.consequent_count; ++c) {
-      if (rule.consequents[c].variable != o) continue;
-      const Scalar w = report.rule_strength[r];
-      sum += w * out.terms[rule.consequents[c].term].mf.params[0];
-      weights += w;
-    }
-  }
+  detail::for_each_conclusion(system, o,
+                              [&](std::size_t r, const RuleBlock&, const Consequent& con) {
+                                const Scalar w = report.rule_strength[r];
+                                sum += w * out.terms[con.term].mf.params[0];
+                                weights += w;
+                                return true;
+                              });
   if (!(weights > 0)) return {};
   return {sum / weights, false};
 }
@@ -500,9 +497,8 @@ Defuzzified exact_table(const System& system, const Plan& plan, const EvalReport
 Defuzzified exact_general(const System& system, const Plan& plan, const EvalReport& report,
                           std::size_t o) {
   const OutputVariable& out = system.outputs[o];
-  if (!any_active(out, report.term_activation[o])) return {};
   detail::AggregatedSet set;
-  aggregated_set(system, plan, report, o, set);
+  if (!aggregated_set(system, plan, report, o, set)) return {};
   return from_moments(detail::exact_moments(set, out.range.min, out.range.max));
 }
 
@@ -583,9 +579,8 @@ Defuzzified sampled_from_cache(const System& system, const Plan& plan, const Eva
 Defuzzified sampled_general(const System& system, const Plan& plan, const EvalReport& report,
                             std::size_t o) {
   const OutputVariable& out = system.outputs[o];
-  if (!any_active(out, report.term_activation[o])) return {};
   detail::AggregatedSet set;
-  aggregated_set(system, plan, report, o, set);
+  if (!aggregated_set(system, plan, report, o, set)) return {};
   SampledSet sampled;
   sampled.set = &set;
   sampled.grid = grid_of(out);

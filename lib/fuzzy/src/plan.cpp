@@ -5,6 +5,7 @@
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/fuzzy/membership.h>
 
+#include "conclusions.h"
 #include "linear_envelope.h"
 #include "output_grid.h"
 #include "workspace_access.h"
@@ -66,23 +67,15 @@ bool pads_with_one(RuleForm form) {
 // Plan::clip_per_term), and the one implication its rules share.
 bool clip_per_term(const System& system, std::size_t o, Implication& implication) {
   bool first = true;
-  for (std::size_t r = 0; r < system.rule_count; ++r) {
-    const Rule& rule = system.rules[r];
-    const RuleBlock& block = system.blocks[rule.block];
-    for (std::size_t c = 0; c < rule.consequent_count; ++c) {
-      const Consequent& con = rule.consequents[c];
-      if (con.variable != o) continue;
-      if (first) {
-        implication = block.implication;
-        first = false;
-      }
-      if (block.aggregation != Aggregation::kMax || block.implication != implication ||
-          con.negated || con.hedge != Hedge::kNone) {
-        return false;
-      }
-    }
-  }
-  return true;
+  return detail::for_each_conclusion(
+      system, o, [&](std::size_t, const RuleBlock& block, const Consequent& con) {
+        if (first) {
+          implication = block.implication;
+          first = false;
+        }
+        return block.aggregation == Aggregation::kMax && block.implication == implication &&
+               !con.negated && con.hedge == Hedge::kNone;
+      });
 }
 
 bool all_terms_linear(const OutputVariable& out) {
