@@ -1,6 +1,10 @@
-// Closed-form centroid moments of max-aggregated piecewise-linear terms (see linear_envelope.h).
+// Closed-form sampled centroid sums and exact-centroid tables of max-aggregated piecewise-linear
+// terms (see linear_envelope.h).
 
 #include "linear_envelope.h"
+
+#include <stiffis/fuzzy/membership.h>
+#include <stiffis/fuzzy/operators.h>
 
 #include <array>
 #include <bit>
@@ -8,8 +12,7 @@
 #include <cstdint>
 #include <limits>
 
-#include <stiffis/fuzzy/membership.h>
-#include <stiffis/fuzzy/operators.h>
+#include "breakpoints.h"
 
 namespace stiffis::fuzzy::detail {
 namespace {
@@ -18,18 +21,11 @@ namespace {
 // or the two clip crossings), and per point-list vertex the vertex and one clip crossing.
 constexpr std::size_t kMaxBreakpoints = 4 * kMaxTermsPerVariable + 2 * kMaxPoints;
 
-struct Breakpoints {
-  std::array<Scalar, kMaxBreakpoints> x;  // [0, count) in use; not zeroed (hot path)
-  std::size_t count = 0;
-  Scalar lo = 0, hi = 0;
-  void add(Scalar v) {
-    // Only interior points split the range; the bound above makes the guard unreachable.
-    if (v > lo && v < hi && count < kMaxBreakpoints) x[count++] = v;
-  }
-};
+// The bound above holds every point, so Breakpoints::overflow never rises here.
+using Breaks = Breakpoints<kMaxBreakpoints>;
 
 [[gnu::always_inline]] inline void add_breakpoints(const System& system, const LinearTerm& term,
-                                                   bool clip, Breakpoints& bp) {
+                                                   bool clip, Breaks& bp) {
   const auto& p = term.mf->params;
   const Scalar s = term.level;
   switch (term.mf->kind) {
@@ -71,22 +67,6 @@ struct Breakpoints {
     default:
       break;
   }
-}
-
-void sort_unique(Breakpoints& bp) {
-  // Insertion sort: the terms of a variable are usually declared in order, so the input is
-  // nearly sorted.
-  for (std::size_t i = 1; i < bp.count; ++i) {
-    const Scalar v = bp.x[i];
-    std::size_t j = i;
-    for (; j > 0 && bp.x[j - 1] > v; --j) bp.x[j] = bp.x[j - 1];
-    bp.x[j] = v;
-  }
-  std::size_t out = 0;
-  for (std::size_t i = 0; i < bp.count; ++i) {
-    if (out == 0 || bp.x[i] != bp.x[out - 1]) bp.x[out++] = bp.x[i];
-  }
-  bp.count = out;
 }
 
 // The line of the term's membership on (u, v), an interval without a vertex inside, as its
@@ -238,14 +218,14 @@ void emit_envelope(const Scalar* fu, const Scalar* fv, std::size_t n, Scalar u, 
 template <class Sink>
 void walk(const System& system, const LinearTerm* terms, std::size_t count, Implication implication,
           Scalar lo, Scalar hi, Sink& sink) {
-  Breakpoints bp;
+  Breaks bp;
   bp.lo = lo;
   bp.hi = hi;
   const bool clip_all = implication == Implication::kMin;
   for (std::size_t t = 0; t < count; ++t) {
     add_breakpoints(system, terms[t], clip_all && terms[t].level < 1, bp);
   }
-  sort_unique(bp);
+  bp.sort_unique();
   std::array<Scalar, kMaxTermsPerVariable> fu, fv, support_lo, support_hi;
   for (std::size_t t = 0; t < count; ++t) {
     const MembershipFunction& mf = *terms[t].mf;
@@ -281,16 +261,6 @@ void walk(const System& system, const LinearTerm* terms, std::size_t count, Impl
     u = v;
   }
 }
-
-struct IntegralSink {
-  Moments total;
-  void piece(Scalar p, Scalar fp, Scalar q, Scalar fq) {
-    if (fp == 0 && fq == 0) return;
-    const Scalar h = q - p;
-    total.area += h * (fp + fq) / Scalar(2);
-    total.moment += h * (fp * (Scalar(2) * p + q) + fq * (p + Scalar(2) * q)) / Scalar(6);
-  }
-};
 
 struct SampleSink {
   const System* system = nullptr;
@@ -423,13 +393,13 @@ bool append_lower_envelope(const Scalar* fu, const Scalar* fv, std::size_t n, Sc
 // false when there are more than kMaxSubsetPieces.
 bool subset_pieces(const System& system, const OutputVariable& out, std::uint32_t mask,
                    std::array<Piece, kMaxSubsetPieces>& pieces, std::size_t& count) {
-  Breakpoints bp;
+  Breaks bp;
   bp.lo = out.range.min;
   bp.hi = out.range.max;
   for (std::size_t t = 0; t < out.term_count; ++t) {
     if ((mask >> t & 1u) != 0) add_breakpoints(system, {&out.terms[t].mf, 1, nullptr}, false, bp);
   }
-  sort_unique(bp);
+  bp.sort_unique();
   count = 0;
   std::array<Scalar, kMaxTermsPerVariable> fu, fv;
   Scalar u = bp.lo;
@@ -542,20 +512,6 @@ Moments exact_table_moments(const Scalar* table, std::size_t groups, const Scala
     table += pieces * kExactPieceScalars;
   }
   return {area, moment};
-}
-
-bool all_piecewise_linear(const LinearTerm* terms, std::size_t count) {
-  for (std::size_t t = 0; t < count; ++t) {
-    if (!is_piecewise_linear(terms[t].mf->kind)) return false;
-  }
-  return true;
-}
-
-Moments linear_exact_moments(const System& system, const LinearTerm* terms, std::size_t count,
-                             Implication implication, Scalar lo, Scalar hi) {
-  IntegralSink sink;
-  walk(system, terms, count, implication, lo, hi, sink);
-  return sink.total;
 }
 
 SampleSums linear_sample_sums(const System& system, const LinearTerm* terms, std::size_t count,
