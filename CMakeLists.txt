@@ -3,16 +3,32 @@ project(stiffis VERSION 0.1.0 LANGUAGES CXX)
 
 # One build tree per configuration (see CMakePresets.json): `release` in build/, `asan` in
 # build-asan/, `fuzz` (clang + libFuzzer) in build-fuzz/.
+#
+# Used from another project (add_subdirectory, FetchContent) stiffis builds only its libraries:
+# tests, benchmarks, the host programs and -Werror default to ON only when stiffis is the
+# top-level project, so a consumer needs neither GoogleTest, fuzzylite, KDL nor libpng.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(STIFFIS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STIFFIS_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
-option(STIFFIS_TESTS "Build the test suite" ON)
+option(STIFFIS_TESTS "Build the test suite and the benchmarks (GoogleTest, fuzzylite, KDL)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(STIFFIS_PROGRAMS
+       "Build stiffis-firmware and the host programs stiffis and stiffis-hostsim (libpng)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(STIFFIS_WERROR "Treat the project's own warnings as errors" ${PROJECT_IS_TOP_LEVEL})
+if(STIFFIS_TESTS AND NOT STIFFIS_PROGRAMS AND NOT STIFFIS_FUZZ)
+  message(FATAL_ERROR "STIFFIS_TESTS=ON needs STIFFIS_PROGRAMS=ON: the tests drive the programs")
+endif()
 
+include(GNUInstallDirs)
+include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
 if(STIFFIS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -31,16 +47,23 @@ if(STIFFIS_FUZZ)
   add_compile_definitions(STIFFIS_SANITIZED=1)
 endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-
+# Each directory finds the packages its own targets use (Eigen in the modules that need it,
+# libpng in hostsim/, GoogleTest in tests/), so a component pulls in only its own dependencies.
 add_subdirectory(lib)
 if(STIFFIS_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
-add_subdirectory(firmware)
-add_subdirectory(hostsim)
+# firmware/ holds the SocketCAN transport library (Linux only) and, with STIFFIS_PROGRAMS, the
+# firmware program.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_subdirectory(firmware)
+endif()
+if(STIFFIS_PROGRAMS)
+  add_subdirectory(hostsim)
+endif()
 if(STIFFIS_TESTS)
   enable_testing()
+  stiffis_find_eigen()  # some tests use Eigen directly
   add_subdirectory(tests)
 endif()

@@ -1,5 +1,6 @@
 # Host-side programs: the `stiffis` CLI for people who edit rule files, the robot simulator
-# (`stiffis-hostsim`) and the vcan sandbox.
+# (`stiffis-hostsim`) and the vcan sandbox. Built only with STIFFIS_PROGRAMS (top-level CMakeLists).
+stiffis_find_eigen()  # stiffis_hostsim_core (sim/) uses Eigen directly
 add_executable(stiffis
   cli/main.cpp cli/cmd_check.cpp cli/cmd_eval.cpp cli/cmd_convert.cpp cli/cmd_surface.cpp
   cli/cmd_kin.cpp cli/cmd_stiffness.cpp cli/cmd_calibrate.cpp cli/robot_input.cpp

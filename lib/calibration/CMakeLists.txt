@@ -4,4 +4,5 @@ stiffis_add_core_library(calibration
   src/record_set.cpp
   src/fit.cpp
 )
+stiffis_find_eigen()
 target_link_libraries(stiffis_calibration PUBLIC stiffis_kinematics Eigen3::Eigen)

@@ -8,4 +8,5 @@ stiffis_add_core_library(kinematics
   src/ur_singularity.cpp
   src/robot_file.cpp
 )
+stiffis_find_eigen()
 target_link_libraries(stiffis_kinematics PUBLIC Eigen3::Eigen)

@@ -4,4 +4,5 @@ stiffis_add_core_library(stiffness
   src/compliance.cpp
   src/kernel.cpp
 )
+stiffis_find_eigen()
 target_link_libraries(stiffis_stiffness PUBLIC stiffis_kinematics Eigen3::Eigen)
