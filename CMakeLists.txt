@@ -6,7 +6,8 @@ project(stiffis VERSION 0.1.0 LANGUAGES CXX)
 #
 # Used from another project (add_subdirectory, FetchContent) stiffis builds only its libraries:
 # tests, benchmarks, the host programs and -Werror default to ON only when stiffis is the
-# top-level project, so a consumer needs neither GoogleTest, fuzzylite, KDL nor libpng.
+# top-level project, so a consumer needs neither GoogleTest, fuzzylite, KDL nor libpng. Installed,
+# it is found with find_package(stiffis COMPONENTS ...) (cmake/install.cmake).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -23,6 +24,8 @@ option(STIFFIS_PROGRAMS
        "Build stiffis-firmware and the host programs stiffis and stiffis-hostsim (libpng)"
        ${PROJECT_IS_TOP_LEVEL})
 option(STIFFIS_WERROR "Treat the project's own warnings as errors" ${PROJECT_IS_TOP_LEVEL})
+option(STIFFIS_INSTALL "Generate the install rules and the find_package(stiffis) package"
+       ${PROJECT_IS_TOP_LEVEL})
 if(STIFFIS_TESTS AND NOT STIFFIS_PROGRAMS AND NOT STIFFIS_FUZZ)
   message(FATAL_ERROR "STIFFIS_TESTS=ON needs STIFFIS_PROGRAMS=ON: the tests drive the programs")
 endif()
@@ -66,4 +69,7 @@ if(STIFFIS_TESTS)
   enable_testing()
   stiffis_find_eigen()  # some tests use Eigen directly
   add_subdirectory(tests)
+endif()
+if(STIFFIS_INSTALL)
+  include(cmake/install.cmake)
 endif()
