@@ -32,3 +32,4 @@ foreach(component fuzzy ruleformat kinematics stiffness calibration canproto tra
                   cli_robot firmware hostsim portability e2e benchmarks)
   add_subdirectory(${component})
 endforeach()
+add_subdirectory(consumer)  # stiffis from outside: installed and as a sub-project
