@@ -130,8 +130,6 @@ foreach(namespace IN LISTS _packages_used)
   string(APPEND STIFFIS_COMPONENT_TABLE
          "set(_stiffis_find_${namespace} ${STIFFIS_PACKAGE_FOR_${namespace}})\n")
 endforeach()
-# Read by tests/consumer to check the install tree against the source tree.
-set(STIFFIS_INSTALLED_COMPONENTS ${_ordered} CACHE INTERNAL "components install.cmake exports")
 
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/stiffisConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/package/stiffisConfig.cmake

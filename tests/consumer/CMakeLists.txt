@@ -14,8 +14,10 @@ endif()
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 set(prefix ${work}/prefix)
 set(project ${CMAKE_CURRENT_SOURCE_DIR}/project)
-# The outside builds use this build's compiler, generator and configuration (and its compiler
-# launcher: with ccache the add_subdirectory build is mostly cache hits after its first run).
+# The outside builds use this build's compiler, generator and configuration, and its compiler
+# launcher: the add_subdirectory build compiles fuzzy, ruleformat, kinematics and stiffness
+# itself (without -Werror, so not from the main build's cache entries), and with ccache that is
+# cache hits after its first run.
 set(configure_args -G ${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE})
 if(CMAKE_CXX_COMPILER_LAUNCHER)
@@ -89,7 +91,7 @@ endif()
 add_test(NAME consumer_add_subdirectory
          COMMAND ${CMAKE_COMMAND} -DMODE=add_subdirectory -DPROJECT=${project}
                  -DWORK=${work}/add_subdirectory
-                 "-DCONFIGURE_ARGS=${configure_args}|-DSTIFFIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 "-DCONFIGURE_ARGS=${configure_args}" -DSTIFFIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DRULES=${PROJECT_SOURCE_DIR}/rules/ur5e_stability.fcl
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_consumer.cmake)
-set_tests_properties(consumer_add_subdirectory PROPERTIES LABELS consumer TIMEOUT 300)
+set_tests_properties(consumer_add_subdirectory PROPERTIES LABELS consumer TIMEOUT 600)
