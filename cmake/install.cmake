@@ -38,10 +38,15 @@ function(stiffis_component_links target components_out packages_out)
     if(item MATCHES "^\\$<")
       message(FATAL_ERROR "${target} links '${item}': install.cmake does not know how to export it")
     endif()
-    if(NOT TARGET ${item})
+    if(TARGET ${item})
+      get_target_property(imported ${item} IMPORTED)
+    elseif(item MATCHES "::")
+      # An imported target found in another directory (Eigen3::Eigen in lib/kinematics): not
+      # visible here, but a `::` name is always a target.
+      set(imported TRUE)
+    else()
       continue()  # a plain library name or linker flag: the exported file carries it as is
     endif()
-    get_target_property(imported ${item} IMPORTED)
     if(imported)
       string(REGEX REPLACE "::.*$" "" namespace "${item}")
       if(NOT DEFINED STIFFIS_PACKAGE_FOR_${namespace})

@@ -8,14 +8,8 @@ cmake_minimum_required(VERSION 3.25)  # IN_LIST, and the policies of the project
 file(REMOVE_RECURSE ${WORK})
 string(REPLACE "|" ";" configure_args "${CONFIGURE_ARGS}")
 
-function(run_step what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${MODE} consumer: ${what} failed (${rc}):\n${out}")
-  endif()
-  message("${MODE} consumer: ${what} ok")
-  set(step_output "${out}" PARENT_SCOPE)
-endfunction()
+set(STEP_PREFIX "${MODE} consumer")
+include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 
 if(STIFFIS_SOURCE_DIR)
   list(APPEND configure_args -DSTIFFIS_SOURCE_DIR=${STIFFIS_SOURCE_DIR}
