@@ -1,11 +1,12 @@
 # cmake -P build_consumer.cmake -DMODE=find_package|add_subdirectory -DPROJECT=... -DWORK=...
 #   -DCONFIGURE_ARGS=a|b|... -DRULES=file.fcl [-DSTIFFIS_SOURCE_DIR=...]
-# Configures and builds tests/consumer/project in a fresh WORK directory, then runs its
-# posture_check on RULES; any step failing fails the test with that step's output. As a
+# Configures tests/consumer/project afresh in WORK (`--fresh`: no cached option or package
+# survives from a previous run, but the objects do, so an unchanged stiffis is not compiled
+# again), builds it and runs its posture_check on RULES; any step failing fails the test with
+# that step's output. As a
 # sub-project (STIFFIS_SOURCE_DIR given), stiffis's own sources must have compiled with its
 # warnings but without -Werror.
 cmake_minimum_required(VERSION 3.25)  # IN_LIST, and the policies of the project
-file(REMOVE_RECURSE ${WORK})
 string(REPLACE "|" ";" configure_args "${CONFIGURE_ARGS}")
 
 set(STEP_PREFIX "${MODE} consumer")
@@ -15,7 +16,7 @@ if(STIFFIS_SOURCE_DIR)
   list(APPEND configure_args -DSTIFFIS_SOURCE_DIR=${STIFFIS_SOURCE_DIR}
        -DCMAKE_EXPORT_COMPILE_COMMANDS=ON)
 endif()
-run_step(configure ${CMAKE_COMMAND} -S ${PROJECT} -B ${WORK} -DSTIFFIS_CONSUMER_MODE=${MODE}
+run_step(configure ${CMAKE_COMMAND} --fresh -S ${PROJECT} -B ${WORK} -DSTIFFIS_CONSUMER_MODE=${MODE}
          ${configure_args})
 run_step(build ${CMAKE_COMMAND} --build ${WORK})
 

@@ -7,10 +7,11 @@
 cmake_minimum_required(VERSION 3.25)
 set(STEP_PREFIX "libraries-only install")
 include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
-file(REMOVE_RECURSE ${WORK})
+file(REMOVE_RECURSE ${WORK}/prefix)
 string(REPLACE "|" ";" configure_args "${CONFIGURE_ARGS}")
 
-run_step(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK}/build -DSTIFFIS_TESTS=OFF
+# --fresh: options and packages as on a first configure; objects of an earlier run are kept.
+run_step(configure ${CMAKE_COMMAND} --fresh -S ${SOURCE_DIR} -B ${WORK}/build -DSTIFFIS_TESTS=OFF
          -DSTIFFIS_PROGRAMS=OFF ${configure_args})
 if(step_output MATCHES "Found (GTest|PNG|PkgConfig|benchmark)")
   message(FATAL_ERROR "${STEP_PREFIX}: a test or program package was looked for:\n${step_output}")
