@@ -160,8 +160,14 @@ install(FILES ${PROJECT_SOURCE_DIR}/lib/canproto/stiffis.dbc DESTINATION ${STIFF
 # The shipped configuration names its rule file relative to itself (../rules/ in the source
 # tree). Installed, the rules are in share/stiffis/rules: point it there, relative again, so the
 # installed tree works under any --prefix or DESTDIR.
+# A packager's absolute -DCMAKE_INSTALL_SYSCONFDIR=/etc is honoured as it stands.
 set(_conf_dir ${CMAKE_INSTALL_SYSCONFDIR}/stiffis)
-file(RELATIVE_PATH _rules_from_conf /prefix/${_conf_dir} /prefix/${STIFFIS_DATA_DIR}/rules)
+if(IS_ABSOLUTE "${CMAKE_INSTALL_SYSCONFDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}")
+  file(RELATIVE_PATH _rules_from_conf ${CMAKE_INSTALL_FULL_SYSCONFDIR}/stiffis
+       ${CMAKE_INSTALL_FULL_DATADIR}/stiffis/rules)
+else()
+  file(RELATIVE_PATH _rules_from_conf /prefix/${_conf_dir} /prefix/${STIFFIS_DATA_DIR}/rules)
+endif()
 file(READ ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf _conf)
 string(REGEX REPLACE "\n(#? *(rule|robot)_file = )\\.\\./rules/" "\n\\1${_rules_from_conf}/"
        _installed_conf "${_conf}")
