@@ -1,16 +1,18 @@
 // FCL reader: a single pass, recursive-descent parser over fcl_detail::Lexer tokens, writing
 // straight into the caller's System. Declarations must come before use (VAR before FUZZIFY,
 // FUZZIFY/DEFUZZIFY before the RULEBLOCKs that name their terms), as IEC 61131-7 orders them.
+#include <stiffis/ruleformat/fcl.h>
+#include <stiffis/ruleformat/text.h>
+
 #include <array>
 #include <cstdint>
 
 #include "capacity_names.h"
 #include "echo.h"
-#include <stiffis/ruleformat/fcl.h>
 #include "fcl_lexer.h"
+#include "fcl_spelling.h"
 #include "reserved_words.h"
 #include "system_reset.h"
-#include <stiffis/ruleformat/text.h>
 
 namespace stiffis::ruleformat {
 namespace {
@@ -51,48 +53,9 @@ struct BlockState {
   SourceLocation and_where{}, or_where{}, act_where{}, accu_where{};
 };
 
-const char* aggregation_keyword(fuzzy::Aggregation a) {
-  switch (a) {
-    case fuzzy::Aggregation::kMax:
-      return "MAX";
-    case fuzzy::Aggregation::kBoundedSum:
-      return "BSUM";
-    case fuzzy::Aggregation::kNormalizedSum:
-      return "NSUM";
-    case fuzzy::Aggregation::kProbabilisticOr:
-      return "ASUM";
-  }
-  return "?";
-}
-
-/// A named shape: how many numbers it takes and where each goes in MembershipFunction::params.
-struct ShapeSpelling {
-  const char* name;
-  fuzzy::MembershipKind kind;
-  std::uint8_t arity;
-  std::array<std::uint8_t, 4> to_param;  // raw parameter i goes to params[to_param[i]]
-  const char* parameters;                // for messages
-};
-
-// Orders checked against jFuzzyLogic's membership-function documentation and fuzzylite 6.0's
-// FclExporter output (see tests/ruleformat/fcl_reader_test.cpp).
-constexpr std::array<ShapeSpelling, 11> kShapes{{
-    {"trian", fuzzy::MembershipKind::kTriangle, 3, {0, 1, 2, 0}, "min mid max"},
-    {"trape", fuzzy::MembershipKind::kTrapezoid, 4, {0, 1, 2, 3}, "min midLow midHigh max"},
-    {"gauss", fuzzy::MembershipKind::kGaussian, 2, {0, 1, 0, 0}, "mean sigma"},
-    {"gbell", fuzzy::MembershipKind::kBell, 3, {0, 1, 2, 0}, "a b mean"},
-    {"sigm", fuzzy::MembershipKind::kSigmoid, 2, {0, 1, 0, 0}, "gain center"},
-    {"Triangle", fuzzy::MembershipKind::kTriangle, 3, {0, 1, 2, 0}, "a b c"},
-    {"Trapezoid", fuzzy::MembershipKind::kTrapezoid, 4, {0, 1, 2, 3}, "a b c d"},
-    {"Gaussian", fuzzy::MembershipKind::kGaussian, 2, {0, 1, 0, 0}, "mean sigma"},
-    {"GaussianProduct",
-     fuzzy::MembershipKind::kGaussian2,
-     4,
-     {0, 1, 2, 3},
-     "mean1 sigma1 mean2 sigma2"},
-    {"Bell", fuzzy::MembershipKind::kBell, 3, {2, 0, 1, 0}, "center width slope"},
-    {"Sigmoid", fuzzy::MembershipKind::kSigmoid, 2, {1, 0, 0, 0}, "inflection slope"},
-}};
+using detail::Aliases;
+using detail::kFclShapes;
+using detail::ShapeSpelling;
 
 class Parser {
  public:
@@ -130,6 +93,24 @@ class Parser {
   bool expect_keyword(const char* keyword) {
     if (!at_keyword(keyword)) return fail_expected(keyword);
     return advance();
+  }
+  /// The current token as one of `table`'s words into `value`, without consuming it; else the
+  /// error "expected WHAT (the words)".
+  template <class Enum, std::size_t N>
+  bool read_word(const std::array<detail::Spelling<Enum>, N>& table, Enum& value,
+                 const char* what) {
+    const auto* found =
+        token_.kind == TokenKind::kIdentifier ? detail::find_spelling(table, token_.text) : nullptr;
+    if (found == nullptr) {
+      detail::WordList expected;
+      expected.append(what);
+      expected.append(" (");
+      expected.append(detail::word_list(table, Aliases::kList).c_str());
+      expected.append(")");
+      return fail_expected(expected.c_str());
+    }
+    value = found->value;
+    return true;
   }
   bool read_name(fuzzy::Name& name, const char* what);
   bool read_number(Scalar& value, const char* what);
@@ -500,7 +481,7 @@ bool Parser::parse_shape(fuzzy::MembershipFunction& mf, const fuzzy::Name& term)
     return read_number(mf.params[0], "the constant's value");
   }
   const ShapeSpelling* shape = nullptr;
-  for (const auto& s : kShapes) {
+  for (const auto& s : kFclShapes) {
     if (iequals(token_.text, s.name)) shape = &s;
   }
   if (shape == nullptr) {
@@ -576,29 +557,13 @@ bool Parser::parse_defuzzify() {
     } else if (at_keyword("METHOD")) {
       if (!once(state.has_method, state.method_where, "METHOD")) return false;
       if (!expect(TokenKind::kColon, "':' after METHOD")) return false;
-      struct Method {
-        const char* fcl;
-        const char* fuzzylite;
-        fuzzy::Defuzzifier value;
-      };
-      static constexpr std::array<Method, 7> kMethods{{
-          {"COG", "Centroid", fuzzy::Defuzzifier::kCentroid},
-          {"COG_EXACT", "COG_EXACT", fuzzy::Defuzzifier::kCentroidExact},
-          {"COGS", "WeightedAverage", fuzzy::Defuzzifier::kWeightedAverage},
-          {"COA", "Bisector", fuzzy::Defuzzifier::kBisector},
-          {"LM", "SmallestOfMaximum", fuzzy::Defuzzifier::kSmallestOfMaximum},
-          {"RM", "LargestOfMaximum", fuzzy::Defuzzifier::kLargestOfMaximum},
-          {"MM", "MeanOfMaximum", fuzzy::Defuzzifier::kMeanOfMaximum},
-      }};
-      const Method* found = nullptr;
-      for (const auto& m : kMethods) {
-        if (at_keyword(m.fcl) || at_keyword(m.fuzzylite)) found = &m;
-      }
+      const auto* found = token_.kind == TokenKind::kIdentifier
+                              ? detail::find_spelling(detail::kFclMethod, token_.text)
+                              : nullptr;
       if (found == nullptr) {
         if (token_.kind != TokenKind::kIdentifier) return fail_expected("a METHOD");
-        error_.set(token_.where,
-                   "unknown METHOD '%s' (expected COG, COG_EXACT, COGS, COA, LM, RM or MM)",
-                   echo(token_.text).c_str());
+        error_.set(token_.where, "unknown METHOD '%s' (expected %s)", echo(token_.text).c_str(),
+                   detail::word_list(detail::kFclMethod, Aliases::kLeaveOut).c_str());
         return false;
       }
       variable.defuzzifier = found->value;
@@ -621,17 +586,7 @@ bool Parser::parse_defuzzify() {
     } else if (at_keyword("ACCU")) {
       if (!once(state.has_accu, state.accu_where, "ACCU")) return false;
       if (!expect(TokenKind::kColon, "':' after ACCU")) return false;
-      if (at_keyword("MAX")) {
-        state.accu = fuzzy::Aggregation::kMax;
-      } else if (at_keyword("BSUM")) {
-        state.accu = fuzzy::Aggregation::kBoundedSum;
-      } else if (at_keyword("NSUM")) {
-        state.accu = fuzzy::Aggregation::kNormalizedSum;
-      } else if (at_keyword("ASUM") || at_keyword("PROBOR")) {
-        state.accu = fuzzy::Aggregation::kProbabilisticOr;
-      } else {
-        return fail_expected("an ACCU method (MAX, BSUM, NSUM, ASUM or PROBOR)");
-      }
+      if (!read_word(detail::kFclAccu, state.accu, "an ACCU method")) return false;
       if (!advance()) return false;
       if (!expect(TokenKind::kSemicolon, "';' after the ACCU")) return false;
     } else if (at_keyword("RESOLUTION")) {
@@ -654,15 +609,7 @@ bool Parser::parse_defuzzify() {
     } else if (at_keyword("WEIGHTING")) {
       if (!once(state.has_weighting, state.weighting_where, "WEIGHTING")) return false;
       if (!expect(TokenKind::kAssign, "':=' after WEIGHTING")) return false;
-      if (at_keyword("POINT")) {
-        variable.weighting = fuzzy::SampleWeighting::kPoint;
-      } else if (at_keyword("TRAPEZOID")) {
-        variable.weighting = fuzzy::SampleWeighting::kTrapezoid;
-      } else if (at_keyword("MIDPOINT")) {
-        variable.weighting = fuzzy::SampleWeighting::kMidpoint;
-      } else {
-        return fail_expected("a WEIGHTING (POINT, TRAPEZOID or MIDPOINT)");
-      }
+      if (!read_word(detail::kFclWeighting, variable.weighting, "a WEIGHTING")) return false;
       if (!advance()) return false;
       if (!expect(TokenKind::kSemicolon, "';' after the WEIGHTING")) return false;
     } else if (token_.kind == TokenKind::kEnd) {
@@ -716,48 +663,16 @@ bool Parser::parse_ruleblock() {
     }
     if (at_keyword("AND")) {
       if (!once(state.has_and, state.and_where, "AND")) return false;
-      if (at_keyword("MIN")) {
-        block.and_operator = fuzzy::AndOperator::kMin;
-      } else if (at_keyword("PROD")) {
-        block.and_operator = fuzzy::AndOperator::kProduct;
-      } else if (at_keyword("BDIF")) {
-        block.and_operator = fuzzy::AndOperator::kBoundedDifference;
-      } else {
-        return fail_expected("an AND method (MIN, PROD or BDIF)");
-      }
+      if (!read_word(detail::kFclAnd, block.and_operator, "an AND method")) return false;
     } else if (at_keyword("OR")) {
       if (!once(state.has_or, state.or_where, "OR")) return false;
-      if (at_keyword("MAX")) {
-        block.or_operator = fuzzy::OrOperator::kMax;
-      } else if (at_keyword("ASUM") || at_keyword("PROBOR")) {
-        block.or_operator = fuzzy::OrOperator::kProbabilisticOr;
-      } else if (at_keyword("BSUM")) {
-        block.or_operator = fuzzy::OrOperator::kBoundedSum;
-      } else {
-        return fail_expected("an OR method (MAX, ASUM, PROBOR or BSUM)");
-      }
+      if (!read_word(detail::kFclOr, block.or_operator, "an OR method")) return false;
     } else if (at_keyword("ACT")) {
       if (!once(state.has_act, state.act_where, "ACT")) return false;
-      if (at_keyword("MIN")) {
-        block.implication = fuzzy::Implication::kMin;
-      } else if (at_keyword("PROD")) {
-        block.implication = fuzzy::Implication::kProduct;
-      } else {
-        return fail_expected("an ACT method (MIN or PROD)");
-      }
+      if (!read_word(detail::kFclAct, block.implication, "an ACT method")) return false;
     } else if (at_keyword("ACCU")) {
       if (!once(state.has_accu, state.accu_where, "ACCU")) return false;
-      if (at_keyword("MAX")) {
-        block.aggregation = fuzzy::Aggregation::kMax;
-      } else if (at_keyword("BSUM")) {
-        block.aggregation = fuzzy::Aggregation::kBoundedSum;
-      } else if (at_keyword("NSUM")) {
-        block.aggregation = fuzzy::Aggregation::kNormalizedSum;
-      } else if (at_keyword("ASUM") || at_keyword("PROBOR")) {
-        block.aggregation = fuzzy::Aggregation::kProbabilisticOr;
-      } else {
-        return fail_expected("an ACCU method (MAX, BSUM, NSUM, ASUM or PROBOR)");
-      }
+      if (!read_word(detail::kFclAccu, block.aggregation, "an ACCU method")) return false;
     } else if (at_keyword("RULE")) {
       if (!parse_rule(index)) return false;
       continue;
@@ -1177,10 +1092,10 @@ bool Parser::finish() {
         } else if (block.aggregation != out.accu) {
           error_.set(out.accu_where,
                      "ACCU %s of '%s' disagrees with ACCU %s of RULEBLOCK '%s' (line %u)",
-                     aggregation_keyword(out.accu),
+                     detail::written_spelling(detail::kFclAccu, out.accu).data(),
                      system_.outputs[rule.consequents[c].variable].name.text.data(),
-                     aggregation_keyword(block.aggregation), block.name.text.data(),
-                     state.accu_where.line);
+                     detail::written_spelling(detail::kFclAccu, block.aggregation).data(),
+                     block.name.text.data(), state.accu_where.line);
           return false;
         }
       }

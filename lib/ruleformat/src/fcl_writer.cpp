@@ -2,8 +2,10 @@
 // spellings, shortest round-trip numbers, and the stiffis extensions (COG_EXACT, RESOLUTION,
 // WEIGHTING) where FCL has no word.
 #include <stiffis/ruleformat/fcl.h>
-#include "rule_tree.h"
 #include <stiffis/ruleformat/units.h>
+
+#include "fcl_spelling.h"
+#include "rule_tree.h"
 #include "writer_output.h"
 
 namespace stiffis::ruleformat {
@@ -14,53 +16,28 @@ using detail::WriterOutput;
 
 void write_shape(WriterOutput& out, const fuzzy::System& system,
                  const fuzzy::MembershipFunction& mf) {
-  const auto& p = mf.params;
-  auto numbers = [&](std::initializer_list<fuzzy::Scalar> values) {
-    for (const fuzzy::Scalar v : values) {
+  if (const detail::ShapeSpelling* shape = detail::written_shape(mf.kind)) {
+    out.put(shape->name);
+    for (std::uint8_t i = 0; i < shape->arity; ++i) {
       out.put(" ");
-      out.number(v);
+      out.number(mf.params[shape->to_param[i]]);
     }
-  };
-  switch (mf.kind) {
-    case fuzzy::MembershipKind::kTriangle:
-      out.put("Triangle");
-      numbers({p[0], p[1], p[2]});
-      break;
-    case fuzzy::MembershipKind::kTrapezoid:
-      out.put("Trapezoid");
-      numbers({p[0], p[1], p[2], p[3]});
-      break;
-    case fuzzy::MembershipKind::kGaussian:
-      out.put("Gaussian");
-      numbers({p[0], p[1]});
-      break;
-    case fuzzy::MembershipKind::kGaussian2:
-      out.put("GaussianProduct");
-      numbers({p[0], p[1], p[2], p[3]});
-      break;
-    case fuzzy::MembershipKind::kBell:  // fuzzylite order: center width slope
-      out.put("Bell");
-      numbers({p[2], p[0], p[1]});
-      break;
-    case fuzzy::MembershipKind::kSigmoid:  // fuzzylite order: inflection slope
-      out.put("Sigmoid");
-      numbers({p[1], p[0]});
-      break;
-    case fuzzy::MembershipKind::kSingleton:
-      out.number(p[0]);
-      break;
-    case fuzzy::MembershipKind::kPointList:
-      for (std::uint16_t i = 0; i < mf.point_count; ++i) {
-        const std::size_t at = static_cast<std::size_t>(mf.first_point) + i;
-        if (at >= system.points.size()) break;
-        if (i != 0) out.put(" ");
-        out.put("(");
-        out.number(system.points[at].x);
-        out.put(", ");
-        out.number(system.points[at].y);
-        out.put(")");
-      }
-      break;
+    return;
+  }
+  if (mf.kind == fuzzy::MembershipKind::kSingleton) {
+    out.number(mf.params[0]);
+    return;
+  }
+  // A point list, the one kind left.
+  for (std::uint16_t i = 0; i < mf.point_count; ++i) {
+    const std::size_t at = static_cast<std::size_t>(mf.first_point) + i;
+    if (at >= system.points.size()) break;
+    if (i != 0) out.put(" ");
+    out.put("(");
+    out.number(system.points[at].x);
+    out.put(", ");
+    out.number(system.points[at].y);
+    out.put(")");
   }
 }
 
@@ -126,38 +103,6 @@ void write_node(WriterOutput& out, const fuzzy::System& system, const fuzzy::Rul
   }
 }
 
-const char* method_keyword(fuzzy::Defuzzifier d) {
-  switch (d) {
-    case fuzzy::Defuzzifier::kCentroid:
-      return "COG";
-    case fuzzy::Defuzzifier::kCentroidExact:
-      return "COG_EXACT";
-    case fuzzy::Defuzzifier::kBisector:
-      return "COA";
-    case fuzzy::Defuzzifier::kMeanOfMaximum:
-      return "MM";
-    case fuzzy::Defuzzifier::kSmallestOfMaximum:
-      return "LM";
-    case fuzzy::Defuzzifier::kLargestOfMaximum:
-      return "RM";
-    case fuzzy::Defuzzifier::kWeightedAverage:
-      return "COGS";
-  }
-  return "COG";
-}
-
-const char* weighting_keyword(fuzzy::SampleWeighting w) {
-  switch (w) {
-    case fuzzy::SampleWeighting::kPoint:
-      return "POINT";
-    case fuzzy::SampleWeighting::kTrapezoid:
-      return "TRAPEZOID";
-    case fuzzy::SampleWeighting::kMidpoint:
-      return "MIDPOINT";
-  }
-  return "POINT";
-}
-
 }  // namespace
 
 bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error) {
@@ -210,13 +155,13 @@ bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
     out.put("\n");
     write_terms(out, system, v);
     out.put("  METHOD : ");
-    out.put(method_keyword(v.defuzzifier));
+    out.put(detail::written_spelling(detail::kFclMethod, v.defuzzifier));
     out.put(";\n");
     // Always written, even where the method ignores them, so that nothing is lost on a trip.
     out.put("  RESOLUTION := ");
     out.integer(v.sample_count);
     out.put(";\n  WEIGHTING := ");
-    out.put(weighting_keyword(v.weighting));
+    out.put(detail::written_spelling(detail::kFclWeighting, v.weighting));
     out.put(";\n");
     if (v.default_policy == fuzzy::DefaultPolicy::kValue) {
       out.put("  DEFAULT := ");
@@ -227,10 +172,6 @@ bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
     }
     out.put("END_DEFUZZIFY\n");
   }
-  static constexpr const char* kAnd[] = {"MIN", "PROD", "BDIF"};
-  static constexpr const char* kOr[] = {"MAX", "ASUM", "BSUM"};
-  static constexpr const char* kAct[] = {"MIN", "PROD"};
-  static constexpr const char* kAccu[] = {"MAX", "BSUM", "NSUM", "ASUM"};
   for (std::uint8_t b = 0; b < system.block_count; ++b) {
     const fuzzy::RuleBlock& block = system.blocks[b];
     out.put("\nRULEBLOCK");
@@ -239,13 +180,13 @@ bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
       out.put(block.name);
     }
     out.put("\n  AND : ");
-    out.put(kAnd[static_cast<std::size_t>(block.and_operator)]);
+    out.put(detail::written_spelling(detail::kFclAnd, block.and_operator));
     out.put(";\n  OR : ");
-    out.put(kOr[static_cast<std::size_t>(block.or_operator)]);
+    out.put(detail::written_spelling(detail::kFclOr, block.or_operator));
     out.put(";\n  ACT : ");
-    out.put(kAct[static_cast<std::size_t>(block.implication)]);
+    out.put(detail::written_spelling(detail::kFclAct, block.implication));
     out.put(";\n  ACCU : ");
-    out.put(kAccu[static_cast<std::size_t>(block.aggregation)]);
+    out.put(detail::written_spelling(detail::kFclAccu, block.aggregation));
     out.put(";\n");
     for (std::uint16_t r = 0; r < system.rule_count; ++r) {
       const fuzzy::Rule& rule = system.rules[r];

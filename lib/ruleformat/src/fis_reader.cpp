@@ -1,14 +1,16 @@
 // .fis reader: line by line, `[Section]` headers and `Key=Value` lines, then the [Rules] matrix.
+#include <stiffis/ruleformat/fis.h>
+#include <stiffis/ruleformat/text.h>
+
 #include <array>
 #include <cmath>
 #include <cstdint>
 
 #include "capacity_names.h"
 #include "echo.h"
-#include <stiffis/ruleformat/fis.h>
+#include "fis_spelling.h"
 #include "reserved_words.h"
 #include "system_reset.h"
-#include <stiffis/ruleformat/text.h>
 
 namespace stiffis::ruleformat {
 namespace {
@@ -292,104 +294,45 @@ bool Reader::system_key(Cursor& c, std::string_view key, std::size_t value_at) {
     return read_count(c, keys_.rule_count, fuzzy::kMaxRules, "rules", detail::kRulesLimit);
   }
   fuzzy::RuleBlock& block = system_.blocks[0];
+  // The value of a method key as one of `table`'s words, else "unknown KEY (expected ...)".
+  auto method = [&](const char* name, const auto& table, auto& target) {
+    const auto* found = detail::find_spelling(table, value);
+    if (found == nullptr) {
+      error_.set(at, "unknown %s (expected %s)", name,
+                 detail::word_list(table, detail::Aliases::kList, "'").c_str());
+      return false;
+    }
+    target = found->value;
+    return end_of_line(c);
+  };
   if (iequals(key, "AndMethod")) {
     if (!once(keys_.and_method) || !read_quoted(c, value)) return false;
-    if (iequals(value, "min")) {
-      block.and_operator = fuzzy::AndOperator::kMin;
-    } else if (iequals(value, "prod")) {
-      block.and_operator = fuzzy::AndOperator::kProduct;
-    } else if (iequals(value, "bounded_difference")) {
-      block.and_operator = fuzzy::AndOperator::kBoundedDifference;
-    } else {
-      return fail(at, "unknown AndMethod (expected 'min', 'prod' or 'bounded_difference')");
-    }
-    return end_of_line(c);
+    return method("AndMethod", detail::kFisAnd, block.and_operator);
   }
   if (iequals(key, "OrMethod")) {
     if (!once(keys_.or_method) || !read_quoted(c, value)) return false;
-    if (iequals(value, "max")) {
-      block.or_operator = fuzzy::OrOperator::kMax;
-    } else if (iequals(value, "probor")) {
-      block.or_operator = fuzzy::OrOperator::kProbabilisticOr;
-    } else if (iequals(value, "bounded_sum")) {
-      block.or_operator = fuzzy::OrOperator::kBoundedSum;
-    } else {
-      return fail(at, "unknown OrMethod (expected 'max', 'probor' or 'bounded_sum')");
-    }
-    return end_of_line(c);
+    return method("OrMethod", detail::kFisOr, block.or_operator);
   }
   if (iequals(key, "ImpMethod")) {
     if (!once(keys_.imp) || !read_quoted(c, value)) return false;
-    if (iequals(value, "min")) {
-      block.implication = fuzzy::Implication::kMin;
-    } else if (iequals(value, "prod")) {
-      block.implication = fuzzy::Implication::kProduct;
-    } else {
-      return fail(at, "unknown ImpMethod (expected 'min' or 'prod')");
-    }
-    return end_of_line(c);
+    return method("ImpMethod", detail::kFisImp, block.implication);
   }
   if (iequals(key, "AggMethod")) {
     if (!once(keys_.agg) || !read_quoted(c, value)) return false;
-    if (iequals(value, "max")) {
-      block.aggregation = fuzzy::Aggregation::kMax;
-    } else if (iequals(value, "probor")) {
-      block.aggregation = fuzzy::Aggregation::kProbabilisticOr;
-    } else if (iequals(value, "bounded_sum")) {
-      block.aggregation = fuzzy::Aggregation::kBoundedSum;
-    } else if (iequals(value, "normalized_sum")) {
-      block.aggregation = fuzzy::Aggregation::kNormalizedSum;
-    } else if (iequals(value, "sum")) {
+    if (iequals(value, "sum")) {
       return fail(at,
                   "AggMethod 'sum' (unbounded) is not supported by the engine: use "
                   "'bounded_sum' or 'normalized_sum'");
-    } else {
-      return fail(at,
-                  "unknown AggMethod (expected 'max', 'probor', 'bounded_sum' or "
-                  "'normalized_sum')");
     }
-    return end_of_line(c);
+    return method("AggMethod", detail::kFisAgg, block.aggregation);
   }
   if (iequals(key, "DefuzzMethod")) {
     if (!once(keys_.defuzz) || !read_quoted(c, value)) return false;
-    if (iequals(value, "centroid")) {
-      keys_.defuzzifier = fuzzy::Defuzzifier::kCentroid;
-    } else if (iequals(value, "bisector")) {
-      keys_.defuzzifier = fuzzy::Defuzzifier::kBisector;
-    } else if (iequals(value, "mom")) {
-      keys_.defuzzifier = fuzzy::Defuzzifier::kMeanOfMaximum;
-    } else if (iequals(value, "som")) {
-      keys_.defuzzifier = fuzzy::Defuzzifier::kSmallestOfMaximum;
-    } else if (iequals(value, "lom")) {
-      keys_.defuzzifier = fuzzy::Defuzzifier::kLargestOfMaximum;
-    } else {
-      return fail(at,
-                  "unknown DefuzzMethod (expected 'centroid', 'bisector', 'mom', 'som' or "
-                  "'lom')");
-    }
-    return end_of_line(c);
+    return method("DefuzzMethod", detail::kFisDefuzz, keys_.defuzzifier);
   }
   error_.set(c.where(0), "unknown key '%s' in [System]", echo(key).c_str());
   return false;
 }
-
-struct MfSpelling {
-  const char* name;
-  fuzzy::MembershipKind kind;
-  std::uint8_t arity;
-  std::array<std::uint8_t, 4> to_param;
-  const char* parameters;
-};
-
-// MATLAB's parameter orders (gaussmf is [sigma c], not [c sigma]).
-constexpr std::array<MfSpelling, 6> kMfs{{
-    {"trimf", fuzzy::MembershipKind::kTriangle, 3, {0, 1, 2, 0}, "[a b c]"},
-    {"trapmf", fuzzy::MembershipKind::kTrapezoid, 4, {0, 1, 2, 3}, "[a b c d]"},
-    {"gaussmf", fuzzy::MembershipKind::kGaussian, 2, {1, 0, 0, 0}, "[sigma c]"},
-    {"gauss2mf", fuzzy::MembershipKind::kGaussian2, 4, {1, 0, 3, 2}, "[sigma1 c1 sigma2 c2]"},
-    {"gbellmf", fuzzy::MembershipKind::kBell, 3, {0, 1, 2, 0}, "[a b c]"},
-    {"sigmf", fuzzy::MembershipKind::kSigmoid, 2, {0, 1, 0, 0}, "[a c]"},
-}};
 
 bool Reader::read_mf(Cursor& c, fuzzy::Term& term, std::size_t key_at) {
   term.where = c.where(key_at);
@@ -445,8 +388,8 @@ bool Reader::read_mf(Cursor& c, fuzzy::Term& term, std::size_t key_at) {
     }
     return true;
   }
-  const MfSpelling* mf = nullptr;
-  for (const auto& m : kMfs) {
+  const detail::MfSpelling* mf = nullptr;
+  for (const auto& m : detail::kFisMfs) {
     if (iequals(type, m.name)) mf = &m;
   }
   if (mf == nullptr) {
@@ -575,21 +518,16 @@ bool Reader::rule_line(Cursor& c) {
     const Scalar whole = std::floor(magnitude + static_cast<Scalar>(1e-9));
     const Scalar fraction = magnitude - whole;
     auto near = [&](double x) { return std::fabs(static_cast<double>(fraction) - x) < 1e-6; };
-    if (near(0)) {
-      hedge = fuzzy::Hedge::kNone;
-    } else if (near(0.05)) {
-      hedge = fuzzy::Hedge::kSomewhat;
-    } else if (near(0.2)) {
-      hedge = fuzzy::Hedge::kVery;
-    } else if (near(0.3)) {
-      hedge = fuzzy::Hedge::kExtremely;
-    } else if (near(0.4)) {
-      hedge = fuzzy::Hedge::kVeryVery;
-    } else {
+    const detail::HedgeCode* found = nullptr;
+    for (const detail::HedgeCode& h : detail::kFisHedges) {
+      if (near(h.fraction)) found = &h;
+    }
+    if (found == nullptr) {
       return fail(c.where(at),
                   "unknown hedge code (fractions: .05 somewhat, .2 very, "
                   ".3 extremely, .4 very very)");
     }
+    hedge = found->hedge;
     if (whole < 1) {
       return fail(c.where(at), "a hedge or NOT needs a term index (0 alone means not used)");
     }

@@ -1,7 +1,9 @@
 // .fis writer: MATLAB's layout. Refuses, with a message, what .fis cannot express.
 #include <stiffis/ruleformat/fis.h>
-#include "rule_tree.h"
 #include <stiffis/ruleformat/units.h>
+
+#include "fis_spelling.h"
+#include "rule_tree.h"
 #include "writer_output.h"
 
 namespace stiffis::ruleformat {
@@ -79,79 +81,44 @@ void write_code(WriterOutput& out, std::uint8_t term, bool negated, fuzzy::Hedge
   }
   if (negated) out.put("-");
   out.integer(term);
-  switch (hedge) {
-    case fuzzy::Hedge::kNone:
-      break;
-    case fuzzy::Hedge::kSomewhat:
-      out.put(".05");
-      break;
-    case fuzzy::Hedge::kVery:
-      out.put(".2");
-      break;
-    case fuzzy::Hedge::kExtremely:
-      out.put(".3");
-      break;
-    case fuzzy::Hedge::kVeryVery:
-      out.put(".4");
-      break;
+  for (const detail::HedgeCode& h : detail::kFisHedges) {
+    if (h.hedge == hedge) out.put(h.suffix);
   }
 }
 
 bool write_mf(WriterOutput& out, const fuzzy::System& system, const fuzzy::Term& term,
               std::size_t index, fuzzy::Diagnostic& error) {
-  const auto& p = term.mf.params;
   out.put("MF");
   out.integer(static_cast<unsigned>(index + 1));
   out.put("='");
   out.put(term.name);
   out.put("':");
-  auto list = [&](const char* type, std::initializer_list<fuzzy::Scalar> values) {
+  if (const detail::MfSpelling* mf = detail::fis_mf(term.mf.kind)) {
     out.put("'");
-    out.put(type);
+    out.put(mf->name);
     out.put("',[");
-    bool first = true;
-    for (const fuzzy::Scalar v : values) {
-      if (!first) out.put(" ");
-      first = false;
-      out.number(v);
+    for (std::uint8_t i = 0; i < mf->arity; ++i) {
+      if (i != 0) out.put(" ");
+      out.number(term.mf.params[mf->to_param[i]]);
     }
     out.put("]\n");
-  };
-  switch (term.mf.kind) {
-    case fuzzy::MembershipKind::kTriangle:
-      list("trimf", {p[0], p[1], p[2]});
-      break;
-    case fuzzy::MembershipKind::kTrapezoid:
-      list("trapmf", {p[0], p[1], p[2], p[3]});
-      break;
-    case fuzzy::MembershipKind::kGaussian:
-      list("gaussmf", {p[1], p[0]});
-      break;
-    case fuzzy::MembershipKind::kGaussian2:
-      list("gauss2mf", {p[1], p[0], p[3], p[2]});
-      break;
-    case fuzzy::MembershipKind::kBell:
-      list("gbellmf", {p[0], p[1], p[2]});
-      break;
-    case fuzzy::MembershipKind::kSigmoid:
-      list("sigmf", {p[0], p[1]});
-      break;
-    case fuzzy::MembershipKind::kPointList:
-      out.put("'discretemf',[");
-      for (std::uint16_t i = 0; i < term.mf.point_count; ++i) {
-        const fuzzy::Point& point = system.points[(term.mf.first_point + i) % fuzzy::kMaxPoints];
-        if (i != 0) out.put(" ");
-        out.number(point.x);
-        out.put(" ");
-        out.number(point.y);
-      }
-      out.put("]\n");
-      break;
-    case fuzzy::MembershipKind::kSingleton:
-      error.set(term.where, "term '%s' cannot be written to .fis: Mamdani .fis has no singletons",
-                term.name.text.data());
-      return false;
+    return true;
   }
+  if (term.mf.kind == fuzzy::MembershipKind::kSingleton) {
+    error.set(term.where, "term '%s' cannot be written to .fis: Mamdani .fis has no singletons",
+              term.name.text.data());
+    return false;
+  }
+  // A point list, the one kind left.
+  out.put("'discretemf',[");
+  for (std::uint16_t i = 0; i < term.mf.point_count; ++i) {
+    const fuzzy::Point& point = system.points[(term.mf.first_point + i) % fuzzy::kMaxPoints];
+    if (i != 0) out.put(" ");
+    out.number(point.x);
+    out.put(" ");
+    out.number(point.y);
+  }
+  out.put("]\n");
   return true;
 }
 
@@ -215,12 +182,6 @@ bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
     }
   }
   const fuzzy::RuleBlock& block = system.blocks[0];
-  static constexpr const char* kAnd[] = {"min", "prod", "bounded_difference"};
-  static constexpr const char* kOr[] = {"max", "probor", "bounded_sum"};
-  static constexpr const char* kImp[] = {"min", "prod"};
-  static constexpr const char* kAgg[] = {"max", "bounded_sum", "normalized_sum", "probor"};
-  static constexpr const char* kDefuzz[] = {"centroid", "centroid", "bisector", "mom",
-                                            "som",      "lom",      "wtaver"};
   WriterOutput out(sink);
   out.put("[System]\nName='");
   out.put(system.name);
@@ -231,15 +192,15 @@ bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
   out.put("\nNumRules=");
   out.integer(system.rule_count);
   out.put("\nAndMethod='");
-  out.put(kAnd[static_cast<std::size_t>(block.and_operator)]);
+  out.put(detail::written_spelling(detail::kFisAnd, block.and_operator));
   out.put("'\nOrMethod='");
-  out.put(kOr[static_cast<std::size_t>(block.or_operator)]);
+  out.put(detail::written_spelling(detail::kFisOr, block.or_operator));
   out.put("'\nImpMethod='");
-  out.put(kImp[static_cast<std::size_t>(block.implication)]);
+  out.put(detail::written_spelling(detail::kFisImp, block.implication));
   out.put("'\nAggMethod='");
-  out.put(kAgg[static_cast<std::size_t>(block.aggregation)]);
+  out.put(detail::written_spelling(detail::kFisAgg, block.aggregation));
   out.put("'\nDefuzzMethod='");
-  out.put(kDefuzz[static_cast<std::size_t>(method)]);
+  out.put(detail::written_spelling(detail::kFisDefuzz, method));
   out.put("'\n");
   for (std::uint8_t i = 0; i < system.input_count; ++i) {
     if (!write_variable(out, system, "Input", i, system.inputs[i], units.inputs[i], error)) {
