@@ -1,9 +1,9 @@
 // `stiffis-firmware --config FILE`: the real-time stiffness/stability loop on SocketCAN.
+#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 
+#include "hostio/command_line.h"
 #include "hostio/standard_output.h"
 #include "loop/config.h"
 #include "loop/firmware.h"
@@ -30,41 +30,47 @@ void print_usage(std::FILE* to) {
 namespace hostio = stiffis::hostio;
 constexpr const char* kProgram = "stiffis-firmware";
 
+// Spelled as in print_usage(). A repeated option takes its last value, as it always has.
+constexpr hostio::OptionSpec kOptions[] = {
+    {"config", "FILE", true},
+    {"check", ""},
+    {"summary", "FILE", true},
+    {"run-for-ms", "N", true},
+};
+
 int main(int argc, char** argv) {
   hostio::guard_standard_streams();
-  stiffis::firmware::FirmwareOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const char* arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0) {
-      print_usage(stdout);
-      return hostio::finish_standard_output(kProgram, 0);
-    }
-    if (std::strcmp(arg, "--check") == 0) {
-      options.check_only = true;
-    } else if (std::strcmp(arg, "--config") == 0 && has_value) {
-      options.config_path = argv[++i];
-    } else if (std::strcmp(arg, "--summary") == 0 && has_value) {
-      options.summary_path = argv[++i];
-    } else if (std::strcmp(arg, "--run-for-ms") == 0 && has_value) {
-      char* end = nullptr;
-      const long long ms = std::strtoll(argv[++i], &end, 10);
-      if (end == argv[i] || *end != '\0' || ms <= 0) {
-        std::fprintf(stderr, "stiffis-firmware: --run-for-ms needs a positive integer, got '%s'\n",
-                     argv[i]);
-        return 2;
-      }
-      options.run_for_ms = ms;
-    } else {
-      std::fprintf(stderr, "stiffis-firmware: unknown or incomplete argument '%s'\n\n", arg);
-      print_usage(stderr);
-      return 2;
-    }
+  const hostio::CommandLine line = hostio::parse_command_line(kOptions, argc, argv);
+  if (line.help) {
+    print_usage(stdout);
+    return hostio::finish_standard_output(kProgram, 0);
   }
-  if (options.config_path.empty()) {
-    std::fprintf(stderr, "stiffis-firmware: --config FILE is required\n\n");
+  auto usage_error = [](const std::string& message) {
+    std::fprintf(stderr, "%s: %s\n\n", kProgram, message.c_str());
     print_usage(stderr);
     return 2;
+  };
+  if (!line.ok()) return usage_error(line.error);
+  stiffis::firmware::FirmwareOptions options;
+  for (const hostio::Argument& a : line.arguments) {
+    if (a.option == nullptr) {
+      return usage_error("unexpected argument '" + a.value + "'");
+    } else if (a.is("check")) {
+      options.check_only = true;
+    } else if (a.is("config")) {
+      options.config_path = a.value;
+    } else if (a.is("summary")) {
+      options.summary_path = a.value;
+    } else if (a.is("run-for-ms")) {
+      const auto ms = hostio::to_integer(a.value, 1, INT64_MAX);
+      if (!ms) {
+        std::fprintf(stderr, "%s: --run-for-ms needs a positive integer, got '%s'\n", kProgram,
+                     a.value.c_str());
+        return 2;
+      }
+      options.run_for_ms = *ms;
+    }
   }
+  if (options.config_path.empty()) return usage_error("--config FILE is required");
   return hostio::finish_standard_output(kProgram, stiffis::firmware::run_firmware(options));
 }

@@ -1,8 +1,6 @@
 #include "args.h"
 
 #include <cctype>
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -10,14 +8,6 @@
 namespace stiffis::cli {
 
 namespace {
-
-std::string_view trim_blanks(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
-    s.remove_suffix(1);
-  }
-  return s;
-}
 
 const std::vector<std::string>& empty_values() {
   static const std::vector<std::string> kEmpty;
@@ -77,13 +67,6 @@ ArgParser& ArgParser::epilog(std::string text) {
   return *this;
 }
 
-const ArgParser::Option* ArgParser::find(std::string_view name) const {
-  for (const auto& o : options_) {
-    if (o.name == name) return &o;
-  }
-  return nullptr;
-}
-
 ParsedArgs ArgParser::parse(int argc, char** argv) const {
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
@@ -96,51 +79,23 @@ ParsedArgs ArgParser::parse(int argc, char** argv) const {
 }
 
 ParsedArgs ArgParser::parse(const std::vector<std::string>& args) const {
+  std::vector<hostio::OptionSpec> specs;
+  specs.reserve(options_.size());
+  for (const auto& o : options_) {
+    specs.push_back({o.name, o.value_name, o.repeat == Repeat::kMany});
+  }
+  const std::vector<std::string_view> views(args.begin(), args.end());
+  const hostio::CommandLine line = hostio::parse_command_line(specs, views);
+  if (!line.ok()) throw UsageError(line.error);
   ParsedArgs out;
-  bool only_positionals = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (only_positionals || arg == "-" || arg.empty() || arg[0] != '-') {
-      out.positionals_.push_back(arg);
-      continue;
-    }
-    if (arg == "--") {
-      only_positionals = true;
-      continue;
-    }
-    if (arg == "--help" || arg == "-h") {
-      out.help_ = true;
-      return out;  // help wins over anything else on the line, as in most tools
-    }
-    if (arg.size() < 3 || arg[1] != '-') {
-      throw UsageError("unknown flag '" + arg + "'");
-    }
-    const std::string_view body = std::string_view(arg).substr(2);
-    const std::size_t eq = body.find('=');
-    const std::string name(body.substr(0, eq));
-    const Option* opt = find(name);
-    if (opt == nullptr) throw UsageError("unknown flag '--" + name + "'");
-    std::vector<std::string>& slot = out.values_[name];
-    if (opt->value_name.empty()) {
-      if (eq != std::string_view::npos) {
-        throw UsageError("flag '--" + name + "' takes no value");
-      }
-      slot.emplace_back();
-      continue;
-    }
-    std::string value;
-    if (eq != std::string_view::npos) {
-      value = std::string(body.substr(eq + 1));
+  out.help_ = line.help;
+  if (out.help_) return out;
+  for (const hostio::Argument& a : line.arguments) {
+    if (a.option == nullptr) {
+      out.positionals_.push_back(a.value);
     } else {
-      if (i + 1 >= args.size()) {
-        throw UsageError("option '--" + name + "' needs a value (" + opt->value_name + ")");
-      }
-      value = args[++i];
+      out.values_[std::string(a.option->name)].push_back(a.value);
     }
-    if (opt->repeat == Repeat::kOnce && !slot.empty()) {
-      throw UsageError("option '--" + name + "' given more than once");
-    }
-    slot.push_back(std::move(value));
   }
   std::size_t required = 0;
   for (const auto& p : positionals_) required += p.required ? 1 : 0;
@@ -209,36 +164,6 @@ std::string count_of(long long count, std::string_view noun) {
   return text;
 }
 
-std::optional<double> to_finite_double(std::string_view text) {
-  std::string_view s = trim_blanks(text);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty() || s.front() == '+') return std::nullopt;
-  // from_chars also accepts "inf"/"nan" and hex with a format flag; only plain decimals here.
-  for (char c : s) {
-    const bool ok = std::isdigit(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '-' ||
-                    c == '+' || c == 'e' || c == 'E';
-    if (!ok) return std::nullopt;
-  }
-  double value = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
-}
-
-std::optional<long long> to_integer(std::string_view text, long long min, long long max) {
-  std::string_view s = trim_blanks(text);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty() || s.front() == '+') return std::nullopt;
-  long long value = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec != std::errc() || end != s.data() + s.size() || value < min || value > max) {
-    return std::nullopt;
-  }
-  return value;
-}
-
 double parse_double_arg(std::string_view text, std::string_view what) {
   const auto v = to_finite_double(text);
   if (!v)
@@ -261,7 +186,7 @@ Assignment parse_assignment(std::string_view text, std::string_view what) {
   if (eq == std::string_view::npos) {
     throw UsageError(std::string(what) + ": expected NAME=VALUE, got '" + std::string(text) + "'");
   }
-  const std::string_view name = trim_blanks(text.substr(0, eq));
+  const std::string_view name = hostio::trim_blanks(text.substr(0, eq));
   if (name.empty()) {
     throw UsageError(std::string(what) + ": empty NAME in '" + std::string(text) + "'");
   }

@@ -1,5 +1,7 @@
 #pragma once
-// Command-line parsing shared by every `stiffis` subcommand (host tool: std::string, exceptions).
+// Command-line parsing shared by every `stiffis` subcommand (host tool: std::string, exceptions):
+// the help text and positionals of a subcommand over the programs' one parser
+// (hostio/command_line.h), whose usage errors it throws as UsageError.
 //
 //   ArgParser p("stiffis eval", "FILE [--set NAME=VALUE ...]", "Evaluate a rule file.");
 //   p.positional("FILE", "rule file (.fcl or .fis)");
@@ -25,6 +27,8 @@
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "hostio/command_line.h"
 
 namespace stiffis::cli {
 
@@ -108,7 +112,6 @@ class ArgParser {
     std::string help;
     bool required = true;
   };
-  [[nodiscard]] const Option* find(std::string_view name) const;
 
   std::string command_;
   std::string synopsis_;
@@ -126,12 +129,9 @@ class ArgParser {
 int run_command(const ArgParser& parser, int argc, char** argv,
                 const std::function<int(const ParsedArgs&)>& body);
 
-/// Parse a whole string as a finite double: optional surrounding blanks, optional sign, decimal
-/// or exponent notation; no trailing characters, no hex, no nan/inf. nullopt on failure.
-[[nodiscard]] std::optional<double> to_finite_double(std::string_view text);
-/// Parse a whole string as a decimal integer in [min, max]; nullopt on failure.
-[[nodiscard]] std::optional<long long> to_integer(std::string_view text, long long min,
-                                                  long long max);
+/// The number parsers of every program (hostio/command_line.h).
+using hostio::to_finite_double;
+using hostio::to_integer;
 
 /// to_finite_double() or UsageError "<what>: not a finite number: 'text'".
 [[nodiscard]] double parse_double_arg(std::string_view text, std::string_view what);

@@ -1,51 +1,45 @@
 #include "sim/options.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <cstring>
+#include <cstdint>
 #include <string_view>
+
+#include "hostio/command_line.h"
 
 namespace stiffis::hostsim {
 namespace {
 
-bool to_double(const char* text, double& out) {
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(text, &end);
-  return end != text && *end == '\0' && errno == 0 && std::isfinite(out);
+bool to_double(std::string_view text, double& out) {
+  const auto v = hostio::to_finite_double(text);
+  if (v) out = *v;
+  return v.has_value();
 }
 
-bool to_u64(const char* text, std::uint64_t& out) {
-  if (*text == '-' || *text == '\0') return false;
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtoull(text, &end, 10);
-  return *end == '\0' && errno == 0;
+bool to_u64(std::string_view text, std::uint64_t& out) {
+  const auto v = hostio::to_unsigned(text, UINT64_MAX);
+  if (v) out = *v;
+  return v.has_value();
 }
 
-bool to_u32(const char* text, std::uint32_t& out) {
-  std::uint64_t v = 0;
-  if (!to_u64(text, v) || v > UINT32_MAX) return false;
-  out = static_cast<std::uint32_t>(v);
-  return true;
+bool to_u32(std::string_view text, std::uint32_t& out) {
+  const auto v = hostio::to_unsigned(text, UINT32_MAX);
+  if (v) out = static_cast<std::uint32_t>(*v);
+  return v.has_value();
 }
 
-bool to_vector3(const char* text, std::array<double, 3>& out) {
-  std::string s(text);
+bool to_vector3(std::string_view text, std::array<double, 3>& out) {
   std::size_t start = 0;
   for (std::size_t i = 0; i < 3; ++i) {
-    const std::size_t comma = s.find(',', start);
-    if ((i < 2) != (comma != std::string::npos)) return false;
-    const std::string cell =
-        s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!to_double(cell.c_str(), out[i])) return false;
+    const std::size_t comma = text.find(',', start);
+    if ((i < 2) != (comma != std::string_view::npos)) return false;
+    const std::string_view cell = text.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    if (!to_double(cell, out[i])) return false;
     start = comma + 1;
   }
   return true;
 }
 
-bool parse_trajectory(const char* text, std::vector<TrajectorySpec>& out, std::string& error) {
+bool parse_trajectory(std::string_view text, std::vector<TrajectorySpec>& out, std::string& error) {
   out.clear();
   std::string_view rest(text);
   while (!rest.empty()) {
@@ -132,132 +126,129 @@ The last stdout line is machine-readable: "hostsim-summary key=value ...".
 )";
 }
 
+// Every option of usage_text(), spelled as there. A repeated option takes its last value, as
+// it always has (scripts append to a command line).
+constexpr hostio::OptionSpec kOptions[] = {
+    {"config", "FILE", true},
+    {"interface", "NAME", true},
+    {"rate", "HZ", true},
+    {"trajectory", "LIST", true},
+    {"hold", "S", true},
+    {"segment-seconds", "S", true},
+    {"samples", "N", true},
+    {"seed", "N", true},
+    {"random-limit-deg", "D", true},
+    {"load", "FX,FY,FZ", true},
+    {"damping", "X", true},
+    {"latched-every", "N", true},
+    {"faults", "SPEC", true},
+    {"burst-length", "N", true},
+    {"stall-ms", "N", true},
+    {"noise", "N", true},
+    {"csv", "FILE", true},
+    {"plot", "FILE.svg", true},
+    {"replay", "FILE", true},
+    {"record", "FILE", true},
+    {"drain-ms", "N", true},
+    {"max-loss", "N", true},
+    {"wait-firmware-ms", "N", true},
+    {"table", "", true},
+    {"allow-mismatch", "", true},
+    {"no-progress", "", true},
+};
+
 std::optional<Options> parse_options(int argc, char** argv, std::string& error, bool& help) {
+  const hostio::CommandLine line = hostio::parse_command_line(kOptions, argc, argv);
+  help = line.help;
+  if (help) return std::nullopt;
+  if (!line.ok()) {
+    error = line.error + " (see --help)";
+    return std::nullopt;
+  }
   Options o;
-  help = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag(argv[i]);
-    const auto value = [&]() -> const char* {
-      if (i + 1 >= argc) return nullptr;
-      return argv[++i];
-    };
-    const auto bad = [&](const char* v, const char* what) {
-      error = std::string(flag) + ": " + what +
-              (v ? std::string(", got '") + v + "'" : std::string(": missing value"));
+  for (const hostio::Argument& a : line.arguments) {
+    if (a.option == nullptr) {
+      error = "unexpected argument '" + a.value + "' (see --help)";
+      return std::nullopt;
+    }
+    const std::string flag = "--" + std::string(a.option->name);
+    const std::string_view v = a.value;
+    const auto bad = [&](const char* what) {
+      error = flag + ": " + what + ", got '" + a.value + "'";
       return std::nullopt;
     };
-    if (flag == "--help" || flag == "-h") {
-      help = true;
-      return std::nullopt;
-    } else if (flag == "--no-progress") {
+    double d = 0;
+    std::uint64_t u = 0;
+    std::uint32_t u32 = 0;
+    if (a.is("no-progress")) {
       o.progress = false;
-    } else if (flag == "--table") {
+    } else if (a.is("table")) {
       o.table = true;
-    } else if (flag == "--allow-mismatch") {
+    } else if (a.is("allow-mismatch")) {
       o.allow_mismatch = true;
-    } else {
-      static constexpr std::string_view kValued[] = {"--config",
-                                                     "--interface",
-                                                     "--rate",
-                                                     "--trajectory",
-                                                     "--hold",
-                                                     "--segment-seconds",
-                                                     "--samples",
-                                                     "--seed",
-                                                     "--random-limit-deg",
-                                                     "--load",
-                                                     "--damping",
-                                                     "--latched-every",
-                                                     "--faults",
-                                                     "--burst-length",
-                                                     "--stall-ms",
-                                                     "--noise",
-                                                     "--csv",
-                                                     "--plot",
-                                                     "--replay",
-                                                     "--record",
-                                                     "--drain-ms",
-                                                     "--max-loss",
-                                                     "--wait-firmware-ms"};
-      bool known = false;
-      for (const auto k : kValued) known = known || k == flag;
-      if (!known) {
-        error = "unknown option '" + std::string(flag) + "' (see --help)";
-        return std::nullopt;
-      }
-      const char* v = value();
-      if (v == nullptr) return bad(nullptr, "needs a value");
-      double d = 0;
-      std::uint64_t u = 0;
-      std::uint32_t u32 = 0;
-      if (flag == "--config") {
-        o.config_path = v;
-      } else if (flag == "--interface") {
-        o.interface = v;
-      } else if (flag == "--rate") {
-        if (!to_double(v, d) || d <= 0.0 || d > 20000.0)
-          return bad(v, "expected a rate in (0, 20000] Hz");
-        o.rate_hz = d;
-      } else if (flag == "--trajectory") {
-        if (!parse_trajectory(v, o.trajectory, error)) return std::nullopt;
-      } else if (flag == "--hold") {
-        if (!to_double(v, d) || d <= 0.0) return bad(v, "expected seconds > 0");
-        o.hold_s = d;
-      } else if (flag == "--segment-seconds") {
-        if (!to_double(v, d) || d <= 0.0) return bad(v, "expected seconds > 0");
-        o.segment_s = d;
-      } else if (flag == "--samples") {
-        if (!to_u64(v, u) || u == 0) return bad(v, "expected a count > 0");
-        o.samples = u;
-      } else if (flag == "--seed") {
-        if (!to_u64(v, u)) return bad(v, "expected a non-negative integer");
-        o.seed = u;
-      } else if (flag == "--random-limit-deg") {
-        if (!to_double(v, d) || d <= 0.0 || d > 360.0)
-          return bad(v, "expected degrees in (0, 360]");
-        o.random_limit_deg = d;
-      } else if (flag == "--load") {
-        std::array<double, 3> f{};
-        if (!to_vector3(v, f)) return bad(v, "expected FX,FY,FZ in N");
-        o.load_n = f;
-      } else if (flag == "--damping") {
-        if (!to_double(v, d) || d < 0.0) return bad(v, "expected a damping ratio >= 0");
-        o.damping = d;
-      } else if (flag == "--latched-every") {
-        if (!to_u32(v, u32) || u32 == 0) return bad(v, "expected a count > 0");
-        o.latched_every = u32;
-      } else if (flag == "--faults") {
-        if (!o.faults.parse(v, error)) return std::nullopt;
-      } else if (flag == "--burst-length") {
-        if (!to_u32(v, u32) || u32 < 2 || u32 > 255) return bad(v, "expected 2..255 samples");
-        o.faults.burst_length = u32;
-      } else if (flag == "--stall-ms") {
-        if (!to_u32(v, u32) || u32 == 0) return bad(v, "expected ms > 0");
-        o.faults.stall_ms = u32;
-      } else if (flag == "--noise") {
-        if (!to_u32(v, u32) || u32 > 64) return bad(v, "expected 0..64 frames per sample");
-        o.faults.noise_per_sample = u32;
-      } else if (flag == "--csv") {
-        o.csv_out = v;
-      } else if (flag == "--plot") {
-        o.plot_out = v;
-      } else if (flag == "--replay") {
-        o.replay_path = v;
-      } else if (flag == "--record") {
-        o.record_path = v;
-      } else if (flag == "--drain-ms") {
-        if (!to_u32(v, u32)) return bad(v, "expected ms");
-        o.drain_ms = u32;
-      } else if (flag == "--max-loss") {
-        if (!to_u64(v, u)) return bad(v, "expected a count");
-        o.max_loss = u;
-      } else if (flag == "--wait-firmware-ms") {
-        if (!to_u32(v, u32)) return bad(v, "expected ms");
-        o.start_wait_ms = u32;
-      } else {
-        error = "unknown option '" + std::string(flag) + "' (see --help)";
-        return std::nullopt;
-      }
+    } else if (a.is("config")) {
+      o.config_path = a.value;
+    } else if (a.is("interface")) {
+      o.interface = a.value;
+    } else if (a.is("rate")) {
+      if (!to_double(v, d) || d <= 0.0 || d > 20000.0)
+        return bad("expected a rate in (0, 20000] Hz");
+      o.rate_hz = d;
+    } else if (a.is("trajectory")) {
+      if (!parse_trajectory(v, o.trajectory, error)) return std::nullopt;
+    } else if (a.is("hold")) {
+      if (!to_double(v, d) || d <= 0.0) return bad("expected seconds > 0");
+      o.hold_s = d;
+    } else if (a.is("segment-seconds")) {
+      if (!to_double(v, d) || d <= 0.0) return bad("expected seconds > 0");
+      o.segment_s = d;
+    } else if (a.is("samples")) {
+      if (!to_u64(v, u) || u == 0) return bad("expected a count > 0");
+      o.samples = u;
+    } else if (a.is("seed")) {
+      if (!to_u64(v, u)) return bad("expected a non-negative integer");
+      o.seed = u;
+    } else if (a.is("random-limit-deg")) {
+      if (!to_double(v, d) || d <= 0.0 || d > 360.0) return bad("expected degrees in (0, 360]");
+      o.random_limit_deg = d;
+    } else if (a.is("load")) {
+      std::array<double, 3> f{};
+      if (!to_vector3(v, f)) return bad("expected FX,FY,FZ in N");
+      o.load_n = f;
+    } else if (a.is("damping")) {
+      if (!to_double(v, d) || d < 0.0) return bad("expected a damping ratio >= 0");
+      o.damping = d;
+    } else if (a.is("latched-every")) {
+      if (!to_u32(v, u32) || u32 == 0) return bad("expected a count > 0");
+      o.latched_every = u32;
+    } else if (a.is("faults")) {
+      if (!o.faults.parse(v, error)) return std::nullopt;
+    } else if (a.is("burst-length")) {
+      if (!to_u32(v, u32) || u32 < 2 || u32 > 255) return bad("expected 2..255 samples");
+      o.faults.burst_length = u32;
+    } else if (a.is("stall-ms")) {
+      if (!to_u32(v, u32) || u32 == 0) return bad("expected ms > 0");
+      o.faults.stall_ms = u32;
+    } else if (a.is("noise")) {
+      if (!to_u32(v, u32) || u32 > 64) return bad("expected 0..64 frames per sample");
+      o.faults.noise_per_sample = u32;
+    } else if (a.is("csv")) {
+      o.csv_out = a.value;
+    } else if (a.is("plot")) {
+      o.plot_out = a.value;
+    } else if (a.is("replay")) {
+      o.replay_path = a.value;
+    } else if (a.is("record")) {
+      o.record_path = a.value;
+    } else if (a.is("drain-ms")) {
+      if (!to_u32(v, u32)) return bad("expected ms");
+      o.drain_ms = u32;
+    } else if (a.is("max-loss")) {
+      if (!to_u64(v, u)) return bad("expected a count");
+      o.max_loss = u;
+    } else if (a.is("wait-firmware-ms")) {
+      if (!to_u32(v, u32)) return bad("expected ms");
+      o.start_wait_ms = u32;
     }
   }
   if (o.config_path.empty()) {

@@ -8,7 +8,7 @@ target_include_directories(cli_args_csv_test PRIVATE ${cli_dir})
 # The checker, rule views and term shapes in-process, over Systems built in code.
 stiffis_add_test(cli_lint_test lint_test.cpp ${cli_dir}/args.cpp ${cli_dir}/lint/lint.cpp
                  ${cli_dir}/lint/rule_view.cpp ${cli_dir}/lint/term_shape.cpp
-                 ${cli_dir}/lint/trend_spec.cpp LIBS stiffis_ruleformat)
+                 ${cli_dir}/lint/trend_spec.cpp LIBS stiffis_ruleformat stiffis_hostio)
 target_include_directories(cli_lint_test PRIVATE ${cli_dir})
 
 # The built binary end to end; compares with the engine in-process.
@@ -19,6 +19,29 @@ add_dependencies(cli_binary_test stiffis)
 
 # The shared host file I/O (firmware/hostio) in-process: bounded reads, atomic replacement.
 stiffis_add_test(cli_hostio_test hostio_test.cpp LIBS stiffis_hostio)
+
+# The one command-line parser of the three programs (firmware/hostio/command_line.h).
+stiffis_add_test(cli_command_line_test command_line_test.cpp LIBS stiffis_hostio)
+
+# stiffis-firmware's command line through that parser: both value spellings, and each usage
+# error names the argument and exits 2 before anything is opened.
+add_test(NAME cli_firmware_arguments
+         COMMAND bash -c [=[fw=$0; conf=$1; fail=0
+                            expect() { want_rc=$1; want=$2; shift 2
+                              out=$("$fw" "$@" 2>&1); rc=$?
+                              if [ $rc -ne $want_rc ] || ! grep -qF -- "$want" <<<"$out"; then
+                                echo "FAIL: $* -> rc=$rc: $out"; fail=1; fi; }
+                            expect 0 "" --config="$conf" --check
+                            expect 2 "stiffis-firmware: unknown flag '--bogus'" --config "$conf" --bogus
+                            expect 2 "stiffis-firmware: option '--config' needs a value (FILE)" --config
+                            expect 2 "stiffis-firmware: flag '--check' takes no value" --check=yes
+                            expect 2 "stiffis-firmware: --run-for-ms needs a positive integer, got '0'" --config "$conf" --run-for-ms=0
+                            expect 2 "stiffis-firmware: --config FILE is required" --check
+                            expect 2 "stiffis-firmware: unexpected argument 'extra'" --config "$conf" extra
+                            expect 0 "usage: stiffis-firmware --config FILE" --help
+                            exit $fail]=]
+                 $<TARGET_FILE:stiffis-firmware> ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf)
+set_tests_properties(cli_firmware_arguments PROPERTIES LABELS unit)
 
 # Every program's file safety end to end: write errors, unbounded or odd input files, and
 # replacing an output file (symlinks, modes, hard links).

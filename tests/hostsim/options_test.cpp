@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,8 +53,43 @@ TEST(Options, RefusesBadValuesNamingTheFlag) {
   EXPECT_NE(error.find("unknown 'circle'"), std::string::npos);
   EXPECT_FALSE(parse({"--config", "c", "--load", "1,2"}, error));
   EXPECT_FALSE(parse({"--config", "c", "--bogus"}, error));
-  EXPECT_NE(error.find("unknown option '--bogus'"), std::string::npos);
+  // The programs' one parser words it (hostio/command_line.h); it was "unknown option".
+  EXPECT_NE(error.find("unknown flag '--bogus'"), std::string::npos) << error;
   EXPECT_FALSE(parse({"--config"}, error));
+  EXPECT_EQ(error, "option '--config' needs a value (FILE) (see --help)");
+  EXPECT_FALSE(parse({"--config", "c", "--rate=fast"}, error));
+  EXPECT_EQ(error, "--rate: expected a rate in (0, 20000] Hz, got 'fast'");
+  EXPECT_FALSE(parse({"--config", "c", "--table=yes"}, error));
+  EXPECT_EQ(error, "flag '--table' takes no value (see --help)");
+  EXPECT_FALSE(parse({"--config", "c", "stray"}, error));
+  EXPECT_EQ(error, "unexpected argument 'stray' (see --help)");
+}
+
+TEST(Options, TakesBothValueSpellingsAndTheLastOfARepeat) {
+  std::string error;
+  const auto o = parse(
+      {"--config=x.conf", "--rate", "100", "--rate=250", "--seed=18446744073709551615"}, error);
+  ASSERT_TRUE(o.has_value()) << error;
+  EXPECT_EQ(o->config_path, "x.conf");
+  EXPECT_DOUBLE_EQ(o->rate_hz, 250.0);
+  EXPECT_EQ(o->seed, UINT64_MAX);
+}
+
+// Every option --help documents is one the parser knows, spelled the same.
+TEST(Options, EveryDocumentedOptionIsAccepted) {
+  const std::string usage = usage_text();
+  std::size_t documented = 0;
+  for (std::size_t at = usage.find("\n  --"); at != std::string::npos;
+       at = usage.find("\n  --", at + 1)) {
+    const std::size_t start = at + 3;
+    const std::size_t end = usage.find_first_of(" \n", start);
+    const std::string option = usage.substr(start, end - start);
+    std::string error;
+    (void)parse({"--config", "c", option, "1"}, error);
+    EXPECT_EQ(error.find("unknown flag"), std::string::npos) << option << ": " << error;
+    ++documented;
+  }
+  EXPECT_EQ(documented, 26u);
 }
 
 }  // namespace
