@@ -59,17 +59,6 @@ inline constexpr std::array<Spelling<fuzzy::SampleWeighting>, 3> kFclWeighting{{
     {fuzzy::SampleWeighting::kMidpoint, "MIDPOINT"},
 }};
 
-/// A named shape: how many numbers it takes and where each goes in MembershipFunction::params.
-/// Singletons (a bare number, `Constant`) and point lists have syntax of their own.
-struct ShapeSpelling {
-  const char* name;
-  fuzzy::MembershipKind kind;
-  std::uint8_t arity;
-  std::array<std::uint8_t, 4> to_param;  ///< raw parameter i goes to params[to_param[i]]
-  const char* parameters;                ///< for messages
-  bool written;                          ///< the one spelling of `kind` the writer prints
-};
-
 // jFuzzyLogic's short names first, then fuzzylite's, whose FclExporter output the writer
 // follows. Orders checked against jFuzzyLogic's membership-function documentation and fuzzylite
 // 6.0 (tests/ruleformat/fcl_test.cpp).
@@ -91,13 +80,5 @@ inline constexpr std::array<ShapeSpelling, 11> kFclShapes{{
     {"Bell", fuzzy::MembershipKind::kBell, 3, {2, 0, 1, 0}, "center width slope", true},
     {"Sigmoid", fuzzy::MembershipKind::kSigmoid, 2, {1, 0, 0, 0}, "inflection slope", true},
 }};
-
-/// The spelling the writer prints for `kind`, or nullptr (singletons and point lists).
-[[nodiscard]] constexpr const ShapeSpelling* written_shape(fuzzy::MembershipKind kind) {
-  for (const ShapeSpelling& s : kFclShapes) {
-    if (s.kind == kind && s.written) return &s;
-  }
-  return nullptr;
-}
 
 }  // namespace stiffis::ruleformat::detail

@@ -16,7 +16,7 @@ using detail::WriterOutput;
 
 void write_shape(WriterOutput& out, const fuzzy::System& system,
                  const fuzzy::MembershipFunction& mf) {
-  if (const detail::ShapeSpelling* shape = detail::written_shape(mf.kind)) {
+  if (const auto* shape = detail::written_shape(detail::kFclShapes, mf.kind)) {
     out.put(shape->name);
     for (std::uint8_t i = 0; i < shape->arity; ++i) {
       out.put(" ");

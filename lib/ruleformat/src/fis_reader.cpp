@@ -388,7 +388,7 @@ bool Reader::read_mf(Cursor& c, fuzzy::Term& term, std::size_t key_at) {
     }
     return true;
   }
-  const detail::MfSpelling* mf = nullptr;
+  const detail::ShapeSpelling* mf = nullptr;
   for (const auto& m : detail::kFisMfs) {
     if (iequals(type, m.name)) mf = &m;
   }

@@ -49,19 +49,10 @@ inline constexpr std::array<Spelling<fuzzy::Defuzzifier>, 5> kFisDefuzz{{
     {fuzzy::Defuzzifier::kLargestOfMaximum, "lom"},
 }};
 
-/// A membership function type: how many numbers it takes and where each goes in
-/// MembershipFunction::params. Point lists ('discretemf') have a syntax of their own; Mamdani
-/// .fis has no singleton.
-struct MfSpelling {
-  const char* name;
-  fuzzy::MembershipKind kind;
-  std::uint8_t arity;
-  std::array<std::uint8_t, 4> to_param;  ///< raw parameter i goes to params[to_param[i]]
-  const char* parameters;                ///< for messages
-};
-
+/// Membership function types; point lists ('discretemf') have a syntax of their own, and
+/// Mamdani .fis has no singleton.
 // MATLAB's parameter orders (gaussmf is [sigma c], not [c sigma]).
-inline constexpr std::array<MfSpelling, 6> kFisMfs{{
+inline constexpr std::array<ShapeSpelling, 6> kFisMfs{{
     {"trimf", fuzzy::MembershipKind::kTriangle, 3, {0, 1, 2, 0}, "[a b c]"},
     {"trapmf", fuzzy::MembershipKind::kTrapezoid, 4, {0, 1, 2, 3}, "[a b c d]"},
     {"gaussmf", fuzzy::MembershipKind::kGaussian, 2, {1, 0, 0, 0}, "[sigma c]"},
@@ -69,14 +60,6 @@ inline constexpr std::array<MfSpelling, 6> kFisMfs{{
     {"gbellmf", fuzzy::MembershipKind::kBell, 3, {0, 1, 2, 0}, "[a b c]"},
     {"sigmf", fuzzy::MembershipKind::kSigmoid, 2, {0, 1, 0, 0}, "[a c]"},
 }};
-
-/// The type the writer prints for `kind`, or nullptr (point lists, singletons).
-[[nodiscard]] constexpr const MfSpelling* fis_mf(fuzzy::MembershipKind kind) {
-  for (const MfSpelling& m : kFisMfs) {
-    if (m.kind == kind) return &m;
-  }
-  return nullptr;
-}
 
 /// A hedge in a rule code: the fraction after the term index (Octave's fuzzy-logic-toolkit).
 struct HedgeCode {

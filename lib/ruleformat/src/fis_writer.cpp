@@ -93,7 +93,7 @@ bool write_mf(WriterOutput& out, const fuzzy::System& system, const fuzzy::Term&
   out.put("='");
   out.put(term.name);
   out.put("':");
-  if (const detail::MfSpelling* mf = detail::fis_mf(term.mf.kind)) {
+  if (const auto* mf = detail::written_shape(detail::kFisMfs, term.mf.kind)) {
     out.put("'");
     out.put(mf->name);
     out.put("',[");

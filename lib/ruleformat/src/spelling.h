@@ -42,6 +42,27 @@ template <class Enum, std::size_t N>
   return {};
 }
 
+/// A named membership-function shape: how many numbers it takes and where each goes in
+/// MembershipFunction::params. Singletons and point lists have syntax of their own.
+struct ShapeSpelling {
+  const char* name;
+  fuzzy::MembershipKind kind;
+  std::uint8_t arity;
+  std::array<std::uint8_t, 4> to_param;  ///< raw parameter i goes to params[to_param[i]]
+  const char* parameters;                ///< their names, for messages
+  bool written = true;                   ///< the one spelling of `kind` the writer prints
+};
+
+/// The shape the writer prints for `kind`, or nullptr when the table has none. O(N).
+template <std::size_t N>
+[[nodiscard]] constexpr const ShapeSpelling* written_shape(
+    const std::array<ShapeSpelling, N>& table, fuzzy::MembershipKind kind) {
+  for (const ShapeSpelling& s : table) {
+    if (s.kind == kind && s.written) return &s;
+  }
+  return nullptr;
+}
+
 /// The accepted words of a table as a message lists them: "MIN, PROD or BDIF", optionally each
 /// in `quote` characters and with the aliases after their written word. Cut (never overrun) at
 /// the buffer's size, which holds every table in this module. NUL-terminated; no heap.
