@@ -1,14 +1,21 @@
 #pragma once
 // IEC 61131-7 Fuzzy Control Language: read a rule file into a fuzzy::System, write one back.
 //
-//   fuzzy::System system;            // ~40 KB: give it static or long-lived storage
+//   static fuzzy::System system;     // large (docs/engine.md): static or long-lived storage
 //   fuzzy::Diagnostic error;
 //   if (!ruleformat::load_fcl(text, system, error)) report(format_diagnostic(...));
 //
-// Contract (both functions): no heap, no exceptions, no OS calls, no globals; re-entrant (any
-// number of threads may load/write different Systems at once). Cost is linear in the text size
-// (reader) or the System size (writer). Stack use is bounded (under 8 KB: conditions nest at
-// most 32 levels of parentheses and NOT).
+// Contract of the functions here:
+//   memory   no heap, no globals; the caller owns the text, the System and the sink's buffer.
+//            The reader recurses only into nested conditions, at most 32 levels of parentheses
+//            and NOT, so its stack use is bounded whatever the text.
+//   cost     reader: linear in the text's bytes (each name is looked up among at most the
+//            capacities of stiffis/fuzzy/capacity.h); writer: linear in the System's contents.
+//   threads  re-entrant: any number of threads may read or write different Systems at once.
+//   errors   no exceptions, no OS calls: false, with `error` naming the first problem at its
+//            line and column; nothing is skipped, truncated or guessed.
+//   units    numbers are read and written as given (shortest round-trip decimal); units of
+//            variables live in comments (stiffis/ruleformat/units.h).
 //
 // What is read (keywords case-insensitive; comments (* *), /* */ and //):
 //   FUNCTION_BLOCK [name] ... END_FUNCTION_BLOCK
@@ -33,7 +40,7 @@
 //     .fis code; fuzzylite's `extremely` is a different curve). The `;` after a rule may be
 //     omitted before RULE / END_RULEBLOCK, as fuzzylite writes it, but only by every rule of
 //     the file: a mix is a forgotten ';', reported where it belongs.
-//   Names may not be keywords or hedges (ruleformat/reserved_words.h: NOT, IS, very, any, ...).
+//   Names may not be keywords or hedges (NOT, IS, very, any, ...: the reader names the word).
 //   Missing OR / AND take the De Morgan dual of the other (MIN-MAX, PROD-ASUM, BDIF-BSUM).
 //   A variable without RANGE (optional in IEC 61131-7) gets the hull of its terms' supports when
 //   they are all finite (points, triangles, trapezoids, singletons); otherwise it is an error.
@@ -53,12 +60,14 @@
 namespace stiffis::ruleformat {
 
 /// Parse FCL `text` into `out` (fully overwritten). True on success; on failure `out` is
-/// unspecified and `error` names the first problem.
+/// unspecified and `error` names the first problem. A text over kMaxRuleTextBytes (text.h) is
+/// refused before it is read.
 [[nodiscard]] bool load_fcl(std::string_view text, fuzzy::System& out, fuzzy::Diagnostic& error);
 
 /// Write `system` as FCL that load_fcl() reads back to an equal System (locations aside). Uses
-/// the fuzzylite shape spellings and the extension keywords for what FCL cannot say. False if
-/// the sink overflows (error says how many bytes were written) or the System is malformed.
+/// the fuzzylite shape spellings and the extension keywords for what FCL cannot say. Checks the
+/// System with fuzzy::validate() first. False if the System is malformed (nothing written) or
+/// the sink refuses text (error says how many bytes it took; what it took stays there).
 [[nodiscard]] bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error);
 
 /// As above, and the non-empty `units` in the comments `stiffis surface` reads back

@@ -1,7 +1,9 @@
 #pragma once
 // MATLAB Fuzzy Logic Toolbox `.fis` files: read into a fuzzy::System, write one back.
 //
-// Contract: as ruleformat/fcl.h (no heap, no exceptions, no OS calls, re-entrant, linear cost).
+// Contract: as stiffis/ruleformat/fcl.h (memory: no heap, caller-owned text, System and sink;
+// cost: linear in the text or the System; threads: re-entrant; errors: false with the first
+// problem at its line and column, no exceptions, no OS calls). The reader does not recurse.
 //
 // Read: [System] Name, Type ('mamdani' only), Version, NumInputs, NumOutputs, NumRules,
 // AndMethod min|prod|bounded_difference, OrMethod max|probor|bounded_sum, ImpMethod min|prod,
@@ -30,11 +32,13 @@
 namespace stiffis::ruleformat {
 
 /// Parse .fis `text` into `out` (fully overwritten). True on success; on failure `out` is
-/// unspecified and `error` names the first problem with its line and column.
+/// unspecified and `error` names the first problem with its line and column. A text over
+/// kMaxRuleTextBytes (text.h) is refused before it is read.
 [[nodiscard]] bool load_fis(std::string_view text, fuzzy::System& out, fuzzy::Diagnostic& error);
 
 /// Write `system` as .fis that load_fis() reads back to an equal System (names of rule blocks
-/// and locations aside). False on sink overflow or when the System cannot be expressed.
+/// and locations aside). False on sink overflow (what the sink took stays there) or when the
+/// System is malformed or cannot be expressed (then nothing is written).
 [[nodiscard]] bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error);
 
 /// As above, and the non-empty `units` in the comments `stiffis surface` reads back

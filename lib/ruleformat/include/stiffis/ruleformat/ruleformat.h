@@ -1,6 +1,7 @@
 #pragma once
 // Format-independent entry points: pick FCL or .fis by file extension, load, write, and print a
-// Diagnostic compiler style. Contract as ruleformat/fcl.h: no heap, no OS calls, re-entrant.
+// Diagnostic compiler style. Contract as stiffis/ruleformat/fcl.h: no heap (the caller owns every
+// buffer), no OS calls, no exceptions, re-entrant; cost as the format's reader or writer.
 //
 //   char message[256];
 //   if (!ruleformat::load(ruleformat::format_of(path), text, system, error))
@@ -25,7 +26,7 @@ enum class RuleFormat : std::uint8_t {
   kFis,      ///< MATLAB Fuzzy Logic Toolbox (`.fis`)
 };
 
-/// The format named by `file_name`'s extension (case-insensitive), or kUnknown.
+/// The format named by `file_name`'s extension (case-insensitive), or kUnknown. O(1).
 [[nodiscard]] RuleFormat format_of(std::string_view file_name);
 
 /// load_fcl() or load_fis(); kUnknown fails with a message naming the accepted extensions.
@@ -42,7 +43,8 @@ enum class RuleFormat : std::uint8_t {
                          fuzzy::Diagnostic& error, const VariableUnits& units);
 
 /// `FILE:LINE:COL: error: MESSAGE` (or `FILE: error: MESSAGE` when the diagnostic has no line)
-/// into `buffer`, NUL-terminated, cut to fit; returns the text written (without the NUL).
+/// into `buffer`, NUL-terminated, cut to fit; returns the text written (without the NUL), empty
+/// for an empty buffer. O(length of the result).
 std::string_view format_diagnostic(std::string_view file_name, const fuzzy::Diagnostic& error,
                                    std::span<char> buffer);
 

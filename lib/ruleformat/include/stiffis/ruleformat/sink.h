@@ -1,6 +1,8 @@
 #pragma once
 // Where the writers put their text: a small sink interface, so that the library never allocates.
 // BufferSink fills a caller-provided char array; a host tool may implement TextSink over a FILE*.
+// Contract: no heap; a sink is used by one thread at a time (it holds the caller's state), put()
+// costs what the caller's function costs (BufferSink: a copy of the text).
 
 #include <cstddef>
 #include <span>

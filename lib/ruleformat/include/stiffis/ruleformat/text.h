@@ -1,6 +1,8 @@
 #pragma once
 // Small text helpers shared by the readers and writers: case-insensitive comparison, number
-// parsing and shortest round-trip number formatting. No heap, no locale, no OS calls.
+// parsing and shortest round-trip number formatting.
+// Contract of every function here: no heap, no locale, no OS calls, no exceptions; re-entrant
+// (no state); cost linear in the text given (or O(1)); errors as each function says.
 
 #include <cstddef>
 #include <cstdint>

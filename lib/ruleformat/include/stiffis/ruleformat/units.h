@@ -7,6 +7,8 @@
 //   .fis  a comment line after Name:  % unit stiffness: N/mm
 // MATLAB's readfis skips lines that start with '%' (its nextline helper), the .fis reader here
 // skips them, and fuzzylite's FisImporter accepts them too (checked with fuzzylite 6.0).
+// Contract: no heap (views into the caller's text), no OS calls, re-entrant; unit_problem() is
+// linear in the unit, units_writable() in the number of variables times kMaxUnitChars.
 
 #include <array>
 #include <string_view>
