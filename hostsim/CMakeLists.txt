@@ -1,18 +1,24 @@
 # Host-side programs: the `stiffis` CLI for people who edit rule files, the robot simulator
 # (`stiffis-hostsim`) and the vcan sandbox.
+# The figures' one SVG writer (Canvas over SVG text), shared by `stiffis plot`/`surface` and
+# `stiffis-hostsim --plot`.
+add_library(stiffis_svg_canvas STATIC cli/plot/svg_canvas.cpp cli/plot/colormap.cpp)
+target_include_directories(stiffis_svg_canvas PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stiffis_svg_canvas PRIVATE stiffis_warnings)
+
 add_executable(stiffis
   cli/main.cpp cli/cmd_check.cpp cli/cmd_eval.cpp cli/cmd_convert.cpp cli/cmd_surface.cpp
   cli/cmd_kin.cpp cli/cmd_stiffness.cpp cli/cmd_calibrate.cpp cli/robot_input.cpp
   cli/args.cpp cli/csv.cpp cli/rule_file.cpp cli/source_excerpt.cpp
   cli/lint/lint.cpp cli/lint/rule_view.cpp cli/lint/term_shape.cpp cli/lint/trend_spec.cpp
-  cli/plot/axis_ticks.cpp cli/plot/colormap.cpp cli/plot/figure_frame.cpp cli/plot/mf_plot.cpp
+  cli/plot/axis_ticks.cpp cli/plot/figure_frame.cpp cli/plot/mf_plot.cpp
   cli/plot/raster_canvas.cpp cli/plot/raster_font.cpp cli/plot/surface_plot.cpp
-  cli/plot/svg_canvas.cpp cli/plot/units.cpp)
+  cli/plot/units.cpp)
 target_link_libraries(stiffis PRIVATE stiffis_warnings)
 # PNG figures of `stiffis surface`: libpng is the reference PNG codec (Debian libpng-dev, in
 # .ci/deps already), small, and keeps zlib/CRC details out of this project.
 find_package(PNG REQUIRED)
 target_link_libraries(stiffis PRIVATE PNG::PNG)
 target_link_libraries(stiffis PRIVATE stiffis_fuzzy stiffis_ruleformat stiffis_kinematics
-                      stiffis_stiffness stiffis_calibration stiffis_hostio)
+                      stiffis_stiffness stiffis_calibration stiffis_hostio stiffis_svg_canvas)
 add_subdirectory(sim)

@@ -5,7 +5,7 @@ add_library(stiffis_hostsim_core STATIC
   trajectory.cpp periodic_clock.cpp latency_stats.cpp fault_plan.cpp svg_plot.cpp options.cpp)
 target_include_directories(stiffis_hostsim_core PUBLIC ${PROJECT_SOURCE_DIR}/hostsim)
 target_link_libraries(stiffis_hostsim_core PUBLIC Eigen3::Eigen PRIVATE stiffis_hostio
-                      stiffis_warnings)
+                      stiffis_svg_canvas stiffis_warnings)
 
 set(_hostsim_needs stiffis_canproto stiffis_transport stiffis_cycle stiffis_kinematics
     stiffis_stiffness stiffis_fuzzy stiffis_ruleformat stiffis_loop)

@@ -5,10 +5,13 @@
 #include <cstdio>
 #include <limits>
 
+#include "cli/plot/svg_canvas.h"
 #include "hostio/replace_file.h"
 
 namespace stiffis::hostsim {
 namespace {
+
+namespace plot = cli::plot;
 
 constexpr double kWidth = 960.0;
 constexpr double kPanelHeight = 220.0;
@@ -16,34 +19,25 @@ constexpr double kLeft = 80.0;
 constexpr double kRight = 20.0;
 constexpr double kTop = 40.0;
 constexpr double kGap = 40.0;
+constexpr double kFontPx = 12.0;
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+constexpr plot::Rgb kBlack{0, 0, 0};
+constexpr plot::Rgb kFrame{0x88, 0x88, 0x88};
+constexpr plot::Rgb kGrid{0xee, 0xee, 0xee};
+constexpr plot::Rgb kMarker{0xcc, 0x66, 0x66};
+constexpr plot::Rgb kSeries{0x1f, 0x5f, 0xa8};
+
+std::string formatted(const char* format, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
 }
 
 }  // namespace
 
-void write_svg_plot(std::FILE* out, const std::string& title, const std::vector<double>& x_s,
-                    const std::vector<PlotSeries>& series, const std::vector<PlotMarker>& markers) {
+std::string svg_plot_document(const std::string& title, const std::vector<double>& x_s,
+                              const std::vector<PlotSeries>& series,
+                              const std::vector<PlotMarker>& markers) {
   const double height = kTop + static_cast<double>(series.size()) * (kPanelHeight + kGap);
   const double x_min = x_s.empty() ? 0.0 : x_s.front();
   double x_max = x_s.empty() ? 1.0 : x_s.back();
@@ -51,12 +45,10 @@ void write_svg_plot(std::FILE* out, const std::string& title, const std::vector<
   const double plot_width = kWidth - kLeft - kRight;
   const auto px = [&](double x) { return kLeft + (x - x_min) / (x_max - x_min) * plot_width; };
 
-  std::fprintf(out,
-               "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-               "font-family=\"sans-serif\" font-size=\"12\">\n"
-               "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
-               "<text x=\"%.0f\" y=\"22\" font-size=\"15\">%s</text>\n",
-               kWidth, height, kLeft, escape(title).c_str());
+  plot::SvgCanvas svg(kWidth, height);
+  plot::Canvas& canvas = svg;  // the defaults of the drawing calls are the interface's
+  const plot::TextStyle label{kFontPx, plot::Anchor::kStart, kBlack};
+  canvas.text(kLeft, 22, title, {15, plot::Anchor::kStart, kBlack});
   for (std::size_t p = 0; p < series.size(); ++p) {
     const PlotSeries& s = series[p];
     const double top = kTop + static_cast<double>(p) * (kPanelHeight + kGap);
@@ -76,50 +68,53 @@ void write_svg_plot(std::FILE* out, const std::string& title, const std::vector<
     const auto py = [&](double y) {
       return top + kPanelHeight - (y - y_min) / (y_max - y_min) * kPanelHeight;
     };
-    std::fprintf(out,
-                 "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
-                 "stroke=\"#888\"/>\n<text x=\"%.1f\" y=\"%.1f\">%s (%s)</text>\n",
-                 kLeft, top, plot_width, kPanelHeight, kLeft, top - 6.0, escape(s.title).c_str(),
-                 escape(s.unit).c_str());
+    canvas.polyline({{kLeft, top},
+                     {kLeft + plot_width, top},
+                     {kLeft + plot_width, top + kPanelHeight},
+                     {kLeft, top + kPanelHeight},
+                     {kLeft, top}},
+                    kFrame, 1);
+    canvas.text(kLeft, top - 6.0, s.title + " (" + s.unit + ")", label);
     for (int tick = 0; tick <= 4; ++tick) {
       const double y = y_min + (y_max - y_min) * tick / 4.0;
-      std::fprintf(out,
-                   "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%.4g</text>"
-                   "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#eee\"/>\n",
-                   kLeft - 6.0, py(y) + 4.0, y, kLeft, kLeft + plot_width, py(y), py(y));
+      canvas.text(kLeft - 6.0, py(y) + 4.0, formatted("%.4g", y),
+                  {kFontPx, plot::Anchor::kEnd, kBlack});
+      canvas.line(kLeft, py(y), kLeft + plot_width, py(y), kGrid, 1);
     }
     for (const auto& m : markers) {
-      std::fprintf(out,
-                   "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#c66\" "
-                   "stroke-dasharray=\"4 3\"/>\n",
-                   px(m.x_s), px(m.x_s), top, top + kPanelHeight);
+      canvas.polyline({{px(m.x_s), top}, {px(m.x_s), top + kPanelHeight}}, kMarker, 1, 1,
+                      /*dashed=*/true);
       if (p == 0) {
-        std::fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" fill=\"#c66\">%s</text>\n", px(m.x_s) + 3.0,
-                     top + 14.0, escape(m.label).c_str());
+        canvas.text(px(m.x_s) + 3.0, top + 14.0, m.label, {kFontPx, plot::Anchor::kStart, kMarker});
       }
     }
     // One polyline per run of finite values, so unanswered samples show as gaps.
-    bool open = false;
+    std::vector<plot::Vertex> run;
     const std::size_t n = std::min(x_s.size(), s.y.size());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(s.y[i])) {
-        if (open) std::fprintf(out, "\"/>\n");
-        open = false;
+    for (std::size_t i = 0; i <= n; ++i) {
+      if (i < n && std::isfinite(s.y[i])) {
+        run.emplace_back(px(x_s[i]), py(s.y[i]));
         continue;
       }
-      if (!open) std::fprintf(out, "<polyline fill=\"none\" stroke=\"#1f5fa8\" points=\"");
-      open = true;
-      std::fprintf(out, "%.1f,%.1f ", px(x_s[i]), py(s.y[i]));
+      // A lone sample is a run too: drawn as a dot-long segment so that it shows.
+      if (run.size() == 1) run.push_back(run.front());
+      canvas.polyline(run, kSeries, 1);
+      run.clear();
     }
-    if (open) std::fprintf(out, "\"/>\n");
   }
   const double bottom = kTop + static_cast<double>(series.size()) * (kPanelHeight + kGap) - kGap;
   for (int tick = 0; tick <= 8; ++tick) {
     const double x = x_min + (x_max - x_min) * tick / 8.0;
-    std::fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.2f s</text>\n", px(x),
-                 bottom + 16.0, x);
+    canvas.text(px(x), bottom + 16.0, formatted("%.2f s", x),
+                {kFontPx, plot::Anchor::kMiddle, kBlack});
   }
-  std::fprintf(out, "</svg>\n");
+  return svg.document();
+}
+
+void write_svg_plot(std::FILE* out, const std::string& title, const std::vector<double>& x_s,
+                    const std::vector<PlotSeries>& series, const std::vector<PlotMarker>& markers) {
+  const std::string document = svg_plot_document(title, x_s, series, markers);
+  std::fwrite(document.data(), 1, document.size(), out);
 }
 
 bool write_svg_plot(const std::string& path, const std::string& title,

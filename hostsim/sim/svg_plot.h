@@ -1,6 +1,7 @@
 #pragma once
-// A dependency-free SVG line plot: stacked panels sharing one time axis (the simulator's
-// "stability and stiffness over time"). Host side.
+// The simulator's figure: stacked line panels sharing one time axis ("stability and stiffness
+// over time"), drawn on the SVG canvas of `stiffis plot` (hostsim/cli/plot/svg_canvas.h), so
+// that the project has one SVG writer. Host side.
 
 #include <cstdio>
 #include <string>
@@ -21,7 +22,13 @@ struct PlotMarker {
   std::string label;  ///< e.g. "posture 3"
 };
 
-/// Writes `series` as stacked panels over `x_s` (seconds) to `out`, with `markers`.
+/// The SVG document of `series` as stacked panels over `x_s` (seconds), with `markers`.
+[[nodiscard]] std::string svg_plot_document(const std::string& title,
+                                            const std::vector<double>& x_s,
+                                            const std::vector<PlotSeries>& series,
+                                            const std::vector<PlotMarker>& markers);
+
+/// svg_plot_document() written to `out` (the caller checks the stream).
 void write_svg_plot(std::FILE* out, const std::string& title, const std::vector<double>& x_s,
                     const std::vector<PlotSeries>& series, const std::vector<PlotMarker>& markers);
 

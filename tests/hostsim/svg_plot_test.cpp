@@ -20,13 +20,17 @@ TEST(SvgPlot, WritesOnePanelPerSeriesWithGapsForMissingSamples) {
   std::stringstream text;
   text << std::ifstream(path).rdbuf();
   const std::string svg = text.str();
-  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  // The canvas's document: an XML declaration, then the <svg> root (it was the root alone).
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(svg.find("<svg"), svg.find('\n') + 1);
   EXPECT_NE(svg.find("run &lt;1&gt;"), std::string::npos);
   EXPECT_NE(svg.find("stiffness (N/mm)"), std::string::npos);
   EXPECT_NE(svg.find("posture 2"), std::string::npos);
   std::size_t polylines = 0;
-  for (std::size_t at = svg.find("<polyline"); at != std::string::npos;
-       at = svg.find("<polyline", at + 1))
+  // Data lines only: the canvas draws frames, grid and markers as polylines too.
+  const std::string data_line = "<polyline fill=\"none\" stroke=\"#1f5fa8\"";
+  for (std::size_t at = svg.find(data_line); at != std::string::npos;
+       at = svg.find(data_line, at + 1))
     ++polylines;
   EXPECT_EQ(polylines, 3u);  // the NaN splits the stability line in two
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
