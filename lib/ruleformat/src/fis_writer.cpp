@@ -2,6 +2,7 @@
 #include <stiffis/ruleformat/fis.h>
 #include <stiffis/ruleformat/units.h>
 
+#include "fcl_spelling.h"
 #include "fis_spelling.h"
 #include "rule_tree.h"
 #include "writer_output.h"
@@ -171,8 +172,12 @@ bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
     const fuzzy::OutputVariable& v = system.outputs[o];
     const char* problem = nullptr;
     if (v.defuzzifier != method) problem = "its METHOD differs from the first output's";
-    if (v.defuzzifier == fuzzy::Defuzzifier::kWeightedAverage) problem = "COGS has no .fis name";
-    if (v.defuzzifier == fuzzy::Defuzzifier::kCentroidExact) problem = "COG_EXACT has no .fis name";
+    detail::WordList no_word;  // "COGS has no .fis name": a METHOD the .fis table lacks
+    if (detail::written_spelling(detail::kFisDefuzz, v.defuzzifier).empty()) {
+      no_word.append(detail::written_spelling(detail::kFclMethod, v.defuzzifier));
+      no_word.append(" has no .fis name");
+      problem = no_word.c_str();
+    }
     if (v.sample_count != 101) problem = "MATLAB samples 101 points; RESOLUTION differs";
     if (v.weighting != fuzzy::SampleWeighting::kPoint) problem = ".fis has no WEIGHTING";
     if (v.default_policy != fuzzy::DefaultPolicy::kRangeMidpoint) problem = ".fis has no DEFAULT";
