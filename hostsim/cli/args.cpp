@@ -1,6 +1,5 @@
 #include "args.h"
 
-#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -198,17 +197,6 @@ std::pair<std::string, double> parse_numeric_assignment(std::string_view text,
   Assignment a = parse_assignment(text, what);
   const double v = parse_double_arg(a.value, std::string(what) + " " + a.name);
   return {std::move(a.name), v};
-}
-
-bool iequals(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i]))) {
-      return false;
-    }
-  }
-  return true;
 }
 
 bool iends_with(std::string_view text, std::string_view suffix) {

@@ -17,6 +17,8 @@
 // Exit-code contract of run_command (matches hostsim/cli/commands.h): the body's return value;
 // 2 on UsageError (message + "try --help"); 1 on any other std::exception (message only).
 
+#include <stiffis/ruleformat/text.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -153,8 +155,8 @@ struct Assignment {
 /// "1 rule", "3 rules": `count` and `noun`, plural by an 's' unless count is 1.
 [[nodiscard]] std::string count_of(long long count, std::string_view noun);
 
-/// ASCII case-insensitive equality (rule-file names are case-insensitive).
-[[nodiscard]] bool iequals(std::string_view a, std::string_view b);
+/// ASCII case-insensitive equality (rule-file names are case-insensitive), the readers' own.
+using ruleformat::iequals;
 /// True if `text` ends with `suffix`, ignoring ASCII case (file extensions).
 [[nodiscard]] bool iends_with(std::string_view text, std::string_view suffix);
 
