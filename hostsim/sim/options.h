@@ -46,7 +46,9 @@ struct Options {
   bool allow_mismatch = false;                  ///< --allow-mismatch: report but exit 0
 };
 
-/// Parse argv; on failure returns nullopt with `error` set. `--help` sets `help`.
+/// Parse argv with the programs' one parser (hostio/command_line.h: `--name value` or
+/// `--name=value`; a repeated option takes its last value); on failure returns nullopt with
+/// `error` naming the option. `--help` sets `help`.
 std::optional<Options> parse_options(int argc, char** argv, std::string& error, bool& help);
 
 /// The --help text.

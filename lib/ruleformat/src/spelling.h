@@ -63,9 +63,8 @@ template <std::size_t N>
   return nullptr;
 }
 
-/// The accepted words of a table as a message lists them: "MIN, PROD or BDIF", optionally each
-/// in `quote` characters and with the aliases after their written word. Cut (never overrun) at
-/// the buffer's size, which holds every table in this module. NUL-terminated; no heap.
+/// A piece of a message built without heap: NUL-terminated, cut (never overrun) at its size,
+/// which holds every list of this module's tables.
 struct WordList {
   std::array<char, 160> text{};
   std::size_t length = 0;
@@ -80,6 +79,8 @@ struct WordList {
 
 enum class Aliases : bool { kLeaveOut, kList };
 
+/// The accepted words of a table as a message lists them: "MIN, PROD or BDIF", optionally each
+/// in `quote` characters and with the aliases after their written word. O(N); no heap.
 template <class Enum, std::size_t N>
 [[nodiscard]] WordList word_list(const std::array<Spelling<Enum>, N>& table, Aliases aliases,
                                  std::string_view quote = {}) {
