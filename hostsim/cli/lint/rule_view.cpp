@@ -1,8 +1,8 @@
 #include "rule_view.h"
 
-#include <cstdio>
-
 #include <stiffis/ruleformat/text.h>
+
+#include <cstdio>
 
 namespace stiffis::cli {
 
@@ -10,6 +10,12 @@ namespace {
 
 std::string name_of(const fuzzy::Name& n) {
   return std::string(n.view());
+}
+
+// The FCL hedge and the blank before the term it shapes ("very "), or "" for none.
+std::string hedged(fuzzy::Hedge h) {
+  const std::string_view word = ruleformat::hedge_keyword(h);
+  return word.empty() ? std::string() : std::string(word) + " ";
 }
 
 // An infix fragment and the precedence of its top operator (3 term/NOT, 2 AND, 1 OR).
@@ -44,9 +50,8 @@ std::string antecedent_text(const fuzzy::System& system, const fuzzy::Rule& rule
     switch (t.kind) {
       case fuzzy::TokenKind::kTerm: {
         const auto& in = system.inputs[t.variable];
-        stack.push_back({name_of(in.name) + " IS " + ruleformat::hedge_keyword(t.hedge) +
-                             name_of(in.terms[t.term].name),
-                         3});
+        stack.push_back(
+            {name_of(in.name) + " IS " + hedged(t.hedge) + name_of(in.terms[t.term].name), 3});
         break;
       }
       case fuzzy::TokenKind::kNot: {
@@ -87,8 +92,8 @@ std::string consequent_text(const fuzzy::System& system, const fuzzy::Rule& rule
     const fuzzy::Consequent& c = rule.consequents[k];
     const auto& out = system.outputs[c.variable];
     if (!s.empty()) s += ", ";
-    s += name_of(out.name) + " IS " + (c.negated ? "NOT " : "") +
-         ruleformat::hedge_keyword(c.hedge) + name_of(out.terms[c.term].name);
+    s += name_of(out.name) + " IS " + (c.negated ? "NOT " : "") + hedged(c.hedge) +
+         name_of(out.terms[c.term].name);
   }
   if (rule.weight < 1) {
     char w[32];

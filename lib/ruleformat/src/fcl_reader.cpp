@@ -841,29 +841,25 @@ bool Parser::parse_hedge(fuzzy::Hedge& hedge) {
     return next.kind == TokenKind::kIdentifier && !iequals(next.text, "THEN") &&
            !iequals(next.text, "AND") && !iequals(next.text, "OR") && !iequals(next.text, "WITH");
   };
+  auto hedge_word = [&]() -> const detail::Spelling<fuzzy::Hedge>* {
+    if (token_.kind != TokenKind::kIdentifier || !followed_by_name()) return nullptr;
+    return detail::find_spelling(detail::kFclHedges, token_.text);
+  };
   hedge = fuzzy::Hedge::kNone;
-  if (!followed_by_name()) return true;
-  if (at_keyword("somewhat")) {
-    hedge = fuzzy::Hedge::kSomewhat;
-  } else if (at_keyword("extremely")) {
-    hedge = fuzzy::Hedge::kExtremely;
-  } else if (at_keyword("very")) {
-    hedge = fuzzy::Hedge::kVery;
+  const auto* word = hedge_word();
+  if (word == nullptr) return true;
+  hedge = word->value;
+  if (!advance()) return false;
+  // `very very` is the one hedge of two words.
+  if (hedge == fuzzy::Hedge::kVery && at_keyword("very") && followed_by_name()) {
+    hedge = fuzzy::Hedge::kVeryVery;
     if (!advance()) return false;
-    if (at_keyword("very") && followed_by_name()) {
-      hedge = fuzzy::Hedge::kVeryVery;
-    } else {
-      return true;
-    }
-  } else {
+  } else if (hedge == fuzzy::Hedge::kVery) {
     return true;
   }
-  if (!advance()) return false;
-  if ((at_keyword("very") || at_keyword("somewhat") || at_keyword("extremely")) &&
-      followed_by_name()) {
-    error_.set(token_.where,
-               "hedges cannot be combined (the engine has somewhat, very, "
-               "very very and extremely)");
+  if (hedge_word() != nullptr) {
+    error_.set(token_.where, "hedges cannot be combined (the engine has %s)",
+               detail::word_list(detail::kFclHedges, Aliases::kLeaveOut, "", " and ").c_str());
     return false;
   }
   return true;

@@ -59,6 +59,14 @@ inline constexpr std::array<Spelling<fuzzy::SampleWeighting>, 3> kFclWeighting{{
     {fuzzy::SampleWeighting::kMidpoint, "MIDPOINT"},
 }};
 
+/// Hedges on a term. A reader token is one word: kVeryVery is read as `very` twice.
+inline constexpr std::array<Spelling<fuzzy::Hedge>, 4> kFclHedges{{
+    {fuzzy::Hedge::kSomewhat, "somewhat"},
+    {fuzzy::Hedge::kVery, "very"},
+    {fuzzy::Hedge::kVeryVery, "very very"},
+    {fuzzy::Hedge::kExtremely, "extremely"},
+}};
+
 // jFuzzyLogic's short names first, then fuzzylite's, whose FclExporter output the writer
 // follows. Orders checked against jFuzzyLogic's membership-function documentation and fuzzylite
 // 6.0 (tests/ruleformat/fcl_test.cpp).

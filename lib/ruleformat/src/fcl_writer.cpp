@@ -57,12 +57,20 @@ void write_terms(WriterOutput& out, const fuzzy::System& system, const Variable&
   }
 }
 
+// A hedge and the blank before the term it shapes; nothing for none.
+void write_hedge(WriterOutput& out, fuzzy::Hedge hedge) {
+  const std::string_view word = detail::written_spelling(detail::kFclHedges, hedge);
+  if (word.empty()) return;
+  out.put(word);
+  out.put(" ");
+}
+
 void write_condition(WriterOutput& out, const fuzzy::System& system, const fuzzy::RuleToken& t,
                      bool negated) {
   const auto& input = system.inputs[t.variable];
   out.put(input.name);
   out.put(negated ? " IS NOT " : " IS ");
-  out.put(hedge_keyword(t.hedge));
+  write_hedge(out, t.hedge);
   out.put(input.terms[t.term].name);
 }
 
@@ -207,7 +215,7 @@ bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& e
         if (c != 0) out.put(", ");
         out.put(output.name);
         out.put(k.negated ? " IS NOT " : " IS ");
-        out.put(hedge_keyword(k.hedge));
+        write_hedge(out, k.hedge);
         out.put(output.terms[k.term].name);
       }
       if (rule.weight != 1) {

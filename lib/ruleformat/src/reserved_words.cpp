@@ -1,8 +1,10 @@
 #include "reserved_words.h"
 
+#include <stiffis/ruleformat/text.h>
+
 #include <array>
 
-#include <stiffis/ruleformat/text.h>
+#include "fcl_spelling.h"
 
 namespace stiffis::ruleformat::detail {
 
@@ -38,13 +40,13 @@ const char* reserved_as(std::string_view name) {
       "NOT",
       "WITH",
   }};
-  // The engine's hedges, and fuzzylite's other two, which its importer would read as hedges.
-  static constexpr std::array<std::string_view, 5> kHedges{
-      {"very", "somewhat", "extremely", "seldom", "any"}};
+  // Besides the engine's hedges, fuzzylite's other two, which its importer would read as hedges.
+  static constexpr std::array<std::string_view, 2> kOtherHedges{{"seldom", "any"}};
   for (const std::string_view k : kKeywords) {
     if (iequals(name, k)) return "an FCL keyword";
   }
-  for (const std::string_view h : kHedges) {
+  if (find_spelling(kFclHedges, name) != nullptr) return "a hedge";
+  for (const std::string_view h : kOtherHedges) {
     if (iequals(name, h)) return "a hedge";
   }
   return nullptr;

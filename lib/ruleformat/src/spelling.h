@@ -80,10 +80,11 @@ struct WordList {
 enum class Aliases : bool { kLeaveOut, kList };
 
 /// The accepted words of a table as a message lists them: "MIN, PROD or BDIF", optionally each
-/// in `quote` characters and with the aliases after their written word. O(N); no heap.
+/// in `quote` characters, with the aliases after their written word and another word than "or"
+/// before the last. O(N); no heap.
 template <class Enum, std::size_t N>
 [[nodiscard]] WordList word_list(const std::array<Spelling<Enum>, N>& table, Aliases aliases,
-                                 std::string_view quote = {}) {
+                                 std::string_view quote = {}, std::string_view last = " or ") {
   std::array<std::string_view, 2 * N> words{};
   std::size_t count = 0;
   for (const Spelling<Enum>& s : table) {
@@ -92,7 +93,7 @@ template <class Enum, std::size_t N>
   }
   WordList list;
   for (std::size_t i = 0; i < count; ++i) {
-    if (i != 0) list.append(i + 1 == count ? " or " : ", ");
+    if (i != 0) list.append(i + 1 == count ? last : ", ");
     list.append(quote);
     list.append(words[i]);
     list.append(quote);

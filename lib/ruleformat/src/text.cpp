@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "echo.h"
+#include "fcl_spelling.h"
 
 namespace stiffis::ruleformat {
 namespace {
@@ -114,20 +115,8 @@ std::string_view format_scalar(fuzzy::Scalar value, char (&buffer)[kMaxScalarCha
   return {buffer, length};
 }
 
-const char* hedge_keyword(fuzzy::Hedge h) {
-  switch (h) {
-    case fuzzy::Hedge::kNone:
-      return "";
-    case fuzzy::Hedge::kSomewhat:
-      return "somewhat ";
-    case fuzzy::Hedge::kVery:
-      return "very ";
-    case fuzzy::Hedge::kExtremely:
-      return "extremely ";
-    case fuzzy::Hedge::kVeryVery:
-      return "very very ";
-  }
-  return "";
+std::string_view hedge_keyword(fuzzy::Hedge h) {
+  return detail::written_spelling(detail::kFclHedges, h);
 }
 
 }  // namespace stiffis::ruleformat

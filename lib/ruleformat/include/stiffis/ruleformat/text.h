@@ -4,13 +4,13 @@
 // Contract of every function here: no heap, no locale, no OS calls, no exceptions; re-entrant
 // (no state); cost linear in the text given (or O(1)); errors as each function says.
 
-#include <cstddef>
-#include <cstdint>
-#include <string_view>
-
 #include <stiffis/fuzzy/capacity.h>
 #include <stiffis/fuzzy/diagnostic.h>
 #include <stiffis/fuzzy/system.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
 
 namespace stiffis::ruleformat {
 
@@ -29,8 +29,9 @@ inline constexpr std::size_t kMaxRuleTextBytes = 0xFFFF'FFFEu;
   return count == 1 ? one : many;
 }
 
-/// The FCL words of a hedge followed by a blank ("very very "), or "" for none.
-[[nodiscard]] const char* hedge_keyword(fuzzy::Hedge h);
+/// The FCL word(s) of a hedge ("very very"), or an empty view for none. The view is of a
+/// string literal (NUL-terminated when not empty).
+[[nodiscard]] std::string_view hedge_keyword(fuzzy::Hedge h);
 
 /// text[start, start + length), clamped to `text`: std::string_view::substr without its
 /// out_of_range path, which the core (built without exceptions) must not pull in.
