@@ -50,12 +50,12 @@
 // the line and column of the offending token; nothing is skipped or truncated. The loader calls
 // fuzzy::validate() last.
 
-#include <string_view>
-
 #include <stiffis/fuzzy/diagnostic.h>
 #include <stiffis/fuzzy/system.h>
 #include <stiffis/ruleformat/sink.h>
 #include <stiffis/ruleformat/units.h>
+
+#include <string_view>
 
 namespace stiffis::ruleformat {
 

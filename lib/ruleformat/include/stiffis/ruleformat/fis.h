@@ -22,12 +22,12 @@
 // group, an input used twice in a rule, singletons, weighted average, DEFAULT values, sample
 // counts other than 101 or non-point weighting); nothing is silently dropped.
 
-#include <string_view>
-
 #include <stiffis/fuzzy/diagnostic.h>
 #include <stiffis/fuzzy/system.h>
 #include <stiffis/ruleformat/sink.h>
 #include <stiffis/ruleformat/units.h>
+
+#include <string_view>
 
 namespace stiffis::ruleformat {
 

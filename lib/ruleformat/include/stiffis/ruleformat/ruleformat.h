@@ -8,15 +8,15 @@
 //     fputs(ruleformat::format_diagnostic(path, error, message).data(), stderr);
 //   // -> rules/x.fcl:12:20: error: unknown term 'hihg' of input 'stiffness'
 
-#include <cstdint>
-#include <span>
-#include <string_view>
-
 #include <stiffis/fuzzy/diagnostic.h>
 #include <stiffis/fuzzy/system.h>
 #include <stiffis/ruleformat/fcl.h>
 #include <stiffis/ruleformat/fis.h>
 #include <stiffis/ruleformat/sink.h>
+
+#include <cstdint>
+#include <span>
+#include <string_view>
 
 namespace stiffis::ruleformat {
 

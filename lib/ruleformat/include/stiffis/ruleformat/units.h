@@ -10,12 +10,12 @@
 // Contract: no heap (views into the caller's text), no OS calls, re-entrant; unit_problem() is
 // linear in the unit, units_writable() in the number of variables times kMaxUnitChars.
 
-#include <array>
-#include <string_view>
-
 #include <stiffis/fuzzy/capacity.h>
 #include <stiffis/fuzzy/diagnostic.h>
 #include <stiffis/fuzzy/system.h>
+
+#include <array>
+#include <string_view>
 
 namespace stiffis::ruleformat {
 
