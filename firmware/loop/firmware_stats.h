@@ -6,19 +6,19 @@
 // Memory: about 46 KiB for ReceiveStats (three latency histograms) and 16 KiB for
 // SupervisionStats. Copying one is a plain memcpy-sized copy; no heap.
 
-#include <stiffis/canproto/sample_assembler.h>
 #include <stiffis/cycle/latency_histogram.h>
 #include <stiffis/cycle/pipeline.h>
-#include "loop/receive_cycle.h"
-#include "loop/supervisor.h"
+#include <stiffis/node/receive_cycle.h>
+#include <stiffis/node/sample_assembler.h>
+#include <stiffis/node/supervisor.h>
 #include <stiffis/transport/can_socket.h>
 
 namespace stiffis::firmware {
 
 /// What the receive thread owns: the cycle's counters and histograms and its socket's counters.
 struct ReceiveStats {
-  ReceiveCounters cycle{};                      ///< samples, answers, drops, reloads adopted
-  canproto::AssemblerCounters assembler{};      ///< decode and assembly, per cause
+  node::ReceiveCounters cycle{};                ///< samples, answers, drops, reloads adopted
+  node::AssemblerCounters assembler{};          ///< decode and assembly, per cause
   cycle::Counters pipeline{};                   ///< kernel and engine outcomes, per cause
   transport::TransportCounters socket{};        ///< RX (and RESULT/INDICES TX) socket
   cycle::LatencyHistogram compute_time_ns{};    ///< sample complete -> answer queued
@@ -28,13 +28,13 @@ struct ReceiveStats {
 
 /// What the supervision thread owns.
 struct SupervisionStats {
-  SupervisorCounters supervisor{};          ///< ticks, STATUS sent, missed periods, stale
+  node::SupervisorCounters supervisor{};    ///< ticks, STATUS sent, missed periods, stale
   transport::TransportCounters socket{};    ///< STATUS socket
   cycle::LatencyHistogram wake_latency_ns;  ///< clock_nanosleep wake-up minus its deadline
 };
 
 /// Copy the receive thread's statistics (call from that thread, or after it stopped).
-inline void capture(const ReceiveCycle& cycle, const transport::TransportCounters& socket,
+inline void capture(const node::ReceiveCycle& cycle, const transport::TransportCounters& socket,
                     ReceiveStats& out) {
   out.cycle = cycle.counters();
   out.assembler = cycle.assembler_counters();
@@ -46,7 +46,7 @@ inline void capture(const ReceiveCycle& cycle, const transport::TransportCounter
 }
 
 /// Copy the supervision thread's statistics (call from that thread, or after it stopped).
-inline void capture(const Supervisor& supervisor, const transport::TransportCounters& socket,
+inline void capture(const node::Supervisor& supervisor, const transport::TransportCounters& socket,
                     SupervisionStats& out) {
   out.supervisor = supervisor.counters();
   out.socket = socket;

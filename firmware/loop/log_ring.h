@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include <stiffis/node/log.h>
+
 namespace stiffis::firmware {
 
 class LogRing {
@@ -31,6 +33,18 @@ class LogRing {
   std::atomic<std::uint64_t> head_{0};  // next slot the producer writes
   std::atomic<std::uint64_t> tail_{0};  // next slot the consumer reads
   std::atomic<std::uint64_t> dropped_{0};
+};
+
+/// A LogRing as the node's log: each line goes in as "PREFIX: line" (the program name), with
+/// the ring's cost and its drop-when-full behaviour. Producer side: one thread.
+class RingLog final : public node::Log {
+ public:
+  RingLog(LogRing& ring, const char* prefix) : ring_(ring), prefix_(prefix) {}
+  void write(const char* line) override { (void)ring_.push("%s: %s", prefix_, line); }
+
+ private:
+  LogRing& ring_;
+  const char* prefix_;
 };
 
 }  // namespace stiffis::firmware

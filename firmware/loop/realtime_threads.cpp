@@ -13,6 +13,7 @@
 #include <string>
 
 #include <stiffis/canproto/protocol.h>
+#include "loop/kernel_time.h"
 #include "loop/realtime.h"
 
 namespace stiffis::firmware {
@@ -26,7 +27,7 @@ constexpr int kMaxFramesPerWakeup = 64;
 constexpr std::size_t kPrefaultStackBytes = 256 * 1024;
 
 /// Queues frames on a CanSocket; a refused frame is counted by the socket itself.
-class SocketSink final : public FrameSink {
+class SocketSink final : public node::FrameSink {
  public:
   explicit SocketSink(transport::CanSocket& socket) : socket_(socket) {}
   std::size_t send(std::span<const canproto::Frame> frames) override {
@@ -36,13 +37,6 @@ class SocketSink final : public FrameSink {
  private:
   transport::CanSocket& socket_;
 };
-
-timespec to_timespec(std::int64_t ns) {
-  timespec t{};
-  t.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
-  t.tv_nsec = static_cast<long>(ns % 1'000'000'000);
-  return t;
-}
 
 void report_realtime(const RealtimeReport& report, LogRing& log, const char* thread) {
   for (const std::string& warning : report.warnings) {
@@ -101,7 +95,7 @@ void receive_thread(ThreadContext& ctx) {
   report_realtime(rt, ctx.receive_log, "receive");
 
   transport::CanSocket& socket = ctx.rx_socket;
-  ReceiveCycle& cycle = *ctx.receive;
+  node::ReceiveCycle& cycle = *ctx.receive;
   SocketSink sink(socket);
   std::array<transport::RxFrame, transport::kMaxBatchFrames> batch;
   transport::LinkState last_state = socket.state();
@@ -158,12 +152,8 @@ void supervision_thread(ThreadContext& ctx) {
   prefault_stack(kPrefaultStackBytes);
   report_realtime(rt, ctx.supervision_log, "supervision");
 
-  Supervisor& supervisor = *ctx.supervisor;
+  node::Supervisor& supervisor = *ctx.supervisor;
   SocketSink sink(ctx.tx_socket);
-  bool was_stale = true;
-  bool seen_fresh = false;
-  std::uint64_t missed_reported = 0;
-  std::int64_t missed_logged_ns = 0;
   std::int64_t deadline_ns = monotonic_ns() + ctx.period_ns;
   while (!ctx.shared.stop.load(std::memory_order_relaxed)) {
     const timespec wake = to_timespec(deadline_ns);
@@ -171,29 +161,11 @@ void supervision_thread(ThreadContext& ctx) {
     }
     if (ctx.shared.stop.load(std::memory_order_relaxed)) break;
     const std::int64_t now_ns = monotonic_ns();
-    const canproto::StatusMessage status = supervisor.tick(deadline_ns, now_ns, sink);
+    (void)supervisor.tick(deadline_ns, now_ns, sink);
     ctx.tx_socket.service(now_ns);
     ctx.supervision_stats.serve(
         [&](SupervisionStats& s) { capture(supervisor, ctx.tx_socket.counters(), s); });
-
-    const bool stale = status.state == canproto::State::kStaleInput;
-    if (stale != was_stale && (seen_fresh || !stale)) {
-      ctx.supervision_log.push("%s: input %s", kProgram,
-                               stale ? "stale: no complete joint sample within the timeout"
-                                     : "fresh: joint samples arriving");
-      seen_fresh = true;
-    }
-    was_stale = stale;
     deadline_ns = supervisor.next_deadline(deadline_ns, monotonic_ns());
-    // At most one line per second: a board that cannot keep the period would flood the log.
-    const std::uint64_t missed = supervisor.counters().missed_periods;
-    if (missed != missed_reported && now_ns - missed_logged_ns >= 1'000'000'000) {
-      missed_logged_ns = now_ns;
-      ctx.supervision_log.push("%s: warning: supervision missed %llu period(s) (total %llu)",
-                               kProgram, static_cast<unsigned long long>(missed - missed_reported),
-                               static_cast<unsigned long long>(missed));
-      missed_reported = missed;
-    }
   }
 }
 
@@ -210,16 +182,18 @@ bool set_up_threads(const FirmwareConfig& config, const CycleSetup& setup,
   }
   ctx.rules = std::make_unique<RuleExchange>(initial_rules);
 
-  ReceiveSetup receive_setup;
+  node::ReceiveSetup receive_setup;
   receive_setup.model = &model;
   receive_setup.assembler = setup.assembler;
   receive_setup.deadline_ns = static_cast<std::int64_t>(config.deadline_us) * 1000;
-  ctx.receive = std::make_unique<ReceiveCycle>(receive_setup, *ctx.rules, ctx.shared);
-  SupervisorSetup supervisor_setup;
+  ctx.receive =
+      std::make_unique<node::ReceiveCycle>(receive_setup, *ctx.rules, ctx.shared, ctx.clock);
+  node::SupervisorSetup supervisor_setup;
   supervisor_setup.protocol = setup.assembler.protocol;
   supervisor_setup.period_ns = ctx.period_ns;
   supervisor_setup.stale_timeout_ns = static_cast<std::int64_t>(config.stale_timeout_us) * 1000;
-  ctx.supervisor = std::make_unique<Supervisor>(supervisor_setup, ctx.shared);
+  ctx.supervisor =
+      std::make_unique<node::Supervisor>(supervisor_setup, ctx.shared, ctx.supervision_node_log);
   // The stale timeout counts from start-up until the first sample.
   ctx.shared.last_sample_ns.store(monotonic_ns());
   return true;

@@ -25,13 +25,14 @@
 #include <stiffis/cycle/rule_set.h>
 #include "loop/config.h"
 #include "loop/firmware_stats.h"
+#include "loop/linux_clock.h"
 #include "loop/log_ring.h"
-#include "loop/receive_cycle.h"
 #include "loop/rule_exchange.h"
 #include "loop/setup.h"
-#include "loop/shared_state.h"
 #include "loop/stats_handoff.h"
-#include "loop/supervisor.h"
+#include <stiffis/node/receive_cycle.h>
+#include <stiffis/node/shared_state.h>
+#include <stiffis/node/supervisor.h>
 #include <stiffis/transport/can_socket.h>
 
 namespace stiffis::firmware {
@@ -47,14 +48,16 @@ struct ThreadContext {
   ThreadContext& operator=(const ThreadContext&) = delete;
 
   const FirmwareConfig* config = nullptr;
-  SharedState shared;
+  node::SharedState shared;
+  MonotonicClock clock;            // the node's clock
   transport::CanSocket rx_socket;  // owned by the receive thread once it runs
   transport::CanSocket tx_socket;  // owned by the supervision thread once it runs
   std::unique_ptr<RuleExchange> rules;
-  std::unique_ptr<ReceiveCycle> receive;
-  std::unique_ptr<Supervisor> supervisor;
+  std::unique_ptr<node::ReceiveCycle> receive;
+  std::unique_ptr<node::Supervisor> supervisor;
   LogRing receive_log;
   LogRing supervision_log;
+  RingLog supervision_node_log{supervision_log, kFirmwareProgram};  // the supervisor's lines
   StatsHandoff<ReceiveStats> receive_stats;          // copies for the main thread, on request
   StatsHandoff<SupervisionStats> supervision_stats;  // (SIGUSR1, stats_interval_s)
   int stop_fd = -1;

@@ -23,10 +23,11 @@
 
 #include <stiffis/cycle/pipeline.h>
 #include <stiffis/cycle/rule_set.h>
+#include <stiffis/node/rule_source.h>
 
 namespace stiffis::firmware {
 
-class RuleExchange {
+class RuleExchange final : public node::RuleSource {
  public:
   /// Allocates both slots (start-up only). `initial` becomes the cycle's first rule set.
   explicit RuleExchange(const cycle::RuleSet& initial);
@@ -43,7 +44,7 @@ class RuleExchange {
   // --- cycle side (one thread) ---
   /// The rule set to use for this wake-up; `changed` is set when a newly published one was just
   /// adopted.
-  cycle::PreparedRules* adopt(bool& changed) {
+  cycle::PreparedRules* adopt(bool& changed) override {
     cycle::PreparedRules* fresh = pending_.exchange(nullptr, std::memory_order_acq_rel);
     changed = fresh != nullptr;
     if (changed) current_ = fresh;

@@ -117,7 +117,7 @@ bool build_cycle_setup(const FirmwareConfig& config, CycleSetup& out, std::strin
     return false;
   }
 
-  canproto::AssemblerConfig assembler;
+  node::AssemblerConfig assembler;
   assembler.protocol.input_base_id = config.input_base_id;
   assembler.protocol.output_base_id = config.output_base_id;
   const canproto::ConfigStatus protocol_status = canproto::validate(assembler.protocol);

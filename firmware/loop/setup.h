@@ -8,17 +8,17 @@
 #include <string>
 #include <vector>
 
-#include <stiffis/canproto/sample_assembler.h>
 #include <stiffis/cycle/pipeline.h>
 #include "loop/config.h"
 #include "loop/rule_loader.h"
+#include <stiffis/node/sample_assembler.h>
 
 namespace stiffis::firmware {
 
 /// Everything derived from the config that the threads need (owned; lives as long as they do).
 struct CycleSetup {
   cycle::Settings settings{};                ///< pipeline settings (robot, kernel, damping)
-  canproto::AssemblerConfig assembler{};     ///< protocol IDs, default load/damping
+  node::AssemblerConfig assembler{};         ///< protocol IDs, default load/damping
   std::vector<cycle::Binding> bindings;      ///< views into the config's binding names
   std::vector<std::uint32_t> binding_lines;  ///< config line of each binding, for messages
   std::string robot_description;             ///< "preset ur5e" or "robot file PATH", for logs

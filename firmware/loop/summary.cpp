@@ -21,8 +21,8 @@ bool write_summary(const SummaryInputs& in, std::FILE* out) {
   std::fprintf(out, "# stiffis-firmware summary: %s after %.3f s\n", in.reason.c_str(),
                in.run_seconds);
   if (in.receive != nullptr) {
-    const ReceiveCounters& r = in.receive->cycle;
-    const canproto::AssemblerCounters& a = in.receive->assembler;
+    const node::ReceiveCounters& r = in.receive->cycle;
+    const node::AssemblerCounters& a = in.receive->assembler;
     const cycle::Counters& p = in.receive->pipeline;
     line(out, "cycles", r.samples);
     line(out, "results", r.results_sent);
@@ -59,7 +59,7 @@ bool write_summary(const SummaryInputs& in, std::FILE* out) {
   line(out, "reloads_accepted", in.reloads_accepted);
   line(out, "reloads_rejected", in.reloads_rejected);
   if (in.supervision != nullptr) {
-    const SupervisorCounters& s = in.supervision->supervisor;
+    const node::SupervisorCounters& s = in.supervision->supervisor;
     line(out, "status_frames", s.status_sent);
     line(out, "status_dropped", s.status_dropped);
     line(out, "missed_periods", s.missed_periods);
@@ -110,8 +110,8 @@ bool write_stats_line(const SummaryInputs& in, std::FILE* out) {
     std::fprintf(out, ", %s %llu", name, static_cast<unsigned long long>(value));
   };
   if (in.receive != nullptr) {
-    const ReceiveCounters& r = in.receive->cycle;
-    const canproto::AssemblerCounters& a = in.receive->assembler;
+    const node::ReceiveCounters& r = in.receive->cycle;
+    const node::AssemblerCounters& a = in.receive->assembler;
     item("cycles", r.samples);
     item("results", r.results_sent);
     item("not_published", r.not_published);

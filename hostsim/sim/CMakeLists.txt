@@ -4,10 +4,11 @@
 add_library(stiffis_hostsim_core STATIC
   trajectory.cpp periodic_clock.cpp latency_stats.cpp fault_plan.cpp svg_plot.cpp options.cpp)
 target_include_directories(stiffis_hostsim_core PUBLIC ${PROJECT_SOURCE_DIR}/hostsim)
-target_link_libraries(stiffis_hostsim_core PUBLIC Eigen3::Eigen PRIVATE stiffis_hostio
+# The Linux clocks are the firmware's (firmware/loop/linux_clock.h), so the two cannot differ.
+target_link_libraries(stiffis_hostsim_core PUBLIC Eigen3::Eigen stiffis_loop_base PRIVATE stiffis_hostio
                       stiffis_warnings)
 
-set(_hostsim_needs stiffis_canproto stiffis_transport stiffis_cycle stiffis_kinematics
+set(_hostsim_needs stiffis_canproto stiffis_node stiffis_transport stiffis_cycle stiffis_kinematics
     stiffis_stiffness stiffis_fuzzy stiffis_ruleformat stiffis_loop)
 set(_hostsim_ready TRUE)
 foreach(lib ${_hostsim_needs})

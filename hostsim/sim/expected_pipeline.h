@@ -8,11 +8,11 @@
 #include <string>
 
 #include <stiffis/canproto/protocol.h>
-#include <stiffis/canproto/sample_assembler.h>
 #include <stiffis/cycle/pipeline.h>
 #include <stiffis/cycle/rule_set.h>
 #include "loop/config.h"
 #include "loop/setup.h"
+#include <stiffis/node/sample_assembler.h>
 
 namespace stiffis::hostsim {
 
@@ -20,9 +20,9 @@ namespace stiffis::hostsim {
 struct ExpectedPipeline {
   firmware::FirmwareConfig config;        ///< the parsed firmware config
   firmware::CycleSetup setup;             ///< built by the firmware's own set-up code
-  canproto::AssemblerConfig assembler{};  ///< IDs, defaults (as the firmware's assembler)
+  node::AssemblerConfig assembler{};      ///< IDs, defaults (as the firmware's assembler)
   cycle::Model model{};                   ///< robot + kernel settings
-  std::unique_ptr<cycle::RuleSet> rules;  ///< the rule file, bound (~30 KiB: on the heap)
+  std::unique_ptr<cycle::RuleSet> rules;  ///< the rule file, bound (large: on the heap)
 };
 
 /// Loads `config_path` and sets everything up with the firmware's own start-up functions

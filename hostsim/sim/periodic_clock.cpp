@@ -5,28 +5,13 @@
 namespace stiffis::hostsim {
 namespace {
 
-constexpr std::int64_t kNsPerSecond = 1'000'000'000;
-
-timespec to_timespec(std::int64_t ns) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(ns / kNsPerSecond);
-  ts.tv_nsec = static_cast<long>(ns % kNsPerSecond);
-  return ts;
-}
-
 void sleep_until_ns(std::int64_t deadline_ns) {
-  const timespec ts = to_timespec(deadline_ns);
+  const timespec ts = firmware::to_timespec(deadline_ns);
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
   }
 }
 
 }  // namespace
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * kNsPerSecond + ts.tv_nsec;
-}
 
 PeriodicClock::PeriodicClock(std::int64_t period_ns)
     : period_ns_(period_ns), next_ns_(monotonic_ns() + period_ns) {}

@@ -7,10 +7,11 @@
 #include <cstdint>
 #include <ctime>
 
+#include "loop/linux_clock.h"
+
 namespace stiffis::hostsim {
 
-/// Nanoseconds on CLOCK_MONOTONIC.
-std::int64_t monotonic_ns();
+using firmware::monotonic_ns;  // one CLOCK_MONOTONIC reader for the firmware and the simulator
 
 class PeriodicClock {
  public:

@@ -24,11 +24,13 @@
 
 #include <stiffis/canproto/crc8.h>
 #include <stiffis/canproto/messages.h>
-#include <stiffis/canproto/sample_assembler.h>
 #include <stiffis/cycle/pipeline.h>
 #include "hostio/replace_file.h"
 #include <stiffis/kinematics/chain.h>
 #include <stiffis/kinematics/forward_kinematics.h>
+#include "loop/linux_clock.h"
+#include <stiffis/node/answer.h>
+#include <stiffis/node/sample_assembler.h>
 #include "sim/bus_listener.h"
 #include "sim/bus_log.h"
 #include "sim/fault_plan.h"
@@ -46,11 +48,7 @@ using canproto::MessageKind;
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-std::int64_t realtime_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+using firmware::realtime_ns;
 
 // What the sender knows about one sample (written by the sending thread only).
 struct SentSample {
@@ -67,7 +65,7 @@ struct ReceivedAnswer {
   // every other socket, the firmware's included) went through a SampleAssembler configured like
   // the firmware's. A sample it completed must be answered; one it did not must not be.
   bool complete = false;
-  canproto::JointSample sample{};
+  node::JointSample sample{};
   std::array<double, 3> force_n{};
   double damping_ratio = 0;
   std::uint8_t result_copies = 0;
@@ -142,12 +140,11 @@ struct ReceiverStats {
 // check must agree on it).
 cycle::CycleStatus expected_answer(const ExpectedPipeline& pipeline, cycle::Workspace& ws,
                                    const ReceivedAnswer& a, cycle::Result& result,
-                                   cycle::ResultFrames& frames) {
-  const auto status = cycle::process(pipeline.model, *pipeline.rules, ws, a.sample, a.force_n,
-                                     a.damping_ratio, result);
-  if (status == cycle::CycleStatus::kPublished)
-    (void)cycle::encode(result, pipeline.assembler.protocol, frames);
-  return status;
+                                   node::ResultFrames& frames) {
+  std::uint8_t encode_flags = 0;
+  return node::answer_sample(pipeline.model, *pipeline.rules, ws, a.sample, a.force_n,
+                             a.damping_ratio, pipeline.assembler.protocol, result, frames,
+                             encode_flags);
 }
 
 std::uint8_t sequence_of(const Frame& f) {
@@ -155,7 +152,7 @@ std::uint8_t sequence_of(const Frame& f) {
 }
 
 void receive_loop(BusListener& rx, const ExpectedPipeline& pipeline, Shared& shared,
-                  ReceiverStats& stats, canproto::SampleAssembler& mirror, CandumpWriter* record,
+                  ReceiverStats& stats, node::SampleAssembler& mirror, CandumpWriter* record,
                   const char* interface) {
   const canproto::ProtocolConfig& protocol = pipeline.assembler.protocol;
   std::array<std::int64_t, 256> joints_time_ns{};  // kernel time of our own last JOINTS frame
@@ -229,7 +226,7 @@ void receive_loop(BusListener& rx, const ExpectedPipeline& pipeline, Shared& sha
   auto ws = std::make_unique<cycle::Workspace>();
   const auto expected_result = [&](std::size_t k) {
     cycle::Result result{};
-    cycle::ResultFrames frames{};
+    node::ResultFrames frames{};
     (void)expected_answer(pipeline, *ws, shared.received[k], result, frames);
     return frames.result;
   };
@@ -372,14 +369,14 @@ void receive_loop(BusListener& rx, const ExpectedPipeline& pipeline, Shared& sha
         case MessageKind::kProcess: {
           shared.frames_echoed.fetch_add(1, std::memory_order_release);
           const std::int64_t sent_record = frame_record(in.frame, t_ns);
-          canproto::JointSample sample;
+          node::JointSample sample;
           const auto pushed = mirror.push(in.frame, t_ns, sample);
           if (kind == MessageKind::kLoad || kind == MessageKind::kProcess) break;
           if (sent_record >= 0) {  // noise and other nodes' frames name no record of ours
             joints_time_ns[seq] = t_ns;
             record_of_sequence[seq] = sent_record;
           }
-          if (pushed.status != canproto::AssembleStatus::kSampleReady) break;
+          if (pushed.status != node::AssembleStatus::kSampleReady) break;
           // The frame that completed the sample is one of its own three.
           if (sent_record < 0) ++stats.unattributed_completions;
           const std::int64_t index =
@@ -949,7 +946,7 @@ struct Verdict {
   bool answered = false;         // a RESULT came back
   bool result_ok = true, indices_ok = true, status_ok = true, extra_ok = true;
   cycle::Result expected{};
-  cycle::ResultFrames expected_frames{};
+  node::ResultFrames expected_frames{};
   [[nodiscard]] bool ok() const { return result_ok && indices_ok && status_ok && extra_ok; }
 };
 
@@ -1041,7 +1038,7 @@ std::vector<Verdict> check_answers(const ExpectedPipeline& pipeline, const Share
           }
         }
         if (r.have_status) {
-          const canproto::StatusMessage want = cycle::status_for(v.expected);
+          const canproto::StatusMessage want = node::status_for(v.expected, r.sample.sequence);
           if (r.status_inconsistent || r.status.state != want.state ||
               r.status.stability_class != want.stability_class) {
             v.status_ok = false;
@@ -1094,8 +1091,9 @@ void print_table(const Trajectory& t, const Shared& shared, const std::vector<Ve
       s_sum += m.stability;
       k_min = std::min(k_min, m.working_stiffness_n_per_mm);
       k_max = std::max(k_max, m.working_stiffness_n_per_mm);
-      const auto c = r.have_status ? r.status.stability_class
-                                   : cycle::stability_class(*pipeline.rules, m.stability);
+      const auto c = r.have_status
+                         ? r.status.stability_class
+                         : node::to_wire(cycle::stability_class(*pipeline.rules, m.stability));
       ++classes[static_cast<std::size_t>(c)];
     }
     const std::string& name = t.segment_names[seg];
@@ -1322,7 +1320,7 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
   ReceiverStats rx_stats;
   rx_stats.latency.reserve(records);
   rx_stats.compute.reserve(records * 2);
-  canproto::SampleAssembler mirror;
+  node::SampleAssembler mirror;
   mirror.configure(pipeline.assembler);
   std::thread receiver(receive_loop, std::ref(rx), std::cref(pipeline), std::ref(shared),
                        std::ref(rx_stats), std::ref(mirror), record.is_open() ? &record : nullptr,

@@ -2,5 +2,4 @@ stiffis_add_core_library(canproto
   src/crc8.cpp
   src/protocol.cpp
   src/messages.cpp
-  src/sample_assembler.cpp
 )

@@ -1,10 +1,10 @@
-# The portable control cycle: kernel -> fuzzy engine -> quantized answer, for one joint sample.
-# Shared by the firmware (which runs it) and the host simulator (which checks against it).
+# The portable control cycle: kernel -> fuzzy engine -> a Result in engineering units, for one
+# joint vector. No wire format here (stiffis::node maps a Result to protocol messages), so the
+# cycle does not link the codec.
 stiffis_add_core_library(cycle
   src/input_binding.cpp
   src/latency_histogram.cpp
   src/rule_set.cpp
   src/pipeline.cpp
 )
-target_link_libraries(stiffis_cycle PUBLIC stiffis_fuzzy stiffis_kinematics stiffis_stiffness
-                      stiffis_canproto)
+target_link_libraries(stiffis_cycle PUBLIC stiffis_fuzzy stiffis_kinematics stiffis_stiffness)

@@ -15,7 +15,7 @@ target_compile_definitions(stiffis_bench_workloads PRIVATE STIFFIS_SOURCE_DIR="$
 target_include_directories(stiffis_bench_workloads SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(stiffis_bench_workloads
   PUBLIC stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_canproto
-         stiffis_cycle
+         stiffis_cycle stiffis_node
          PkgConfig::FUZZYLITE ${orocos_kdl_LIBRARIES}
   PRIVATE stiffis_warnings)
 # fuzzylite's and KDL's headers are not -Wconversion/-Wshadow clean.

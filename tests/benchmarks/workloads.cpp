@@ -14,12 +14,13 @@
 #include <stdexcept>
 
 #include <stiffis/canproto/messages.h>
-#include <stiffis/canproto/sample_assembler.h>
 #include <stiffis/cycle/pipeline.h>
 #include <stiffis/cycle/rule_set.h>
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/kinematics/forward_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/node/answer.h>
+#include <stiffis/node/sample_assembler.h>
 #include <stiffis/ruleformat/fcl.h>
 #include <stiffis/ruleformat/ruleformat.h>
 #include <stiffis/stiffness/kernel.h>
@@ -322,29 +323,26 @@ class WholeCycle : public Workload {
     assembler_.reset();
   }
   double step(std::size_t i) override {
-    canproto::JointSample sample;
+    node::JointSample sample;
     bool ready = false;
     for (const canproto::Frame& f : frames_[i % kInputCount]) {
       now_ns_ += 10'000;
-      ready = assembler_.push(f, now_ns_, sample).status == canproto::AssembleStatus::kSampleReady;
+      ready = assembler_.push(f, now_ns_, sample).status == node::AssembleStatus::kSampleReady;
     }
     now_ns_ += 2'000'000;
     if (!ready) return -1;
     cycle::Result result;
     cycle::PreparedRules& rules = rules_[reload_ == Reload::kNone ? 0 : i % 2];
+    node::ResultFrames out;
+    std::uint8_t encode_flags = 0;
     const cycle::CycleStatus cycle_status =
         reload_ == Reload::kPreparedOffTheCycle
-            ? cycle::process(model_, rules, workspace_, sample, assembler_.force_n(),
-                             assembler_.damping_ratio(), result)
-            : cycle::process(model_, rules.rules, workspace_, sample, assembler_.force_n(),
-                             assembler_.damping_ratio(), result);
+            ? node::answer_sample(model_, rules, workspace_, sample, assembler_.force_n(),
+                                  assembler_.damping_ratio(), protocol_, result, out, encode_flags)
+            : node::answer_sample(model_, rules.rules, workspace_, sample, assembler_.force_n(),
+                                  assembler_.damping_ratio(), protocol_, result, out, encode_flags);
     if (cycle_status != cycle::CycleStatus::kPublished) return -2;
-    cycle::ResultFrames out;
-    (void)cycle::encode(result, protocol_, out);
-    canproto::StatusMessage status;
-    status.state = result.state;
-    status.stability_class = result.stability_class;
-    status.sequence = result.sequence;
+    const canproto::StatusMessage status = node::status_for(result, sample.sequence);
     (void)canproto::encode(status, protocol_, status_frame_);
     return result.stability + out.result.data[0] + status_frame_.data[7];
   }
@@ -355,7 +353,7 @@ class WholeCycle : public Workload {
   std::unique_ptr<cycle::PreparedRules[]> rules_;
   cycle::Workspace workspace_;
   canproto::ProtocolConfig protocol_;
-  canproto::SampleAssembler assembler_;
+  node::SampleAssembler assembler_;
   std::vector<std::array<canproto::Frame, 3>> frames_ =
       std::vector<std::array<canproto::Frame, 3>>(kInputCount);
   canproto::Frame status_frame_;
@@ -436,7 +434,7 @@ std::vector<Footprint> footprints() {
       {"stiffness::Workspace", sizeof(stiffness::Workspace)},
       {"stiffness::Output", sizeof(stiffness::Output)},
       {"cycle::Workspace (kernel + engine workspaces)", sizeof(cycle::Workspace)},
-      {"canproto::SampleAssembler", sizeof(canproto::SampleAssembler)},
+      {"node::SampleAssembler", sizeof(node::SampleAssembler)},
   };
 }
 

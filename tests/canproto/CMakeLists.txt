@@ -1,2 +1,1 @@
-stiffis_add_test(canproto_test crc8_test.cpp codec_test.cpp assembler_test.cpp dbc_test.cpp
-                 LIBS stiffis_canproto)
+stiffis_add_test(canproto_test crc8_test.cpp codec_test.cpp dbc_test.cpp LIBS stiffis_canproto)

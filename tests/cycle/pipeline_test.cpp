@@ -1,11 +1,9 @@
-// The cycle pipeline against its parts called directly: for the same sample, latched load and
+// The cycle pipeline against its parts called directly: for the same joints, latched load and
 // damping, process() must give exactly (bit for bit: same code, same order, no tolerance) what
-// stiffness::compute() followed by fuzzy::evaluate() give; its states (ok / singular / no rule
-// fired / fault), flags and quantization follow the protocol; and the whole per-frame path
-// (decode -> assemble -> pipeline -> encode) allocates nothing.
+// stiffness::compute() followed by fuzzy::evaluate() give; and its states (ok / singular / no
+// rule fired / fault) and clamp flag follow the engine and kernel verdicts. The mapping to the
+// wire and the zero-heap per-frame path are the node's (tests/node/answer_test.cpp).
 // readme-tests: hot-reload
-#include <stiffis/cycle/pipeline.h>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,17 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "allocation_counter.h"
-#include <stiffis/canproto/crc8.h>
+#include <stiffis/cycle/pipeline.h>
 #include <stiffis/fuzzy/membership.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/ruleformat/fcl.h>
 
 namespace stiffis::cycle {
 namespace {
-
-using canproto::StabilityClass;
-using canproto::State;
 
 // Rule consequent for levels s, d, p in {0, 1, 2}: stability rises with stiffness and falls with
 // deformation and damping (the study's stated trends).
@@ -122,11 +116,10 @@ std::unique_ptr<Model> prepared(const Settings& settings) {
   return model;
 }
 
-canproto::JointSample sample_of(const std::array<double, 6>& q, std::uint8_t sequence = 7) {
-  canproto::JointSample s;
-  s.q_rad = q;
-  s.sequence = sequence;
-  return s;
+kinematics::JointVector sample_of(const std::array<double, 6>& q) {
+  kinematics::JointVector v;
+  for (int j = 0; j < 6; ++j) v[j] = q[static_cast<std::size_t>(j)];
+  return v;
 }
 
 constexpr double kDeg = M_PI / 180.0;
@@ -163,8 +156,7 @@ TEST_F(Pipeline, EqualsKernelAndEngineCalledDirectly) {
     const double zeta = damping(random);
     std::array<double, 6> q{};
     for (double& qi : q) qi = angle(random);
-    const auto status = process(*model, *rules, *ws, sample_of(q, static_cast<std::uint8_t>(i)),
-                                load, zeta, result);
+    const auto status = process(*model, *rules, *ws, sample_of(q), load, zeta, result);
     ASSERT_EQ(status, CycleStatus::kPublished) << i;
 
     stiffness::Settings settings = model->settings.kernel;
@@ -181,7 +173,6 @@ TEST_F(Pipeline, EqualsKernelAndEngineCalledDirectly) {
     ASSERT_EQ(fuzzy::evaluate(rules->system, *direct_fuzzy, inputs, outputs),
               fuzzy::EvalStatus::kOk);
 
-    EXPECT_EQ(result.sequence, static_cast<std::uint8_t>(i));
     EXPECT_EQ(result.kernel_status, kernel_status);
     EXPECT_EQ(result.working_stiffness_n_per_mm, direct_out->working_stiffness_n_per_mm);
     EXPECT_EQ(result.deformation_um, direct_out->deflection_mm * 1000.0);
@@ -197,7 +188,7 @@ TEST_F(Pipeline, EqualsKernelAndEngineCalledDirectly) {
     const bool clamped = (direct_fuzzy->input_flags[0] | direct_fuzzy->input_flags[1] |
                           direct_fuzzy->input_flags[2]) &
                          fuzzy::kInputClamped;
-    EXPECT_EQ((result.status_flags & canproto::kFlagInputClamped) != 0, clamped);
+    EXPECT_EQ(result.inputs_clamped, clamped);
     const State expected_state =
         kernel_status == stiffness::Status::kNearSingular             ? State::kSingular
         : (direct_fuzzy->output_flags[0] & fuzzy::kOutputNoRuleFired) ? State::kNoRuleFired
@@ -255,11 +246,11 @@ TEST_F(Pipeline, ClampedInputRaisesTheFlag) {
   // Damping 0.2 is outside the rules' universe [0.027, 0.07].
   ASSERT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.2, result),
             CycleStatus::kPublished);
-  EXPECT_NE(result.status_flags & canproto::kFlagInputClamped, 0);
+  EXPECT_TRUE(result.inputs_clamped);
   EXPECT_EQ(ws->counters.inputs_clamped, 1u);
   ASSERT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, 0.05, result),
             CycleStatus::kPublished);
-  EXPECT_EQ(result.status_flags & canproto::kFlagInputClamped, 0);
+  EXPECT_FALSE(result.inputs_clamped);
 }
 
 TEST_F(Pipeline, RejectedJointsPublishNothing) {
@@ -454,57 +445,6 @@ TEST_F(Pipeline, StabilityClassIsTheDominantTermAtTheCrispValue) {
   EXPECT_EQ(stability_class(*rules, 10.0), StabilityClass::kModerate);
 }
 
-TEST(PipelineEncode, QuantizesAndSaturatesIntoTheFrames) {
-  Result r;
-  r.sequence = 42;
-  r.working_stiffness_n_per_mm = 1234.56;  // -> 12346 x 0.1
-  r.deformation_um = 40.5;                 // -> 405 x 0.1
-  r.stability = 16.3234;                   // -> 16323 x 0.001
-  r.normal_stiffness_n_per_mm = 1e9;       // saturates at 6553.5
-  r.min_stiffness_n_per_mm = -3.0;         // saturates at 0
-  r.condition_number = 3.14159;            // -> 314 x 0.01
-  ResultFrames frames;
-  const canproto::ProtocolConfig protocol;
-  const std::uint8_t flags = encode(r, protocol, frames);
-  EXPECT_EQ(flags & canproto::kEncodeClamped, canproto::kEncodeClamped);
-
-  canproto::ResultMessage result;
-  ASSERT_EQ(canproto::decode(frames.result, protocol, result), canproto::DecodeStatus::kOk);
-  EXPECT_EQ(frames.result.id, 0x190);
-  EXPECT_EQ(result.sequence, 42);
-  EXPECT_NEAR(result.working_stiffness_n_per_mm, 1234.6, 1e-9);
-  EXPECT_NEAR(result.deformation_um, 40.5, 1e-9);
-  EXPECT_NEAR(result.stability, 16.323, 1e-9);
-  canproto::IndicesMessage indices;
-  ASSERT_EQ(canproto::decode(frames.indices, protocol, indices), canproto::DecodeStatus::kOk);
-  EXPECT_EQ(frames.indices.id, 0x192);
-  EXPECT_EQ(indices.sequence, 42);
-  EXPECT_NEAR(indices.normal_stiffness_n_per_mm, 6553.5, 1e-9);
-  EXPECT_EQ(indices.min_translational_stiffness_n_per_mm, 0.0);
-  EXPECT_NEAR(indices.condition_number, 3.14, 1e-9);
-  // Raw little-endian check of one field, independent of the decoder: 12346 = 0x303A.
-  EXPECT_EQ(frames.result.data[0], 0x3A);
-  EXPECT_EQ(frames.result.data[1], 0x30);
-  EXPECT_EQ(frames.result.data[7], canproto::frame_crc(frames.result));
-
-  r.normal_stiffness_n_per_mm = 100.0;
-  r.min_stiffness_n_per_mm = 50.0;
-  EXPECT_EQ(encode(r, protocol, frames), 0);  // all in range: no flag
-}
-
-TEST(PipelineEncode, StatusForCarriesStateClassFlagsAndSequence) {
-  Result r;
-  r.sequence = 9;
-  r.state = State::kSingular;
-  r.stability_class = StabilityClass::kHigh;
-  r.status_flags = canproto::kFlagInputClamped;
-  const canproto::StatusMessage status = status_for(r);
-  EXPECT_EQ(status.state, State::kSingular);
-  EXPECT_EQ(status.stability_class, StabilityClass::kHigh);
-  EXPECT_EQ(status.flags, canproto::kFlagInputClamped);
-  EXPECT_EQ(status.sequence, 9);
-}
-
 TEST(PipelineSetup, RefusesBadSettings) {
   auto model = std::make_unique<Model>();
   Settings settings = ur5e_settings();
@@ -653,64 +593,6 @@ TEST(RuleBinding, NoRulesAndADefaultOutsideTheRangeAreRefused) {
     text.replace(text.find("DEFAULT := 2.5"), 14, std::string("DEFAULT := ") + value);
     EXPECT_TRUE(load_rules(text, bindings, "score") != nullptr) << value;
   }
-}
-
-// The per-frame path of the firmware minus the socket: frames in, answers out, 10,000 samples
-// (with LOAD and PROCESS frames mixed in) without a single heap allocation.
-TEST_F(Pipeline, PerFramePathAllocatesNothing) {
-  const canproto::ProtocolConfig protocol;
-  std::mt19937_64 random(11);
-  std::uniform_real_distribution<double> angle(-3.0, 3.0);
-  std::vector<canproto::Frame> frames;
-  constexpr int kSamples = 10'000;
-  frames.reserve(kSamples * 3 + kSamples / 50 * 2);
-  for (int i = 0; i < kSamples; ++i) {
-    const auto sequence = static_cast<std::uint8_t>(i);
-    for (std::uint8_t pair = 0; pair < 3; ++pair) {
-      canproto::JointsMessage m;
-      m.pair = static_cast<canproto::JointPair>(pair);
-      m.q_rad = {angle(random), angle(random)};
-      m.sequence = sequence;
-      canproto::Frame f;
-      (void)canproto::encode(m, protocol, f);
-      frames.push_back(f);
-    }
-    if (i % 50 == 0) {
-      canproto::LoadMessage load;
-      load.force_n = {0.0, -50.0 - i % 7, 1.0};
-      canproto::Frame f;
-      (void)canproto::encode(load, protocol, f);
-      frames.push_back(f);
-      canproto::ProcessMessage process_message;
-      process_message.damping_ratio = 0.03 + 0.0001 * (i % 300);
-      (void)canproto::encode(process_message, protocol, f);
-      frames.push_back(f);
-    }
-  }
-  auto assembler = std::make_unique<canproto::SampleAssembler>();
-  canproto::JointSample sample;
-  ResultFrames out;
-  std::uint64_t answered = 0;
-  std::uint64_t checksum = 0;
-
-  test::AllocationScope scope;
-  std::int64_t now_ns = 0;
-  for (const canproto::Frame& frame : frames) {
-    now_ns += 100'000;
-    const canproto::PushResult pushed = assembler->push(frame, now_ns, sample);
-    if (pushed.status != canproto::AssembleStatus::kSampleReady) continue;
-    if (process(*model, *rules, *ws, sample, assembler->force_n(), assembler->damping_ratio(),
-                result) == CycleStatus::kPublished) {
-      (void)encode(result, protocol, out);
-      checksum += std::uint64_t{out.result.data[7]} + out.indices.data[7];
-      ++answered;
-    }
-  }
-  EXPECT_EQ(scope.count(), 0u);
-  EXPECT_EQ(answered, static_cast<std::uint64_t>(kSamples));
-  // Every LOAD frame differs from the previous force (-50 - i % 7 N with i stepping by 50).
-  EXPECT_EQ(ws->counters.load_changes, 200u);
-  EXPECT_GT(checksum, 0u);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <cstdint>
 
 #include "allocation_counter.h"
-#include "loop/receive_cycle.h"
+#include "loop/kernel_time.h"
 
 // readme-tests: kernel-timestamp-mapping
 namespace stiffis::firmware {

@@ -1,9 +1,10 @@
-// The firmware's loop body without a bus: ReceiveCycle (decode -> assemble -> pipeline -> encode
-// -> send) against the pipeline called directly, with zero heap over 10,000 samples; the
-// supervision tick (STATUS content, stale detection, flags since the previous STATUS, missed
-// periods); the lock-free rule hand-over under a concurrent reloader; start-up set-up errors.
-#include <gtest/gtest.h>
+// The firmware's loop body without a bus: the node's ReceiveCycle (decode -> assemble -> pipeline
+// -> encode -> send) on the firmware's clock and rule exchange, against the node's answer called
+// directly, with zero heap over 10,000 samples; the lock-free rule hand-over under a concurrent
+// reloader; start-up set-up errors. (The supervision tick is tests/node/supervisor_test.cpp.)
 #include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
@@ -19,19 +20,21 @@
 #include <thread>
 #include <vector>
 
+#include "../node/fakes.h"
 #include "allocation_counter.h"
 #include <stiffis/canproto/crc8.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include "loop/config.h"
 #include "loop/firmware_stats.h"
+#include "loop/linux_clock.h"
 #include "loop/log_ring.h"
-#include "loop/receive_cycle.h"
 #include "loop/rule_exchange.h"
 #include "loop/rule_loader.h"
 #include "loop/setup.h"
 #include "loop/stats_handoff.h"
 #include "loop/summary.h"
-#include "loop/supervisor.h"
+#include <stiffis/node/answer.h>
+#include <stiffis/node/receive_cycle.h>
 
 namespace stiffis::firmware {
 namespace {
@@ -39,26 +42,12 @@ namespace {
 const std::string kSource = STIFFIS_SOURCE_DIR;
 const std::string kShippedConfig = kSource + "/firmware/stiffis.conf";
 
+using node::CycleSnapshot;
+using node::ReceiveCycle;
+using node::ReceiveSetup;
+using node::SharedState;
 // A sink with fixed capacity, so that sending allocates nothing.
-class BufferSink final : public FrameSink {
- public:
-  explicit BufferSink(std::size_t capacity) { frames_.reserve(capacity); }
-  std::size_t send(std::span<const canproto::Frame> frames) override {
-    std::size_t queued = 0;
-    for (const canproto::Frame& frame : frames) {
-      if (refuse_ || frames_.size() == frames_.capacity()) break;
-      frames_.push_back(frame);
-      ++queued;
-    }
-    return queued;
-  }
-  std::vector<canproto::Frame>& frames() { return frames_; }
-  void refuse(bool on) { refuse_ = on; }
-
- private:
-  std::vector<canproto::Frame> frames_;
-  bool refuse_ = false;
-};
+using BufferSink = node::fake::RecordingSink;
 
 // The shipped config, robot and rules, set up as the firmware does at start-up.
 struct ShippedSetup {
@@ -102,6 +91,7 @@ class Loop : public ::testing::Test {
  protected:
   ShippedSetup shipped;
   SharedState shared;
+  MonotonicClock clock;  // the firmware's node clock
   std::unique_ptr<RuleExchange> exchange = std::make_unique<RuleExchange>(*shipped.rules);
   std::unique_ptr<ReceiveCycle> cycle;
 
@@ -110,7 +100,7 @@ class Loop : public ::testing::Test {
     setup.model = shipped.model.get();
     setup.assembler = shipped.setup.assembler;
     setup.deadline_ns = 1'000'000'000;  // no overrun from a slow (sanitizer) build
-    cycle = std::make_unique<ReceiveCycle>(setup, *exchange, shared);
+    cycle = std::make_unique<ReceiveCycle>(setup, *exchange, shared, clock);
   }
   const canproto::ProtocolConfig& protocol() const { return shipped.setup.assembler.protocol; }
 };
@@ -136,16 +126,16 @@ TEST_F(Loop, AnswersOneSampleWithResultAndIndicesEqualToThePipeline) {
   ASSERT_EQ(sink.frames().size(), 2u);  // RESULT and INDICES, in the same wake-up
 
   // Expected: the pipeline on the decoded (1 urad quantized) sample, encoded the same way.
-  canproto::JointSample sample;
+  node::JointSample sample;
   for (std::size_t j = 0; j < 6; ++j) sample.q_rad[j] = std::round(kPosture[j] * 1e6) * 1e-6;
   sample.sequence = 5;
   auto ws = std::make_unique<cycle::Workspace>();
   cycle::Result expected;
-  ASSERT_EQ(cycle::process(*shipped.model, *shipped.rules, *ws, sample, {0.0, -50.0, 0.0}, 0.05,
-                           expected),
+  node::ResultFrames frames;
+  std::uint8_t encode_flags = 0;
+  ASSERT_EQ(node::answer_sample(*shipped.model, *shipped.rules, *ws, sample, {0.0, -50.0, 0.0},
+                                0.05, protocol(), expected, frames, encode_flags),
             cycle::CycleStatus::kPublished);
-  cycle::ResultFrames frames;
-  (void)cycle::encode(expected, protocol(), frames);
   EXPECT_EQ(sink.frames()[0], frames.result);
   EXPECT_EQ(sink.frames()[1], frames.indices);
   EXPECT_EQ(sink.frames()[0].data[6], 5);  // the answered sample's sequence
@@ -153,8 +143,8 @@ TEST_F(Loop, AnswersOneSampleWithResultAndIndicesEqualToThePipeline) {
   const CycleSnapshot snapshot = CycleSnapshot::unpack(shared.snapshot.load());
   EXPECT_TRUE(snapshot.valid);
   EXPECT_EQ(snapshot.sequence, 5);
-  EXPECT_EQ(snapshot.state, expected.state);
-  EXPECT_EQ(snapshot.stability_class, expected.stability_class);
+  EXPECT_EQ(snapshot.state, node::to_wire(expected.state));
+  EXPECT_EQ(snapshot.stability_class, node::to_wire(expected.stability_class));
   EXPECT_EQ(cycle->counters().samples, 1u);
   EXPECT_EQ(cycle->counters().results_sent, 1u);
   EXPECT_EQ(cycle->counters().indices_sent, 1u);
@@ -229,7 +219,7 @@ TEST_F(Loop, ComputeTimeAboveTheDeadlineRaisesTheOverrunFlag) {
   setup.model = shipped.model.get();
   setup.assembler = shipped.setup.assembler;
   setup.deadline_ns = 0;  // every cycle takes longer than 0 ns
-  ReceiveCycle strict(setup, *exchange, shared);
+  ReceiveCycle strict(setup, *exchange, shared, clock);
   BufferSink sink(8);
   strict.begin_wakeup();
   for (const canproto::Frame& f : joint_frames(kPosture, 1, protocol()))
@@ -348,14 +338,15 @@ class Reload : public Loop {
   // RESULT and INDICES of `q` under `rules`, as the loop would send them.
   std::array<canproto::Frame, 2> expected(const cycle::RuleSet& rules,
                                           const std::array<double, 6>& q, std::uint8_t seq) {
-    canproto::JointSample sample;
+    node::JointSample sample;
     for (std::size_t j = 0; j < 6; ++j) sample.q_rad[j] = std::round(q[j] * 1e6) * 1e-6;
     sample.sequence = seq;
     auto ws = std::make_unique<cycle::Workspace>();
     cycle::Result result;
-    (void)cycle::process(*shipped.model, rules, *ws, sample, {0.0, -50.0, 0.0}, 0.05, result);
-    cycle::ResultFrames frames;
-    (void)cycle::encode(result, protocol(), frames);
+    node::ResultFrames frames;
+    std::uint8_t encode_flags = 0;
+    (void)node::answer_sample(*shipped.model, rules, *ws, sample, {0.0, -50.0, 0.0}, 0.05,
+                              protocol(), result, frames, encode_flags);
     return {frames.result, frames.indices};
   }
   // One wake-up per sample over every posture; each answer must be `now`'s, and where `before`
@@ -429,106 +420,6 @@ TEST_F(Reload, EveryAnswerAfterAReloadFollowsTheNewRulesAndARejectedFileKeepsThe
   EXPECT_FALSE(reload(broken_path, error));
   EXPECT_GE(play(*conclusions, *mf, "good reload, then a rejected one before adoption"), 20);
   EXPECT_EQ(cycle->counters().rules_adopted, 3u);
-}
-
-class Supervision : public ::testing::Test {
- protected:
-  SharedState shared;
-  SupervisorSetup setup{canproto::ProtocolConfig{}, 2'000'000, 10'000'000};
-  Supervisor supervisor{setup, shared};
-  BufferSink sink{64};
-
-  void answered(std::int64_t at_ns, canproto::State state, std::uint8_t sequence) {
-    CycleSnapshot s;
-    s.state = state;
-    s.stability_class = canproto::StabilityClass::kModerate;
-    s.sequence = sequence;
-    s.compute_time_ns = 12'340;
-    s.valid = true;
-    shared.snapshot.store(s.pack());
-    shared.last_sample_ns.store(at_ns);
-  }
-};
-
-TEST_F(Supervision, StaleUntilTheFirstSampleThenFreshThenStaleAfterTheTimeout) {
-  shared.last_sample_ns.store(0);
-  EXPECT_EQ(supervisor.tick(2'000'000, 2'000'000, sink).state, canproto::State::kStaleInput);
-  answered(3'000'000, canproto::State::kOk, 17);
-  const canproto::StatusMessage fresh = supervisor.tick(4'000'000, 4'000'100, sink);
-  EXPECT_EQ(fresh.state, canproto::State::kOk);
-  EXPECT_EQ(fresh.sequence, 17);
-  EXPECT_EQ(fresh.stability_class, canproto::StabilityClass::kModerate);
-  EXPECT_EQ(fresh.compute_time_ns, 12'340u);
-  // Exactly at the timeout still fresh; one period later stale.
-  EXPECT_EQ(supervisor.tick(13'000'000, 13'000'000, sink).state, canproto::State::kOk);
-  EXPECT_EQ(supervisor.tick(15'000'000, 15'000'000, sink).state, canproto::State::kStaleInput);
-  EXPECT_EQ(supervisor.counters().stale_events, 2u);  // the start, then this one
-  EXPECT_EQ(supervisor.tick(17'000'000, 17'000'000, sink).state, canproto::State::kStaleInput);
-  EXPECT_EQ(supervisor.counters().stale_events, 2u);  // one episode, however many STATUS
-  EXPECT_EQ(supervisor.counters().stale_ticks, 3u);   // incl. the one before the first sample
-  EXPECT_EQ(supervisor.counters().status_sent, 5u);
-
-  // The frames on the wire decode to the same STATUS.
-  canproto::StatusMessage decoded;
-  ASSERT_EQ(canproto::decode(sink.frames()[1], setup.protocol, decoded),
-            canproto::DecodeStatus::kOk);
-  EXPECT_EQ(sink.frames()[1].id, 0x191);
-  EXPECT_EQ(decoded.state, canproto::State::kOk);
-  EXPECT_EQ(decoded.sequence, 17);
-  EXPECT_EQ(decoded.compute_time_ns, 12'340u);
-}
-
-TEST_F(Supervision, StateOfTheLastSampleIsReported) {
-  answered(1'000'000, canproto::State::kSingular, 3);
-  EXPECT_EQ(supervisor.tick(2'000'000, 2'000'000, sink).state, canproto::State::kSingular);
-  answered(3'000'000, canproto::State::kFault, 4);
-  EXPECT_EQ(supervisor.tick(4'000'000, 4'000'000, sink).state, canproto::State::kFault);
-}
-
-TEST_F(Supervision, FlagsAreThoseSinceThePreviousStatus) {
-  answered(1'000'000, canproto::State::kOk, 1);
-  shared.raise(canproto::kFlagCrcError);
-  shared.raise(canproto::kFlagRulesReloaded);
-  EXPECT_EQ(supervisor.tick(2'000'000, 2'000'000, sink).flags,
-            canproto::kFlagCrcError | canproto::kFlagRulesReloaded);
-  EXPECT_EQ(supervisor.tick(4'000'000, 4'000'000, sink).flags, 0);
-}
-
-// A STATUS the bus refused (link down, queue full) was seen by nobody: its flags go out with the
-// next STATUS that is sent, so an outage cannot swallow the events raised during it.
-TEST_F(Supervision, FlagsOfARefusedStatusGoOutWithTheNextOne) {
-  answered(1'000'000, canproto::State::kOk, 1);
-  shared.raise(canproto::kFlagReloadRejected);
-  sink.refuse(true);
-  EXPECT_EQ(supervisor.tick(2'000'000, 2'000'000, sink).flags, canproto::kFlagReloadRejected);
-  shared.raise(canproto::kFlagLinkWasDown);
-  sink.refuse(false);
-  EXPECT_EQ(supervisor.tick(4'000'000, 4'000'000, sink).flags,
-            canproto::kFlagReloadRejected | canproto::kFlagLinkWasDown);
-  EXPECT_EQ(supervisor.counters().status_dropped, 1u);
-  EXPECT_EQ(supervisor.tick(6'000'000, 6'000'000, sink).flags, 0);
-}
-
-TEST_F(Supervision, LateWakeUpSkipsMissedPeriodsAndFlagsAnOverrun) {
-  EXPECT_EQ(supervisor.next_deadline(2'000'000, 2'100'000), 4'000'000);
-  EXPECT_EQ(supervisor.counters().missed_periods, 0u);
-  EXPECT_EQ(shared.pending_flags.load(), 0);
-  // Woke for the 4 ms tick only at 9.5 ms: the 6 and 8 ms grid points are gone.
-  EXPECT_EQ(supervisor.next_deadline(4'000'000, 9'500'000), 10'000'000);
-  EXPECT_EQ(supervisor.counters().missed_periods, 2u);
-  EXPECT_NE(shared.pending_flags.load() & canproto::kFlagDeadlineOverrun, 0);
-  supervisor.tick(10'000'000, 10'000'250, sink);
-  EXPECT_EQ(supervisor.wake_latency().max(), 250u);
-}
-
-TEST_F(Supervision, TickAllocatesNothing) {
-  answered(1'000'000, canproto::State::kOk, 1);
-  test::AllocationScope scope;
-  for (int i = 0; i < 60; ++i) {
-    (void)supervisor.tick(2'000'000 * i, 2'000'000 * i + 100, sink);
-    (void)supervisor.next_deadline(2'000'000 * i, 2'000'000 * i + 100);
-  }
-  EXPECT_EQ(scope.count(), 0u);
 }
 
 TEST(RuleExchangeTest, PublishedRulesAreAdoptedOnceAndTheSpareIsNeverTheLiveSlot) {

@@ -32,7 +32,6 @@
 // time, a pause longer than the sample span) and generous upper bounds set in its config (a
 // sample span of 1 s, a resync after 5 s of silence) so that a starved guest cannot turn a
 // back-to-back frame burst into a fault.
-#include <gtest/gtest.h>
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
@@ -42,6 +41,8 @@
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
@@ -67,6 +68,7 @@
 #include "loop/realtime_threads.h"
 #include "loop/rule_loader.h"
 #include "loop/setup.h"
+#include <stiffis/node/answer.h>
 #include <stiffis/transport/can_socket.h>
 
 namespace stiffis::firmware {
@@ -181,7 +183,7 @@ struct Step {
 
 /// Counters the firmware must end with: what the script injected, tallied as it is built.
 struct Injected {
-  canproto::AssemblerCounters assembler{};
+  node::AssemblerCounters assembler{};
   transport::TransportCounters socket{};
   std::uint32_t joints_rejected = 0;  ///< pipeline: angles the kernel refused
   std::uint32_t filtered = 0;         ///< frames the kernel filter must keep from the firmware
@@ -191,8 +193,8 @@ struct Injected {
 };
 
 /// Builds the robot's traffic and, alongside, the counters and answers it must cause, from the
-/// sample assembler's documented rules (lib/canproto/include/stiffis/canproto/sample_assembler.h): R is the newest
-/// sample answered, L the newest counter the stream started.
+/// sample assembler's documented rules (lib/node/include/stiffis/node/sample_assembler.h): R is the
+/// newest sample answered, L the newest counter the stream started.
 class Script {
  public:
   Script(const canproto::ProtocolConfig& protocol, const cycle::Model& model,
@@ -295,7 +297,7 @@ class Script {
   // RESULT and INDICES of `q` under `rules`, as the firmware must send them: the sample as the
   // firmware decodes it, the force and damping it has latched.
   Answer expected(const cycle::RuleSet& rules, const Posture& q, std::uint8_t sequence) {
-    canproto::JointSample sample;
+    node::JointSample sample;
     for (std::size_t pair = 0; pair < 3; ++pair) {
       canproto::JointsMessage m;
       EXPECT_EQ(canproto::decode(joints(q, pair, sequence), protocol_, m),
@@ -306,10 +308,11 @@ class Script {
     sample.sequence = sequence;
     auto ws = std::make_unique<cycle::Workspace>();
     cycle::Result result;
-    EXPECT_EQ(cycle::process(model_, rules, *ws, sample, force_n_, damping_ratio_, result),
+    node::ResultFrames frames;
+    std::uint8_t encode_flags = 0;
+    EXPECT_EQ(node::answer_sample(model_, rules, *ws, sample, force_n_, damping_ratio_, protocol_,
+                                  result, frames, encode_flags),
               cycle::CycleStatus::kPublished);
-    cycle::ResultFrames frames;
-    (void)cycle::encode(result, protocol_, frames);
     return {frames.result, frames.indices};
   }
 
@@ -707,8 +710,7 @@ std::vector<Posture> random_postures(std::size_t count) {
   return postures;
 }
 
-void expect_assembler(const canproto::AssemblerCounters& got,
-                      const canproto::AssemblerCounters& want) {
+void expect_assembler(const node::AssemblerCounters& got, const node::AssemblerCounters& want) {
 #define STIFFIS_EXPECT_FIELD(field) EXPECT_EQ(got.field, want.field) << #field
   STIFFIS_EXPECT_FIELD(frames_accepted);
   STIFFIS_EXPECT_FIELD(unknown_id);
@@ -802,8 +804,8 @@ TEST_F(SocketPath, RealThreadsAllocateNothingThroughEveryFaultAndAReloadOfOtherR
   EXPECT_FALSE(send_refused) << "the robot could not send a frame";
   EXPECT_FALSE(reload_failed) << "the reload from text was refused";
 
-  const ReceiveCycle& cycle = *ctx->receive;
-  const ReceiveCounters& counters = cycle.counters();
+  const node::ReceiveCycle& cycle = *ctx->receive;
+  const node::ReceiveCounters& counters = cycle.counters();
   const std::size_t answers = want.answers.size();
   std::printf(
       "%zu allocations (malloc family %s) over %zu steps on %s: %llu frames to the "
@@ -856,7 +858,7 @@ TEST_F(SocketPath, RealThreadsAllocateNothingThroughEveryFaultAndAReloadOfOtherR
   EXPECT_EQ(pipeline.load_changes, 0u) << "a corrupted LOAD frame was latched";
 
   // STATUS: every one the supervision thread sent was heard, and the events were reported.
-  const SupervisorCounters& supervision_counters = ctx->supervisor->counters();
+  const node::SupervisorCounters& supervision_counters = ctx->supervisor->counters();
   EXPECT_GT(supervision_counters.status_sent, 0u);
   EXPECT_EQ(heard.status_frames, supervision_counters.status_sent);
   EXPECT_EQ(ctx->tx_socket.counters().tx_frames, supervision_counters.status_sent);

@@ -24,9 +24,10 @@
 
 #include <stiffis/canproto/crc8.h>
 #include <stiffis/canproto/messages.h>
-#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/node/sample_assembler.h>
 
 namespace cp = stiffis::canproto;
+namespace node = stiffis::node;
 
 namespace {
 
@@ -54,17 +55,17 @@ void check_reencodes(const cp::Frame& f, const cp::ProtocolConfig& c) {
   check(again == f);
 }
 
-std::uint32_t total_decode_failures(const cp::AssemblerCounters& c) {
+std::uint32_t total_decode_failures(const node::AssemblerCounters& c) {
   return c.unknown_id + c.wrong_dlc + c.bad_crc + c.reserved_nonzero + c.out_of_range;
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  cp::AssemblerConfig config;
+  node::AssemblerConfig config;
   config.max_sample_span_ns = 1'000'000;
   config.resync_after_ns = 50'000'000;
-  cp::SampleAssembler assembler;
+  node::SampleAssembler assembler;
   assembler.configure(config);
   const cp::ProtocolConfig& pc = config.protocol;
 
@@ -93,43 +94,44 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check_reencodes<cp::StatusMessage>(f, pc);
     check_reencodes<cp::IndicesMessage>(f, pc);
 
-    const cp::AssemblerCounters before = assembler.counters();
-    cp::JointSample sample;
+    const node::AssemblerCounters before = assembler.counters();
+    node::JointSample sample;
     sample.sequence = 0xEE;
-    const cp::PushResult result = assembler.push(f, now_ns, sample);
-    const cp::AssemblerCounters& after = assembler.counters();
+    const node::PushResult result = assembler.push(f, now_ns, sample);
+    const node::AssemblerCounters& after = assembler.counters();
 
     check(total_decode_failures(after) - total_decode_failures(before) ==
-          (result.status == cp::AssembleStatus::kRejected ? 1u : 0u));
-    check((result.status == cp::AssembleStatus::kRejected) ==
+          (result.status == node::AssembleStatus::kRejected ? 1u : 0u));
+    check((result.status == node::AssembleStatus::kRejected) ==
           (result.decode != cp::DecodeStatus::kOk));
     check(after.samples_complete - before.samples_complete ==
-          (result.status == cp::AssembleStatus::kSampleReady ? 1u : 0u));
+          (result.status == node::AssembleStatus::kSampleReady ? 1u : 0u));
     check(after.duplicates - before.duplicates ==
-          (result.status == cp::AssembleStatus::kDuplicate ? 1u : 0u));
+          (result.status == node::AssembleStatus::kDuplicate ? 1u : 0u));
     check(after.out_of_order - before.out_of_order ==
-          (result.status == cp::AssembleStatus::kOutOfOrder ? 1u : 0u));
+          (result.status == node::AssembleStatus::kOutOfOrder ? 1u : 0u));
     check(after.foreign_frames - before.foreign_frames ==
-          (result.status == cp::AssembleStatus::kForeign ? 1u : 0u));
-    const bool used = result.status == cp::AssembleStatus::kSampleReady ||
-                      result.status == cp::AssembleStatus::kPartStored ||
-                      result.status == cp::AssembleStatus::kLoadLatched ||
-                      result.status == cp::AssembleStatus::kProcessLatched;
+          (result.status == node::AssembleStatus::kForeign ? 1u : 0u));
+    const bool used = result.status == node::AssembleStatus::kSampleReady ||
+                      result.status == node::AssembleStatus::kPartStored ||
+                      result.status == node::AssembleStatus::kLoadLatched ||
+                      result.status == node::AssembleStatus::kProcessLatched;
     check(after.frames_accepted - before.frames_accepted == (used ? 1u : 0u));
-    check(((result.events & cp::kEventGap) != 0) == (after.sequence_gaps != before.sequence_gaps));
-    check(((result.events & cp::kEventIncomplete) != 0) ==
+    check(((result.events & node::kEventGap) != 0) ==
+          (after.sequence_gaps != before.sequence_gaps));
+    check(((result.events & node::kEventIncomplete) != 0) ==
           (after.incomplete_samples != before.incomplete_samples));
 
-    if ((result.events & cp::kEventResync) != 0) answered_any = false;
-    if (result.status == cp::AssembleStatus::kPartStored ||
-        result.status == cp::AssembleStatus::kSampleReady ||
-        result.status == cp::AssembleStatus::kForeign) {
+    if ((result.events & node::kEventResync) != 0) answered_any = false;
+    if (result.status == node::AssembleStatus::kPartStored ||
+        result.status == node::AssembleStatus::kSampleReady ||
+        result.status == node::AssembleStatus::kForeign) {
       cp::JointsMessage m;
       check(cp::decode(f, pc, m) == cp::DecodeStatus::kOk);
       Accepted& a = stored[m.sequence][static_cast<int>(m.pair)];
       a = {true, m.sequence, m.q_rad[0], m.q_rad[1], now_ns};
     }
-    if (result.status == cp::AssembleStatus::kSampleReady) {
+    if (result.status == node::AssembleStatus::kSampleReady) {
       check(sample.last_frame_ns == now_ns);
       check(sample.last_frame_ns - sample.first_frame_ns <= config.max_sample_span_ns);
       check(!answered_any || sample.sequence != last_answered);

@@ -7,7 +7,7 @@ if(STIFFIS_SANITIZE)
 endif()
 set(core_archives "")
 foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness
-            stiffis_calibration stiffis_canproto stiffis_cycle)
+            stiffis_calibration stiffis_canproto stiffis_cycle stiffis_node)
   list(APPEND core_archives $<TARGET_FILE:${lib}>)
 endforeach()
 add_test(NAME core_portability

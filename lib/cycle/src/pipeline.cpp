@@ -7,8 +7,6 @@
 namespace stiffis::cycle {
 namespace {
 
-using canproto::State;
-
 bool finite3(const std::array<double, 3>& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
@@ -120,20 +118,19 @@ double quantity_value(Quantity q, const stiffness::Output& kernel, double dampin
   return 0.0;
 }
 
-canproto::StabilityClass stability_class(const RuleSet& rules, double value) {
+StabilityClass stability_class(const RuleSet& rules, double value) {
   const int term = fuzzy::dominant_term(rules.system.outputs[rules.stability_output], rules.system,
                                         static_cast<fuzzy::Scalar>(value));
-  if (term < 0) return canproto::StabilityClass::kLess;
+  if (term < 0) return StabilityClass::kLess;
   return rules.term_class[static_cast<std::size_t>(term)];
 }
 
 namespace {
 
-void begin_result(const canproto::JointSample& sample, Workspace& ws, Result& out) {
+void begin_result(Workspace& ws, Result& out) {
   ++ws.counters.samples;
-  out.sequence = sample.sequence;
-  out.status_flags = 0;
-  out.stability_class = canproto::StabilityClass::kLess;
+  out.inputs_clamped = false;
+  out.stability_class = StabilityClass::kLess;
   out.kernel_status = stiffness::Status::kOk;
   out.engine_status = fuzzy::EvalStatus::kOk;
   clear_values(out);
@@ -150,7 +147,7 @@ bool note_rules(const RuleSet& rules, Workspace& ws) {
 
 // The cycle after the engine memory `engine` has been prepared for `rules.system`.
 CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Workspace& engine,
-                         Workspace& ws, const canproto::JointSample& sample,
+                         Workspace& ws, const kinematics::JointVector& q_rad,
                          const std::array<double, 3>& force_n, double damping_ratio, Result& out) {
   if (!finite3(force_n) || !std::isfinite(damping_ratio) || !load_kernel(model, ws, force_n)) {
     ++ws.counters.load_rejected;
@@ -158,10 +155,8 @@ CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Worksp
     return CycleStatus::kLoadRejected;
   }
 
-  kinematics::JointVector q;
-  for (int j = 0; j < canproto::kJointCount; ++j) q[j] = sample.q_rad[static_cast<std::size_t>(j)];
   const stiffness::Status kernel_status =
-      stiffness::compute(ws.loaded_kernel, ws.kernel, q, ws.kernel_output);
+      stiffness::compute(ws.loaded_kernel, ws.kernel, q_rad, ws.kernel_output);
   out.kernel_status = kernel_status;
   if (kernel_status == stiffness::Status::kRejectedNotFinite ||
       kernel_status == stiffness::Status::kRejectedOutOfLimits) {
@@ -200,13 +195,13 @@ CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Worksp
     clamped = clamped || (engine.input_flags[i] & fuzzy::kInputClamped) != 0;
   }
   if (clamped) {
-    out.status_flags |= canproto::kFlagInputClamped;
+    out.inputs_clamped = true;
     ++ws.counters.inputs_clamped;
   }
 
   // Precedence when several hold: singular posture says more than "no rule fired". A fired rule
-  // whose set has no area at the samples also sends the default, which is what the wire's
-  // kNoRuleFired state means ("default output sent").
+  // whose set has no area at the samples also yields the default, which is what kNoRuleFired
+  // means ("default output sent").
   const bool no_rule_fired = (engine.output_flags[rules.stability_output] &
                               (fuzzy::kOutputNoRuleFired | fuzzy::kOutputZeroArea)) != 0;
   if (kernel_status == stiffness::Status::kNearSingular) {
@@ -225,11 +220,11 @@ CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Worksp
 }  // namespace
 
 CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
-                    const canproto::JointSample& sample, const std::array<double, 3>& force_n,
+                    const kinematics::JointVector& q_rad, const std::array<double, 3>& force_n,
                     double damping_ratio, Result& out) {
-  begin_result(sample, ws, out);
+  begin_result(ws, out);
   if (note_rules(rules, ws)) fuzzy::reset(rules.system, ws.fuzzy);
-  return process_with(model, rules, ws.fuzzy, ws, sample, force_n, damping_ratio, out);
+  return process_with(model, rules, ws.fuzzy, ws, q_rad, force_n, damping_ratio, out);
 }
 
 void prepare_rules(PreparedRules& p) {
@@ -237,41 +232,16 @@ void prepare_rules(PreparedRules& p) {
 }
 
 CycleStatus process(const Model& model, PreparedRules& rules, Workspace& ws,
-                    const canproto::JointSample& sample, const std::array<double, 3>& force_n,
+                    const kinematics::JointVector& q_rad, const std::array<double, 3>& force_n,
                     double damping_ratio, Result& out) {
-  begin_result(sample, ws, out);
+  begin_result(ws, out);
   (void)note_rules(rules.rules, ws);
   if (rules.fuzzy.prepared != &rules.rules.system) {
     ++ws.counters.engine_faults;
     out.state = State::kFault;
     return CycleStatus::kEngineFault;
   }
-  return process_with(model, rules.rules, rules.fuzzy, ws, sample, force_n, damping_ratio, out);
-}
-
-std::uint8_t encode(const Result& result, const canproto::ProtocolConfig& protocol,
-                    ResultFrames& frames) {
-  canproto::ResultMessage message;
-  message.working_stiffness_n_per_mm = result.working_stiffness_n_per_mm;
-  message.deformation_um = result.deformation_um;
-  message.stability = result.stability;
-  message.sequence = result.sequence;
-  canproto::IndicesMessage indices;
-  indices.normal_stiffness_n_per_mm = result.normal_stiffness_n_per_mm;
-  indices.min_translational_stiffness_n_per_mm = result.min_stiffness_n_per_mm;
-  indices.condition_number = result.condition_number;
-  indices.sequence = result.sequence;
-  const std::uint8_t flags = canproto::encode(message, protocol, frames.result);
-  return static_cast<std::uint8_t>(flags | canproto::encode(indices, protocol, frames.indices));
-}
-
-canproto::StatusMessage status_for(const Result& result) {
-  canproto::StatusMessage status;
-  status.state = result.state;
-  status.stability_class = result.stability_class;
-  status.flags = result.status_flags;
-  status.sequence = result.sequence;
-  return status;
+  return process_with(model, rules.rules, rules.fuzzy, ws, q_rad, force_n, damping_ratio, out);
 }
 
 }  // namespace stiffis::cycle

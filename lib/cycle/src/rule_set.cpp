@@ -7,8 +7,6 @@
 namespace stiffis::cycle {
 namespace {
 
-using canproto::StabilityClass;
-
 // Class named by a term, if its name is one of the recognised spellings.
 bool class_by_name(const fuzzy::Name& name, StabilityClass& out) {
   if (name.equals("less") || name.equals("low")) {

@@ -1,38 +1,39 @@
 #pragma once
-// The control cycle for one joint sample, in one place: stiffness kernel -> fuzzy engine ->
-// the numbers RESULT / INDICES / STATUS carry. The firmware runs it on every complete sample;
-// the host simulator runs the same code to know the answer it must receive.
+// The control cycle for one joint sample: stiffness kernel -> fuzzy engine -> the numbers an
+// answer carries, in engineering units. It knows no wire format: stiffis::node maps a Result to
+// protocol messages, and the host simulator runs the same node code to know the answer it must
+// receive.
 //
 //   cycle::Model model;                                  // once, at start-up
 //   if (cycle::prepare(settings, model) != cycle::SetupError::kNone) ...refuse to start...
-//   cycle::Workspace ws;                                 // once per thread (~6 KiB)
-//   ...per complete joint sample (assembler.push(...) == kSampleReady):
+//   cycle::Workspace ws;                                 // once per thread
+//   ...per complete joint sample:
 //   cycle::Result result;
-//   if (cycle::process(model, rules, ws, sample, assembler.force_n(),
-//                      assembler.damping_ratio(), result) == cycle::CycleStatus::kPublished) {
-//     cycle::ResultFrames frames;
-//     cycle::encode(result, protocol, frames);           // RESULT + INDICES, sealed
-//   }
+//   if (cycle::process(model, rules, ws, q_rad, force_n, damping_ratio, result) ==
+//       cycle::CycleStatus::kPublished) ...publish result...
 //
 // Model (read-only: robot, default load, normal, thresholds) vs Workspace (per-instance: the
 // kernel and fuzzy workspaces, the kernel model for the latched load, counters). The RuleSet is
 // passed per call so that a hot reload swaps it between two calls; the Workspace notices a new
 // RuleSet (address or generation) and resets its fuzzy state.
 //
-// Cost: one kernel compute (+ one kernel re-preparation when the latched force changed), one
-// fuzzy evaluation, a term-membership pass over the stability output. Bounded, no heap, no
-// exceptions, no OS calls. Re-entrant: Model and RuleSet are read-only; one Workspace per thread.
+// Units: joint angles rad, force N (base frame), damping ratio 1, results as named per field.
+// Cost of process(): one kernel compute (+ one kernel re-preparation when the latched force
+// changed), one fuzzy evaluation (O(rules x inputs + output samples)), one pass over the
+// stability output's terms. Memory: no heap; Model, Workspace and Result are caller-owned
+// fixed-size values (Workspace holds the fuzzy workspace: keep it static or on the caller's
+// heap, not on a small stack). Errors: none thrown; a refused input is a CycleStatus, with the
+// Result written (state kFault). No OS calls. Re-entrancy: Model and RuleSet are read-only and
+// may be shared; one Workspace per thread.
 
 #include <array>
 #include <cstdint>
 
-#include <stiffis/canproto/frame.h>
-#include <stiffis/canproto/messages.h>
-#include <stiffis/canproto/protocol.h>
-#include <stiffis/canproto/sample_assembler.h>
 #include <stiffis/cycle/rule_set.h>
+#include <stiffis/cycle/stability_class.h>
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/kinematics/robot_model.h>
+#include <stiffis/kinematics/types.h>
 #include <stiffis/stiffness/kernel.h>
 
 namespace stiffis::cycle {
@@ -71,7 +72,7 @@ struct Model {
 
 /// What process() produced.
 enum class CycleStatus : std::uint8_t {
-  kPublished,       ///< Result complete: publish RESULT and INDICES (state says ok/singular/...)
+  kPublished,       ///< Result complete: publish it (state says ok/singular/no rule fired)
   kJointsRejected,  ///< the kernel refused the angles (robot limits, not finite): nothing to
                     ///< publish, Result::state = kFault
   kLoadRejected,    ///< the latched force or damping is not finite: nothing to publish, kFault
@@ -81,18 +82,25 @@ enum class CycleStatus : std::uint8_t {
 /// Static English text of a CycleStatus.
 [[nodiscard]] const char* to_string(CycleStatus status);
 
-/// The answer to one joint sample, in engineering units before quantization.
+/// How an answer is to be read. A node maps it to its wire's state (stiffis::node::to_wire).
+enum class State : std::uint8_t {
+  kOk,           ///< computed from a regular posture, at least one rule fired
+  kSingular,     ///< the posture is near-singular: values finite but not meaningful
+  kNoRuleFired,  ///< no rule fired (or the fired sets have no area): the output's DEFAULT
+  kFault,        ///< nothing to publish (see CycleStatus)
+};
+
+/// The answer to one joint sample, in engineering units (not quantized).
 struct Result {
-  std::uint8_t sequence = 0;                     ///< of the joint sample answered
-  canproto::State state = canproto::State::kOk;  ///< ok / singular / no rule fired / fault
-  canproto::StabilityClass stability_class = canproto::StabilityClass::kLess;  ///< STATUS byte 1
-  std::uint8_t status_flags = 0;  ///< canproto::StatusFlag bits this sample raised (clamped)
-  double working_stiffness_n_per_mm = 0;  ///< RESULT: |F| / |dp|
-  double deformation_um = 0;              ///< RESULT: |dp|, micrometres
-  double stability = 0;                   ///< RESULT: the stability output's crisp value
-  double normal_stiffness_n_per_mm = 0;   ///< INDICES: k_n along the surface normal
-  double min_stiffness_n_per_mm = 0;      ///< INDICES: smallest translational stiffness
-  double condition_number = 0;            ///< INDICES: Frobenius condition number of C_t
+  State state = State::kOk;  ///< ok / singular / no rule fired / fault
+  StabilityClass stability_class = StabilityClass::kLess;  ///< class of the stability value
+  bool inputs_clamped = false;  ///< at least one fuzzy input lay outside its range (clamped)
+  double working_stiffness_n_per_mm = 0;  ///< |F| / |dp|, N/mm
+  double deformation_um = 0;              ///< |dp|, micrometres
+  double stability = 0;                   ///< the stability output's crisp value
+  double normal_stiffness_n_per_mm = 0;   ///< k_n along the surface normal, N/mm
+  double min_stiffness_n_per_mm = 0;      ///< smallest translational stiffness, N/mm
+  double condition_number = 0;            ///< Frobenius condition number of C_t, 1
   std::array<fuzzy::Scalar, fuzzy::kMaxInputs> fuzzy_inputs{};  ///< what the engine received
   stiffness::Status kernel_status = stiffness::Status::kOk;     ///< the kernel's verdict
   fuzzy::EvalStatus engine_status = fuzzy::EvalStatus::kOk;     ///< the engine's verdict
@@ -125,12 +133,12 @@ struct Workspace {
   Counters counters{};                     ///< per-cause counters
 };
 
-/// Answer one complete joint sample with the latched force (N, base frame) and damping ratio.
+/// Answer one joint vector `q_rad` (rad) with the latched force (N, base frame) and damping ratio.
 /// `out` is fully written for every status (state kFault when nothing is to be published).
 /// A RuleSet not seen before (address or generation) first costs a fuzzy::reset() of
 /// ws.fuzzy inside this call; a real-time cycle that hot-reloads uses PreparedRules instead.
 [[nodiscard]] CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
-                                  const canproto::JointSample& sample,
+                                  const kinematics::JointVector& q_rad,
                                   const std::array<double, 3>& force_n, double damping_ratio,
                                   Result& out);
 
@@ -150,7 +158,7 @@ void prepare_rules(PreparedRules& p);
 /// process() with rules prepared off the cycle: never prepares the engine, whatever changed. A
 /// `rules.fuzzy` not prepared for `rules.rules.system` is refused as kEngineFault (counted).
 [[nodiscard]] CycleStatus process(const Model& model, PreparedRules& rules, Workspace& ws,
-                                  const canproto::JointSample& sample,
+                                  const kinematics::JointVector& q_rad,
                                   const std::array<double, 3>& force_n, double damping_ratio,
                                   Result& out);
 
@@ -160,21 +168,6 @@ void prepare_rules(PreparedRules& p);
 
 /// Stability class of a crisp `value` of output `rules.stability_output`: the class of the term
 /// of greatest membership at `value` (the first such term on ties).
-[[nodiscard]] canproto::StabilityClass stability_class(const RuleSet& rules, double value);
-
-/// The two per-sample frames, sealed with the sample's sequence.
-struct ResultFrames {
-  canproto::Frame result{};   ///< RESULT (output base + 0)
-  canproto::Frame indices{};  ///< INDICES (output base + 2)
-};
-
-/// Quantize `result` into RESULT and INDICES frames (saturating). Returns canproto EncodeFlag
-/// bits of both encodings ORed (kEncodeClamped: a value was outside its field's range).
-[[nodiscard]] std::uint8_t encode(const Result& result, const canproto::ProtocolConfig& protocol,
-                                  ResultFrames& frames);
-
-/// The STATUS message for `result` as seen at a supervision tick (the firmware adds the state
-/// kStaleInput, the flags accumulated since the previous STATUS and the compute time).
-[[nodiscard]] canproto::StatusMessage status_for(const Result& result);
+[[nodiscard]] StabilityClass stability_class(const RuleSet& rules, double value);
 
 }  // namespace stiffis::cycle

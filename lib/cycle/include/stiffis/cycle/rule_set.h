@@ -1,9 +1,9 @@
 #pragma once
 // A fuzzy System ready for the cycle: which kernel quantity feeds each of its inputs, which of its
-// outputs is the published stability, and which of that output's terms is the STATUS stability
+// outputs is the published stability, and which of that output's terms is which stability
 // class (less / moderate / high). Built once per (re)load, off the cycle, then read-only.
 //
-//   cycle::RuleSet rules;                      // ~30 KiB: keep it static or on the heap
+//   cycle::RuleSet rules;                      // large (a whole fuzzy::System): static or heap
 //   ...fill rules.system with a ruleformat loader...
 //   cycle::BindReport report;
 //   if (!cycle::bind_rules(bindings, "stability", rules, report)) { format_bind_error(...); }
@@ -17,8 +17,8 @@
 #include <span>
 #include <string_view>
 
-#include <stiffis/canproto/messages.h>
 #include <stiffis/cycle/input_binding.h>
+#include <stiffis/cycle/stability_class.h>
 #include <stiffis/fuzzy/system.h>
 
 namespace stiffis::cycle {
@@ -34,9 +34,9 @@ struct RuleSet {
   fuzzy::System system{};  ///< the loaded, validated system
   /// Kernel quantity feeding each input, inputs[0 .. system.input_count).
   std::array<Quantity, fuzzy::kMaxInputs> input_quantity{};
-  std::uint8_t stability_output = 0;  ///< index of the output published as RESULT stability
-  /// STATUS class of each term of the stability output, terms[0 .. term_count).
-  std::array<canproto::StabilityClass, fuzzy::kMaxTermsPerVariable> term_class{};
+  std::uint8_t stability_output = 0;  ///< index of the output published as the stability
+  /// Stability class of each term of the stability output, terms[0 .. term_count).
+  std::array<StabilityClass, fuzzy::kMaxTermsPerVariable> term_class{};
   /// Changes on every (re)load; lets a Workspace notice that its rules were replaced even when a
   /// slot is reused at the same address.
   std::uint32_t generation = 0;

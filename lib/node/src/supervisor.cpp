@@ -1,11 +1,15 @@
-#include "loop/supervisor.h"
+#include <stiffis/node/supervisor.h>
 
-#include <stiffis/canproto/messages.h>
+#include <cstdio>
 
-namespace stiffis::firmware {
+namespace stiffis::node {
+namespace {
+// A board that cannot keep the period would otherwise flood the log.
+constexpr std::int64_t kMissedLogIntervalNs = 1'000'000'000;
+}  // namespace
 
-Supervisor::Supervisor(const SupervisorSetup& setup, SharedState& shared)
-    : setup_(setup), shared_(shared) {}
+Supervisor::Supervisor(const SupervisorSetup& setup, SharedState& shared, Log& log)
+    : setup_(setup), shared_(shared), log_(log) {}
 
 canproto::StatusMessage Supervisor::tick(std::int64_t scheduled_ns, std::int64_t now_ns,
                                          FrameSink& sink) {
@@ -38,7 +42,17 @@ canproto::StatusMessage Supervisor::tick(std::int64_t scheduled_ns, std::int64_t
     // Nobody saw these events yet (e.g. the link is down): the next STATUS carries them.
     shared_.raise(status.flags);
   }
+  log_input_change(stale);
   return status;
+}
+
+void Supervisor::log_input_change(bool stale) {
+  if (stale != logged_stale_ && (logged_fresh_ || !stale)) {
+    log_.write(stale ? "input stale: no complete joint sample within the timeout"
+                     : "input fresh: joint samples arriving");
+    logged_fresh_ = true;
+  }
+  logged_stale_ = stale;
 }
 
 std::int64_t Supervisor::next_deadline(std::int64_t scheduled_ns, std::int64_t now_ns) {
@@ -49,7 +63,20 @@ std::int64_t Supervisor::next_deadline(std::int64_t scheduled_ns, std::int64_t n
     next += missed * setup_.period_ns;
     shared_.raise(canproto::kFlagDeadlineOverrun);
   }
+  log_missed_periods(now_ns);
   return next;
 }
 
-}  // namespace stiffis::firmware
+void Supervisor::log_missed_periods(std::int64_t now_ns) {
+  const std::uint64_t missed = counters_.missed_periods;
+  if (missed == missed_logged_ || now_ns - missed_logged_ns_ < kMissedLogIntervalNs) return;
+  missed_logged_ns_ = now_ns;
+  char line[96];
+  std::snprintf(line, sizeof line, "warning: supervision missed %llu period(s) (total %llu)",
+                static_cast<unsigned long long>(missed - missed_logged_),
+                static_cast<unsigned long long>(missed));
+  log_.write(line);
+  missed_logged_ = missed;
+}
+
+}  // namespace stiffis::node

@@ -3,11 +3,12 @@
 // values, rejecting and counting everything else. The firmware feeds every received frame to
 // push(); a push that returns kSampleReady has written a complete, consistent joint sample.
 //
-//   canproto::SampleAssembler assembler;          // once
-//   assembler.configure(config);                  // validate(config.protocol) first
+//   node::SampleAssembler assembler;              // once
+//   assembler.configure(config);                  // canproto::validate(config.protocol) first
 //   ...per received frame:
 //   auto r = assembler.push(frame, rx_time_ns, sample);
-//   if (r.status == canproto::AssembleStatus::kSampleReady) compute(sample, assembler.load(), ...);
+//   if (r.status == node::AssembleStatus::kSampleReady) ...answer sample with
+//       assembler.force_n() and assembler.damping_ratio()...
 //
 // Sequence rules. Terms: s = the frame's counter; R = the REFERENCE, the counter of the newest
 // sample produced (kSampleReady); P = the OPEN sample, the stream's sample being assembled;
@@ -73,9 +74,12 @@
 //  * Output-direction IDs (RESULT/STATUS/INDICES) and IDs of no message of ours count as
 //    unknown_id.
 //
-// Cost of push(): O(1) (one decode + constant bookkeeping), no heap, no OS calls, no clocks
-// (the caller passes the receive time). Memory: sizeof(SampleAssembler) < 384 bytes.
-// Re-entrancy: one instance per receiving thread; distinct instances are independent.
+// Units: times in ns on the caller's clock, angles rad, force N, damping ratio 1.
+// Cost of push(): O(1) (one decode + constant bookkeeping: two sample slots of one joint vector
+// each), no heap, no OS calls, no clocks (the caller passes the receive time). Memory: a
+// fixed-size value, caller-owned. Errors: every refused frame is a PushResult and a counter,
+// never a failure of the assembler. Re-entrancy: one instance per receiving thread; distinct
+// instances are independent.
 
 #include <array>
 #include <cstdint>
@@ -83,18 +87,24 @@
 #include <stiffis/canproto/frame.h>
 #include <stiffis/canproto/messages.h>
 #include <stiffis/canproto/protocol.h>
+#include <stiffis/kinematics/types.h>
 
-namespace stiffis::canproto {
+namespace stiffis::node {
 
-/// Number of joints in a sample.
-inline constexpr int kJointCount = 6;
+using canproto::DecodeStatus;
+using canproto::Frame;
+using canproto::ProtocolConfig;
+
+// The wire carries the joints in pairs (JOINTS_12/34/56); the arm's joint count is the one
+// constant, kinematics::kJointCount, and the protocol must cover it exactly.
+static_assert(kinematics::kJointCount == 2 * 3, "three JOINTS frames of two angles each");
 
 /// A complete joint sample.
 struct JointSample {
-  std::array<double, kJointCount> q_rad{};  ///< q1..q6 (rad), as decoded (1 urad resolution)
-  std::uint8_t sequence = 0;                ///< the counter shared by its three frames
-  std::int64_t first_frame_ns = 0;          ///< receive time of its first frame (caller's clock)
-  std::int64_t last_frame_ns = 0;           ///< receive time of the completing frame
+  std::array<double, kinematics::kJointCount> q_rad{};  ///< q1..q6 (rad), 1 urad resolution
+  std::uint8_t sequence = 0;                            ///< the counter shared by its three frames
+  std::int64_t first_frame_ns = 0;  ///< receive time of its first frame (caller's clock)
+  std::int64_t last_frame_ns = 0;   ///< receive time of the completing frame
 };
 
 /// Error and traffic counters, one per cause (libcanard style: plain uint32, wrap after 2^32).
@@ -189,16 +199,17 @@ class SampleAssembler {
  private:
   // One sample being assembled: the stream's open sample, or the probe.
   struct Slot {
-    std::array<double, kJointCount> q_rad{};
+    std::array<double, kinematics::kJointCount> q_rad{};
     std::int64_t first_ns = 0;
     std::uint8_t sequence = 0;
     std::uint8_t parts = 0;  // bit p: JOINTS pair p received
     bool open = false;
   };
 
-  PushResult push_joints(const JointsMessage& m, std::int64_t rx_time_ns, JointSample& sample);
-  PushResult store(Slot& slot, const JointsMessage& m, std::int64_t rx_time_ns, JointSample& sample,
-                   PushResult r);
+  PushResult push_joints(const canproto::JointsMessage& m, std::int64_t rx_time_ns,
+                         JointSample& sample);
+  PushResult store(Slot& slot, const canproto::JointsMessage& m, std::int64_t rx_time_ns,
+                   JointSample& sample, PushResult r);
   void drop_open(PushResult& r);
 
   AssemblerConfig config_{};
@@ -219,4 +230,4 @@ class SampleAssembler {
 /// Static name of an AssembleStatus.
 [[nodiscard]] const char* to_string(AssembleStatus status);
 
-}  // namespace stiffis::canproto
+}  // namespace stiffis::node

@@ -1,6 +1,15 @@
-#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/node/sample_assembler.h>
 
-namespace stiffis::canproto {
+namespace stiffis::node {
+
+using canproto::decode;
+using canproto::DecodeStatus;
+using canproto::Frame;
+using canproto::JointsMessage;
+using canproto::LoadMessage;
+using canproto::MessageKind;
+using canproto::ProcessMessage;
+
 namespace {
 
 constexpr std::uint8_t kAllParts = 0x7;
@@ -60,7 +69,7 @@ void SampleAssembler::reset() {
 }
 
 PushResult SampleAssembler::push(const Frame& frame, std::int64_t rx_time_ns, JointSample& sample) {
-  switch (classify(frame.id, config_.protocol)) {
+  switch (canproto::classify(frame.id, config_.protocol)) {
     case MessageKind::kJoints12:
     case MessageKind::kJoints34:
     case MessageKind::kJoints56: {
@@ -262,4 +271,4 @@ const char* to_string(AssembleStatus status) {
   return "?";
 }
 
-}  // namespace stiffis::canproto
+}  // namespace stiffis::node

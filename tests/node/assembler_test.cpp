@@ -9,10 +9,12 @@
 #include "allocation_counter.h"
 #include <stiffis/canproto/crc8.h>
 #include <stiffis/canproto/messages.h>
-#include <stiffis/canproto/sample_assembler.h>
+#include <stiffis/node/sample_assembler.h>
 
-namespace stiffis::canproto {
+namespace stiffis::node {
 namespace {
+
+using namespace canproto;  // the assembler speaks the codec's types
 
 constexpr std::int64_t kMs = 1'000'000;
 
@@ -512,4 +514,4 @@ TEST(AssemblerNames, EveryStatusHasAName) {
 }
 
 }  // namespace
-}  // namespace stiffis::canproto
+}  // namespace stiffis::node

@@ -1,14 +1,19 @@
 #pragma once
-// What the receive cycle, the supervision thread and the main thread share: lock-free atomics
+// What the receive cycle, the supervision and the driver around them share: lock-free atomics
 // only (no mutex anywhere near the cycle). The receive cycle publishes a snapshot of its last
 // answer as one 64-bit word so that STATUS never mixes fields of two different samples.
+//
+// Cost: every member is O(1), one atomic operation. Memory: a plain object, caller-owned (one
+// per node), no heap. Thread-safety: any thread may call raise() and read the members; the
+// writers are documented per member. A target whose 64-bit atomics are not lock-free cannot use
+// it as is (the static_asserts below say so at compile time).
 
 #include <atomic>
 #include <cstdint>
 
 #include <stiffis/canproto/messages.h>
 
-namespace stiffis::firmware {
+namespace stiffis::node {
 
 /// The last answered sample as the supervision thread sees it (packed into one atomic word).
 struct CycleSnapshot {
@@ -38,11 +43,12 @@ struct CycleSnapshot {
 
 struct SharedState {
   std::atomic<std::uint64_t> snapshot{0};  ///< CycleSnapshot::pack() of the last sample
-  /// CLOCK_MONOTONIC time (ns) of the last complete joint sample; start time until the first.
+  /// Node clock time (ns) of the last complete joint sample; start time until the first.
+  /// Written by the receive cycle (and the driver at start-up), read by the supervision.
   std::atomic<std::int64_t> last_sample_ns{0};
   /// canproto::StatusFlag bits raised since the last STATUS (OR-ed in, taken by exchange).
   std::atomic<std::uint8_t> pending_flags{0};
-  std::atomic<bool> stop{false};  ///< set by the main thread; every thread leaves its loop
+  std::atomic<bool> stop{false};  ///< set by the driver's main thread; loops leave when set
 
   /// Raise STATUS flag bits for the next STATUS (any thread).
   void raise(std::uint8_t flags) { pending_flags.fetch_or(flags, std::memory_order_relaxed); }
@@ -51,4 +57,4 @@ struct SharedState {
 static_assert(std::atomic<std::uint64_t>::is_always_lock_free, "snapshot must be lock-free");
 static_assert(std::atomic<std::int64_t>::is_always_lock_free, "timestamps must be lock-free");
 
-}  // namespace stiffis::firmware
+}  // namespace stiffis::node

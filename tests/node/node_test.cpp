@@ -1,0 +1,143 @@
+// The node driven as its driver drives it, with the interfaces faked: a clock the test steps, a
+// sink that records every frame, a log that records every line and a fixed rule source. The
+// receive cycle answers a complete sample with exactly answer_sample()'s frames, measures its
+// compute time on the clock passed in (so a deadline overrun is exact, not a race), and the
+// supervision reports stale / fresh input and missed periods through the log. No OS clock and
+// no heap inside.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "allocation_counter.h"
+#include <stiffis/canproto/messages.h>
+#include "fakes.h"
+#include <stiffis/node/receive_cycle.h>
+#include "node_fixture.h"
+
+namespace stiffis::node {
+namespace {
+
+using fake::FakeClock;
+using fake::FixedRules;
+using fake::RecordingSink;
+
+std::array<canproto::Frame, 3> joints_frames(const std::array<double, 6>& q, std::uint8_t seq) {
+  std::array<canproto::Frame, 3> frames{};
+  for (std::uint8_t pair = 0; pair < 3; ++pair) {
+    canproto::JointsMessage m;
+    m.pair = static_cast<canproto::JointPair>(pair);
+    m.q_rad = {q[2u * pair], q[2u * pair + 1u]};
+    m.sequence = seq;
+    EXPECT_EQ(canproto::encode(m, canproto::ProtocolConfig{}, frames[pair]), 0);
+  }
+  return frames;
+}
+
+constexpr std::array<double, 6> kPosture = {-0.06, 0.675, 0.213, 0.852, 0.447, -0.092};
+
+class Node : public ::testing::Test, public fake::NodeFixture {
+ protected:
+  ReceiveSetup setup() const {
+    ReceiveSetup s;
+    s.model = model.get();
+    s.deadline_ns = 500'000;
+    return s;
+  }
+  FakeClock clock;
+  RecordingSink sink{64};
+  SharedState shared;
+  FixedRules source{*rules};
+};
+
+TEST_F(Node, ACompleteSampleIsAnsweredWithTheNodesOwnFrames) {
+  auto cycle = std::make_unique<ReceiveCycle>(setup(), source, shared, clock);
+  cycle->begin_wakeup();
+  clock.step_ns = 40'000;
+  const auto frames = joints_frames(kPosture, 5);
+  for (const canproto::Frame& f : frames) cycle->on_frame(f, 2'000'000'000, sink);
+
+  ASSERT_EQ(sink.frames().size(), 2u);
+  auto ws = std::make_unique<cycle::Workspace>();
+  JointSample sample;
+  for (std::size_t j = 0; j < 6; ++j) sample.q_rad[j] = kPosture[j];
+  sample.sequence = 5;
+  // What the wire carries is 1 urad quantized: answer the angles as decoded.
+  auto assembler = std::make_unique<SampleAssembler>();
+  for (const canproto::Frame& f : frames) (void)assembler->push(f, 0, sample);
+  cycle::Result expected;
+  ResultFrames want;
+  std::uint8_t flags = 0;
+  ASSERT_EQ(answer_sample(*model, *rules, *ws, sample, {0.0, -50.0, 0.0}, 0.05,
+                          canproto::ProtocolConfig{}, expected, want, flags),
+            cycle::CycleStatus::kPublished);
+  EXPECT_EQ(sink.frames()[0], want.result);
+  EXPECT_EQ(sink.frames()[1], want.indices);
+  EXPECT_EQ(cycle->last_sequence(), 5);
+  EXPECT_EQ(cycle->counters().results_sent, 1u);
+  EXPECT_EQ(cycle->counters().indices_sent, 1u);
+
+  // Compute time is the fake clock's step between the cycle's two reads: exact.
+  EXPECT_EQ(clock.reads, 2);
+  EXPECT_EQ(cycle->compute_time().count(), 1u);
+  EXPECT_EQ(cycle->compute_time().max(), 40'000u);
+  EXPECT_EQ(cycle->counters().deadline_overruns, 0u);
+  // The sample time the supervision judges staleness by is the clock's, not the frame's.
+  EXPECT_EQ(shared.last_sample_ns.load(), 1'000'000'000);
+  const CycleSnapshot snapshot = CycleSnapshot::unpack(shared.snapshot.load());
+  EXPECT_TRUE(snapshot.valid);
+  EXPECT_EQ(snapshot.sequence, 5);
+  EXPECT_EQ(snapshot.compute_time_ns, 40'000u);
+}
+
+TEST_F(Node, AComputeTimeAboveTheDeadlineOnTheClockPassedInIsAnOverrun) {
+  auto cycle = std::make_unique<ReceiveCycle>(setup(), source, shared, clock);
+  cycle->begin_wakeup();
+  clock.step_ns = 500'001;  // 1 ns above the deadline
+  for (const canproto::Frame& f : joints_frames(kPosture, 1)) cycle->on_frame(f, 0, sink);
+  EXPECT_EQ(cycle->counters().deadline_overruns, 1u);
+  EXPECT_NE(shared.pending_flags.load() & canproto::kFlagDeadlineOverrun, 0);
+  clock.step_ns = 500'000;  // at the deadline: not above it
+  shared.pending_flags.store(0);
+  for (const canproto::Frame& f : joints_frames(kPosture, 2)) cycle->on_frame(f, 0, sink);
+  EXPECT_EQ(cycle->counters().deadline_overruns, 1u);
+  EXPECT_EQ(shared.pending_flags.load() & canproto::kFlagDeadlineOverrun, 0);
+}
+
+TEST_F(Node, ARefusedSendIsCountedPerFrame) {
+  auto cycle = std::make_unique<ReceiveCycle>(setup(), source, shared, clock);
+  cycle->begin_wakeup();
+  RecordingSink one{1};  // RESULT goes, INDICES is refused
+  for (const canproto::Frame& f : joints_frames(kPosture, 3)) cycle->on_frame(f, 0, one);
+  EXPECT_EQ(cycle->counters().results_sent, 1u);
+  EXPECT_EQ(cycle->counters().indices_sent, 0u);
+  EXPECT_EQ(cycle->counters().send_dropped, 1u);
+}
+
+TEST_F(Node, ReceiveCycleAllocatesNothingOnAFakeClock) {
+  auto cycle = std::make_unique<ReceiveCycle>(setup(), source, shared, clock);
+  std::vector<std::array<canproto::Frame, 3>> samples;
+  for (int i = 0; i < 1000; ++i) {
+    std::array<double, 6> q = kPosture;
+    q[0] += 0.001 * i;
+    samples.push_back(joints_frames(q, static_cast<std::uint8_t>(i)));
+  }
+  clock.step_ns = 10'000;
+  std::int64_t rx_ns = 0;
+  test::AllocationScope scope;
+  for (const auto& frames : samples) {
+    cycle->begin_wakeup();
+    for (const canproto::Frame& f : frames) {
+      rx_ns += 100'000;
+      cycle->on_frame(f, rx_ns, sink);
+    }
+    sink.frames().clear();
+  }
+  EXPECT_EQ(scope.count(), 0u);
+  EXPECT_EQ(cycle->counters().samples, 1000u);
+  EXPECT_EQ(cycle->counters().results_sent, 1000u);
+}
+
+}  // namespace
+}  // namespace stiffis::node
