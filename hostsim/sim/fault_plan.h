@@ -6,7 +6,7 @@
 // samples.
 //
 // What each fault does to the frames of its sample (sequence s), and what the firmware must see:
-// (counter names are canproto::AssemblerCounters'; every other sample is clean):
+// (counter names are node::AssemblerCounters'; every other sample is clean):
 //   drop       JOINTS_34 of s is not sent               -> incomplete_samples +1; s unanswered
 //   crc        JOINTS_34 of s has its CRC byte flipped  -> bad_crc +1, incomplete_samples +1
 //   duplicate  JOINTS_34 of s is sent twice in a row    -> duplicates +1; s answered once

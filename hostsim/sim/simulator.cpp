@@ -1210,7 +1210,7 @@ void write_plot(std::FILE* out, const Trajectory* t, const Shared& shared, std::
                  {stability, stiffness, deformation}, markers);
 }
 
-// What the firmware's counters must show after the faults injected (canproto::AssemblerCounters
+// What the firmware's counters must show after the faults injected (node::AssemblerCounters
 // names), derived from the fault definitions alone (fault_plan.h), not from any assembler.
 struct FaultExpectation {
   std::uint64_t incomplete_samples = 0, bad_crc = 0, wrong_dlc = 0, duplicates = 0,

@@ -3,7 +3,8 @@
 // ASCII "123456789") and the protocol's frame CRC, which covers the 11-bit ID as two bytes
 // (low, high) followed by data bytes 0..6; the result goes into byte 7.
 //
-// Cost: table-driven, one 256-byte constant table (flash), O(n), no heap. Re-entrant.
+// Cost: table-driven, O(n) in the bytes covered (9 for a frame). Memory: one 256-entry constant
+// table (read-only data), no heap. Errors: none (every input has a CRC). Re-entrant.
 
 #include <cstddef>
 #include <cstdint>

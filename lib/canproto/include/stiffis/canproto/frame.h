@@ -4,7 +4,8 @@
 // converts to and from struct can_frame. Extended (29-bit), remote and error frames never reach
 // the codec: the transport rejects and counts them.
 //
-// Cost: trivially copyable, 12 bytes, no heap. Re-entrant (plain value).
+// Cost: none (a trivially copyable value). Memory: fixed size, no heap. Re-entrant (plain
+// value; no functions).
 
 #include <array>
 #include <cstdint>

@@ -10,7 +10,11 @@
 //   ID not the expected message -> kUnknownId, dlc != 8 -> kWrongDlc, CRC -> kBadCrc,
 //   reserved bytes/bits nonzero -> kReservedNonzero, field outside its legal set -> kOutOfRange.
 //
-// Cost: O(1), a few dozen instructions plus the CRC; no heap, no OS calls. Re-entrant.
+// Units: as named per field (rad, N, N/mm, um, ns; damping, stability and condition number are
+// dimensionless). Cost: O(1), constant work per field plus one frame CRC; no OS calls.
+// Memory: no heap; messages and frames are caller-owned values. Errors: encoders never fail
+// (they saturate and report EncodeFlag bits); decoders return a DecodeStatus and leave the
+// output untouched on failure. Re-entrant (pure functions of their arguments).
 
 #include <array>
 #include <cstdint>

@@ -6,7 +6,9 @@
 // counter, byte 7 the CRC-8 of crc8.h. Input messages sit at input_base_id + 0..4, output
 // messages at output_base_id + 0..2.
 //
-// Cost: constants and O(1) functions, no heap. Re-entrant.
+// Cost: constants and O(1) functions. Memory: no heap; ProtocolConfig is a caller-owned value.
+// Errors: validate() names the first problem of a config; id_of() returns 0xFFFF for kUnknown.
+// Re-entrant (pure functions).
 
 #include <cstdint>
 

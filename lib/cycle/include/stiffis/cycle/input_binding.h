@@ -2,6 +2,9 @@
 // Which kernel quantity feeds which fuzzy input. The rule file names its inputs freely; the
 // firmware config binds each of them to one of these quantities (the shipped rules: stiffness =
 // working stiffness, deformation = |dp|, damping = the latched PROCESS value).
+//
+// Cost: O(kQuantityCount) per parse, O(1) otherwise. Memory: static strings, no heap. Errors:
+// parse_quantity() returns nullopt for an unknown spelling. Re-entrant.
 
 #include <cstdint>
 #include <optional>

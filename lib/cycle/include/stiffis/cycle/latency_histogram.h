@@ -6,9 +6,11 @@
 // percentile is the upper edge of its bucket: never below the true value, at most 1/32 (3.1 %)
 // above it, and never above the recorded maximum. count, min and max are exact.
 //
-// Cost: record() is O(1) (a bit_width and an increment); percentile() walks the 1920 buckets.
-// Memory: sizeof(LatencyHistogram) is about 15 KiB. Not thread-safe: one writer, read it after
-// the writer stopped (or from the writer itself).
+// Cost: record() is O(1) (a bit_width and an increment); percentile() is O(kBucketCount).
+// Memory: fixed size (kBucketCount 64-bit counters), no heap: keep it static or inside a
+// longer-lived object rather than on a small stack. Errors: none (every uint64 value has a
+// bucket). Not thread-safe: one writer, read it after the writer stopped (or from the writer
+// itself).
 
 #include <array>
 #include <cstdint>

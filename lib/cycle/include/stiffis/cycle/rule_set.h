@@ -8,8 +8,11 @@
 //   cycle::BindReport report;
 //   if (!cycle::bind_rules(bindings, "stability", rules, report)) { format_bind_error(...); }
 //
-// Cost: O(inputs x bindings + terms x term vertices), no heap. Re-entrant (writes only its
-// arguments).
+// Cost: bind_rules() is O(inputs x bindings + terms x term vertices); format_bind_error() is
+// O(message length). Memory: no heap; RuleSet is a large caller-owned value (a whole
+// fuzzy::System). Errors: bind_rules() returns false and says why in BindReport; `rules` may be
+// partly written then and must not be used. Re-entrant (writes only its arguments); a bound
+// RuleSet is read-only and may be shared between threads.
 
 #include <array>
 #include <cstddef>
