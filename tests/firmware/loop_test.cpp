@@ -627,6 +627,26 @@ TEST(LogRingTest, KeepsLinesInOrderAndCountsWhatDidNotFit) {
   EXPECT_EQ(scope.count(), 0u);
 }
 
+// The node's supervision writes bare lines; the firmware's log names the program before each,
+// as every other line it writes, and drops (never waits) when the ring is full.
+TEST(LogRingTest, AsTheNodesLogPrefixesTheProgramName) {
+  auto ring = std::make_unique<LogRing>();
+  RingLog log(*ring, "stiffis-firmware");
+  test::AllocationScope scope;
+  log.write("input fresh: joint samples arriving");
+  EXPECT_EQ(scope.count(), 0u);
+  std::FILE* out = std::tmpfile();
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(ring->drain(out), 1u);
+  std::rewind(out);
+  char line[96];
+  ASSERT_NE(std::fgets(line, sizeof line, out), nullptr);
+  EXPECT_STREQ(line, "stiffis-firmware: input fresh: joint samples arriving\n");
+  std::fclose(out);
+  for (std::size_t i = 0; i < LogRing::kSlots + 1; ++i) log.write("x");
+  EXPECT_EQ(ring->dropped(), 1u);
+}
+
 class SetupErrors : public ::testing::Test {
  protected:
   std::filesystem::path dir =
