@@ -1,7 +1,7 @@
 # Benchmarks side by side with the anchors (fuzzylite 6.0, Orocos KDL) on the same inputs:
 #   stiffis-bench      Google Benchmark: ns/op and heap allocations per op
 #   stiffis-bench-ops  runs N ops of one workload, for callgrind instruction counts
-# tests/benchmarks/report prints the README's table; `report --check` is CI's regression guard.
+# tests/benchmarks/report prints docs/performance.md's tables; `report --check` is CI's guard.
 if(STIFFIS_SANITIZE)
   return()  # timings and instruction counts of sanitized code would measure the sanitizer
 endif()
@@ -15,7 +15,7 @@ target_compile_definitions(stiffis_bench_workloads PRIVATE STIFFIS_SOURCE_DIR="$
 target_include_directories(stiffis_bench_workloads SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(stiffis_bench_workloads
   PUBLIC stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_canproto
-         stiffis_cycle
+         stiffis_cycle stiffis_node
          PkgConfig::FUZZYLITE ${orocos_kdl_LIBRARIES}
   PRIVATE stiffis_warnings)
 # fuzzylite's and KDL's headers are not -Wconversion/-Wshadow clean.

@@ -7,13 +7,15 @@
 //   .fis  a comment line after Name:  % unit stiffness: N/mm
 // MATLAB's readfis skips lines that start with '%' (its nextline helper), the .fis reader here
 // skips them, and fuzzylite's FisImporter accepts them too (checked with fuzzylite 6.0).
-
-#include <array>
-#include <string_view>
+// Contract: no heap (views into the caller's text), no OS calls, re-entrant; unit_problem() is
+// linear in the unit, units_writable() in the number of variables times kMaxUnitChars.
 
 #include <stiffis/fuzzy/capacity.h>
 #include <stiffis/fuzzy/diagnostic.h>
 #include <stiffis/fuzzy/system.h>
+
+#include <array>
+#include <string_view>
 
 namespace stiffis::ruleformat {
 
