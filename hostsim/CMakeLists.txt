@@ -1,6 +1,7 @@
 # Host-side programs: the `stiffis` CLI for people who edit rule files, the robot simulator
 # (`stiffis-hostsim`) and the vcan sandbox. Built only with STIFFIS_PROGRAMS (top-level CMakeLists).
 stiffis_find_eigen()  # stiffis_hostsim_core (sim/) uses Eigen directly
+add_subdirectory(calibration)  # the host-only joint-stiffness fit, stiffis_calibration
 # The figures' one SVG writer (Canvas over SVG text), shared by `stiffis plot`/`surface` and
 # `stiffis-hostsim --plot`.
 add_library(stiffis_svg_canvas STATIC cli/plot/svg_canvas.cpp cli/plot/colormap.cpp)

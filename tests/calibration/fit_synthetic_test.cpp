@@ -3,17 +3,17 @@
 // without noise. Tolerances:
 //  - noise-free vectors: 1e-9 relative (a direct QR solve; the kernel and the calibration
 //    build J K^-1 J^T w in different orders, agreeing to ~1e-13);
-//  - noise-free magnitudes: 1e-7 relative (LM stops on a relative step of 1e-13 or a relative
-//    cost decrease of 1e-14, i.e. values converged to ~1e-7 of the cost's curvature scale);
+//  - noise-free magnitudes: 1e-7 relative (Eigen's LM is set to stop on a relative step of
+//    1e-13 or a relative cost decrease of 1e-14, i.e. values converged to ~1e-7 of the cost's
+//    curvature scale);
 //  - noisy data: within 4 of the fit's own standard errors, and those errors must be small
 //    (< 5 %) and not zero, so the test checks both the estimate and its error bar.
 #include <gtest/gtest.h>
+#include <stiffis/calibration/fit.h>
 
 #include <cmath>
 #include <memory>
 
-#include "allocation_counter.h"
-#include <stiffis/calibration/fit.h>
 #include "synthetic.h"
 
 namespace stiffis::calibration {
@@ -40,7 +40,8 @@ JointGroups groups_from(const char* text) {
   return groups;
 }
 
-// Fills `p` with `count` records of `quantity` and fits; the fit itself must not allocate.
+// Fills `p` with `count` records of `quantity` and fits. (The fit is host code since issue 10:
+// dynamic Eigen, so it allocates; the zero-heap check it had here went with the core.)
 FitStatus run(Problem& p, const JointVector& truth, int count, MeasuredQuantity quantity,
               bool with_moments, double relative_noise, const JointGroups& groups, unsigned seed,
               bool study_load = false) {
@@ -54,10 +55,7 @@ FitStatus run(Problem& p, const JointVector& truth, int count, MeasuredQuantity 
     EXPECT_EQ(p.records->add(chain, s.q_rad, s.wrench, measure(s, quantity, relative_noise, gen)),
               AddStatus::kOk);
   }
-  stiffis::test::AllocationScope scope;
-  const FitStatus status = fit_joint_stiffness(*p.records, groups, FitOptions{}, *p.result);
-  EXPECT_EQ(scope.count(), 0u) << "the fit allocated";
-  return status;
+  return fit_joint_stiffness(*p.records, groups, FitOptions{}, *p.result);
 }
 
 void expect_recovered(const FitResult& result, const JointVector& truth, double relative) {
@@ -160,6 +158,37 @@ TEST(CalibrationMagnitudes, NoisyWithinStandardError) {
   expect_within_standard_error(*p.result, kTrue);
 }
 
+// The core's RecordSet stopped at 256 records; the host one has no cap. Four times the records
+// of the 250-record case above must fit, stay within the standard errors, and shrink them by
+// about sqrt(4) = 2 (checked with slack: > 1.5 times smaller).
+TEST(CalibrationMagnitudes, MoreThan256RecordsFitAndNarrowTheStandardErrors) {
+  Problem few;
+  ASSERT_EQ(run(few, kTrue, 250, MeasuredQuantity::kMagnitude, true, 0.002,
+                JointGroups::each_joint_alone(), 8),
+            FitStatus::kOk);
+  Problem many;
+  ASSERT_EQ(run(many, kTrue, 1000, MeasuredQuantity::kMagnitude, true, 0.002,
+                JointGroups::each_joint_alone(), 8),
+            FitStatus::kOk);
+  EXPECT_EQ(many.records->size(), 1000);
+  EXPECT_EQ(many.result->equations, 1000);
+  EXPECT_EQ(many.result->residual.size(), 1000u);
+  expect_within_standard_error(*many.result, kTrue);
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_LT(many.result->relative_standard_error(j) * 1.5, few.result->relative_standard_error(j))
+        << "joint " << j + 1;
+  }
+}
+
+TEST(CalibrationVectors, MoreThan256RecordsRecoverExactly) {
+  Problem p;
+  ASSERT_EQ(run(p, kTrue, 600, MeasuredQuantity::kTranslation, true, 0.0,
+                JointGroups::each_joint_alone(), 13),
+            FitStatus::kOk);
+  EXPECT_EQ(p.result->equations, 1800);
+  expect_recovered(*p.result, kTrue, 1e-9);
+}
+
 TEST(CalibrationMagnitudes, NoisyGroupedWithinStandardError) {
   Problem p;
   ASSERT_EQ(run(p, kTrueTwoSizes, 40, MeasuredQuantity::kMagnitude, false, 0.01,
@@ -210,25 +239,34 @@ TEST(CalibrationResiduals, PerRecordResidualsMatchTheKernelWithTheFittedStiffnes
   EXPECT_NEAR(p.result->rms_residual, std::sqrt(sum_sq / 10), 1e-15);
 }
 
+// `count` records of `quantity` at random postures with moments, measured exactly from
+// `compliance` through the calibration's own sensitivity (so it may be unphysical, e.g. < 0).
+void add_exact_records(Problem& p, const JointVector& compliance, MeasuredQuantity quantity,
+                       int count, unsigned seed) {
+  const kinematics::RobotModel robot = test::ur5e_with(kTrue, true);
+  kinematics::Chain chain;
+  ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
+  SampleGenerator gen(robot, seed);
+  for (int i = 0; i < count; ++i) {
+    const Sample s = gen.next(true);
+    const Vector6 deflection =
+        sensitivity_matrix(kinematics::jacobian_base(chain, s.q_rad), s.wrench) * compliance;
+    Measurement m;
+    m.quantity = quantity;
+    m.deflection = deflection;
+    m.magnitude_m = deflection.head<3>().norm();
+    ASSERT_EQ(p.records->add(chain, s.q_rad, s.wrench, m), AddStatus::kOk);
+  }
+}
+
 TEST(CalibrationNnls, NonNegativeSolutionSatisfiesOptimalityConditions) {
   // Measurements from compliances with a negative entry (no physical arm): the unconstrained
   // solution is infeasible, so NNLS must hold that joint at 0 (rigid) and satisfy the KKT
   // conditions: zero gradient on the free joints, a non-negative one on the held joint.
-  const kinematics::RobotModel robot = test::ur5e_with(kTrue, true);
-  kinematics::Chain chain;
-  ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
-  SampleGenerator gen(robot, 12);
   JointVector compliance = kTrue.cwiseInverse();
   compliance(2) = -0.5 * compliance(2);
   Problem p;
-  for (int i = 0; i < 10; ++i) {
-    const Sample s = gen.next(true);
-    Measurement m;
-    m.quantity = MeasuredQuantity::kTranslation;
-    m.deflection =
-        sensitivity_matrix(kinematics::jacobian_base(chain, s.q_rad), s.wrench) * compliance;
-    ASSERT_EQ(p.records->add(chain, s.q_rad, s.wrench, m), AddStatus::kOk);
-  }
+  add_exact_records(p, compliance, MeasuredQuantity::kTranslation, 10, 12);
   ASSERT_EQ(fit_joint_stiffness(*p.records, JointGroups::each_joint_alone(), {}, *p.result),
             FitStatus::kOk);
   EXPECT_EQ(p.result->compliance_rad_per_nm(2), 0.0);
@@ -252,6 +290,47 @@ TEST(CalibrationNnls, NonNegativeSolutionSatisfiesOptimalityConditions) {
       EXPECT_GT(scaled, 0.0);
     } else {
       EXPECT_NEAR(scaled, 0.0, 1e-9) << "joint " << j + 1;
+    }
+  }
+}
+
+TEST(CalibrationMagnitudes, BoundIsAConstraintWithOptimalityConditions) {
+  // Magnitudes from compliances with a negative entry: the unconstrained minimum lies outside
+  // x >= 0, so the bounded fit must end with that joint held at 0 (rigid) and meet the KKT
+  // conditions of the magnitude cost: zero gradient on the free joints, one pointing out of the
+  // box (positive) on the held joint. Clamping the unconstrained solution would leave the free
+  // joints off their optimum.
+  JointVector compliance = kTrue.cwiseInverse();
+  compliance(2) = -0.5 * compliance(2);
+  Problem p;
+  add_exact_records(p, compliance, MeasuredQuantity::kMagnitude, 40, 14);
+  ASSERT_EQ(fit_joint_stiffness(*p.records, JointGroups::each_joint_alone(), {}, *p.result),
+            FitStatus::kOk);
+  EXPECT_EQ(p.result->method, FitMethod::kLevenbergMarquardt);
+  EXPECT_EQ(p.result->compliance_rad_per_nm(2), 0.0);
+  EXPECT_EQ(p.result->at_bound_joint_mask, 1 << 2);
+  // Gradient of 0.5 sum (|A_t x| - d)^2 per joint, column-scaled, relative to the residual.
+  JointVector gradient = JointVector::Zero();
+  JointVector column_norm = JointVector::Zero();
+  double residual_sq = 0;
+  for (int r = 0; r < p.records->size(); ++r) {
+    const Record& record = (*p.records)[r];
+    const Vector6 predicted = predicted_deflection(record, p.result->compliance_rad_per_nm);
+    const double residual = predicted.head<3>().norm() - record.measured.magnitude_m;
+    const JointVector row = (predicted.head<3>().transpose() * record.sensitivity.topRows<3>() /
+                             predicted.head<3>().norm())
+                                .transpose();
+    gradient += residual * row;
+    column_norm += row.cwiseAbs2();
+    residual_sq += residual * residual;
+  }
+  ASSERT_GT(residual_sq, 0.0);
+  for (int j = 0; j < 6; ++j) {
+    const double scaled = gradient(j) / std::sqrt(column_norm(j) * residual_sq);
+    if (j == 2) {
+      EXPECT_GT(scaled, 0.0);
+    } else {
+      EXPECT_NEAR(scaled, 0.0, 1e-6) << "joint " << j + 1;
     }
   }
 }

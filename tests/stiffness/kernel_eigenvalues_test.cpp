@@ -1,19 +1,24 @@
-// The closed-form eigen solver against Eigen's iterative SelfAdjointEigenSolver and against
-// matrices built from known eigenvalues: distinct, repeated, zero and widely spread.
+// The kernel's 3x3 eigenvalues (Eigen's closed-form computeDirect, through the kernel's
+// symmetric_eigenvalues3) against Eigen's iterative SelfAdjointEigenSolver and against matrices
+// built from known eigenvalues (distinct, repeated, zero and widely spread). The kernel's own
+// outputs are checked against the characteristic polynomial of its C_t in kernel_test.cpp.
 //
-// Tolerances: distinct eigenvalues 1e-14 x max|lambda| (a few ulps after ~80 flops). An
-// (almost) repeated pair puts cos(3 phi) within rounding of +-1, where acos amplifies an error
-// of eps to sqrt(eps) ~ 1.5e-8 in phi, so the pair is good to ~1e-8 x the spread
-// (lambda_max - lambda_min); the bound used is 3e-8 x spread + 1e-14 x max|lambda|.
-
-#include "stiffness/src/symmetric_eigen3.h"
+// Tolerances (unchanged from the hand-written solver these tests were written for): distinct
+// eigenvalues 1e-14 x max|lambda| (a few ulps). An (almost) repeated pair puts the cubic's angle
+// within rounding of its end, where an error of eps grows to sqrt(eps) ~ 1.5e-8, so the pair is
+// good to ~1e-8 x the spread (lambda_max - lambda_min); the bound used is 3e-8 x spread +
+// 1e-14 x max|lambda|.
 
 #include <gtest/gtest.h>
+// Through the umbrella headers, so that they are compiled (and stay self-contained).
+#include <stiffis/kinematics.h>
+#include <stiffis/stiffness.h>
 
 #include <Eigen/Eigenvalues>
 #include <random>
 
 #include "allocation_counter.h"
+#include "stiffness/src/symmetric_eigen3.h"
 
 namespace stiffis::stiffness {
 namespace {
@@ -32,7 +37,7 @@ void expect_eigenvalues(const Matrix3& m, const Vector3& expected, double tolera
   EXPECT_LE(got(1), got(2));
 }
 
-TEST(SymmetricEigen3, MatchesEigenOnRandomSymmetricMatrices) {
+TEST(KernelEigenvalues, MatchesEigenOnRandomSymmetricMatrices) {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> entry(-1, 1);
   for (int n = 0; n < 20000; ++n) {
@@ -46,7 +51,7 @@ TEST(SymmetricEigen3, MatchesEigenOnRandomSymmetricMatrices) {
   }
 }
 
-TEST(SymmetricEigen3, RepeatedZeroAndSpreadEigenvalues) {
+TEST(KernelEigenvalues, RepeatedZeroAndSpreadEigenvalues) {
   std::mt19937_64 rng(2);
   const Vector3 cases[] = {
       {1, 1, 1},     {0, 0, 0},          {1, 1, 2},          {0, 0, 1},      {-1, 0, 1},
@@ -62,14 +67,14 @@ TEST(SymmetricEigen3, RepeatedZeroAndSpreadEigenvalues) {
   }
 }
 
-TEST(SymmetricEigen3, DiagonalIsExactAndNonSymmetricInputUsesTheSymmetricPart) {
+TEST(KernelEigenvalues, DiagonalIsExactAndNonSymmetricInputUsesTheSymmetricPart) {
   expect_eigenvalues(Vector3(3, -2, 7).asDiagonal().toDenseMatrix(), Vector3(-2, 3, 7), 0);
   Matrix3 m;
   m << 2, 1, 0, -1, 2, 0, 0, 0, 5;  // symmetric part diag(2, 2, 5)
   expect_eigenvalues(m, Vector3(2, 2, 5), 0);
 }
 
-TEST(SymmetricEigen3, DistinctEigenvaluesAreAccurateToAFewUlps) {
+TEST(KernelEigenvalues, DistinctEigenvaluesAreAccurateToAFewUlps) {
   std::mt19937_64 rng(4);
   for (int n = 0; n < 2000; ++n) {
     const Matrix3 r = random_rotation(rng);
@@ -79,7 +84,7 @@ TEST(SymmetricEigen3, DistinctEigenvaluesAreAccurateToAFewUlps) {
   }
 }
 
-TEST(SymmetricEigen3, HugeAndTinyScalesStayFinite) {
+TEST(KernelEigenvalues, HugeAndTinyScalesStayFinite) {
   std::mt19937_64 rng(3);
   for (double scale : {1e-150, 1e150}) {
     const Matrix3 r = random_rotation(rng);
@@ -90,7 +95,7 @@ TEST(SymmetricEigen3, HugeAndTinyScalesStayFinite) {
   }
 }
 
-TEST(SymmetricEigen3, AllocatesNothing) {
+TEST(KernelEigenvalues, AllocatesNothing) {
   Matrix3 m;
   m << 4, 1, 2, 1, 5, 3, 2, 3, 6;
   test::AllocationScope scope;
