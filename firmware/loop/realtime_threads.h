@@ -23,6 +23,10 @@
 
 #include <stiffis/cycle/pipeline.h>
 #include <stiffis/cycle/rule_set.h>
+#include <stiffis/node/receive_cycle.h>
+#include <stiffis/node/shared_state.h>
+#include <stiffis/node/supervisor.h>
+#include <stiffis/transport/can_socket.h>
 #include "loop/config.h"
 #include "loop/firmware_stats.h"
 #include "loop/linux_clock.h"
@@ -30,10 +34,6 @@
 #include "loop/rule_exchange.h"
 #include "loop/setup.h"
 #include "loop/stats_handoff.h"
-#include <stiffis/node/receive_cycle.h>
-#include <stiffis/node/shared_state.h>
-#include <stiffis/node/supervisor.h>
-#include <stiffis/transport/can_socket.h>
 
 namespace stiffis::firmware {
 

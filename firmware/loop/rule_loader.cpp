@@ -2,8 +2,8 @@
 
 #include <array>
 
-#include "hostio/read_file.h"
 #include <stiffis/ruleformat/ruleformat.h>
+#include "hostio/read_file.h"
 
 namespace stiffis::firmware {
 

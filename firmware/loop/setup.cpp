@@ -4,9 +4,9 @@
 
 #include <array>
 
-#include "hostio/read_file.h"
 #include <stiffis/kinematics/robot_file.h>
 #include <stiffis/kinematics/ur_presets.h>
+#include "hostio/read_file.h"
 
 namespace stiffis::firmware {
 namespace {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include <stiffis/cycle/pipeline.h>
+#include <stiffis/node/sample_assembler.h>
 #include "loop/config.h"
 #include "loop/rule_loader.h"
-#include <stiffis/node/sample_assembler.h>
 
 namespace stiffis::firmware {
 

@@ -4,11 +4,11 @@
 #include <iostream>
 #include <vector>
 
+#include <stiffis/fuzzy/engine.h>
+#include <stiffis/fuzzy/membership.h>
 #include "args.h"
 #include "commands.h"
 #include "csv.h"
-#include <stiffis/fuzzy/engine.h>
-#include <stiffis/fuzzy/membership.h>
 #include "lint/rule_view.h"
 #include "rule_file.h"
 
@@ -82,7 +82,8 @@ std::string flags_text(const fuzzy::System& s, const fuzzy::Workspace& ws) {
   std::string flags;
   const auto add = [&](const std::string& word) { flags += (flags.empty() ? "" : "|") + word; };
   for (std::size_t i = 0; i < s.input_count; ++i) {
-    if (ws.report().input_flags[i] & fuzzy::kInputClamped) add("clamped:" + name_of(s.inputs[i].name));
+    if (ws.report().input_flags[i] & fuzzy::kInputClamped)
+      add("clamped:" + name_of(s.inputs[i].name));
   }
   for (std::size_t o = 0; o < s.output_count; ++o) {
     if (ws.report().output_flags[o] & fuzzy::kOutputNoRuleFired) {
@@ -100,8 +101,9 @@ void explain(const fuzzy::System& s, const fuzzy::Workspace& ws, const std::vect
   std::printf("\ninputs (term memberships):\n");
   for (std::size_t i = 0; i < s.input_count; ++i) {
     const auto& v = s.inputs[i];
-    std::printf("  %s = %.17g%s\n   ", name_of(v.name).c_str(), in[i],
-                (ws.report().input_flags[i] & fuzzy::kInputClamped) ? " (clamped to its range)" : "");
+    std::printf(
+        "  %s = %.17g%s\n   ", name_of(v.name).c_str(), in[i],
+        (ws.report().input_flags[i] & fuzzy::kInputClamped) ? " (clamped to its range)" : "");
     for (std::size_t t = 0; t < v.term_count; ++t) {
       std::printf(" %s %.6f", name_of(v.terms[t].name).c_str(),
                   static_cast<double>(ws.report().input_membership[i][t]));
@@ -112,7 +114,8 @@ void explain(const fuzzy::System& s, const fuzzy::Workspace& ws, const std::vect
   std::printf("  %4s %5s  %-9s %s\n", "rule", "line", "strength", "");
   for (std::size_t r = 0; r < s.rule_count; ++r) {
     std::printf("  %4d %5u  %.6f  %s\n", rule_label(s, r), s.rules[r].where.line,
-                static_cast<double>(ws.report().rule_strength[r]), rule_text(s, s.rules[r]).c_str());
+                static_cast<double>(ws.report().rule_strength[r]),
+                rule_text(s, s.rules[r]).c_str());
   }
   std::printf("\noutputs:\n");
   for (std::size_t o = 0; o < s.output_count; ++o) {
@@ -123,7 +126,8 @@ void explain(const fuzzy::System& s, const fuzzy::Workspace& ws, const std::vect
       std::printf("  (mostly '%s')",
                   name_of(v.terms[static_cast<std::size_t>(dominant)].name).c_str());
     }
-    if (ws.report().output_flags[o] & fuzzy::kOutputNoRuleFired) std::printf("  [no rule fired: default]");
+    if (ws.report().output_flags[o] & fuzzy::kOutputNoRuleFired)
+      std::printf("  [no rule fired: default]");
     if (ws.report().output_flags[o] & fuzzy::kOutputZeroArea) {
       std::printf("  [rules fired, but zero area at the samples: default]");
     }

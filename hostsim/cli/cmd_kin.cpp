@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
+#include <stiffis/kinematics/chain.h>
+#include <stiffis/kinematics/forward_kinematics.h>
 #include "args.h"
 #include "commands.h"
 #include "csv.h"
-#include <stiffis/kinematics/chain.h>
-#include <stiffis/kinematics/forward_kinematics.h>
 #include "robot_input.h"
 
 namespace stiffis::cli {

@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
+#include <stiffis/stiffness/kernel.h>
 #include "args.h"
 #include "commands.h"
 #include "csv.h"
 #include "robot_input.h"
-#include <stiffis/stiffness/kernel.h>
 
 namespace stiffis::cli {
 

@@ -7,9 +7,9 @@
 #include <istream>
 #include <ostream>
 
+#include <stiffis/ruleformat/text.h>
 #include "args.h"
 #include "hostio/standard_output.h"
-#include <stiffis/ruleformat/text.h>
 
 namespace stiffis::cli {
 

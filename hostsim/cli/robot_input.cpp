@@ -7,9 +7,9 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "hostio/read_file.h"
 #include <stiffis/kinematics/robot_file.h>
 #include <stiffis/kinematics/ur_presets.h>
+#include "hostio/read_file.h"
 
 namespace stiffis::cli {
 

@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
+#include <stiffis/kinematics/robot_model.h>
 #include "args.h"
 #include "csv.h"
-#include <stiffis/kinematics/robot_model.h>
 
 namespace stiffis::cli {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "hostio/replace_file.h"
 #include <stiffis/transport/candump_log.h>
+#include "hostio/replace_file.h"
 
 namespace stiffis::hostsim {
 

@@ -10,9 +10,9 @@
 #include <stiffis/canproto/protocol.h>
 #include <stiffis/cycle/pipeline.h>
 #include <stiffis/cycle/rule_set.h>
+#include <stiffis/node/sample_assembler.h>
 #include "loop/config.h"
 #include "loop/setup.h"
-#include <stiffis/node/sample_assembler.h>
 
 namespace stiffis::hostsim {
 

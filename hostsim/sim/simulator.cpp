@@ -25,12 +25,13 @@
 #include <stiffis/canproto/crc8.h>
 #include <stiffis/canproto/messages.h>
 #include <stiffis/cycle/pipeline.h>
-#include "hostio/replace_file.h"
 #include <stiffis/kinematics/chain.h>
 #include <stiffis/kinematics/forward_kinematics.h>
-#include "loop/linux_clock.h"
 #include <stiffis/node/answer.h>
 #include <stiffis/node/sample_assembler.h>
+#include <stiffis/transport/can_socket.h>
+#include "hostio/replace_file.h"
+#include "loop/linux_clock.h"
 #include "sim/bus_listener.h"
 #include "sim/bus_log.h"
 #include "sim/fault_plan.h"
@@ -38,7 +39,6 @@
 #include "sim/periodic_clock.h"
 #include "sim/svg_plot.h"
 #include "sim/trajectory.h"
-#include <stiffis/transport/can_socket.h>
 
 namespace stiffis::hostsim {
 namespace {

@@ -1,6 +1,5 @@
 #include "sim/trajectory.h"
 
-#include <Eigen/Dense>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +8,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <Eigen/Dense>
 
 #include "hostio/read_file.h"
 

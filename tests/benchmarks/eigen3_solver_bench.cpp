@@ -7,9 +7,9 @@
 // matrix each op so that no branch is learned.
 #include <benchmark/benchmark.h>
 
-#include <Eigen/Eigenvalues>
 #include <array>
 #include <random>
+#include <Eigen/Eigenvalues>
 
 #include "stiffness/src/symmetric_eigen3.h"
 

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "csv.h"
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/ruleformat/ruleformat.h>
+#include "csv.h"
 #include "text_files.h"
 
 namespace fs = std::filesystem;

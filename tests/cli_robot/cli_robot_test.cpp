@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "allocation_counter.h"
 #include <stiffis/kinematics/forward_kinematics.h>
 #include <stiffis/kinematics/robot_file.h>
 #include <stiffis/kinematics/ur5e_joint_stiffness.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/stiffness/kernel.h>
+#include "allocation_counter.h"
 
 namespace {
 

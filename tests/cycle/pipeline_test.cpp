@@ -185,14 +185,15 @@ TEST_F(Pipeline, EqualsKernelAndEngineCalledDirectly) {
     EXPECT_EQ(result.stability, outputs[0]);
     const int dominant = fuzzy::dominant_term(rules->system.outputs[0], rules->system, outputs[0]);
     EXPECT_EQ(static_cast<int>(result.stability_class), dominant);  // terms are less/moderate/high
-    const bool clamped = (direct_fuzzy->report().input_flags[0] | direct_fuzzy->report().input_flags[1] |
-                          direct_fuzzy->report().input_flags[2]) &
-                         fuzzy::kInputClamped;
+    const bool clamped =
+        (direct_fuzzy->report().input_flags[0] | direct_fuzzy->report().input_flags[1] |
+         direct_fuzzy->report().input_flags[2]) &
+        fuzzy::kInputClamped;
     EXPECT_EQ(result.inputs_clamped, clamped);
     const State expected_state =
-        kernel_status == stiffness::Status::kNearSingular             ? State::kSingular
+        kernel_status == stiffness::Status::kNearSingular                      ? State::kSingular
         : (direct_fuzzy->report().output_flags[0] & fuzzy::kOutputNoRuleFired) ? State::kNoRuleFired
-                                                                      : State::kOk;
+                                                                               : State::kOk;
     EXPECT_EQ(result.state, expected_state);
     ++published;
     if (result.state == State::kSingular) ++singular;

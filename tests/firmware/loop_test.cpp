@@ -20,10 +20,12 @@
 #include <thread>
 #include <vector>
 
-#include "../node/fakes.h"
-#include "allocation_counter.h"
 #include <stiffis/canproto/crc8.h>
 #include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/node/answer.h>
+#include <stiffis/node/receive_cycle.h>
+#include "../node/fakes.h"
+#include "allocation_counter.h"
 #include "loop/config.h"
 #include "loop/firmware_stats.h"
 #include "loop/linux_clock.h"
@@ -33,8 +35,6 @@
 #include "loop/setup.h"
 #include "loop/stats_handoff.h"
 #include "loop/summary.h"
-#include <stiffis/node/answer.h>
-#include <stiffis/node/receive_cycle.h>
 
 namespace stiffis::firmware {
 namespace {
@@ -480,7 +480,8 @@ TEST(RuleExchangeTest, ConcurrentReloadsNeverTouchTheLiveSlot) {
     while (!done.load(std::memory_order_relaxed)) {
       const cycle::PreparedRules* live = exchange.adopt(changed);
       if (changed) adoptions.fetch_add(1);
-      if (!stiffis::fuzzy::is_reset_for(live->fuzzy, live->rules.system)) torn.fetch_add(1);  // adopted unprepared
+      if (!stiffis::fuzzy::is_reset_for(live->fuzzy, live->rules.system))
+        torn.fetch_add(1);  // adopted unprepared
       const auto mark = live->rules.system.rule_count;
       for (int repeat = 0; repeat < 50; ++repeat) {
         for (const cycle::Quantity q : live->rules.input_quantity) {

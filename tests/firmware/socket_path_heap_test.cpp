@@ -59,17 +59,17 @@
 #include <thread>
 #include <vector>
 
-#include "allocation_counter.h"
 #include <stiffis/canproto/crc8.h>
 #include <stiffis/canproto/messages.h>
 #include <stiffis/canproto/protocol.h>
 #include <stiffis/cycle/pipeline.h>
+#include <stiffis/node/answer.h>
+#include <stiffis/transport/can_socket.h>
+#include "allocation_counter.h"
 #include "loop/config.h"
 #include "loop/realtime_threads.h"
 #include "loop/rule_loader.h"
 #include "loop/setup.h"
-#include <stiffis/node/answer.h>
-#include <stiffis/transport/can_socket.h>
 
 namespace stiffis::firmware {
 namespace {

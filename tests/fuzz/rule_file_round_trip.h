@@ -10,8 +10,8 @@
 #include <memory>
 #include <string_view>
 
-#include "location_within_input.h"
 #include <stiffis/ruleformat/ruleformat.h>
+#include "location_within_input.h"
 
 namespace stiffis::fuzz {
 

@@ -6,8 +6,8 @@
 
 #include <type_traits>
 
-#include "allocation_counter.h"
 #include <stiffis/fuzzy/engine.h>
+#include "allocation_counter.h"
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {

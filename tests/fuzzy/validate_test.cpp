@@ -171,13 +171,15 @@ TEST(Validate, RulesIndexBoundsAndRpn) {
   expect_error(s, "rule 4: weight -0.5");
   s = shipped();
   s.rules[1].token_count = kMaxRuleTokens + 1;
-  expect_error(s, "rule 2: antecedent has 13 tokens, outside [1, 12] (3 x STIFFIS_FUZZY_MAX_ANTECEDENTS)");
+  expect_error(
+      s, "rule 2: antecedent has 13 tokens, outside [1, 12] (3 x STIFFIS_FUZZY_MAX_ANTECEDENTS)");
 }
 
 TEST(Validate, SampleCountsAndDefuzzifierTermKinds) {
   System s = shipped();
   s.outputs[0].sample_count = 1;
-  expect_error(s, "output 'stability': 1 samples is outside [2, 10001] (STIFFIS_FUZZY_MAX_SAMPLES)");
+  expect_error(s,
+               "output 'stability': 1 samples is outside [2, 10001] (STIFFIS_FUZZY_MAX_SAMPLES)");
   s.outputs[0].sample_count = 20000;
   expect_error(s, "20000 samples");
   s = shipped();

@@ -9,14 +9,14 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cstdio>
+#include <Eigen/LU>
 
-#include "allocation_counter.h"
 #include <stiffis/kinematics/forward_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/kinematics/ur_singularity.h>
+#include "allocation_counter.h"
 #include "random_postures.h"
 
 namespace stiffis::kinematics {

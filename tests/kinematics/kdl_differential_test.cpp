@@ -15,9 +15,9 @@
 #include <kdl/jacobian.hpp>
 #include <kdl/jntarray.hpp>
 
-#include "allocation_counter.h"
 #include <stiffis/kinematics/forward_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
+#include "allocation_counter.h"
 #include "random_postures.h"
 
 namespace stiffis::kinematics {

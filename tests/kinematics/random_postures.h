@@ -1,8 +1,8 @@
 #pragma once
 // Reproducible random joint vectors and arms for the kinematics/stiffness tests.
 
-#include <Eigen/Geometry>
 #include <random>
+#include <Eigen/Geometry>
 
 #include <stiffis/kinematics/robot_model.h>
 

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "allocation_counter.h"
 #include <stiffis/kinematics/ur_presets.h>
+#include "allocation_counter.h"
 #include "random_postures.h"
 
 namespace stiffis::kinematics {

@@ -8,10 +8,10 @@
 #include <random>
 #include <vector>
 
-#include "allocation_counter.h"
 #include <stiffis/canproto/crc8.h>
 #include <stiffis/node/answer.h>
 #include <stiffis/node/sample_assembler.h>
+#include "allocation_counter.h"
 #include "node_fixture.h"
 
 namespace stiffis::node {

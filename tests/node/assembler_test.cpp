@@ -6,10 +6,10 @@
 #include <array>
 #include <vector>
 
-#include "allocation_counter.h"
 #include <stiffis/canproto/crc8.h>
 #include <stiffis/canproto/messages.h>
 #include <stiffis/node/sample_assembler.h>
+#include "allocation_counter.h"
 
 namespace stiffis::node {
 namespace {

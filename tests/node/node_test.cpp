@@ -10,10 +10,10 @@
 #include <memory>
 #include <vector>
 
-#include "allocation_counter.h"
 #include <stiffis/canproto/messages.h>
-#include "fakes.h"
 #include <stiffis/node/receive_cycle.h>
+#include "allocation_counter.h"
+#include "fakes.h"
 #include "node_fixture.h"
 
 namespace stiffis::node {

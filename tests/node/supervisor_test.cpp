@@ -3,9 +3,9 @@
 // missed periods; and the lines it writes to the log passed in. Times are the test's: no clock.
 #include <gtest/gtest.h>
 
+#include <stiffis/node/supervisor.h>
 #include "allocation_counter.h"
 #include "fakes.h"
-#include <stiffis/node/supervisor.h>
 
 namespace stiffis::node {
 namespace {

@@ -7,8 +7,8 @@
 #include <array>
 #include <string>
 
-#include "allocation_counter.h"
 #include <stiffis/ruleformat/ruleformat.h>
+#include "allocation_counter.h"
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

@@ -10,10 +10,10 @@
 #include <random>
 #include <string>
 
-#include "allocation_counter.h"
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/ruleformat/fcl.h>
 #include <stiffis/ruleformat/ruleformat.h>
+#include "allocation_counter.h"
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

@@ -6,8 +6,8 @@
 #include <random>
 #include <string>
 
-#include "../fuzz/location_within_input.h"
 #include <stiffis/ruleformat/ruleformat.h>
+#include "../fuzz/location_within_input.h"
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

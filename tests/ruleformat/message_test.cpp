@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "ruleformat/src/echo.h"
 #include <stiffis/ruleformat/ruleformat.h>
 #include <stiffis/ruleformat/text.h>
+#include "ruleformat/src/echo.h"
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

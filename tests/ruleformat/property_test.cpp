@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdio>
 #include <memory>
 #include <random>
-#include <cstdio>
 #include <string>
 
 #include <stiffis/fuzzy/engine.h>

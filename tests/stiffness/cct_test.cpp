@@ -9,13 +9,13 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cstdio>
+#include <Eigen/LU>
 
 #include <stiffis/kinematics/ur_presets.h>
-#include "random_postures.h"
 #include <stiffis/stiffness/kernel.h>
+#include "random_postures.h"
 
 namespace stiffis::stiffness {
 namespace {

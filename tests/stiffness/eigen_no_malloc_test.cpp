@@ -6,10 +6,10 @@
 
 #include <Eigen/Core>
 
-#include "allocation_counter.h"
 #include <stiffis/kinematics/ur_presets.h>
-#include "random_postures.h"
 #include <stiffis/stiffness/kernel.h>
+#include "allocation_counter.h"
+#include "random_postures.h"
 
 #ifndef EIGEN_RUNTIME_NO_MALLOC
 #error "this test must be compiled with EIGEN_RUNTIME_NO_MALLOC"

@@ -14,8 +14,8 @@
 #include <stiffis/kinematics.h>
 #include <stiffis/stiffness.h>
 
-#include <Eigen/Eigenvalues>
 #include <random>
+#include <Eigen/Eigenvalues>
 
 #include "allocation_counter.h"
 #include "stiffness/src/symmetric_eigen3.h"

@@ -6,9 +6,9 @@
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/stiffness/kernel.h>
 
+#include <limits>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <limits>
 
 #include "allocation_counter.h"
 #include "random_postures.h"

@@ -62,38 +62,76 @@ bool counts_malloc() {
 #endif
 }
 
-AllocationScope::AllocationScope() : outer_(active_scope) { active_scope = this; }
-AllocationScope::~AllocationScope() { active_scope = outer_; }
+AllocationScope::AllocationScope() : outer_(active_scope) {
+  active_scope = this;
+}
+AllocationScope::~AllocationScope() {
+  active_scope = outer_;
+}
 
 void note_allocation() {
   process_total.fetch_add(1, std::memory_order_relaxed);
   if (active_scope != nullptr) ++active_scope->count_;
 }
 
-std::size_t process_allocations() { return process_total.load(std::memory_order_relaxed); }
+std::size_t process_allocations() {
+  return process_total.load(std::memory_order_relaxed);
+}
 
 }  // namespace stiffis::test
 
 using stiffis::test::note_allocation;
 
-void* operator new(std::size_t n) { return stiffis::test::checked_new(n); }
-void* operator new[](std::size_t n) { return stiffis::test::checked_new(n); }
-void* operator new(std::size_t n, std::align_val_t a) { return stiffis::test::checked_new_aligned(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a) { return stiffis::test::checked_new_aligned(n, a); }
+void* operator new(std::size_t n) {
+  return stiffis::test::checked_new(n);
+}
+void* operator new[](std::size_t n) {
+  return stiffis::test::checked_new(n);
+}
+void* operator new(std::size_t n, std::align_val_t a) {
+  return stiffis::test::checked_new_aligned(n, a);
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return stiffis::test::checked_new_aligned(n, a);
+}
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  try { return stiffis::test::checked_new(n); } catch (...) { return nullptr; }
+  try {
+    return stiffis::test::checked_new(n);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  try { return stiffis::test::checked_new(n); } catch (...) { return nullptr; }
+  try {
+    return stiffis::test::checked_new(n);
+  } catch (...) {
+    return nullptr;
+  }
 }
-void operator delete(void* p) noexcept { stiffis::test::raw_free(p); }
-void operator delete[](void* p) noexcept { stiffis::test::raw_free(p); }
-void operator delete(void* p, std::size_t) noexcept { stiffis::test::raw_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { stiffis::test::raw_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { stiffis::test::raw_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { stiffis::test::raw_free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { stiffis::test::raw_free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { stiffis::test::raw_free(p); }
+void operator delete(void* p) noexcept {
+  stiffis::test::raw_free(p);
+}
+void operator delete[](void* p) noexcept {
+  stiffis::test::raw_free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  stiffis::test::raw_free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  stiffis::test::raw_free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  stiffis::test::raw_free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  stiffis::test::raw_free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  stiffis::test::raw_free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  stiffis::test::raw_free(p);
+}
 
 #if !defined(STIFFIS_SANITIZED)
 // The C allocator, interposed for the whole test binary. operator new above does not call these
@@ -111,7 +149,9 @@ void* realloc(void* p, std::size_t n) {
   note_allocation();
   return __libc_realloc(p, n);
 }
-void free(void* p) { __libc_free(p); }
+void free(void* p) {
+  __libc_free(p);
+}
 void* aligned_alloc(std::size_t alignment, std::size_t n) {
   note_allocation();
   return __libc_memalign(alignment, n);

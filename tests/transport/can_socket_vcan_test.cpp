@@ -24,9 +24,9 @@
 #include <string>
 #include <thread>
 
-#include "allocation_counter.h"
 #include <stiffis/transport/can_socket.h>
 #include <stiffis/transport/candump_log.h>
+#include "allocation_counter.h"
 
 namespace stiffis::transport {
 namespace {

@@ -1,12 +1,12 @@
 #include <stiffis/calibration/fit.h>
 
-#include <Eigen/Cholesky>
-#include <Eigen/QR>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 #include <unsupported/Eigen/LevenbergMarquardt>
 
 namespace stiffis::calibration {

@@ -5,8 +5,8 @@
 #include <ostream>
 #include <string>
 
-#include "canvas.h"
 #include <stiffis/fuzzy/system.h>
+#include "canvas.h"
 
 namespace stiffis::cli::plot {
 

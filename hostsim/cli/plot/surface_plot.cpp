@@ -4,11 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <stiffis/fuzzy/engine.h>
 #include "../csv.h"
 #include "axis_ticks.h"
 #include "colormap.h"
 #include "figure_frame.h"
-#include <stiffis/fuzzy/engine.h>
 
 namespace stiffis::cli::plot {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "canvas.h"
 #include <stiffis/fuzzy/system.h>
+#include "canvas.h"
 
 namespace stiffis::cli::plot {
 

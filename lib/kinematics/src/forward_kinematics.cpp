@@ -1,7 +1,7 @@
 #include <stiffis/kinematics/forward_kinematics.h>
 
-#include <Eigen/Geometry>
 #include <cmath>
+#include <Eigen/Geometry>
 
 namespace stiffis::kinematics {
 namespace {

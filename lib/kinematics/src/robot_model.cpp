@@ -1,7 +1,7 @@
 #include <stiffis/kinematics/robot_model.h>
 
-#include <Eigen/LU>
 #include <cmath>
+#include <Eigen/LU>
 
 namespace stiffis::kinematics {
 

@@ -1,7 +1,7 @@
 #include <stiffis/kinematics/ur_singularity.h>
 
-#include <Eigen/LU>
 #include <cmath>
+#include <Eigen/LU>
 
 namespace stiffis::kinematics {
 namespace {

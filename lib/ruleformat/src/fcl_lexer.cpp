@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "echo.h"
 #include <stiffis/ruleformat/text.h>
+#include "echo.h"
 
 namespace stiffis::ruleformat::fcl_detail {
 namespace {

@@ -1,8 +1,8 @@
 #include <stiffis/stiffness/compliance.h>
 
+#include <cmath>
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <cmath>
 
 namespace stiffis::stiffness {
 

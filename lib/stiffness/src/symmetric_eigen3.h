@@ -8,8 +8,8 @@
 
 #include <stiffis/kinematics/types.h>
 
-#include <Eigen/Eigenvalues>
 #include <utility>
+#include <Eigen/Eigenvalues>
 
 namespace stiffis::stiffness {
 

@@ -7,8 +7,8 @@
 // owner: no heap, trivially copyable, usable in the control cycle. scaled_norm() is O(size),
 // pure and re-entrant.
 
-#include <Eigen/Core>
 #include <cstddef>
+#include <Eigen/Core>
 
 namespace stiffis::kinematics {
 
