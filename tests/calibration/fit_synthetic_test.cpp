@@ -163,6 +163,7 @@ TEST(CalibrationMagnitudes, NoisyWithinStandardError) {
 // about sqrt(4) = 2 (checked with slack: > 1.5 times smaller).
 TEST(CalibrationMagnitudes, MoreThan256RecordsFitAndNarrowTheStandardErrors) {
   Problem few;
+  // readme-tests: calibration 250
   ASSERT_EQ(run(few, kTrue, 250, MeasuredQuantity::kMagnitude, true, 0.002,
                 JointGroups::each_joint_alone(), 8),
             FitStatus::kOk);
@@ -170,11 +171,12 @@ TEST(CalibrationMagnitudes, MoreThan256RecordsFitAndNarrowTheStandardErrors) {
   ASSERT_EQ(run(many, kTrue, 1000, MeasuredQuantity::kMagnitude, true, 0.002,
                 JointGroups::each_joint_alone(), 8),
             FitStatus::kOk);
-  EXPECT_EQ(many.records->size(), 1000);
+  EXPECT_EQ(many.records->size(), 1000);  // readme-tests: calibration 1,000
   EXPECT_EQ(many.result->equations, 1000);
   EXPECT_EQ(many.result->residual.size(), 1000u);
   expect_within_standard_error(*many.result, kTrue);
   for (int j = 0; j < 6; ++j) {
+    // readme-tests: calibration 1.5
     EXPECT_LT(many.result->relative_standard_error(j) * 1.5, few.result->relative_standard_error(j))
         << "joint " << j + 1;
   }
@@ -182,6 +184,7 @@ TEST(CalibrationMagnitudes, MoreThan256RecordsFitAndNarrowTheStandardErrors) {
 
 TEST(CalibrationVectors, MoreThan256RecordsRecoverExactly) {
   Problem p;
+  // readme-tests: calibration 600
   ASSERT_EQ(run(p, kTrue, 600, MeasuredQuantity::kTranslation, true, 0.0,
                 JointGroups::each_joint_alone(), 13),
             FitStatus::kOk);
@@ -330,6 +333,7 @@ TEST(CalibrationMagnitudes, BoundIsAConstraintWithOptimalityConditions) {
     if (j == 2) {
       EXPECT_GT(scaled, 0.0);
     } else {
+      // readme-tests: calibration 1e-6
       EXPECT_NEAR(scaled, 0.0, 1e-6) << "joint " << j + 1;
     }
   }

@@ -41,13 +41,21 @@ function(probe args extra expect)
 endfunction()
 
 set(no_eigen -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON)
+# readme-tests: consumer count:probes 0.1
 probe("0.1 REQUIRED" "" "")                                   # everything
+# readme-tests: consumer count:probes 0.1
 probe("0.1 REQUIRED COMPONENTS fuzzy" "${no_eigen}" "")       # fuzzy needs no Eigen
+# readme-tests: consumer count:probes 0.1
 probe("0.1 REQUIRED COMPONENTS ruleformat" "${no_eigen}" "")  # nor does its reader
+# readme-tests: consumer count:probes 0.1
 probe("0.1 REQUIRED COMPONENTS stiffness" "${no_eigen}" "Eigen3")
+# readme-tests: consumer count:probes 0.1
 probe("0.1 REQUIRED COMPONENTS fuzzy nosuch" "" "stiffis has no component 'nosuch'")
+# readme-tests: consumer count:probes 0.1
 probe("0.1 COMPONENTS fuzzy OPTIONAL_COMPONENTS nosuch" "" "")
+# readme-tests: consumer count:probes 0.2
 probe("0.2 REQUIRED COMPONENTS fuzzy" "" "compatible with requested version")
+# readme-tests: consumer count:probes 1
 probe("1 REQUIRED COMPONENTS fuzzy" "" "compatible with requested version")
 
 if(failures)

@@ -196,6 +196,7 @@ TEST(ClosedForm, BreakpointIntegratorAgreesWithAlignedMidpointSums) {
   std::mt19937_64 rng(7);
   constexpr std::size_t kCells = 320 * 200;
   double worst = 0;
+  // readme-tests: fast-strategies 400
   for (int k = 0; k < 400; ++k) {
     Case c;
     random_case(rng, c);
@@ -215,6 +216,7 @@ TEST(ClosedForm, BreakpointIntegratorAgreesWithAlignedMidpointSums) {
     const Scalar scale = c.hi - c.lo;
     const Scalar reach = std::max(std::abs(c.lo), std::abs(c.hi));
     worst = std::max(worst, static_cast<double>(std::abs(got.area - area) / scale));
+    // readme-tests: fast-strategies 5e-7
     EXPECT_NEAR(got.area, area, 5e-7 * scale) << "case " << k;
     EXPECT_NEAR(got.moment, moment, 5e-7 * scale * reach) << "case " << k;
   }

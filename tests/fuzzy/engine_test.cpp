@@ -464,13 +464,14 @@ TEST(Semantics, FastStrategiesGiveTheSameResultAsTheGeneralOnes) {
   detail::reset_reference(s, cold);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
+  // readme-tests: fast-strategies 200
   for (int k = 0; k < 200; ++k) {
     std::array<Scalar, 3> x{1600 * u(rng), 0.06 * u(rng), 0.027 + 0.043 * u(rng)};
     std::array<Scalar, 1> a{}, b{};
     ASSERT_EQ(evaluate(s, prepared, x, a), EvalStatus::kOk);
     ASSERT_EQ(evaluate(s, cold, x, b), EvalStatus::kOk);
     // Cached rows sum i mu_i, the on-the-fly path x_i mu_i: equal up to rounding.
-    EXPECT_NEAR(a[0], b[0], 1e-13 * 32.6);
+    EXPECT_NEAR(a[0], b[0], 1e-13 * 32.6);  // readme-tests: fast-strategies 1e-13
   }
 }
 
@@ -632,6 +633,7 @@ TEST(ExactCentroid, PreparedTableAgreesWithTheBreakpointWalk) {
     detail::reset_reference(s, cold);
     EXPECT_EQ(detail::WorkspaceAccess::plan(prepared).exact_groups[0] != 0,
               imp == Implication::kMin);
+    // readme-tests: fast-strategies 300
     for (int k = 0; k < 300; ++k) {
       // Some inputs beyond the ranges (clamped), some on the terms' centres.
       std::array<Scalar, 3> x{1700 * u(rng) - 50, 0.07 * u(rng) - 0.005, 0.02 + 0.06 * u(rng)};
@@ -641,6 +643,7 @@ TEST(ExactCentroid, PreparedTableAgreesWithTheBreakpointWalk) {
       ASSERT_EQ(evaluate(s, prepared, x, a), EvalStatus::kOk);
       EXPECT_EQ(scope.count(), 0u);
       ASSERT_EQ(evaluate(s, cold, x, b), EvalStatus::kOk);
+      // readme-tests: fast-strategies 1e-12
       EXPECT_NEAR(a[0], b[0], 1e-12 * 32.6) << "input " << k;
     }
   }

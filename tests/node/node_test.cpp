@@ -98,6 +98,7 @@ TEST_F(Node, AComputeTimeAboveTheDeadlineOnTheClockPassedInIsAnOverrun) {
   for (const canproto::Frame& f : joints_frames(kPosture, 1)) cycle->on_frame(f, 0, sink);
   EXPECT_EQ(cycle->counters().deadline_overruns, 1u);
   EXPECT_NE(shared.pending_flags.load() & canproto::kFlagDeadlineOverrun, 0);
+  // readme-tests: node 500,000
   clock.step_ns = 500'000;  // at the deadline: not above it
   shared.pending_flags.store(0);
   for (const canproto::Frame& f : joints_frames(kPosture, 2)) cycle->on_frame(f, 0, sink);
@@ -118,6 +119,7 @@ TEST_F(Node, ARefusedSendIsCountedPerFrame) {
 TEST_F(Node, ReceiveCycleAllocatesNothingOnAFakeClock) {
   auto cycle = std::make_unique<ReceiveCycle>(setup(), source, shared, clock);
   std::vector<std::array<canproto::Frame, 3>> samples;
+  // readme-tests: node 1,000
   for (int i = 0; i < 1000; ++i) {
     std::array<double, 6> q = kPosture;
     q[0] += 0.001 * i;
@@ -134,7 +136,7 @@ TEST_F(Node, ReceiveCycleAllocatesNothingOnAFakeClock) {
     }
     sink.frames().clear();
   }
-  EXPECT_EQ(scope.count(), 0u);
+  EXPECT_EQ(scope.count(), 0u);  // readme-tests: node 0
   EXPECT_EQ(cycle->counters().samples, 1000u);
   EXPECT_EQ(cycle->counters().results_sent, 1000u);
 }

@@ -110,6 +110,7 @@ void expect_every_value(const std::array<Case<Enum>, N>& cases,
   auto system = make_system();
   fuzzy::Diagnostic error;
   ASSERT_TRUE(load(RuleFormat::kFcl, kBase, *system, error)) << error.message();
+  // readme-tests: spelling 256
   for (unsigned raw = 0; raw < 256; ++raw) {
     const auto value = static_cast<Enum>(raw);
     field(*system) = value;

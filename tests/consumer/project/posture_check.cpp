@@ -21,8 +21,11 @@ using namespace stiffis;
 constexpr double kPosture3Deg[6] = {-3.47, 38.67, 12.19, 48.79, 25.62, -5.29};
 constexpr double kDampingRatio = 0.05;
 // The table prints 1, 4 and 3 decimals: a match within half the last printed digit.
+// readme-tests: consumer 1474.2 0.05
 constexpr double kStiffnessNPerMm = 1474.2, kStiffnessTolerance = 0.05;
+// readme-tests: consumer 0.0339 5e-5
 constexpr double kDeformationMm = 0.0339, kDeformationTolerance = 0.00005;
+// readme-tests: consumer 16.195 5e-4
 constexpr double kStability = 16.195, kStabilityTolerance = 0.0005;
 
 bool read_file(const char* path, std::vector<char>& text) {
