@@ -302,7 +302,8 @@ int run_calibrate(int argc, char** argv) {
   parser.option(
       "robot", "NAME",
       std::string("Universal Robots preset (default ur5e): ") + kinematics::ur_preset_names());
-  parser.option("robot-file", "FILE", "robot file (any 6R arm in standard DH; see README)");
+  parser.option("robot-file", "FILE",
+                "robot file (any 6R arm in standard DH; see docs/kinematics-and-stiffness.md)");
   parser.flag("degrees", "q1..q6 columns are in degrees (q1_deg.. columns always are)");
   parser.epilog(kEpilog);
   return run_command(parser, argc, argv, [](const ParsedArgs& args) {

@@ -37,7 +37,8 @@ std::string joint_name(int joint, const char* suffix = "") {
 void add_robot_options(ArgParser& parser) {
   parser.option("robot", "NAME",
                 std::string("Universal Robots preset: ") + kinematics::ur_preset_names());
-  parser.option("robot-file", "FILE", "robot file (any 6R arm in standard DH; see README)");
+  parser.option("robot-file", "FILE",
+                "robot file (any 6R arm in standard DH; see docs/kinematics-and-stiffness.md)");
   parser.flag("degrees", "joint angles in the input are in degrees (default radians)");
 }
 

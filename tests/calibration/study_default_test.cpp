@@ -82,7 +82,7 @@ TEST(StudyDefault, PresetIsTheFitOfTheShippedStudyTable) {
                 1.0, 1e-5)
         << "joint " << j + 1 << ": fit gives " << result->stiffness_nm_per_rad(j);
   }
-  // The rms residual of ur5e_joint_stiffness.h and docs/kinematics-and-stiffness.md: 0.00956 mm.
+  // The rms residual docs/kinematics-and-stiffness.md quotes: 0.00956 mm.
   EXPECT_NEAR(result->rms_residual * 1e3, 0.00956, 0.000005);
   // ... and the preset's own ur5e model is what the kernel uses by default.
   const kinematics::JointVector preset = kinematics::find_ur_preset("ur5e")->joint_stiffness();
