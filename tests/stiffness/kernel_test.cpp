@@ -76,7 +76,7 @@ void expect_roots_of_characteristic_polynomial(const Output& out) {
   const double scale = c.cwiseAbs().maxCoeff();
   const double minors = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0) + c(0, 0) * c(2, 2) -
                         c(0, 2) * c(2, 0) + c(1, 1) * c(2, 2) - c(1, 2) * c(2, 1);
-  EXPECT_NEAR(lambda.sum(), c.trace(), 1e-14 * scale);
+  EXPECT_NEAR(lambda.sum(), c.trace(), 1e-14 * scale);  // readme-tests: identities 1e-14
   EXPECT_NEAR(lambda(0) * lambda(1) + lambda(0) * lambda(2) + lambda(1) * lambda(2), minors,
               1e-14 * scale * scale);
   EXPECT_NEAR(lambda.prod(), c.determinant(), 1e-14 * scale * scale * scale);
