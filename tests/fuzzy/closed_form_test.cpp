@@ -277,7 +277,7 @@ TEST(ExactTable, AgreesWithTheBreakpointIntegrator) {
       "empty draws\n",
       tabled, max_groups, too_big, empty);
   // Up to 7 terms with random vertices overlap far more than a fuzzy partition does: many of
-  // them need more than the cache (the engine then keeps the breakpoint walk).
+  // them need more than the cache (the engine then takes the breakpoint integrator).
   EXPECT_GT(tabled, 150) << "many random outputs should fit the cache";
   EXPECT_GT(too_big, 0) << "the generator should also reach the capacity";
   EXPECT_GT(max_groups, 7) << "the generator should produce subsets of three or more terms";

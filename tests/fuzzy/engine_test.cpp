@@ -613,10 +613,10 @@ TEST(ExactCentroid, SampledCentroidConvergesToIt) {
 }
 
 // reset() prepares the shipped output's exact-centroid table (three terms, two overlapping
-// pairs); evaluate() reads it and agrees with the breakpoint walk of an unprepared workspace
-// to 1e-12 of the range (same integrals, different rounding order). Product implication keeps
-// the walk (no table), and so does a workspace prepared for another System.
-TEST(ExactCentroid, PreparedTableAgreesWithTheBreakpointWalk) {
+// pairs); evaluate() reads it and agrees with the breakpoint integrator of the reference plan
+// to 1e-12 of the range (same integrals, different rounding order). Product implication gets no
+// table and takes the integrator itself.
+TEST(ExactCentroid, PreparedTableAgreesWithTheBreakpointIntegrator) {
   System s;
   test::build_shipped(s);
   s.outputs[0].defuzzifier = Defuzzifier::kCentroidExact;
