@@ -5,7 +5,7 @@ stiffis_add_test(candump_log_test candump_log_test.cpp LIBS stiffis_transport)
 add_executable(can_socket_vcan_test can_socket_vcan_test.cpp)
 target_link_libraries(can_socket_vcan_test PRIVATE
                       "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_test_main
-                      stiffis_transport GTest::gtest stiffis_warnings)
+                      stiffis_transport stiffis_loop_base GTest::gtest stiffis_warnings)
 stiffis_add_vcan_test(transport_vcan COMMAND $<TARGET_FILE:can_socket_vcan_test> TIMEOUT 300 MEMCHECK)
 
 # The sandbox's own contract (mode choice, exit codes, streams, env, timeout, isolation, clean

@@ -27,6 +27,7 @@
 #include <stiffis/transport/can_socket.h>
 #include <stiffis/transport/candump_log.h>
 #include "allocation_counter.h"
+#include "loop/linux_clock.h"
 
 namespace stiffis::transport {
 namespace {
@@ -41,17 +42,8 @@ int sh(const std::string& command) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-std::int64_t monotonic_ns() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-std::int64_t realtime_ns() {
-  timespec ts;
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+using firmware::monotonic_ns;
+using firmware::realtime_ns;
 
 // An independent raw CAN socket (blocking sends), for frames CanSocket cannot or must not make.
 class RawPeer {
