@@ -31,8 +31,8 @@
 // kMaxBatchFrames frames, send() = one send, send_batch() = one sendmmsg per kMaxBatchFrames
 // frames (+ one to learn why a partial batch stopped), service() = nothing while up when given
 // the caller's poll() revents (one poll otherwise); no heap after open() (and open() itself
-// allocates nothing either). Stack: receive_batch() about 4.5 KiB. Memory: sizeof(CanSocket) <
-// 512 bytes.
+// allocates nothing either). Stack: receive_batch() holds kMaxBatchFrames message headers,
+// frames and control buffers; sizeof(CanSocket) is a few counters and the interface name.
 // Re-entrancy: not thread-safe; one owner thread (the loop). Linux only.
 
 #include <sys/types.h>
