@@ -5,7 +5,8 @@
 #                              stiffness), builds and checks one posture with the installed rules
 #   consumer_components        which find_package(stiffis ...) requests load and which fail
 #   consumer_add_subdirectory  the same outside project on the source tree, as a sub-project
-#   consumer_libraries_only    stiffis top level without tests or programs, installed and used
+#   consumer_libraries_only    stiffis top level without tests or programs: configured, and its
+#                              package config and export files checked (no second build)
 # They test the build system, not memory: the sanitizer build (whose static libraries would need
 # the sanitizer runtime in the outside project too) skips them; the release build runs them.
 if(STIFFIS_SANITIZE)
@@ -99,7 +100,6 @@ set_tests_properties(consumer_add_subdirectory PROPERTIES LABELS consumer TIMEOU
 
 add_test(NAME consumer_libraries_only
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${work}/libraries_only
-                 "-DCONFIGURE_ARGS=${configure_args}" -DPROJECT=${project}
-                 -DRULES=${PROJECT_SOURCE_DIR}/rules/ur5e_stability.fcl
+                 "-DCONFIGURE_ARGS=${configure_args}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/libraries_only.cmake)
-set_tests_properties(consumer_libraries_only PROPERTIES LABELS consumer TIMEOUT 600)
+set_tests_properties(consumer_libraries_only PROPERTIES LABELS consumer TIMEOUT 120)

@@ -1,27 +1,55 @@
 # cmake -P libraries_only.cmake -DSOURCE_DIR=... -DWORK=... -DCONFIGURE_ARGS=a|b|...
-#   -DPROJECT=... -DRULES=...
-# A packager's build: stiffis as the top-level project with neither tests nor programs (so none
-# of their packages is looked for), built, installed into WORK/prefix and used by the outside
-# project. The installed package must not depend on what only the tests find (Eigen is found
-# at the top level for them: a package that leaned on that would lose its Eigen dependency).
+# A packager's configuration: stiffis as the top-level project with neither tests nor programs.
+# None of their packages may be looked for, no program may be built or installed, and the
+# package that would be installed must still carry every dependency of its components: Eigen is
+# found at the top level only for the tests, so a package that leaned on that lost it (a bug
+# seen once, after `hostsim/demo` reconfigured with tests off).
+#
+# Configure only: the package config and the export files are written at generate time, so the
+# bug shows there without compiling the libraries again (consumer_find_package already builds,
+# installs and runs a consumer of this build's package).
 cmake_minimum_required(VERSION 3.25)
-set(STEP_PREFIX "libraries-only install")
+set(STEP_PREFIX "libraries-only configuration")
 include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
-file(REMOVE_RECURSE ${WORK}/prefix)
 string(REPLACE "|" ";" configure_args "${CONFIGURE_ARGS}")
 
-# --fresh: options and packages as on a first configure; objects of an earlier run are kept.
 run_step(configure ${CMAKE_COMMAND} --fresh -S ${SOURCE_DIR} -B ${WORK}/build -DSTIFFIS_TESTS=OFF
          -DSTIFFIS_PROGRAMS=OFF ${configure_args})
 if(step_output MATCHES "Found (GTest|PNG|PkgConfig|benchmark)")
   message(FATAL_ERROR "${STEP_PREFIX}: a test or program package was looked for:\n${step_output}")
 endif()
-run_step(build ${CMAKE_COMMAND} --build ${WORK}/build)
-run_step(install ${CMAKE_COMMAND} --install ${WORK}/build --prefix ${WORK}/prefix)
-if(EXISTS ${WORK}/prefix/bin)
-  message(FATAL_ERROR "${STEP_PREFIX}: programs installed with STIFFIS_PROGRAMS=OFF")
+
+run_step("target list" ${CMAKE_COMMAND} --build ${WORK}/build --target help)
+foreach(program stiffis-firmware stiffis-hostsim stiffis)
+  if(step_output MATCHES "(^|[ \n:])${program}([:\n ]|$)")
+    message(FATAL_ERROR "${STEP_PREFIX}: program target ${program} exists with "
+                        "STIFFIS_PROGRAMS=OFF")
+  endif()
+endforeach()
+
+# The component table of the package config: kinematics and stiffness need Eigen3.
+set(config ${WORK}/build/package/stiffisConfig.cmake)
+if(NOT EXISTS ${config})
+  message(FATAL_ERROR "${STEP_PREFIX}: no package config at ${config}")
 endif()
-run_step("find_package consumer" ${CMAKE_COMMAND} -DMODE=find_package -DPROJECT=${PROJECT}
-         -DWORK=${WORK}/consumer "-DCONFIGURE_ARGS=${CONFIGURE_ARGS}|-DCMAKE_PREFIX_PATH=${WORK}/prefix"
-         -DRULES=${RULES} -P ${CMAKE_CURRENT_LIST_DIR}/build_consumer.cmake)
-message("${step_output}")
+file(READ ${config} config_text)
+foreach(component kinematics stiffness)
+  if(NOT config_text MATCHES "set\\(_stiffis_packages_${component} [^)]*Eigen3")
+    message(FATAL_ERROR "${STEP_PREFIX}: the package config does not find Eigen3 for "
+                        "${component}:\n${config_text}")
+  endif()
+endforeach()
+
+# The export file CMake generated for kinematics must link Eigen's target, not a bare name.
+file(GLOB_RECURSE exports ${WORK}/build/CMakeFiles/Export/*/stiffis-kinematics-targets.cmake)
+if(NOT exports)
+  message(FATAL_ERROR "${STEP_PREFIX}: no generated stiffis-kinematics-targets.cmake")
+endif()
+list(GET exports 0 export_file)
+file(READ ${export_file} export_text)
+if(NOT export_text MATCHES "INTERFACE_LINK_LIBRARIES \"[^\"]*Eigen3::Eigen")
+  message(FATAL_ERROR "${STEP_PREFIX}: stiffis::kinematics does not link Eigen3::Eigen in "
+                      "${export_file}")
+endif()
+message("${STEP_PREFIX}: no test or program package, no program target, Eigen3 carried by "
+        "kinematics and stiffness")
