@@ -178,12 +178,31 @@ e2e_number() {
   [[ $2 =~ ^-?[0-9]+(\.[0-9]+)?$ ]] || e2e_fail "$1: '$2' is not a number"
 }
 
+# e2e_holds A OP B: A OP B for two numbers (OP is <= or >=). Integers in the shell itself,
+# decimals in awk. Under QEMU's TCG every process a check starts costs 50-200 ms of the guest's
+# emulated CPU (fork, exec, page tables), several seconds per test; so the helpers here start
+# none where the shell can do the work.
+e2e_holds() {
+  if [[ $1 =~ ^(-?)0*([0-9]+)$ ]]; then
+    local a=${BASH_REMATCH[1]}${BASH_REMATCH[2]}
+    if [[ $3 =~ ^(-?)0*([0-9]+)$ ]]; then
+      local b=${BASH_REMATCH[1]}${BASH_REMATCH[2]}
+      if [ "$2" = '<=' ]; then ((a <= b)); else ((a >= b)); fi
+      return
+    fi
+  fi
+  awk -v a="$1" -v op="$2" -v b="$3" 'BEGIN { exit !(op == "<=" ? a + 0 <= b + 0 : a + 0 >= b + 0) }'
+}
+
 # hs KEY: a value of the last hostsim-summary line; a missing key or a non-number fails the test
 # (also when called as "$(hs KEY)": see E2E_FAILED).
 hs() {
-  local v
-  v=$(grep '^hostsim-summary ' "$E2E_HS_LOG" 2>/dev/null | tail -1 | tr ' ' '\n' |
-    sed -n "s/^$1=//p") || v=""
+  local line="" words word v=""
+  if [ -f "$E2E_HS_LOG" ]; then
+    while IFS= read -r word; do [[ $word != "hostsim-summary "* ]] || line=$word; done <"$E2E_HS_LOG"
+  fi
+  read -r -a words <<<"$line"
+  for word in "${words[@]}"; do [[ $word != "$1="* ]] || v=${word#*=}; done
   [ -n "$v" ] || e2e_fail "hostsim summary has no '$1'"
   e2e_number "hostsim summary '$1'" "$v"
   echo "$v"
@@ -192,8 +211,11 @@ hs() {
 # fw KEY: a counter of the firmware's stop summary (`KEY VALUE` lines, firmware/loop/summary.h);
 # a missing key or a non-number fails the test, as for hs.
 fw() {
-  local v
-  v=$(awk -v k="$1" '$1 == k { print $2 }' "$E2E_FW_SUMMARY" 2>/dev/null) || v=""
+  local v=""
+  local key value
+  if [ -f "$E2E_FW_SUMMARY" ]; then
+    while read -r key value _; do [ "$key" != "$1" ] || v=$value; done <"$E2E_FW_SUMMARY"
+  fi
   [ -n "$v" ] || e2e_fail "firmware summary has no '$1'"
   e2e_number "firmware summary '$1'" "$v"
   echo "$v"
@@ -212,7 +234,7 @@ expect_le() {
   e2e_check_marks
   e2e_number "$1" "$2"
   e2e_number "$1 (limit)" "$3"
-  if ! awk -v a="$2" -v b="$3" 'BEGIN { exit !(a + 0 <= b + 0) }'; then e2e_fail "$1: $2 > $3"; fi
+  e2e_holds "$2" '<=' "$3" || e2e_fail "$1: $2 > $3"
   echo "ok: $1 = $2 (<= $3)"
 }
 
@@ -221,7 +243,7 @@ expect_ge() {
   e2e_check_marks
   e2e_number "$1" "$2"
   e2e_number "$1 (limit)" "$3"
-  if ! awk -v a="$2" -v b="$3" 'BEGIN { exit !(a + 0 >= b + 0) }'; then e2e_fail "$1: $2 < $3"; fi
+  e2e_holds "$2" '>=' "$3" || e2e_fail "$1: $2 < $3"
   echo "ok: $1 = $2 (>= $3)"
 }
 

@@ -58,6 +58,13 @@ run_case "non-number counter in the firmware summary" 1 "'p50' is not a number" 
 run_case "non-number literal under expect_ge" 1 "is not a number" 'expect_ge "word" abc 1'
 run_case "a bound that fails" 1 "23456 > 22000" \
   'expect_le "latest detection" "$(hs stale_detect_max_us)" 22000'
+run_case "a decimal bound that fails" 1 "499.5 < 499.75" 'expect_ge "rate" "$(hs rate_hz)" 499.75'
+run_case "a negative bound that fails" 1 "\-1 < 0" 'expect_ge "last lost" "$(hs last_lost_sample)" 0'
+# A key is the whole name before "=": lost is not last_lost_sample; the last summary line wins.
+run_case "whole key names, last summary line" 0 "" '
+  echo "hostsim-summary samples=7 lost=3" >>"$E2E_HS_LOG"
+  expect_eq "lost" "$(hs lost)" 3
+  expect_eq "samples" "$(hs samples)" 7'
 run_case "a missing key used in arithmetic only fails at exit" 1 "E2E FAILED at exit" \
   'echo "stale events expected: $(($(hs nothere) + 2))"'
 run_case "no hostsim summary at all" 1 "hostsim summary has no 'samples'" \
