@@ -76,9 +76,11 @@ e2e_hostsim --config "$conf_swapped" "${slow[@]}" --trajectory postures --hold 0
 expect_eq "rejected file: mismatched samples (the swapped rules still answer)" "$(hs mismatches)" 0
 expect_eq "rejected file: lost answers" "$(hs lost)" 0
 
-# 3. The interface down and up under traffic: both sides reopen.
-e2e_hostsim_start --config "$conf_swapped" "${slow[@]}" --trajectory postures --hold 1.6 \
-  --max-loss 100000
+# 3. The interface down and up under traffic: both sides reopen. The samples sent while the
+#    link is down are never answered, so a 30 s drain would wait its whole length for them; 5 s
+#    still covers the sanitized firmware's lag (2.8 s at most, measured) for every other answer.
+e2e_hostsim_start --config "$conf_swapped" --rate 20 --drain-ms 5000 --trajectory postures \
+  --hold 1.6 --max-loss 100000
 sleep 2
 ip link set "$E2E_IFACE" down
 sleep 1
