@@ -173,7 +173,14 @@ void expect_finite_in_range_deterministic(bool extreme) {
   Generator gen(2026, extreme);
   std::size_t evaluations = 0, defaults = 0;
   // The extreme ranges make the exact centroid's quadrature use its whole budget: fewer systems.
+  // The sanitizer build looks for memory errors and undefined behaviour on the same paths, at
+  // about 20 times the release build's cost per evaluation; a fifth of the systems keeps it to
+  // a minute of a CI run, and the release build checks the property on all of them.
+#ifdef STIFFIS_SANITIZED
+  const int systems = extreme ? 6 : 60;
+#else
   const int systems = extreme ? 24 : 300;
+#endif
   for (int n = 0; n < systems; ++n) {
     const System s = gen.system();
     Diagnostic error;
