@@ -9,13 +9,26 @@ target_compile_options(stiffis_test_support PRIVATE -Wno-old-style-cast)
 add_library(stiffis_test_main OBJECT support/test_main.cpp)
 target_link_libraries(stiffis_test_main PRIVATE GTest::gtest stiffis_warnings)
 
+# One precompiled header for every test binary: GoogleTest, Eigen's core and the standard
+# headers most tests include. Built once and reused (REUSE_FROM), it spares each of about 90
+# test translation units the parse of these headers: measured, the release build's CPU time
+# 7.3 -> 6.9 min and the asan build's 9.5 -> 8.4 min. A target whose flags reach into these
+# headers (-UNDEBUG, an EIGEN_* macro) opts out with the property DISABLE_PRECOMPILE_HEADERS;
+# any other mismatch is an error (-Winvalid-pch under -Werror), never a silent reparse.
+stiffis_find_eigen()
+add_library(stiffis_test_pch OBJECT support/test_pch.cpp)
+target_link_libraries(stiffis_test_pch PRIVATE GTest::gtest Eigen3::Eigen stiffis_warnings)
+target_precompile_headers(stiffis_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <array> <cmath>
+                          <cstdint> <cstdio> <fstream> <memory> <random> <sstream> <string> <vector>)
+
 # stiffis_add_test(NAME SOURCES... LIBS lib...): a GoogleTest binary registered with CTest.
 # The allocator object is linked whole so its operator new/malloc replace the library's.
 function(stiffis_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>"
-                        stiffis_test_main ${T_LIBS} GTest::gtest stiffis_warnings)
+                        stiffis_test_main ${T_LIBS} GTest::gtest Eigen3::Eigen stiffis_warnings)
+  target_precompile_headers(${name} REUSE_FROM stiffis_test_pch)
   # A test may reach into a module's internals by path: #include "fuzzy/src/aggregate.h".
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib)
   target_compile_definitions(${name} PRIVATE STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -146,7 +146,7 @@ TEST(CsvTrajectory, NamesFileAndLineOfEveryError) {
   EXPECT_NE(error.find("unknown column 'speed'"), std::string::npos) << error;
   EXPECT_FALSE(read_csv_trajectory(temp_file("t6.csv", "# only\n"), error));
   EXPECT_NE(error.find("empty file"), std::string::npos) << error;
-  EXPECT_FALSE(read_csv_trajectory(std::string(STIFFIS_BINARY_DIR) + "/missing.csv", error));
+  EXPECT_FALSE(read_csv_trajectory(STIFFIS_BINARY_DIR "/missing.csv", error));
   EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
 }
 

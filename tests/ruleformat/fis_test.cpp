@@ -40,8 +40,7 @@ TEST(FisTwin, CommittedFileIsTheExportersOutput) {
   ASSERT_TRUE(load_fcl(read_source_file("rules/ur5e_stability.fcl"), *s, error)) << error.message();
   const std::string exported = write_fis_text(*s);
   if (const char* flag = std::getenv("STIFFIS_REGENERATE"); flag && std::string(flag) == "1") {
-    std::ofstream(std::string(STIFFIS_SOURCE_DIR) + "/rules/ur5e_stability.fis", std::ios::binary)
-        << exported;
+    std::ofstream(STIFFIS_SOURCE_DIR "/rules/ur5e_stability.fis", std::ios::binary) << exported;
   }
   EXPECT_EQ(read_source_file("rules/ur5e_stability.fis"), exported);
 }

@@ -23,3 +23,5 @@ target_include_directories(stiffness_eigen_no_malloc_test PRIVATE
   ${PROJECT_SOURCE_DIR}/lib/stiffness/src ${PROJECT_SOURCE_DIR}/tests/kinematics)
 target_compile_definitions(stiffness_eigen_no_malloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(stiffness_eigen_no_malloc_test PRIVATE -UNDEBUG)
+# Eigen in the tests' precompiled header was compiled without both.
+set_target_properties(stiffness_eigen_no_malloc_test PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
