@@ -67,8 +67,13 @@ function(stiffis_add_vcan_test name)
            COMMAND ${STIFFIS_VCAN_SANDBOX} --timeout ${V_TIMEOUT} -- ${V_COMMAND})
   math(EXPR ctest_timeout "${V_TIMEOUT} + 30")
   # One guest at a time: two guests (or a guest and other tests) on a 2-core machine starve
-  # each other's timers, and these tests check timing bounds.
-  set_tests_properties(${name} PROPERTIES LABELS vcan TIMEOUT ${ctest_timeout} RUN_SERIAL TRUE)
+  # each other's timers, and these tests check timing bounds. Label `timing`: tests/run runs
+  # those with nothing in the background (`ctest -L timing`), the others beside a build.
+  set(labels vcan)
+  if(V_TIMING)
+    list(APPEND labels timing)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${ctest_timeout} RUN_SERIAL TRUE)
   if(V_MEMCHECK AND under_uml AND NOT STIFFIS_SANITIZE)
     find_program(STIFFIS_VALGRIND valgrind REQUIRED)
     math(EXPR memcheck_timeout "${V_TIMEOUT} * 3")
