@@ -1199,9 +1199,9 @@ void write_plot(std::FILE* out, const Trajectory* t, const Shared& shared, std::
       stiffness.y.push_back(m.working_stiffness_n_per_mm);
       deformation.y.push_back(m.deformation_um);
     } else {
-      stability.y.push_back(NAN);
-      stiffness.y.push_back(NAN);
-      deformation.y.push_back(NAN);
+      stability.y.push_back(std::numeric_limits<double>::quiet_NaN());
+      stiffness.y.push_back(std::numeric_limits<double>::quiet_NaN());
+      deformation.y.push_back(std::numeric_limits<double>::quiet_NaN());
     }
     if (t != nullptr && (i == 0 || t->segment[i] != t->segment[i - 1]))
       markers.push_back({shared.sent[i].time_s, t->segment_names[t->segment[i]]});

@@ -46,7 +46,7 @@ fs::path scratch() {
 // /dev/zero without bound is held to 2 GB of address space and 60 s instead of taking the host.
 Outcome sh(const fs::path& dir, const std::string& command) {
   const std::string limits =
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(STIFFIS_SANITIZED)
       "";  // ASan reserves terabytes of address space
 #else
       "ulimit -v 2000000; ";

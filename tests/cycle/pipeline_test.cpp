@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -272,10 +273,12 @@ TEST_F(Pipeline, RejectedJointsPublishNothing) {
 }
 
 TEST_F(Pipeline, NonFiniteLoadOrDampingIsAFault) {
-  EXPECT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, INFINITY, 0.0}, 0.05, result),
+  EXPECT_EQ(process(*model, *rules, *ws, sample_of(kPosture),
+                    {0.0, std::numeric_limits<double>::infinity(), 0.0}, 0.05, result),
             CycleStatus::kLoadRejected);
   EXPECT_EQ(result.state, State::kFault);
-  EXPECT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0}, NAN, result),
+  EXPECT_EQ(process(*model, *rules, *ws, sample_of(kPosture), {0.0, -50.0, 0.0},
+                    std::numeric_limits<double>::quiet_NaN(), result),
             CycleStatus::kLoadRejected);
   EXPECT_EQ(ws->counters.load_rejected, 2u);
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -407,7 +408,9 @@ TEST(Semantics, NonFiniteInputsAreRefusedAndOutputsUntouched) {
   ASSERT_EQ(evaluate(s, ws, good, y), EvalStatus::kOk);
   const Scalar before = y[0];
   const auto strengths = ws.report().rule_strength;
-  for (Scalar bad : {NAN, INFINITY, -INFINITY}) {
+  for (Scalar bad :
+       {std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::infinity(),
+        -std::numeric_limits<Scalar>::infinity()}) {
     std::array<Scalar, 3> in{800, bad, 0.05};
     y[0] = before;
     EXPECT_EQ(evaluate(s, ws, in, y), EvalStatus::kInputNotFinite);

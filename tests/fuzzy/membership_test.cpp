@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include <stiffis/fuzzy/operators.h>
 #include "test_systems.h"
@@ -109,7 +110,8 @@ TEST(Membership, PointListInterpolatesAndIsFlatBeyondTheEnds) {
 }
 
 TEST(Membership, NanPropagates) {
-  EXPECT_TRUE(std::isnan(membership(kEmpty, mf(MembershipKind::kTriangle, {0, 1, 2}), NAN)));
+  EXPECT_TRUE(std::isnan(membership(kEmpty, mf(MembershipKind::kTriangle, {0, 1, 2}),
+                                    std::numeric_limits<Scalar>::quiet_NaN())));
 }
 
 TEST(Operators, AndOrImplicationAggregation) {

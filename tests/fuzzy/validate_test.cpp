@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <stiffis/fuzzy/system.h>
@@ -40,7 +41,7 @@ TEST(Validate, Ranges) {
       s, "input 'deformation': range (0.059999999999999998 .. 0) must be finite with min < max",
       11);
   s = shipped();
-  s.outputs[0].range.max = INFINITY;
+  s.outputs[0].range.max = std::numeric_limits<Scalar>::infinity();
   expect_error(s, "output 'stability': range", 20);
 }
 
@@ -98,7 +99,7 @@ TEST(Validate, MembershipParameters) {
   s.outputs[0].terms[2].mf.params = {19, 32, 30, 0};
   expect_error(s, "term 'high' of output 'stability': triangle needs a <= b <= c", 32);
   s = shipped();
-  s.outputs[0].terms[0].mf.params[0] = NAN;
+  s.outputs[0].terms[0].mf.params[0] = std::numeric_limits<Scalar>::quiet_NaN();
   expect_error(s, "parameter 1 is not finite");
   s = shipped();
   s.inputs[2].terms[0].mf = {MembershipKind::kTrapezoid, {0, 2, 1, 3}, 0, 0};
@@ -190,7 +191,7 @@ TEST(Validate, SampleCountsAndDefuzzifierTermKinds) {
   expect_error(s, "is a singleton, which has no area");
   s = shipped();
   s.outputs[0].default_policy = DefaultPolicy::kValue;
-  s.outputs[0].default_value = NAN;
+  s.outputs[0].default_value = std::numeric_limits<Scalar>::quiet_NaN();
   expect_error(s, "DEFAULT value is not finite");
 }
 

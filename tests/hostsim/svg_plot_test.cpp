@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace stiffis::hostsim {
@@ -13,8 +14,9 @@ namespace {
 TEST(SvgPlot, WritesOnePanelPerSeriesWithGapsForMissingSamples) {
   const std::string path = std::string(STIFFIS_BINARY_DIR) + "/plot_test.svg";
   std::vector<double> x{0.0, 0.1, 0.2, 0.3, 0.4};
-  std::vector<PlotSeries> series{{"stability", "1", {1, 2, NAN, 4, 5}},
-                                 {"stiffness", "N/mm", {900, 950, 1000, 1100, 1200}}};
+  std::vector<PlotSeries> series{
+      {"stability", "1", {1, 2, std::numeric_limits<double>::quiet_NaN(), 4, 5}},
+      {"stiffness", "N/mm", {900, 950, 1000, 1100, 1200}}};
   std::string error;
   ASSERT_TRUE(write_svg_plot(path, "run <1>", x, series, {{0.2, "posture 2"}}, error)) << error;
   std::stringstream text;
