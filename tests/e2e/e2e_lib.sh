@@ -211,8 +211,7 @@ hs() {
 # fw KEY: a counter of the firmware's stop summary (`KEY VALUE` lines, firmware/loop/summary.h);
 # a missing key or a non-number fails the test, as for hs.
 fw() {
-  local v=""
-  local key value
+  local v="" key value
   if [ -f "$E2E_FW_SUMMARY" ]; then
     while read -r key value _; do [ "$key" != "$1" ] || v=$value; done <"$E2E_FW_SUMMARY"
   fi
