@@ -11,10 +11,11 @@ target_link_libraries(stiffis_test_main PRIVATE GTest::gtest stiffis_warnings)
 
 # One precompiled header for every test binary: GoogleTest, Eigen's core and the standard
 # headers most tests include. Built once and reused (REUSE_FROM), it spares each of about 90
-# test translation units the parse of these headers: measured, the release build's CPU time
-# 7.3 -> 6.9 min and the asan build's 9.5 -> 8.4 min. A target whose flags reach into these
+# test translation units the parse of these headers (measured with g++: the release build's CPU
+# time 7.3 -> 6.9 min, the asan build's 9.5 -> 8.4 min). A target whose flags reach into these
 # headers (-UNDEBUG, an EIGEN_* macro) opts out with the property DISABLE_PRECOMPILE_HEADERS;
-# any other mismatch is an error (-Winvalid-pch under -Werror), never a silent reparse.
+# any other mismatch is an error (g++: -Winvalid-pch under -Werror; clang refuses such a PCH),
+# never a silent reparse.
 stiffis_find_eigen()
 add_library(stiffis_test_pch OBJECT support/test_pch.cpp)
 target_link_libraries(stiffis_test_pch PRIVATE GTest::gtest Eigen3::Eigen stiffis_warnings)

@@ -1199,9 +1199,10 @@ void write_plot(std::FILE* out, const Trajectory* t, const Shared& shared, std::
       stiffness.y.push_back(m.working_stiffness_n_per_mm);
       deformation.y.push_back(m.deformation_um);
     } else {
-      stability.y.push_back(std::numeric_limits<double>::quiet_NaN());
-      stiffness.y.push_back(std::numeric_limits<double>::quiet_NaN());
-      deformation.y.push_back(std::numeric_limits<double>::quiet_NaN());
+      constexpr double kGap = std::numeric_limits<double>::quiet_NaN();  // the plot leaves a gap
+      stability.y.push_back(kGap);
+      stiffness.y.push_back(kGap);
+      deformation.y.push_back(kGap);
     }
     if (t != nullptr && (i == 0 || t->segment[i] != t->segment[i - 1]))
       markers.push_back({shared.sent[i].time_s, t->segment_names[t->segment[i]]});

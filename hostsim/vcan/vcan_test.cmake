@@ -17,7 +17,7 @@
 # get invalid-access checking. The configure step fails if that needs valgrind and it is missing.
 #
 # TIMING marks a test whose assertions hold the firmware to real-time bounds (500 Hz input,
-# 2 ms supervision, stale timeouts). Its sanitizer run needs a CPU that is not emulated: under
+# 2 ms supervision, stale timeouts), and labels it `timing`. Its sanitizer run needs a CPU that is not emulated: under
 # QEMU's TCG the Debug ASan firmware missed up to 141 supervision periods of 2 ms in a row and
 # never reported a sample ok within the 200 ms stale timeout (measured), which says nothing
 # about memory errors. So a TIMING test runs in the sanitizer build natively and under KVM,
