@@ -9,7 +9,10 @@
 #   <prefix>/share/stiffis/rules/                 the shipped rule files and robots/ur5e.robot
 #   <prefix>/share/stiffis/stiffis.dbc            the CAN database
 #   <prefix>/etc/stiffis/stiffis.conf             the firmware's documented configuration
-#   <prefix>/lib/systemd/system/                  the firmware's unit, if firmware/ ships one
+#
+# Install components: `runtime` (programs, rules, DBC), `development` (libraries, headers,
+# package), `config` (stiffis.conf for this prefix). cmake/packaging.cmake builds the .deb from
+# `runtime` and its own `deb` component (the service and the files under /etc and /lib).
 include(CMakePackageConfigHelpers)
 
 # Components, by export name. A library that does not exist in this tree (node before it is
@@ -114,17 +117,17 @@ set(_packages_used "")
 foreach(component IN LISTS _ordered)
   set(target ${_target_${component}})
   install(TARGETS ${target} EXPORT stiffis-${component}
-          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT development)
   install(EXPORT stiffis-${component} NAMESPACE stiffis:: FILE stiffis-${component}-targets.cmake
-          DESTINATION ${STIFFIS_CMAKE_DIR})
+          DESTINATION ${STIFFIS_CMAKE_DIR} COMPONENT development)
   get_target_property(source_dir ${target} SOURCE_DIR)
   if(NOT IS_DIRECTORY ${source_dir}/include/stiffis)
     message(FATAL_ERROR "stiffis::${component}: no public headers in ${source_dir}/include/stiffis")
   endif()
   install(DIRECTORY ${source_dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-          FILES_MATCHING PATTERN "*.h")
+          COMPONENT development FILES_MATCHING PATTERN "*.h")
   string(APPEND STIFFIS_COMPONENT_TABLE
          "set(_stiffis_requires_${component} ${_requires_${component}})\n"
          "set(_stiffis_packages_${component} ${_packages_${component}})\n")
@@ -145,17 +148,43 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/package/stiffisConfigVers
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/package/stiffisConfig.cmake
               ${PROJECT_BINARY_DIR}/package/stiffisConfigVersion.cmake
-        DESTINATION ${STIFFIS_CMAKE_DIR})
+        DESTINATION ${STIFFIS_CMAKE_DIR} COMPONENT development)
 
 # Programs and the files they run with.
 foreach(program stiffis stiffis-hostsim stiffis-firmware)
   if(TARGET ${program})
-    install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
   endif()
 endforeach()
 set(STIFFIS_DATA_DIR ${CMAKE_INSTALL_DATADIR}/stiffis)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/rules/ DESTINATION ${STIFFIS_DATA_DIR}/rules)
-install(FILES ${PROJECT_SOURCE_DIR}/lib/canproto/stiffis.dbc DESTINATION ${STIFFIS_DATA_DIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/rules/ DESTINATION ${STIFFIS_DATA_DIR}/rules
+        COMPONENT runtime)
+install(FILES ${PROJECT_SOURCE_DIR}/lib/canproto/stiffis.dbc DESTINATION ${STIFFIS_DATA_DIR}
+        COMPONENT runtime)
+
+# stiffis_write_installed_config(FILE RULES_DIR [INTERFACE NAME]): writes firmware/stiffis.conf
+# to FILE with its `rule_file` (and the commented `robot_file`) moved from the source tree's
+# ../rules/ to RULES_DIR, and with `can_interface = NAME` if given.
+function(stiffis_write_installed_config file rules_dir)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "INTERFACE" "")
+  set(source ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf)
+  file(READ ${source} conf)
+  string(REGEX REPLACE "\n(#? *(rule|robot)_file = )\\.\\./rules/" "\n\\1${rules_dir}/"
+         installed "${conf}")
+  if(installed STREQUAL conf OR installed MATCHES "\n[^#\n]*\\.\\./rules/")
+    message(FATAL_ERROR "firmware/stiffis.conf: expected `rule_file = ../rules/...`, which the "
+                        "installed copy points at ${rules_dir}")
+  endif()
+  if(DEFINED arg_INTERFACE)
+    if(NOT installed MATCHES "\ncan_interface = ")
+      message(FATAL_ERROR "firmware/stiffis.conf: no `can_interface = ...` line to set")
+    endif()
+    string(REGEX REPLACE "\ncan_interface = [^\n]*" "\ncan_interface = ${arg_INTERFACE}"
+           installed "${installed}")
+  endif()
+  file(WRITE ${file} "${installed}")
+  set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+endfunction()
 
 # The shipped configuration names its rule file relative to itself (../rules/ in the source
 # tree). Installed, the rules are in share/stiffis/rules: point it there, relative again, so the
@@ -168,18 +197,6 @@ if(IS_ABSOLUTE "${CMAKE_INSTALL_SYSCONFDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_DAT
 else()
   file(RELATIVE_PATH _rules_from_conf /prefix/${_conf_dir} /prefix/${STIFFIS_DATA_DIR}/rules)
 endif()
-file(READ ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf _conf)
-string(REGEX REPLACE "\n(#? *(rule|robot)_file = )\\.\\./rules/" "\n\\1${_rules_from_conf}/"
-       _installed_conf "${_conf}")
-if(_installed_conf STREQUAL _conf OR _installed_conf MATCHES "\n[^#\n]*\\.\\./rules/")
-  message(FATAL_ERROR "firmware/stiffis.conf: expected `rule_file = ../rules/...`, which the "
-                      "installed copy points at ${STIFFIS_DATA_DIR}/rules")
-endif()
-file(WRITE ${PROJECT_BINARY_DIR}/package/stiffis.conf "${_installed_conf}")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf)
-install(FILES ${PROJECT_BINARY_DIR}/package/stiffis.conf DESTINATION ${_conf_dir})
-file(GLOB _units ${PROJECT_SOURCE_DIR}/firmware/*.service)
-if(_units)
-  install(FILES ${_units} DESTINATION lib/systemd/system)
-endif()
+stiffis_write_installed_config(${PROJECT_BINARY_DIR}/package/stiffis.conf ${_rules_from_conf})
+install(FILES ${PROJECT_BINARY_DIR}/package/stiffis.conf DESTINATION ${_conf_dir}
+        COMPONENT config)
