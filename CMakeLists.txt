@@ -72,4 +72,5 @@ if(STIFFIS_TESTS)
 endif()
 if(STIFFIS_INSTALL)
   include(cmake/install.cmake)
+  include(cmake/packaging.cmake)  # the .deb: needs install.cmake's components
 endif()
