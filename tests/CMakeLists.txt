@@ -47,3 +47,4 @@ foreach(component fuzzy ruleformat kinematics stiffness calibration canproto tra
   add_subdirectory(${component})
 endforeach()
 add_subdirectory(consumer)  # stiffis from outside: installed and as a sub-project
+add_subdirectory(package)   # the .deb with the firmware's service
