@@ -58,13 +58,12 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_CONTACT "stiffis maintainers" CACHE STRING "The .deb's Maintainer field")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "posture stiffness and fuzzy stability of a robot arm, over SocketCAN")
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
+string(CONCAT CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "stiffis-firmware answers every joint sample on a CAN bus with the arm's Cartesian\n"
     "stiffness, its deflection under the working load and a fuzzy stability rating, as a\n"
     "systemd service (stiffis-firmware.service). The package also holds the stiffis CLI\n"
     "(check, evaluate, convert and plot rule files; calibrate joint stiffness), the robot\n"
     "simulator stiffis-hostsim, the shipped UR5e rules and the CAN database.")
-string(REPLACE ";" "" CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_DEBIAN_PACKAGE_DESCRIPTION}")
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE ${_deb_arch_${_triplet}})
 # Stated, not dpkg-shlibdeps at packaging time: shlibdeps needs the target architecture's
