@@ -5,9 +5,12 @@
 # noise after every 100th sample. Reports lost and mismatched answers, the firmware's resident
 # memory from 10 s in to the end (growth: 0 expected, the process locks its memory at start),
 # and the answer latency percentiles. Exit 0 when nothing was lost or mismatched and the
-# resident memory did not grow.
+# resident memory did not grow. The per-sample CSV (sent, expected, received, latency) is always
+# written and, with SOAK_RECORD=1, every frame on the bus too (candump -l, about 5.5 frames per
+# sample); a failed soak keeps its scratch folder (in the caller's TMPDIR when run in a guest), so
+# the samples it lost can be looked up afterwards.
 #
-#   hostsim/vcan/vcan-sandbox --timeout 7200 -- tests/soak/soak.sh build/bin . [SAMPLES]
+#   hostsim/vcan/vcan-sandbox --timeout 7200 [--pass SOAK_RECORD] -- tests/soak/soak.sh build/bin . [SAMPLES]
 source "$(dirname "$0")/../e2e/e2e_lib.sh" "$1" "$2"
 samples=${3:-1000000}
 per=$((samples / 10000 > 0 ? samples / 10000 : 1))
@@ -28,7 +31,9 @@ rss_max=$rss_start
 ) &
 e2e_stop_at_exit "$!"
 started=$(date -u +%Y-%m-%dT%H:%MZ)
-e2e_hostsim --config "$conf" --rate 500 --samples "$samples" \
+record=()
+[ "${SOAK_RECORD:-0}" = 1 ] && record=(--record "$E2E_TMP/bus.log")
+e2e_hostsim --config "$conf" --rate 500 --samples "$samples" --csv "$E2E_TMP/samples.csv" "${record[@]}" \
   --trajectory "csv:$E2E_SRC/hostsim/trajectories/study_postures.csv,random,polish,sweep" \
   --segment-seconds 60 --stall-ms 150 --noise 0 \
   --faults "drop=$per,crc=$per,duplicate=$per,reorder=$per,truncate=$per,gap=$per,burst=$per,stall=$stalls,foreign=$per" ||
@@ -41,6 +46,7 @@ echo "soak: started $started, $samples samples, $(hs elapsed_s) s, $(hs rate_hz)
 echo "soak: lost $(hs lost), mismatched $(hs mismatches), answered $(hs answered) of $(hs expected_answers)"
 echo "soak: firmware RSS $rss_start KiB at 10 s, max $rss_max KiB, $rss_end KiB at the end"
 echo "soak: latency p50 $(hs latency_p50_us) us, p99 $(hs latency_p99_us) us, max $(hs latency_max_us) us"
+[ "$(hs mismatches)" = 0 ] && [ "$(hs lost)" = 0 ] && [ "$rss_max" = "$rss_start" ] || E2E_KEEP=1
 expect_eq "mismatched samples" "$(hs mismatches)" 0
 expect_eq "lost answers" "$(hs lost)" 0
 expect_eq "firmware resident memory growth (KiB)" $((rss_max - rss_start)) 0
