@@ -65,6 +65,7 @@ endif()
 if(STIFFIS_PROGRAMS)
   add_subdirectory(hostsim)
 endif()
+include(cmake/emulated_programs.cmake)
 if(STIFFIS_TESTS)
   enable_testing()
   stiffis_find_eigen()  # some tests use Eigen directly

@@ -23,6 +23,7 @@ stiffis_add_test(cli_hostio_test hostio_test.cpp LIBS stiffis_hostio)
 # The one command-line parser of the three programs (firmware/hostio/command_line.h).
 stiffis_add_test(cli_command_line_test command_line_test.cpp LIBS stiffis_hostio)
 
+stiffis_shell_program(firmware stiffis-firmware)
 # stiffis-firmware's command line through that parser: both value spellings, and each usage
 # error names the argument and exits 2 before anything is opened.
 add_test(NAME cli_firmware_arguments
@@ -40,7 +41,7 @@ add_test(NAME cli_firmware_arguments
                             expect 2 "stiffis-firmware: unexpected argument 'extra'" --config "$conf" extra
                             expect 0 "usage: stiffis-firmware --config FILE" --help
                             exit $fail]=]
-                 $<TARGET_FILE:stiffis-firmware> ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf)
+                 ${firmware} ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf)
 set_tests_properties(cli_firmware_arguments PROPERTIES LABELS unit)
 
 # Every program's file safety end to end: write errors, unbounded or odd input files, and

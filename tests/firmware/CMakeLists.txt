@@ -12,14 +12,15 @@ stiffis_add_test(firmware_kernel_time_mapper_test kernel_time_mapper_test.cpp LI
 
 # The process itself, without a bus: --check accepts the shipped config and rules; a bad
 # config stops it with FILE:LINE and exit 1.
+stiffis_shell_program(firmware stiffis-firmware)
 add_test(NAME firmware_check_shipped_config
-         COMMAND $<TARGET_FILE:stiffis-firmware> --config ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf
+         COMMAND stiffis-firmware --config ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf
                  --check)
 add_test(NAME firmware_rejects_bad_config
          COMMAND bash -c [=[f=$(mktemp); printf 'rule_file = x.fcl\npriority = high\n' >"$f";
                             out=$("$0" --config "$f" 2>&1); rc=$?; rm -f "$f"; echo "$out";
                             [ $rc -eq 1 ] && grep -q ":2: error: invalid value 'high' for 'priority'" <<<"$out"]=]
-                 $<TARGET_FILE:stiffis-firmware>)
+                 ${firmware})
 set_tests_properties(firmware_check_shipped_config firmware_rejects_bad_config
                      PROPERTIES LABELS unit)
 # On a real vcan: cansend/candump round trip, hot reload good + bad, SIGTERM summary.
