@@ -5,6 +5,10 @@
 if(STIFFIS_SANITIZE)
   return()  # timings and instruction counts of sanitized code would measure the sanitizer
 endif()
+if(CMAKE_CROSSCOMPILING)
+  # Under qemu-user, time and callgrind would measure the emulator; the guard's baseline is x86-64's.
+  return()
+endif()
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -103,3 +103,11 @@ add_test(NAME consumer_libraries_only
                  "-DCONFIGURE_ARGS=${configure_args}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/libraries_only.cmake)
 set_tests_properties(consumer_libraries_only PROPERTIES LABELS consumer TIMEOUT 120)
+
+# Label native-only (the cross presets leave it out): these check the CMake package, which is
+# the same for every target, and they run the installed programs and the outside project's
+# program directly, which a host cannot do with target binaries.
+if(CMAKE_CROSSCOMPILING)
+  get_directory_property(_consumer_tests TESTS)
+  set_tests_properties(${_consumer_tests} PROPERTIES LABELS "consumer;native-only")
+endif()
