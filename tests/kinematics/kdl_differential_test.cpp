@@ -26,6 +26,12 @@ namespace {
 constexpr int kPosturesPerArm = 4000;         // readme-tests: kinematics 4,000
 constexpr double kRelativeTolerance = 1e-12;  // readme-tests: kinematics 1e-12
 
+// KDL indexes by unsigned int and Eigen by Eigen::Index, which is int on 32-bit targets: the
+// loops count in int, which converts to Eigen::Index without a sign change on every target.
+unsigned kdl_index(int i) {
+  return static_cast<unsigned>(i);
+}
+
 KDL::Chain kdl_chain(const RobotModel& model) {
   KDL::Chain chain;
   for (const JointDh& j : model.joints) {
@@ -63,7 +69,7 @@ Disagreement compare_with_kdl(const RobotModel& model, std::uint64_t seed) {
   Disagreement worst;
   for (int n = 0; n < kPosturesPerArm; ++n) {
     const JointVector q = test::random_posture(model, rng);
-    for (unsigned i = 0; i < 6; ++i) q_kdl(i) = q(i);
+    for (int i = 0; i < 6; ++i) q_kdl(kdl_index(i)) = q(i);
     EXPECT_GE(fk.JntToCart(q_kdl, pose_kdl), 0);
     EXPECT_GE(jac.JntToJac(q_kdl, jacobian_kdl), 0);
     JointFrames frames;
@@ -81,9 +87,9 @@ Disagreement compare_with_kdl(const RobotModel& model, std::uint64_t seed) {
             std::max(worst.rotation, std::abs(alone.rotation(r, c) - pose_kdl.M(r, c)));
       }
     }
-    for (unsigned r = 0; r < 6; ++r) {
-      for (unsigned c = 0; c < 6; ++c) {
-        const double d = std::abs(jacobian(r, c) - jacobian_kdl(r, c));
+    for (int r = 0; r < 6; ++r) {
+      for (int c = 0; c < 6; ++c) {
+        const double d = std::abs(jacobian(r, c) - jacobian_kdl(kdl_index(r), kdl_index(c)));
         double& slot = r < 3 ? worst.jacobian_linear : worst.jacobian_angular;
         slot = std::max(slot, d);
       }
@@ -146,16 +152,17 @@ TEST(KdlDifferential, EndFrameJacobianMatchesKdlChangeBase) {
   for (int n = 0; n < 1000; ++n) {
     const JointVector q = test::random_posture(model, rng);
     KDL::JntArray q_kdl(6);
-    for (unsigned i = 0; i < 6; ++i) q_kdl(i) = q(i);
+    for (int i = 0; i < 6; ++i) q_kdl(kdl_index(i)) = q(i);
     KDL::Frame pose_kdl;
     KDL::Jacobian jacobian_kdl(6);
     fk.JntToCart(q_kdl, pose_kdl);
     jac.JntToJac(q_kdl, jacobian_kdl);
     jacobian_kdl.changeBase(pose_kdl.M.Inverse());
     const Jacobian mine = jacobian_end_frame(chain, q);
-    for (unsigned r = 0; r < 6; ++r) {
-      for (unsigned c = 0; c < 6; ++c) {
-        ASSERT_NEAR(mine(r, c), jacobian_kdl(r, c), kRelativeTolerance * chain.reach_m);
+    for (int r = 0; r < 6; ++r) {
+      for (int c = 0; c < 6; ++c) {
+        ASSERT_NEAR(mine(r, c), jacobian_kdl(kdl_index(r), kdl_index(c)),
+                    kRelativeTolerance * chain.reach_m);
       }
     }
   }
