@@ -33,6 +33,12 @@ endif()
 include(GNUInstallDirs)
 include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
+# The same arithmetic on every target: g++ fuses a * b + c into one FMA where the CPU has it
+# (aarch64; x86-64's baseline has none), which rounds once instead of twice. The host simulator
+# checks the firmware's answers byte for byte, whatever CPU each runs on, and on aarch64 fused
+# products printed other last digits (stability 15.233368140133768 for ...766) and left z x z
+# at 6e-18 instead of 0.
+add_compile_options(-ffp-contract=off)
 if(STIFFIS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   # Line tables are all a sanitizer report needs (FILE:LINE per frame); after the Debug -g this
