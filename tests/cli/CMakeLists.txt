@@ -48,3 +48,6 @@ set_tests_properties(cli_firmware_arguments PROPERTIES LABELS unit)
 # replacing an output file (symlinks, modes, hard links).
 stiffis_add_test(cli_file_safety_test file_safety_test.cpp)
 add_dependencies(cli_file_safety_test stiffis stiffis-firmware)
+if(CMAKE_CROSSCOMPILING)
+  target_compile_definitions(cli_file_safety_test PRIVATE STIFFIS_EMULATED=1)
+endif()

@@ -48,6 +48,8 @@ Outcome sh(const fs::path& dir, const std::string& command) {
   const std::string limits =
 #if defined(STIFFIS_SANITIZED)
       "";  // ASan reserves terabytes of address space
+#elif defined(STIFFIS_EMULATED)
+      "";  // qemu-user reserves the guest's address space up front (qemu-arm: 4 GiB)
 #else
       "ulimit -v 2000000; ";
 #endif
