@@ -10,6 +10,7 @@
 #include <linux/can/raw.h>
 #include <net/if.h>
 #include <poll.h>
+#include <sched.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -44,6 +45,21 @@ int sh(const std::string& command) {
 
 using firmware::monotonic_ns;
 using firmware::realtime_ns;
+
+// Every test here runs on one CPU, so that the order a socket receives frames in is the order
+// they were sent. vcan has no echo of its own: the CAN core hands a copy of each sent frame to
+// the local sockets through the receive backlog of the CPU that sent it, and a busy guest may
+// run that backlog late (in ksoftirqd). Frames sent from two CPUs can then arrive out of order:
+// seen once in 3 runs of the vcan suite beside another guest, the ten accepted frames of
+// FullTxQueueIsCountedNeverBlocks arrived as 1..9, 0 after the thread moved CPUs mid-burst.
+const bool kOnOneCpu = [] {
+  const int cpu = sched_getcpu();
+  if (cpu < 0) return false;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(static_cast<std::size_t>(cpu), &one);
+  return sched_setaffinity(0, sizeof one, &one) == 0;
+}();
 
 // An independent raw CAN socket (blocking sends), for frames CanSocket cannot or must not make.
 class RawPeer {
@@ -87,6 +103,23 @@ class RawPeer {
   int fd_ = -1;
 };
 
+// Linux stamps received frames only while some socket asks for stamps, and the first such socket
+// turns stamping on from a workqueue: frames that arrive before that work has run come unstamped
+// (kernel_time_ns 0). Seen in 1 of 5 runs of the vcan suite beside another guest: all 15 frames
+// of a batch sent right after its socket opened. This environment holds one stamping socket open
+// for the whole run (on an ID no test uses) and, before the first test, waits until a frame
+// arrives stamped, so that every test sees stamping as a long-running firmware does.
+class KernelStampingOn : public ::testing::Environment {
+ public:
+  void SetUp() override;
+  void TearDown() override { socket_.close(); }
+
+ private:
+  CanSocket socket_;
+};
+const ::testing::Environment* const kStampingOn =
+    ::testing::AddGlobalTestEnvironment(new KernelStampingOn);
+
 SocketOptions input_filter() {
   SocketOptions o;
   for (int i = 0; i < 5; ++i)
@@ -102,12 +135,36 @@ IoStatus receive_wait(CanSocket& s, RxFrame& out, int timeout_ms = 1000) {
   return s.receive(out);
 }
 
+void KernelStampingOn::SetUp() {
+  constexpr std::uint16_t kProbeId = 0x7F0;
+  SocketOptions o;
+  o.filter_ids[0] = kProbeId;
+  o.filter_count = 1;
+  ASSERT_EQ(socket_.open(iface(), o), OpenStatus::kOk);
+  ASSERT_TRUE(socket_.has_kernel_timestamps());
+  RawPeer probe;
+  for (int attempt = 0; attempt < 200; ++attempt) {  // 200 x up to 10 ms
+    ASSERT_TRUE(probe.send(kProbeId, 1));
+    RxFrame rx;
+    if (receive_wait(socket_, rx, 10) == IoStatus::kOk && rx.kernel_time_ns != 0) return;
+  }
+  FAIL() << "no frame came stamped within 2 s of asking the kernel for receive timestamps";
+}
+
 canproto::Frame frame(std::uint16_t id, std::uint8_t dlc, std::uint8_t first) {
   canproto::Frame f;
   f.id = id;
   f.dlc = dlc;
   for (std::uint8_t i = 0; i < dlc; ++i) f.data[i] = static_cast<std::uint8_t>(first + i);
   return f;
+}
+
+TEST(CanSocketVcan, RunsOnOneCpu) {
+  ASSERT_TRUE(kOnOneCpu) << "sched_setaffinity failed";
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0) << std::strerror(errno);
+  EXPECT_EQ(CPU_COUNT(&allowed), 1);
 }
 
 TEST(CanSocketVcan, OpenRefusesBadArguments) {

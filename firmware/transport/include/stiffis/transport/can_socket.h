@@ -123,10 +123,12 @@ inline constexpr int kReventsUnknown = -1;
 /// Link state as the socket sees it.
 enum class LinkState : std::uint8_t { kClosed, kUp, kDown };
 
-/// One received data frame.
+/// One received data frame. kernel_time_ns is 0 when the kernel did not stamp it: Linux turns
+/// stamping on from a workqueue once the first socket asks, so frames in the first moments
+/// after the first open on a kernel can arrive unstamped; callers fall back to their own clock.
 struct RxFrame {
   canproto::Frame frame{};            ///< the classic frame
-  std::int64_t kernel_time_ns = 0;    ///< kernel software RX timestamp, CLOCK_REALTIME (ns)
+  std::int64_t kernel_time_ns = 0;    ///< kernel software RX time, CLOCK_REALTIME (ns); 0: none
   std::int64_t hardware_time_ns = 0;  ///< driver hardware timestamp (ns); 0 when none
 };
 
