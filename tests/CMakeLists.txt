@@ -18,9 +18,23 @@ target_link_libraries(stiffis_test_main PRIVATE GTest::gtest stiffis_warnings)
 # never a silent reparse.
 stiffis_find_eigen()
 add_library(stiffis_test_pch OBJECT support/test_pch.cpp)
-target_link_libraries(stiffis_test_pch PRIVATE GTest::gtest Eigen3::Eigen stiffis_warnings)
+target_link_libraries(stiffis_test_pch PRIVATE GTest::gtest Eigen3::Eigen stiffis_warnings
+                      stiffis_test_paths)
 target_precompile_headers(stiffis_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <array> <cmath>
                           <cstdint> <cstdio> <fstream> <memory> <random> <sstream> <string> <vector>)
+
+# The repository and build paths, as the string literals STIFFIS_SOURCE_DIR and
+# STIFFIS_BINARY_DIR, for every test target that reads a file of the tree. g++ 12 reports a
+# false -Warray-bounds inside std::string's inlined append when the left operand of `+` is a
+# literal of exactly 15 characters, the short-string capacity, on a branch its length rules out:
+# seen when the checkout was /work/ci-clone2 (ruleformat_test_util.h, `std::string(dir) + "/"`),
+# so whether the tests built depended on the checkout's path. Under g++ 12 that warning is not
+# an error in test code (it is still printed); the libraries and programs keep it as an error.
+add_library(stiffis_test_paths INTERFACE)
+target_compile_definitions(stiffis_test_paths INTERFACE STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           STIFFIS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_compile_options(stiffis_test_paths INTERFACE
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=array-bounds>)
 
 # stiffis_add_test(NAME SOURCES... LIBS lib...): a GoogleTest binary registered with CTest.
 # The allocator object is linked whole so its operator new/malloc replace the library's.
@@ -28,12 +42,11 @@ function(stiffis_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>"
-                        stiffis_test_main ${T_LIBS} GTest::gtest Eigen3::Eigen stiffis_warnings)
+                        stiffis_test_main ${T_LIBS} GTest::gtest Eigen3::Eigen stiffis_warnings
+                        stiffis_test_paths)
   target_precompile_headers(${name} REUSE_FROM stiffis_test_pch)
   # A test may reach into a module's internals by path: #include "fuzzy/src/aggregate.h".
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib)
-  target_compile_definitions(${name} PRIVATE STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             STIFFIS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 

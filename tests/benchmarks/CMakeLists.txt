@@ -15,13 +15,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
 
 add_library(stiffis_bench_workloads STATIC workloads.cpp)
-target_compile_definitions(stiffis_bench_workloads PRIVATE STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(stiffis_bench_workloads SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(stiffis_bench_workloads
   PUBLIC stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_canproto
          stiffis_cycle stiffis_node
          PkgConfig::FUZZYLITE ${orocos_kdl_LIBRARIES}
-  PRIVATE stiffis_warnings)
+  PRIVATE stiffis_warnings stiffis_test_paths)
 # fuzzylite's and KDL's headers are not -Wconversion/-Wshadow clean.
 target_compile_options(stiffis_bench_workloads PRIVATE -Wno-conversion -Wno-sign-conversion
                        -Wno-shadow -Wno-old-style-cast -Wno-double-promotion -Wno-pedantic)

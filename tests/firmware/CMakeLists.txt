@@ -35,8 +35,6 @@ stiffis_add_vcan_test(firmware_vcan TIMING
 add_executable(firmware_socket_path_heap_test socket_path_heap_test.cpp)
 target_link_libraries(firmware_socket_path_heap_test PRIVATE
                       "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_test_main
-                      stiffis_loop_threads GTest::gtest stiffis_warnings)
-target_compile_definitions(firmware_socket_path_heap_test PRIVATE
-                           STIFFIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                      stiffis_loop_threads GTest::gtest stiffis_warnings stiffis_test_paths)
 stiffis_add_vcan_test(firmware_socket_path_heap
                       COMMAND $<TARGET_FILE:firmware_socket_path_heap_test> TIMEOUT 300)

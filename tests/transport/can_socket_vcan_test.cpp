@@ -50,7 +50,7 @@ using firmware::realtime_ns;
 // they were sent. vcan has no echo of its own: the CAN core hands a copy of each sent frame to
 // the local sockets through the receive backlog of the CPU that sent it, and a busy guest may
 // run that backlog late (in ksoftirqd). Frames sent from two CPUs can then arrive out of order:
-// seen once in 3 runs of the vcan suite beside another guest, the ten accepted frames of
+// seen once in 20 runs of the vcan suite beside another guest, the ten accepted frames of
 // FullTxQueueIsCountedNeverBlocks arrived as 1..9, 0 after the thread moved CPUs mid-burst.
 const bool kOnOneCpu = [] {
   const int cpu = sched_getcpu();
@@ -105,10 +105,10 @@ class RawPeer {
 
 // Linux stamps received frames only while some socket asks for stamps, and the first such socket
 // turns stamping on from a workqueue: frames that arrive before that work has run come unstamped
-// (kernel_time_ns 0). Seen in 1 of 5 runs of the vcan suite beside another guest: all 15 frames
-// of a batch sent right after its socket opened. This environment holds one stamping socket open
-// for the whole run (on an ID no test uses) and, before the first test, waits until a frame
-// arrives stamped, so that every test sees stamping as a long-running firmware does.
+// (kernel_time_ns 0). Seen once in 20 runs of the vcan suite beside another guest: all 15
+// frames of a batch sent right after its socket opened. This environment holds one stamping
+// socket open for the whole run (on an ID no test uses) and, before the first test, waits until
+// a frame arrives stamped, so that every test sees stamping as a long-running firmware does.
 class KernelStampingOn : public ::testing::Environment {
  public:
   void SetUp() override;
