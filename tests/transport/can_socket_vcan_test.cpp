@@ -151,6 +151,33 @@ void KernelStampingOn::SetUp() {
   FAIL() << "no frame came stamped within 2 s of asking the kernel for receive timestamps";
 }
 
+// A burst has reached every receiving socket once a marker frame sent after it has arrived: with
+// the binary on one CPU (kOnOneCpu) looped-back frames pass one backlog in order, but a busy
+// guest may run it late. Seen once in 16 runs of this test two guests at a time: 1 of a 400-frame
+// flood in the socket when the test began to read. So a test that reads a burst whole waits for
+// the marker first, instead of taking its first empty read as the end of the burst. Open it
+// before the burst; the marker's ID is one no other socket of the tests listens to.
+class DeliveryMarker {
+ public:
+  DeliveryMarker() {
+    SocketOptions o;
+    o.filter_ids[0] = kMarkerId;
+    o.filter_count = 1;
+    EXPECT_EQ(listener_.open(iface(), o), OpenStatus::kOk);
+  }
+  // Sends the marker through `send(id)`, the burst's own sender, and waits up to 5 s for it.
+  template <class Send>
+  bool after(Send send) {
+    if (!send(kMarkerId)) return false;
+    RxFrame rx;
+    return receive_wait(listener_, rx, 5000) == IoStatus::kOk;
+  }
+
+ private:
+  static constexpr std::uint16_t kMarkerId = 0x7F1;
+  CanSocket listener_;
+};
+
 canproto::Frame frame(std::uint16_t id, std::uint8_t dlc, std::uint8_t first) {
   canproto::Frame f;
   f.id = id;
@@ -322,6 +349,7 @@ TEST(CanSocketVcan, ReceiveBatchKeepsOrderSkipsRefusedFramesAndSaysWhenDrained) 
   CanSocket s;
   ASSERT_EQ(s.open(iface(), input_filter()), OpenStatus::kOk);
   RawPeer peer(true);
+  DeliveryMarker marker;
   // 20 frames in: 19 classic (data byte 0 = their order) and one FD frame at position 5.
   for (std::uint8_t i = 0; i < 20; ++i) {
     if (i == 5) {
@@ -330,8 +358,7 @@ TEST(CanSocketVcan, ReceiveBatchKeepsOrderSkipsRefusedFramesAndSaysWhenDrained) 
       ASSERT_TRUE(peer.send(0x110, 8, i));
     }
   }
-  pollfd p{s.fd(), POLLIN, 0};
-  ASSERT_EQ(::poll(&p, 1, 1000), 1);
+  ASSERT_TRUE(marker.after([&](std::uint16_t id) { return peer.send(id, 1); }));
   std::array<RxFrame, kMaxBatchFrames + 4> out{};  // longer than one call takes
   const ReceiveBatch first = s.receive_batch(out);
   EXPECT_EQ(first.status, IoStatus::kOk);
@@ -374,8 +401,11 @@ TEST(CanSocketVcan, BufferRequestsAreGrantedAndReported) {
   // And it holds what it says: a flood larger than the default socket keeps stays whole.
   CanSocket sender;
   ASSERT_EQ(sender.open(iface(), SocketOptions{}), OpenStatus::kOk);
+  DeliveryMarker marker;
   constexpr int kFlood = 400;
   for (int i = 0; i < kFlood; ++i) ASSERT_EQ(sender.send(frame(0x113, 8, 1)), IoStatus::kOk);
+  ASSERT_TRUE(marker.after(
+      [&](std::uint16_t id) { return sender.send(frame(id, 1, 0)) == IoStatus::kOk; }));
   std::array<RxFrame, kMaxBatchFrames> out{};
   std::size_t received = 0;
   for (ReceiveBatch got = big.receive_batch(out); got.consumed > 0; got = big.receive_batch(out))
@@ -405,8 +435,11 @@ TEST(CanSocketVcan, ReceiveQueueOverflowIsCountedExactly) {
   ASSERT_EQ(slow.open(iface(), o), OpenStatus::kOk);
   CanSocket sender;
   ASSERT_EQ(sender.open(iface(), SocketOptions{}), OpenStatus::kOk);
+  DeliveryMarker marker;
   constexpr int kFlood = 400;
   for (int i = 0; i < kFlood; ++i) ASSERT_EQ(sender.send(frame(0x113, 8, 1)), IoStatus::kOk);
+  ASSERT_TRUE(marker.after(
+      [&](std::uint16_t id) { return sender.send(frame(id, 1, 0)) == IoStatus::kOk; }));
   RxFrame rx;
   while (slow.receive(rx) == IoStatus::kOk) {
   }
