@@ -5,10 +5,11 @@
 # noise after every 100th sample. Reports lost and mismatched answers, the firmware's resident
 # memory from 10 s in to the end (growth: 0 expected, the process locks its memory at start),
 # and the answer latency percentiles. Exit 0 when nothing was lost or mismatched and the
-# resident memory did not grow. The per-sample CSV (sent, expected, received, latency) is always
-# written and, with SOAK_RECORD=1, every frame on the bus too (candump -l, about 5.5 frames per
-# sample); a failed soak keeps its scratch folder (in the caller's TMPDIR when run in a guest), so
-# the samples it lost can be looked up afterwards.
+# resident memory did not grow. The per-sample CSV (sent, expected, received, latency; about 210
+# bytes per sample) is always written and, with SOAK_RECORD=1, every frame on the bus too
+# (candump -l, about 260 bytes per sample). In a guest both live in its memory (/dev/shm): about
+# 470 MB for the default million. A failed soak keeps its scratch folder (copied to the caller's
+# TMPDIR when run in a guest), so the samples it lost can be looked up afterwards.
 #
 #   hostsim/vcan/vcan-sandbox --timeout 7200 [--pass SOAK_RECORD] -- tests/soak/soak.sh build/bin . [SAMPLES]
 source "$(dirname "$0")/../e2e/e2e_lib.sh" "$1" "$2"
