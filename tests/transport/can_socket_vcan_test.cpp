@@ -135,12 +135,17 @@ IoStatus receive_wait(CanSocket& s, RxFrame& out, int timeout_ms = 1000) {
   return s.receive(out);
 }
 
+// A socket that receives data frames of one standard ID only.
+SocketOptions only_id(std::uint16_t id) {
+  SocketOptions o;
+  o.filter_ids[0] = id;
+  o.filter_count = 1;
+  return o;
+}
+
 void KernelStampingOn::SetUp() {
   constexpr std::uint16_t kProbeId = 0x7F0;
-  SocketOptions o;
-  o.filter_ids[0] = kProbeId;
-  o.filter_count = 1;
-  ASSERT_EQ(socket_.open(iface(), o), OpenStatus::kOk);
+  ASSERT_EQ(socket_.open(iface(), only_id(kProbeId)), OpenStatus::kOk);
   ASSERT_TRUE(socket_.has_kernel_timestamps());
   RawPeer probe;
   for (int attempt = 0; attempt < 200; ++attempt) {  // 200 x up to 10 ms
@@ -159,12 +164,7 @@ void KernelStampingOn::SetUp() {
 // before the burst; the marker's ID is one no other socket of the tests listens to.
 class DeliveryMarker {
  public:
-  DeliveryMarker() {
-    SocketOptions o;
-    o.filter_ids[0] = kMarkerId;
-    o.filter_count = 1;
-    EXPECT_EQ(listener_.open(iface(), o), OpenStatus::kOk);
-  }
+  DeliveryMarker() { EXPECT_EQ(listener_.open(iface(), only_id(kMarkerId)), OpenStatus::kOk); }
   // Sends the marker through `send(id)`, the burst's own sender, and waits up to 5 s for it.
   template <class Send>
   bool after(Send send) {
