@@ -1,0 +1,88 @@
+#pragma once
+// Closed-form inverse kinematics of the Universal Robots structure (Chain::ur_structure: parallel
+// axes 2, 3 and 4 and an offset wrist). Any robot file with that geometry is accepted, not only
+// the presets.
+//
+// Branches: a pose has up to eight solutions, two choices each of
+//   bit 2  shoulder: q1 from the two roots of the wrist-centre circle (0 = the root with
+//          d4 on the +side of the base-to-wrist plane, "left"; 1 = "right"),
+//   bit 1  wrist:    the sign of sin(q5) (0 = sin q5 >= 0, 1 = flipped),
+//   bit 0  elbow:    the sign of sin(q3) (0 = elbow up, 1 = elbow down),
+// so branch index = shoulder * 4 + wrist * 2 + elbow. ur_ik_branch_of(q) gives the branch of a
+// posture, so a caller can stay on it (solve_ur_ik_branch()).
+//
+// Angles: each joint is wrapped by multiples of 2 pi to the value nearest `reference_rad`
+// (ties to the lower value) that lies within the joint's limits; a solution with a joint that
+// fits no wrap is dropped. The end pose is the end frame of the chain (TCP when the model has a
+// tool, else the flange).
+//
+// Singular cases give the solutions that exist, flagged, never NaN: at the shoulder singularity
+// (wrist centre on axis 1) q1 is taken from the reference; at the wrist singularity (sin q5 = 0)
+// q6 is taken from the reference and q2..q4 absorb the rest; at the elbow singularity
+// (sin q3 = 0) both elbow branches coincide.
+//
+// Cost: O(1) fixed, a bounded number of trigonometric calls per solution, no iteration.
+// Memory: no heap; results go to caller-owned values. Re-entrancy: pure functions.
+// Errors: an IkStatus, never an assertion.
+
+#include <stiffis/kinematics/chain.h>
+
+#include <array>
+#include <cstdint>
+
+namespace stiffis::kinematics {
+
+/// Most solutions a pose can have (two shoulder x two wrist x two elbow choices).
+inline constexpr std::size_t kMaxIkSolutions = 8;
+
+/// Bits of the branch index (see the file comment).
+inline constexpr std::uint8_t kIkBranchElbowDown = 1u << 0;      ///< sin(q3) < 0
+inline constexpr std::uint8_t kIkBranchWristFlipped = 1u << 1;   ///< sin(q5) < 0
+inline constexpr std::uint8_t kIkBranchShoulderRight = 1u << 2;  ///< the second q1 root
+
+/// Bits of IkSolution::singular.
+enum IkSingularFlag : std::uint8_t {
+  kIkShoulderSingular = 1u << 0,  ///< wrist centre on axis 1: q1 taken from the reference
+  kIkElbowSingular = 1u << 1,     ///< sin(q3) = 0: arm stretched or folded
+  kIkWristSingular = 1u << 2,     ///< sin(q5) = 0: axes 4 and 6 parallel, q6 from the reference
+};
+
+/// Outcome of a solve call.
+enum class IkStatus : std::uint8_t {
+  kOk,              ///< at least one solution
+  kNotUrStructure,  ///< the chain is not of the UR structure
+  kNotFinite,       ///< a pose or reference entry is NaN/inf, or the rotation is not orthonormal
+  kUnreachable,     ///< no branch reaches the pose
+  kOutsideLimits,   ///< the pose is reached, but no solution fits the joint limits
+};
+
+/// One solution.
+struct IkSolution {
+  JointVector q_rad = JointVector::Zero();  ///< joint angles, rad, within the limits
+  std::uint8_t branch = 0;                  ///< 0..7, see the kIkBranch bits
+  std::uint8_t singular = 0;                ///< IkSingularFlag bits
+};
+
+/// Up to eight solutions, in ascending branch order.
+struct IkSolutions {
+  std::array<IkSolution, kMaxIkSolutions> solution{};  ///< the first `count` are valid
+  std::uint8_t count = 0;                              ///< 0..8
+};
+
+/// All solutions of `end_pose` within the limits. `out` is cleared first. O(1), no heap.
+[[nodiscard]] IkStatus solve_ur_ik(const Chain& chain, const Pose& end_pose,
+                                   const JointVector& reference_rad, IkSolutions& out);
+
+/// The solution on one branch (0..7), for a caller that must not change branch. `out` is
+/// written only on kOk. O(1), no heap.
+[[nodiscard]] IkStatus solve_ur_ik_branch(const Chain& chain, const Pose& end_pose,
+                                          std::uint8_t branch, const JointVector& reference_rad,
+                                          IkSolution& out);
+
+/// The branch index of a posture (0..7); on a singular boundary the lower choice. O(1), pure.
+[[nodiscard]] std::uint8_t ur_ik_branch_of(const Chain& chain, const JointVector& q_rad);
+
+/// English name of a status, e.g. "pose out of reach".
+[[nodiscard]] const char* to_string(IkStatus status);
+
+}  // namespace stiffis::kinematics
