@@ -6,7 +6,7 @@ if(STIFFIS_SANITIZE)
   return()
 endif()
 set(core_archives "")
-foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness
+foreach(lib stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_planner
             stiffis_canproto stiffis_cycle stiffis_node)
   list(APPEND core_archives $<TARGET_FILE:${lib}>)
 endforeach()
