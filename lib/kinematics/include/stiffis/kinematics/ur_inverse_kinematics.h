@@ -4,10 +4,13 @@
 // the presets.
 //
 // Branches: a pose has up to eight solutions, two choices each of
-//   bit 2  shoulder: q1 from the two roots of the wrist-centre circle (0 = the root with
-//          d4 on the +side of the base-to-wrist plane, "left"; 1 = "right"),
+//   bit 2  shoulder: the two q1 roots, told apart by the sign of the wrist centre
+//          p5 = p6 - d6 z6 along x1 = (cos q1, sin q1, 0),
+//          rho = a2 cos q2 + a3 cos(q2+q3) + d5 sin(q2+q3+q4) (ur_singularity's shoulder
+//          radius): 0 = rho <= 0 (with d4 > 0, as on every preset, the offset d4 z1 points to
+//          the + side of the plane of axis 1 and p5, normal z0 x p5: "left"), 1 = rho > 0,
 //   bit 1  wrist:    the sign of sin(q5) (0 = sin q5 >= 0, 1 = flipped),
-//   bit 0  elbow:    the sign of sin(q3) (0 = elbow up, 1 = elbow down),
+//   bit 0  elbow:    the sign of sin(q3) (0 = sin q3 >= 0, "elbow up"; 1 = "elbow down"),
 // so branch index = shoulder * 4 + wrist * 2 + elbow. ur_ik_branch_of(q) gives the branch of a
 // posture, so a caller can stay on it (solve_ur_ik_branch()).
 //
@@ -16,12 +19,24 @@
 // fits no wrap is dropped. The end pose is the end frame of the chain (TCP when the model has a
 // tool, else the flange).
 //
-// Singular cases give the solutions that exist, flagged, never NaN: at the shoulder singularity
-// (wrist centre on axis 1) q1 is taken from the reference; at the wrist singularity (sin q5 = 0)
-// q6 is taken from the reference and q2..q4 absorb the rest; at the elbow singularity
-// (sin q3 = 0) both elbow branches coincide.
+// Singular cases give the solutions that exist, flagged, never NaN. On a singular boundary
+// the two branches across it coincide: both are returned, equal and flagged, so every branch
+// index that reaches the pose has a solution.
+//  - shoulder (rho = 0: p5 on the plane through axis 1 parallel to axis 2, |p5 xy| = |d4|):
+//    the two q1 roots meet; only when p5 lies on axis 1 itself (possible only with d4 = 0) is
+//    q1 free, and then it is taken from the reference;
+//  - wrist (sin q5 = 0: axes 4 and 6 parallel): q6 is taken from the reference and q2..q4
+//    absorb the rest;
+//  - elbow (sin q3 = 0: arm stretched or folded): q3 = 0 or pi; if the folded arm puts p5 on
+//    axis 2 (|a2| = |a3|) q2 is free and is taken from the reference.
+// Tolerances: a square-root or acos argument past its boundary by less than 1e-12 (relative;
+// the rounding error is ~1e-15) is clamped onto it and flagged, beyond that the branch is
+// unreachable; |sin q5| < 1e-12 counts as 0. Clamping moves the reached pose by <= ~1e-12 x
+// reach, so every solution reproduces the pose by FK to 1e-10 x Chain::reach_m in position and
+// 1e-10 in rotation (Frobenius norm), the accuracy the tests check.
 //
-// Cost: O(1) fixed, a bounded number of trigonometric calls per solution, no iteration.
+// Cost: O(1) fixed, a bounded number of trigonometric calls per solution, no iteration
+// (about 20 atan2/sqrt/hypot calls for all eight).
 // Memory: no heap; results go to caller-owned values. Re-entrancy: pure functions.
 // Errors: an IkStatus, never an assertion.
 
@@ -50,10 +65,11 @@ enum IkSingularFlag : std::uint8_t {
 /// Outcome of a solve call.
 enum class IkStatus : std::uint8_t {
   kOk,              ///< at least one solution
-  kNotUrStructure,  ///< the chain is not of the UR structure
+  kNotUrStructure,  ///< the chain is not of the UR structure (or a2 or a3 is 0: no elbow)
   kNotFinite,       ///< a pose or reference entry is NaN/inf, or the rotation is not orthonormal
   kUnreachable,     ///< no branch reaches the pose
   kOutsideLimits,   ///< the pose is reached, but no solution fits the joint limits
+  kInvalidBranch,   ///< solve_ur_ik_branch() was given a branch index above 7
 };
 
 /// One solution.
@@ -79,7 +95,8 @@ struct IkSolutions {
                                           std::uint8_t branch, const JointVector& reference_rad,
                                           IkSolution& out);
 
-/// The branch index of a posture (0..7); on a singular boundary the lower choice. O(1), pure.
+/// The branch index of a posture (0..7); on a singular boundary the lower choice; 0 for a
+/// chain without the UR structure. O(1) (four sin/cos), pure.
 [[nodiscard]] std::uint8_t ur_ik_branch_of(const Chain& chain, const JointVector& q_rad);
 
 /// English name of a status, e.g. "pose out of reach".
