@@ -55,7 +55,7 @@ stiffis_add_test(allocation_counter_test support/allocation_counter_test.cpp)
 # Tests that need a CAN bus: stiffis_add_vcan_test() runs them on a real vcan0 (native or sandbox).
 include(${PROJECT_SOURCE_DIR}/hostsim/vcan/vcan_test.cmake)
 
-foreach(component fuzzy ruleformat kinematics stiffness calibration canproto transport cycle node cli docs
+foreach(component fuzzy ruleformat kinematics stiffness planner calibration canproto transport cycle node cli docs
                   cli_robot firmware hostsim portability e2e benchmarks)
   add_subdirectory(${component})
 endforeach()

@@ -59,7 +59,7 @@ SearchStatus search(const stiffness::Model& model, stiffness::Workspace& ws,
     }
     if (verdict != detail::CandidateVerdict::kFeasible) continue;
     any_clear = true;
-    if (value > advice.objective_best) {
+    if (value > advice.objective_best + kMinRelativeGain * std::abs(advice.objective_best)) {
       advice.objective_best = value;
       advice.rotation_rad = phi;
       advice.q_best_rad = q;

@@ -15,9 +15,11 @@
 // phi_k = -range/2 + k range/(N-1) (N = 1: phi = 0). Each sample is solved with
 // kinematics::solve_ur_ik_branch() on ur_ik_branch_of(q_now), angles nearest q_now, and scored
 // by the kernel. A sample near a singularity by the model's thresholds
-// (model.settings.singularity) is feasible but never advised. The best is the first sample of
-// strictly greater objective than every earlier one, starting from the current posture, so the
-// advice is rotation 0 unless a sample is strictly better.
+// (model.settings.singularity) is feasible but never advised. Starting from the current
+// posture, a sample becomes the best only when its objective exceeds the best so far by more
+// than kMinRelativeGain (relative), so the advice is rotation 0 unless a sample is really
+// better: rounding-level differences (a flange end frame, where every rotation about the tool
+// axis is the same arm posture) do not move it.
 //
 // Cost: (samples + 1) kernel calls and `samples` IK calls, fixed for given settings; no
 // iteration, no data-dependent loop. Memory: no heap; a stiffness::Output on the stack.
@@ -35,6 +37,10 @@ namespace stiffis::planner {
 
 /// Most samples one search may take (0.5 deg steps over a full turn).
 inline constexpr std::uint16_t kMaxToolAxisSamples = 720;
+
+/// Smallest relative gain over the best so far that makes a sample the best (far above the
+/// kernel's rounding, ~1e-13, far below any gain worth a motion).
+inline constexpr kinematics::Scalar kMinRelativeGain = 1e-9;
 
 /// How the in-loop search samples the free rotation about the tool axis (end frame z).
 struct ToolAxisSearchSettings {
