@@ -10,7 +10,8 @@ target_link_libraries(stiffis_svg_canvas PRIVATE stiffis_warnings)
 
 add_executable(stiffis
   cli/main.cpp cli/cmd_check.cpp cli/cmd_eval.cpp cli/cmd_convert.cpp cli/cmd_surface.cpp
-  cli/cmd_kin.cpp cli/cmd_stiffness.cpp cli/cmd_calibrate.cpp cli/robot_input.cpp
+  cli/cmd_kin.cpp cli/cmd_stiffness.cpp cli/cmd_calibrate.cpp cli/cmd_plan.cpp cli/robot_input.cpp
+  cli/tool_path.cpp cli/rule_stability.cpp cli/plot/plan_plot.cpp
   cli/args.cpp cli/csv.cpp cli/rule_file.cpp cli/source_excerpt.cpp
   cli/lint/lint.cpp cli/lint/rule_view.cpp cli/lint/term_shape.cpp cli/lint/trend_spec.cpp
   cli/plot/axis_ticks.cpp cli/plot/figure_frame.cpp cli/plot/mf_plot.cpp
@@ -23,4 +24,9 @@ find_package(PNG REQUIRED)
 target_link_libraries(stiffis PRIVATE PNG::PNG)
 target_link_libraries(stiffis PRIVATE stiffis_fuzzy stiffis_ruleformat stiffis_kinematics
                       stiffis_stiffness stiffis_calibration stiffis_hostio stiffis_svg_canvas)
+# `stiffis plan`: the planner, the rule file's stability through the cycle's bindings, hostsim's
+# polishing raster and study postures (sim/trajectory.h), and a worker thread per core.
+find_package(Threads REQUIRED)
+target_link_libraries(stiffis PRIVATE stiffis_planner stiffis_cycle stiffis_hostsim_core
+                      Threads::Threads)
 add_subdirectory(sim)

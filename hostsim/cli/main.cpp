@@ -22,6 +22,8 @@ constexpr Subcommand kSubcommands[] = {
     {"kin", stiffis::cli::run_kin, "forward kinematics and Jacobian per posture (CSV)"},
     {"stiffness", stiffis::cli::run_stiffness, "Cartesian stiffness and indices per posture (CSV)"},
     {"calibrate", stiffis::cli::run_calibrate, "identify joint stiffness from measurements"},
+    {"plan", stiffis::cli::run_plan,
+     "stiffness-optimal branch and tool-axis rotation along a path"},
 };
 
 void print_usage(std::FILE* to) {

@@ -90,6 +90,12 @@ Trajectory make_study_postures(std::size_t samples_per_posture) {
   return t;
 }
 
+std::array<double, 3> polish_offset_m(const PolishParams& params, double time_s) {
+  return {params.half_length_x_m * std::sin(2.0 * std::numbers::pi * time_s / params.period_x_s),
+          params.half_width_y_m * std::sin(2.0 * std::numbers::pi * time_s / params.period_y_s),
+          0.0};
+}
+
 std::optional<Trajectory> make_polish_sweep(const JointAngles& start, std::size_t samples,
                                             double rate_hz, const PolishParams& params,
                                             const KinematicsFn& kinematics, std::string& error) {
@@ -123,12 +129,8 @@ std::optional<Trajectory> make_polish_sweep(const JointAngles& start, std::size_
   for (std::size_t k = 0; k <= samples; ++k) {
     const std::size_t i = k == 0 ? 0 : k - 1;
     const double time_s = static_cast<double>(i) / rate_hz;
-    const Eigen::Vector3d goal =
-        centre +
-        Eigen::Vector3d(
-            params.half_length_x_m * std::sin(2.0 * std::numbers::pi * time_s / params.period_x_s),
-            params.half_width_y_m * std::sin(2.0 * std::numbers::pi * time_s / params.period_y_s),
-            0.0);
+    const std::array<double, 3> offset = polish_offset_m(params, time_s);
+    const Eigen::Vector3d goal = centre + Eigen::Vector3d(offset[0], offset[1], offset[2]);
     bool converged = false;
     const int iterations = k == 0 ? kLeadInIterations : kMaxIterations;
     for (int it = 0; it < iterations && !converged; ++it) {

@@ -75,6 +75,9 @@ struct PolishParams {
   double period_x_s = 2.0;        ///< one back-and-forth stroke, s
   double period_y_s = 16.0;       ///< one full sweep across the plane and back, s
 };
+/// The raster's offset from its centre at `time_s` (base frame, m; z is 0): what the sweep
+/// follows, and what `stiffis plan --raster polish` plans.
+std::array<double, 3> polish_offset_m(const PolishParams& params, double time_s);
 std::optional<Trajectory> make_polish_sweep(const JointAngles& start, std::size_t samples,
                                             double rate_hz, const PolishParams& params,
                                             const KinematicsFn& kinematics, std::string& error);
