@@ -1,0 +1,257 @@
+// `stiffis plan` as a user runs it: the built binary on the polishing raster and on small tool
+// path CSVs. Its trajectory must parse with hostsim's own reader and put the TCP where the
+// report says (forward kinematics in-process, 1e-9 m: the CSV's %.17g degrees round-trip), keep
+// every joint step within the bound, and agree with its report and summary; bad arguments and
+// bad rows must be named, with exit 2 and 1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/ur_presets.h>
+#include "csv.h"
+#include "sim/trajectory.h"
+#include "text_files.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using stiffis::kinematics::JointVector;
+using stiffis::test::Outcome;
+using stiffis::test::read_text;
+using stiffis::test::write_text;
+
+const std::string kSource = STIFFIS_SOURCE_DIR;
+const std::string kBinary = std::string(STIFFIS_BINARY_DIR) + "/bin/stiffis";
+constexpr double kDeg = std::numbers::pi / 180.0;
+// Quick grids keep each run well under a second: 60 raster points, 36 rotations.
+const std::string kQuick = "plan --robot ur5e --tool 0,100,150 --tool-axis-free -180:180:10 ";
+
+fs::path scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::path(STIFFIS_BINARY_DIR) / "tests" / "cli_scratch" /
+                 (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+Outcome run_stiffis(const fs::path& dir, const std::string& args) {
+  const std::string command =
+      "cd '" + dir.string() + "' && '" + kBinary + "' " + args + " </dev/null >stdout 2>stderr";
+  const int status = std::system(command.c_str());
+  Outcome r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_text(dir / "stdout");
+  r.err = read_text(dir / "stderr");
+  return r;
+}
+
+std::vector<std::vector<double>> read_report(const fs::path& file) {
+  std::istringstream in(read_text(file));
+  stiffis::cli::CsvReader csv(in, file.string());
+  EXPECT_EQ(csv.header(),
+            (std::vector<std::string>{"point", "x_mm", "y_mm", "z_mm", "branch", "tool_axis_deg",
+                                      "objective", "baseline_objective", "gain_percent"}));
+  std::vector<std::vector<double>> rows;
+  stiffis::cli::CsvRow row;
+  while (csv.next(row)) {
+    std::vector<double> values;
+    for (std::size_t c = 0; c < row.fields.size(); ++c) {
+      values.push_back(row.fields[c].empty() ? std::nan("") : csv.number(row, c));
+    }
+    rows.push_back(values);
+  }
+  return rows;
+}
+
+stiffis::kinematics::Chain ur5e_with_tool() {
+  stiffis::kinematics::RobotModel robot = *stiffis::kinematics::find_ur_preset("ur5e");
+  robot.has_tool = true;
+  robot.tool.translation_m = stiffis::kinematics::Vector3(0, 0.1, 0.15);
+  stiffis::kinematics::Chain chain;
+  EXPECT_EQ(stiffis::kinematics::prepare_chain(robot, chain).error,
+            stiffis::kinematics::ModelError::kNone);
+  return chain;
+}
+
+TEST(CliPlan, RasterTrajectoryPlaysInHostsimAndReachesThePath) {
+  const fs::path dir = scratch();
+  const Outcome r =
+      run_stiffis(dir, kQuick +
+                           "--raster polish --points 60 --seconds 2.4 --out plan.csv --report "
+                           "report.csv --plot plan.svg --max-joint-step-deg 8");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // One summary line with both gains.
+  const std::regex summary(
+      R"(^plan: 60 points, branch [0-7], 36 tool-axis rotations; working stiffness N/mm: min ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\), mean ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\); .* s \([12] threads?\)\n$)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(r.out, m, summary)) << r.out;
+
+  std::string error;
+  const auto trajectory = stiffis::hostsim::read_csv_trajectory((dir / "plan.csv").string(), error);
+  ASSERT_TRUE(trajectory) << error;
+  ASSERT_EQ(trajectory->size(), 60u);
+  const auto report = read_report(dir / "report.csv");
+  ASSERT_EQ(report.size(), 60u);
+
+  const stiffis::kinematics::Chain chain = ur5e_with_tool();
+  JointVector q_start;
+  const auto& posture3 = stiffis::hostsim::study_postures()[2];
+  for (Eigen::Index j = 0; j < 6; ++j)
+    q_start(j) = posture3.q_deg[static_cast<std::size_t>(j)] * kDeg;
+  const stiffis::kinematics::Pose start = stiffis::kinematics::forward_kinematics(chain, q_start);
+  double min = 1e300;
+  double sum = 0;
+  JointVector previous = JointVector::Zero();
+  for (std::size_t i = 0; i < 60; ++i) {
+    JointVector q;
+    for (Eigen::Index j = 0; j < 6; ++j) q(j) = trajectory->q_rad[i][static_cast<std::size_t>(j)];
+    const stiffis::kinematics::Pose pose = stiffis::kinematics::forward_kinematics(chain, q);
+    // The TCP is on the raster point of the report, its z axis the start pose's, and it is
+    // turned about that axis by the reported rotation.
+    const stiffis::kinematics::Vector3 p(report[i][1], report[i][2], report[i][3]);
+    EXPECT_LT((pose.translation_m * 1e3 - p).norm(), 1e-6) << "point " << i;
+    const stiffis::kinematics::Matrix3 turned =
+        start.rotation *
+        Eigen::AngleAxisd(report[i][5] * kDeg, stiffis::kinematics::Vector3::UnitZ())
+            .toRotationMatrix();
+    EXPECT_LT((pose.rotation - turned).cwiseAbs().maxCoeff(), 1e-9) << "point " << i;
+    if (i > 0) {
+      EXPECT_LE((q - previous).cwiseAbs().maxCoeff(), 8 * kDeg + 1e-12) << "point " << i;
+    }
+    previous = q;
+    min = std::min(min, report[i][6]);
+    sum += report[i][6];
+    EXPECT_NEAR(report[i][8], 100 * (report[i][6] - report[i][7]) / report[i][7], 1e-9);
+  }
+  EXPECT_NEAR(std::stod(m[1]), min, 0.05 + 1e-9);
+  EXPECT_NEAR(std::stod(m[3]), sum / 60, 0.05 + 1e-9);
+  EXPECT_NE(read_text(dir / "plan.svg").find("<svg"), std::string::npos);
+}
+
+TEST(CliPlan, ThePlanDoesNotDependOnTheThreadCount) {
+  const fs::path dir = scratch();
+  ASSERT_EQ(run_stiffis(
+                dir, kQuick + "--raster polish --points 30 --seconds 1.2 --threads 1 --out one.csv")
+                .exit_code,
+            0);
+  ASSERT_EQ(run_stiffis(
+                dir, kQuick + "--raster polish --points 30 --seconds 1.2 --threads 2 --out two.csv")
+                .exit_code,
+            0);
+  EXPECT_EQ(read_text(dir / "one.csv"), read_text(dir / "two.csv"));
+  EXPECT_FALSE(read_text(dir / "one.csv").empty());
+}
+
+// A 20-point line in front of the arm, written with both orientation forms.
+void write_line_paths(const fs::path& dir) {
+  const double roll = 180, pitch = 0, yaw = 30;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw * kDeg, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(pitch * kDeg, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(roll * kDeg, Eigen::Vector3d::UnitX()));
+  std::ostringstream quaternion;
+  std::ostringstream rpy;
+  quaternion.precision(17);
+  rpy.precision(17);
+  quaternion << "x_mm,y_mm,z_mm,qw,qx,qy,qz\n";
+  rpy << "yaw_deg,x_mm,y_mm,z_mm,roll_deg,pitch_deg\n";  // any column order
+  for (int i = 0; i < 20; ++i) {
+    const double x = -450 + 5.0 * i;
+    quaternion << x << ",-150,200," << q.w() << "," << q.x() << "," << q.y() << "," << q.z()
+               << "\n";
+    rpy << yaw << "," << x << ",-150,200," << roll << "," << pitch << "\n";
+  }
+  write_text(dir / "quaternion.csv", quaternion.str());
+  write_text(dir / "rpy.csv", rpy.str());
+}
+
+TEST(CliPlan, QuaternionAndRollPitchYawPathsGiveTheSamePlan) {
+  const fs::path dir = scratch();
+  write_line_paths(dir);
+  const Outcome a = run_stiffis(dir, kQuick + "--path quaternion.csv --out a.csv");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const Outcome b = run_stiffis(dir, kQuick + "--path rpy.csv --out b.csv");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  std::string error;
+  const auto ta = stiffis::hostsim::read_csv_trajectory((dir / "a.csv").string(), error);
+  const auto tb = stiffis::hostsim::read_csv_trajectory((dir / "b.csv").string(), error);
+  ASSERT_TRUE(ta && tb) << error;
+  ASSERT_EQ(ta->size(), 20u);
+  ASSERT_EQ(tb->size(), 20u);
+  for (std::size_t i = 0; i < 20; ++i) {
+    for (std::size_t j = 0; j < 6; ++j) EXPECT_NEAR(ta->q_rad[i][j], tb->q_rad[i][j], 1e-9);
+  }
+}
+
+TEST(CliPlan, StabilityObjectiveUsesTheRuleFile) {
+  const fs::path dir = scratch();
+  const Outcome r =
+      run_stiffis(dir, kQuick +
+                           "--raster polish --points 20 --seconds 0.8 --objective stability "
+                           "--rules '" +
+                           kSource + "/rules/ur5e_stability.fcl' --out s.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("; stability: min "), std::string::npos) << r.out;
+}
+
+struct BadCase {
+  std::string args;
+  int exit_code;
+  std::string message;
+};
+
+TEST(CliPlan, BadArgumentsAndRowsAreNamed) {
+  const fs::path dir = scratch();
+  write_line_paths(dir);
+  write_text(dir / "bad_quaternion.csv",
+             "x_mm,y_mm,z_mm,qw,qx,qy,qz\n-450,-150,200,1,0,0,0\n"
+             "-445,-150,200,0.9,0,0,0\n");
+  write_text(dir / "mixed.csv", "x_mm,y_mm,z_mm,qw,qx,qy,qz,roll_deg\n1,2,3,1,0,0,0,0\n");
+  write_text(dir / "extra.csv", "x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg,speed\n1,2,3,0,0,0,1\n");
+  write_text(dir / "far.csv", "x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n5000,0,0,0,0,0\n");
+  const std::string raster = "--raster polish --points 10 --out o.csv ";
+  const BadCase cases[] = {
+      {kQuick + "--raster polish", 2, "--out FILE (the trajectory CSV) is required"},
+      {kQuick + raster + "--path rpy.csv", 2, "give exactly one of --path FILE or --raster polish"},
+      {kQuick + "--raster spiral --out o.csv", 2, "--raster: unknown 'spiral' (polish)"},
+      {"plan --robot ur5e --tool-axis-free 10:0:5 " + raster, 2,
+       "--tool-axis-free: MAX 0 below MIN"},
+      {"plan --robot ur5e --tool-axis-free 0:10 " + raster, 2,
+       "--tool-axis-free: expected MIN:MAX:STEP in degrees, got '0:10'"},
+      {"plan --robot ur5e --tool-axis-free 0:360:0.1 " + raster, 2,
+       "--tool-axis-free: 3600 rotations, at most 720"},
+      {kQuick + raster + "--objective stiffest", 2,
+       "--objective: unknown 'stiffest' (working, normal, min, stability)"},
+      {kQuick + raster + "--objective stability", 2, "--objective stability needs --rules FILE"},
+      {kQuick + raster + "--aggregate median", 2, "--aggregate: unknown 'median' (min, mean)"},
+      {kQuick + raster + "--max-joint-step-deg 0", 2, "--max-joint-step-deg: must be > 0"},
+      {kQuick + raster + "--force feed:-3", 2, "--force feed:N: N must be >= 0"},
+      {kQuick + raster + "--plot p.gif", 2, "--plot p.gif: expected a .svg or .png file"},
+      {kQuick + "--path bad_quaternion.csv --out o.csv", 1,
+       "bad_quaternion.csv:3: column 4 'qw': quaternion (qw,qx,qy,qz) has length 0.9"},
+      {kQuick + "--path mixed.csv --out o.csv", 1,
+       "mixed.csv:1: give the orientation as qw,qx,qy,qz or as roll_deg,pitch_deg,yaw_deg"},
+      {kQuick + "--path extra.csv --out o.csv", 1, "extra.csv:1: column 7 'speed': unknown"},
+      {kQuick + "--path far.csv --out o.csv", 1,
+       "no feasible plan: far.csv:2 (point 0): no branch and tool-axis rotation reaches it"},
+  };
+  for (const BadCase& c : cases) {
+    const Outcome r = run_stiffis(dir, c.args);
+    EXPECT_EQ(r.exit_code, c.exit_code) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / "o.csv")) << c.args;  // nothing written on a refusal
+  }
+}
+
+}  // namespace
