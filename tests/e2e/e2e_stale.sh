@@ -2,7 +2,8 @@
 # Stale input: three stalls of 80 ms against a 20 ms stale timeout and a 2 ms supervision
 # period. Each must be reported on the bus (STATUS state 1) no earlier than the timeout and no
 # later than one supervision period after it, measured on the bus (kernel timestamps of our last
-# sample completed on the bus before the stall, and of the first stale STATUS).
+# sample completed on the bus before the stall, and of the first stale STATUS). Then, in the same
+# guest boot, `stiffis plan`'s trajectory of the polishing raster is played with 0 mismatches.
 source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
 timeout_us=20000
 period_us=2000
@@ -31,4 +32,21 @@ expect_le "latest detection (us)" "$(hs stale_detect_max_us)" \
 expect_eq "firmware: stale_events (start + episodes + end)" "$(fw stale_events)" "$(($(hs stale_episodes) + 2))"
 expect_eq "mismatched samples" "$(hs mismatches)" 0
 expect_eq "lost answers" "$(hs lost)" 0
-e2e_pass e2e_stale
+
+# The planner's trajectory in the same guest boot (issue 12; a boot of its own would cost ~10 s):
+# `stiffis plan` on the shipped polishing raster, the trajectory it writes played on the bus,
+# every answer exact. 300 samples, 0.6 s at 500 Hz.
+plan="$E2E_TMP/plan.csv"
+"$E2E_BIN/stiffis" plan --robot ur5e --tool 0,100,150 --raster polish --points 300 --seconds 12 \
+  --out "$plan" >"$E2E_TMP/plan-summary.txt" 2>&1 || e2e_fail "stiffis plan: $(cat "$E2E_TMP/plan-summary.txt")"
+conf=$(e2e_config plan)
+e2e_start_firmware "$conf"
+e2e_hostsim --config "$conf" --rate 500 --trajectory "csv:$plan" ||
+  e2e_fail "stiffis-hostsim reported a failure on the planned trajectory"
+e2e_stop_firmware
+expect_eq "plan: samples sent" "$(hs samples)" 300
+expect_eq "plan: mismatched samples" "$(hs mismatches)" 0
+expect_eq "plan: lost answers" "$(hs lost)" 0
+expect_eq "plan: answered" "$(hs answered)" "$(hs expected_answers)"
+expect_eq "plan: firmware results" "$(fw results)" "$(hs answered)"
+e2e_pass e2e_stale "and the planned raster: $(cut -d';' -f2 "$E2E_TMP/plan-summary.txt")"
