@@ -490,7 +490,8 @@ int run(const ParsedArgs& args) {
   }
 
   // --- plan every placement, keep the best
-  const auto started = std::chrono::steady_clock::now();
+  double evaluation_seconds = 0;  // IK and kernel calls
+  double dp_seconds = 0;          // the programme itself
   ProgressBar progress(points * placements.size());
   std::optional<PlanOutcome> best;
   std::string last_failure;
@@ -501,8 +502,11 @@ int run(const ParsedArgs& args) {
     PlanOutcome outcome;
     outcome.placement_m = offset;
     ProgressBar* bar = placements.size() == 1 ? &progress : nullptr;
+    const auto evaluation_started = std::chrono::steady_clock::now();
     outcome.evaluation = evaluate_path(models, placed, grid.rotation_rad, point_settings,
                                        rules ? &*rules : nullptr, start, threads, bar);
+    const auto dp_started = std::chrono::steady_clock::now();
+    evaluation_seconds += std::chrono::duration<double>(dp_started - evaluation_started).count();
     progress.show(++placement_index * points);
     std::vector<std::uint16_t> predecessor(
         planner::path_predecessor_cells(points, grid.rotation_rad.size()));
@@ -511,6 +515,8 @@ int run(const ParsedArgs& args) {
     const planner::PathStatus status = planner::plan_path(
         outcome.evaluation.cells, points, static_cast<std::uint16_t>(grid.rotation_rad.size()),
         plan_settings, predecessor, values, outcome.sample_of_point, outcome.result);
+    dp_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - dp_started).count();
     if (status != planner::PathStatus::kOk) {
       last_failure = status == planner::PathStatus::kNoFeasiblePath
                          ? no_plan_reason(outcome.evaluation, points, names, step_deg)
@@ -524,8 +530,6 @@ int run(const ParsedArgs& args) {
   if (!best) {
     throw std::runtime_error("no feasible plan: " + last_failure);
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   // --- the baseline: rotation 0, the branch nearest the start posture, at the part's place
   std::vector<double> baseline(points, std::numeric_limits<double>::quiet_NaN());
@@ -551,6 +555,9 @@ int run(const ParsedArgs& args) {
   }
 
   // --- outputs
+  std::size_t feasible_candidates = 0;
+  for (const planner::PathCandidate& c : best->evaluation.cells) feasible_candidates += c.feasible;
+  const std::size_t used_threads = std::min<std::size_t>(threads, grid.rotation_rad.size());
   const std::size_t samples = best->evaluation.samples;
   std::vector<double> plan(points);
   std::vector<const planner::PathCandidate*> chosen(points);
@@ -604,6 +611,11 @@ int run(const ParsedArgs& args) {
     std::snprintf(text, sizeof text, "%.1f", v);
     return std::string(text);
   };
+  const auto number2 = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", v);
+    return std::string(text);
+  };
   const std::string baseline_min_text = baseline_complete ? number(baseline_min) : "incomplete";
   const std::string baseline_mean_text = baseline_complete ? number(baseline_mean) : "incomplete";
   const std::string summary =
@@ -624,8 +636,10 @@ int run(const ParsedArgs& args) {
               << " points";
   }
   std::cout << "; " << points * planner::kPathBranches * samples * placements.size()
-            << " candidates (points x 8 branches x rotations) in " << number(seconds) << " s ("
-            << std::min<std::size_t>(threads, samples) << " threads)\n";
+            << " candidates (points x 8 branches x rotations, " << feasible_candidates
+            << " of the plan's placement feasible) evaluated in " << number2(evaluation_seconds)
+            << " s (" << used_threads << (used_threads == 1 ? " thread" : " threads")
+            << "), programme " << number2(dp_seconds) << " s\n";
   if (!plot_path.empty()) {
     plot::PlanFigure figure;
     figure.title = "stiffis plan: " + objective_name + " along " + path.source;

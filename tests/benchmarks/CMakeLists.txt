@@ -18,7 +18,7 @@ add_library(stiffis_bench_workloads STATIC workloads.cpp)
 target_include_directories(stiffis_bench_workloads SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(stiffis_bench_workloads
   PUBLIC stiffis_fuzzy stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_canproto
-         stiffis_cycle stiffis_node
+         stiffis_cycle stiffis_node stiffis_planner
          PkgConfig::FUZZYLITE ${orocos_kdl_LIBRARIES}
   PRIVATE stiffis_warnings stiffis_test_paths)
 # fuzzylite's and KDL's headers are not -Wconversion/-Wshadow clean.

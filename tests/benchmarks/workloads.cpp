@@ -21,6 +21,8 @@
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/node/answer.h>
 #include <stiffis/node/sample_assembler.h>
+#include <stiffis/planner/path_plan.h>
+#include <stiffis/planner/tool_axis_search.h>
 #include <stiffis/ruleformat/fcl.h>
 #include <stiffis/ruleformat/ruleformat.h>
 #include <stiffis/stiffness/kernel.h>
@@ -277,6 +279,80 @@ class StiffnessKernel : public Workload {
   stiffness::Output out_;
 };
 
+// ---- Planner ----------------------------------------------------------------------------
+
+// The ur5e with a polishing head 100 mm off the flange axis and 150 mm out (the README's plan):
+// a rotation about the tool axis then really moves the arm.
+stiffness::Model ur5e_with_head() {
+  kinematics::RobotModel robot = ur5e();
+  robot.has_tool = true;
+  robot.tool.translation_m = kinematics::Vector3(0, 0.1, 0.15);
+  stiffness::Model model;
+  if (stiffness::prepare_model(robot, stiffness::Settings{}, model).robot.error !=
+      kinematics::ModelError::kNone)
+    throw std::runtime_error("ur5e preset invalid");
+  return model;
+}
+
+// The in-loop search at the firmware's default: 36 rotations, each an IK and a kernel call.
+class ToolAxisSearch : public Workload {
+ public:
+  ToolAxisSearch() : q_(postures()), model_(ur5e_with_head()) {}
+  double step(std::size_t i) override {
+    (void)planner::search_tool_axis(model_, workspace_, q_[i % kInputCount], settings_, advice_);
+    return advice_.rotation_rad;
+  }
+
+ private:
+  std::vector<kinematics::JointVector> q_;
+  stiffness::Model model_;
+  stiffness::Workspace workspace_;
+  planner::ToolAxisSearchSettings settings_{};
+  planner::ToolAxisAdvice advice_;
+};
+
+// One point of the path programme: the transitions from one point's 8 x 36 candidates to the
+// next one's (both passes of max-min), on candidates evaluated at two raster points 10 mm apart.
+class PathDpPoint : public Workload {
+ public:
+  static constexpr std::uint16_t kSamples = 36;
+  PathDpPoint()
+      : cells_(2 * planner::kPathBranches * kSamples),
+        predecessor_(planner::path_predecessor_cells(2, kSamples)),
+        values_(planner::path_value_cells(kSamples)),
+        chosen_(2) {
+    const stiffness::Model model = ur5e_with_head();
+    stiffness::Workspace ws;
+    kinematics::JointVector q;
+    q << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4;
+    kinematics::Pose pose = kinematics::forward_kinematics(model.chain, q);
+    std::vector<double> rotations(kSamples);
+    for (std::size_t s = 0; s < kSamples; ++s)
+      rotations[s] = -3.14159 + 0.17453 * static_cast<double>(s);
+    const std::span<planner::PathCandidate> all(cells_);
+    const std::size_t row = planner::kPathBranches * kSamples;
+    bool ok = planner::evaluate_path_point(model, ws, pose, rotations, {}, {}, q, all.first(row)) ==
+              planner::PathStatus::kOk;
+    pose.translation_m.x() += 0.01;
+    ok = ok && planner::evaluate_path_point(model, ws, pose, rotations, {}, all.first(row), q,
+                                            all.subspan(row)) == planner::PathStatus::kOk;
+    if (!ok) throw std::runtime_error("path DP workload: candidates not evaluated");
+  }
+  double step(std::size_t) override {
+    (void)planner::plan_path(cells_, 2, kSamples, settings_, predecessor_, values_, chosen_,
+                             result_);
+    return result_.objective_min;
+  }
+
+ private:
+  std::vector<planner::PathCandidate> cells_;
+  std::vector<std::uint16_t> predecessor_;
+  std::vector<double> values_;
+  std::vector<std::uint16_t> chosen_;
+  planner::PathPlanSettings settings_{};
+  planner::PathPlanResult result_;
+};
+
 // The whole control cycle as the firmware runs it on one sample: decode and assemble the three
 // JOINTS frames, kernel, engine, encode RESULT, INDICES and STATUS (sockets excluded).
 // With a reload, every sample comes right after a hot reload (two rule sets taken in turn): the
@@ -421,6 +497,10 @@ const std::vector<WorkloadInfo>& workloads() {
                  make<WholeCycle, Reload::kPreparedOffTheCycle>});
     w.push_back({reload, "reset in the cycle", "cycle_reload/reset_in_cycle",
                  make<WholeCycle, Reload::kResetInTheCycle>});
+    w.push_back({"planner: in-loop tool-axis search, 36 rotations (IK + kernel each)", "stiffis",
+                 "tool_axis_search/stiffis", make<ToolAxisSearch>});
+    w.push_back({"planner: path DP, one point (8 branches x 36 rotations, max-min)", "stiffis",
+                 "path_dp_point/stiffis", make<PathDpPoint>});
     return w;
   }();
   return all;

@@ -94,7 +94,7 @@ TEST(CliPlan, RasterTrajectoryPlaysInHostsimAndReachesThePath) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // One summary line with both gains.
   const std::regex summary(
-      R"(^plan: 60 points, branch [0-7], 36 tool-axis rotations; working stiffness N/mm: min ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\), mean ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\); .* s \([12] threads?\)\n$)");
+      R"(^plan: 60 points, branch [0-7], 36 tool-axis rotations; working stiffness N/mm: min ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\), mean ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\); [0-9]+ candidates .* evaluated in [0-9.]+ s \([12] threads?\), programme [0-9.]+ s\n$)");
   std::smatch m;
   ASSERT_TRUE(std::regex_match(r.out, m, summary)) << r.out;
 
