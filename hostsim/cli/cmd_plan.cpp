@@ -534,13 +534,14 @@ int run(const ParsedArgs& args) {
   // --- the baseline: rotation 0, the branch nearest the start posture, at the part's place
   std::vector<double> baseline(points, std::numeric_limits<double>::quiet_NaN());
   std::size_t baseline_missing = points;
+  std::uint8_t baseline_branch = 0;
   {
     const std::vector<stiffness::Model> models = point_models(robot, path, force, names);
     planner::PathPointSettings baseline_settings = point_settings;
     baseline_settings.margin = kinematics::SingularityThresholds{0, 0, 0, 0};
     const Evaluation e = evaluate_path(models, path, {0.0}, baseline_settings,
                                        rules ? &*rules : nullptr, start, 1, nullptr);
-    std::uint8_t branch = 0;
+    std::uint8_t& branch = baseline_branch;
     if (planner::nearest_branch(std::span(e.cells).first(planner::kPathBranches), start, branch)) {
       baseline_missing = 0;
       for (std::size_t i = 0; i < points; ++i) {
@@ -620,9 +621,10 @@ int run(const ParsedArgs& args) {
   const std::string baseline_mean_text = baseline_complete ? number(baseline_mean) : "incomplete";
   const std::string summary =
       "plan: " + std::to_string(points) + " points, branch " + std::to_string(best->result.branch) +
-      ", " + std::to_string(samples) + " tool-axis rotations; " + objective_name +
-      (*unit ? std::string(" ") + unit : "") + ": min " + number(best->result.objective_min) +
-      " (baseline " + baseline_min_text + ", " +
+      (baseline_missing < points ? " (baseline " + std::to_string(baseline_branch) + ")" : "") +
+      ", " + count_of(static_cast<long long>(samples), "tool-axis rotation") + "; " +
+      objective_name + (*unit ? std::string(" ") + unit : "") + ": min " +
+      number(best->result.objective_min) + " (baseline " + baseline_min_text + ", " +
       (baseline_complete ? percent_text(best->result.objective_min, baseline_min) : "n/a") +
       "), mean " + number(best->result.objective_mean) + " (baseline " + baseline_mean_text + ", " +
       (baseline_complete ? percent_text(best->result.objective_mean, baseline_mean) : "n/a") + ")";
