@@ -94,7 +94,7 @@ TEST(CliPlan, RasterTrajectoryPlaysInHostsimAndReachesThePath) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // One summary line with both gains.
   const std::regex summary(
-      R"(^plan: 60 points, branch [0-7], 36 tool-axis rotations; working stiffness N/mm: min ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\), mean ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\); [0-9]+ candidates .* evaluated in [0-9.]+ s \([12] threads?\), programme [0-9.]+ s\n$)");
+      R"(^plan: 60 points, branch [0-7] \(baseline [0-7]\), 36 tool-axis rotations; working stiffness N/mm: min ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\), mean ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\); [0-9]+ candidates .* evaluated in [0-9.]+ s \([12] threads?\), programme [0-9.]+ s\n$)");
   std::smatch m;
   ASSERT_TRUE(std::regex_match(r.out, m, summary)) << r.out;
 
@@ -121,6 +121,7 @@ TEST(CliPlan, RasterTrajectoryPlaysInHostsimAndReachesThePath) {
     // The TCP is on the raster point of the report, its z axis the start pose's, and it is
     // turned about that axis by the reported rotation.
     const stiffis::kinematics::Vector3 p(report[i][1], report[i][2], report[i][3]);
+    // readme-tests: planner 1e-6
     EXPECT_LT((pose.translation_m * 1e3 - p).norm(), 1e-6) << "point " << i;
     const stiffis::kinematics::Matrix3 turned =
         start.rotation *

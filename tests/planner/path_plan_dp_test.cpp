@@ -136,7 +136,7 @@ TEST(PathPlanDp, EqualsBruteForceOnRandomSmallPaths) {
   int found = 0;
   int not_found = 0;
   int bound_mattered = 0;  // trials whose optimum without the step bound is better
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {  // readme-tests: planner 300
     const std::size_t points = 1 + static_cast<std::size_t>(trial % 5);    // 1..5
     const auto samples = static_cast<std::uint16_t>(1 + (trial / 5) % 4);  // 1..4
     PathPlanSettings settings;

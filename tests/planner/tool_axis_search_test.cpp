@@ -82,7 +82,8 @@ TEST(ToolAxisSearch, FindsTheBestRotationOfAReferenceSweep) {
   EXPECT_EQ(advice.feasible, settings.samples);
   EXPECT_EQ(advice.near_singular, 0u);
   // Same IK and kernel, the rotation matrix built differently: 1e-9 relative.
-  EXPECT_NEAR(advice.objective_best, expected.best, 1e-9 * expected.best);
+  EXPECT_NEAR(advice.objective_best, expected.best,
+              1e-9 * expected.best);  // readme-tests: planner 1e-9
   EXPECT_NEAR(advice.rotation_rad, expected.rotation, 1e-12);
   EXPECT_GT(advice.objective_best, 1.001 * advice.objective_now);
 
