@@ -1,5 +1,6 @@
 #include <stiffis/kinematics/ur_inverse_kinematics.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <Eigen/LU>
@@ -13,13 +14,15 @@ constexpr Scalar kTwoPi = 2 * std::numbers::pi;
 // in validate_robot_model) rejects a wrong matrix without rejecting rounded input.
 constexpr Scalar kOrthonormalityTolerance = 1e-9;
 
-// Where a square root or an acos argument crosses its boundary (shoulder: wrist centre radius
-// below |d4|; elbow: |cos q3| > 1) by less than this, the value is clamped onto the boundary and
-// the solution flagged singular; beyond it the branch is unreachable. The arguments carry a
+// A square root or an acos argument (shoulder: wrist-centre radius minus |d4|; elbow:
+// 1 - |cos q3|) within this of its boundary is flagged singular; one past the boundary by less
+// than this is clamped onto it, beyond that the branch is unreachable. The arguments carry a
 // rounding error of ~1e-15 (a few ulps of the reach), so 1e-12 is a thousandfold margin, and
 // clamping moves the reached point by at most ~1e-12 x reach (shoulder: the radius error
 // itself; elbow: a2 a3 1e-12 / distance, below 1e-11 m for every preset, stretched or folded),
-// far inside the 1e-10 x reach the solutions are checked to.
+// far inside the 1e-10 x reach the solutions are checked to. Inside the boundary nothing is
+// clamped: the solution stays exact, and the two branches across the boundary differ by at
+// most ~sqrt(1e-12) rad.
 constexpr Scalar kBoundaryTolerance = 1e-12;
 
 // |sin q5| below this: axes 4 and 6 are parallel to rounding (x6.z1 and y6.z1 are products of
@@ -85,7 +88,8 @@ IkStatus prepare_target(const Chain& chain, const Pose& end_pose, const JointVec
 
 // The wrist centre lies at d4 along z1 = (s1, -c1, 0) from the plane of x1 and z0, so
 //   p5x = rho c1 + d4 s1,  p5y = rho s1 - d4 c1,  rho = +-sqrt(px^2 + py^2 - d4^2),
-// solved for (c1, s1) without a trigonometric call. shoulder_right picks rho > 0.
+// solved for (c1, s1) without a trigonometric call. shoulder_right picks rho > 0. The comment
+// of kBoundaryTolerance bounds what clamping rho to 0 costs.
 bool solve_shoulder(const Chain& chain, const Target& target, bool shoulder_right,
                     const JointVector& reference, ShoulderRoot& root) {
   const UrGeometry g = geometry_of(chain);
@@ -104,16 +108,14 @@ bool solve_shoulder(const Chain& chain, const Target& target, bool shoulder_righ
     root.singular = kIkShoulderSingular;
     return true;
   }
-  Scalar rho = 0;
-  if (excess <= tolerance) {
-    root.singular = kIkShoulderSingular;
-  } else {
-    rho = std::sqrt(excess * (radius + std::abs(g.d4)));
-    if (!shoulder_right) rho = -rho;
-  }
-  const Scalar radius_squared = radius * radius;
-  root.c1 = (rho * px - g.d4 * py) / radius_squared;
-  root.s1 = (g.d4 * px + rho * py) / radius_squared;
+  if (excess <= tolerance) root.singular = kIkShoulderSingular;
+  Scalar rho = std::sqrt(std::max(excess, Scalar(0)) * (radius + std::abs(g.d4)));
+  if (!shoulder_right) rho = -rho;
+  // Divided by |(rho, d4)| |p5 xy| rather than |p5 xy|^2 so that (c1, s1) stays a unit vector
+  // when rho was clamped: z1 must be unit for the rotation to be exact.
+  const Scalar scale = std::hypot(rho, g.d4) * radius;
+  root.c1 = (rho * px - g.d4 * py) / scale;
+  root.s1 = (g.d4 * px + rho * py) / scale;
   root.q1 = std::atan2(root.s1, root.c1);
   root.rho_m = rho;
   return true;
@@ -167,14 +169,10 @@ bool solve_elbow(const Chain& chain, const Target& target, const ShoulderRoot& r
   Scalar c3 = (u * u + v * v - g.a2 * g.a2 - g.a3 * g.a3) / (2 * g.a2 * g.a3);
   if (std::abs(c3) > 1 + kBoundaryTolerance) return false;
   std::uint8_t singular = root.singular | wrist.singular;
-  Scalar s3 = 0;
-  if (std::abs(c3) >= 1 - kBoundaryTolerance) {
-    c3 = c3 > 0 ? 1 : -1;
-    singular |= kIkElbowSingular;
-  } else {
-    s3 = std::sqrt((1 - c3) * (1 + c3));
-    if (elbow_down) s3 = -s3;
-  }
+  if (std::abs(c3) >= 1 - kBoundaryTolerance) singular |= kIkElbowSingular;
+  c3 = std::clamp(c3, Scalar(-1), Scalar(1));
+  Scalar s3 = std::sqrt((1 - c3) * (1 + c3));
+  if (elbow_down) s3 = -s3;
   const Scalar q3 = std::atan2(s3, c3);
   // (u, v) is (a2 + a3 c3, a3 s3) turned by q2.
   const Scalar k1 = g.a2 + g.a3 * c3;

@@ -20,8 +20,8 @@
 // tool, else the flange).
 //
 // Singular cases give the solutions that exist, flagged, never NaN. On a singular boundary
-// the two branches across it coincide: both are returned, equal and flagged, so every branch
-// index that reaches the pose has a solution.
+// the two branches across it coincide: both are returned and flagged, so every branch index
+// that reaches the pose has a solution.
 //  - shoulder (rho = 0: p5 on the plane through axis 1 parallel to axis 2, |p5 xy| = |d4|):
 //    the two q1 roots meet; only when p5 lies on axis 1 itself (possible only with d4 = 0) is
 //    q1 free, and then it is taken from the reference;
@@ -29,11 +29,12 @@
 //    absorb the rest;
 //  - elbow (sin q3 = 0: arm stretched or folded): q3 = 0 or pi; if the folded arm puts p5 on
 //    axis 2 (|a2| = |a3|) q2 is free and is taken from the reference.
-// Tolerances: a square-root or acos argument past its boundary by less than 1e-12 (relative;
-// the rounding error is ~1e-15) is clamped onto it and flagged, beyond that the branch is
-// unreachable; |sin q5| < 1e-12 counts as 0. Clamping moves the reached pose by <= ~1e-12 x
-// reach, so every solution reproduces the pose by FK to 1e-10 x Chain::reach_m in position and
-// 1e-10 in rotation (Frobenius norm), the accuracy the tests check.
+// Tolerances: a square-root or acos argument within 1e-12 (relative; its rounding error is
+// ~1e-15) of its boundary is flagged singular, and clamped onto the boundary when it lies past
+// it by less than that; further past, the branch is unreachable. |sin q5| < 1e-12 counts as 0.
+// Near a boundary the two flagged branches differ by at most ~1e-6 rad. Clamping moves the
+// reached pose by <= ~1e-12 x reach, so every solution reproduces the pose by FK to 1e-10 x
+// Chain::reach_m in position and 1e-10 in rotation (Frobenius norm), as the tests check.
 //
 // Cost: O(1) fixed, a bounded number of trigonometric calls per solution, no iteration
 // (about 20 atan2/sqrt/hypot calls for all eight).
