@@ -18,6 +18,7 @@
 #include <stiffis/kinematics/forward_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include "allocation_counter.h"
+#include "kdl_chain.h"
 #include "random_postures.h"
 
 namespace stiffis::kinematics {
@@ -32,23 +33,6 @@ unsigned kdl_index(int i) {
   return static_cast<unsigned>(i);
 }
 
-KDL::Chain kdl_chain(const RobotModel& model) {
-  KDL::Chain chain;
-  for (const JointDh& j : model.joints) {
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
-                                  KDL::Frame::DH(j.a_m, j.alpha_rad, j.d_m, j.theta_offset_rad)));
-  }
-  if (model.has_tool) {
-    const Matrix3& r = model.tool.rotation;
-    const Vector3& t = model.tool.translation_m;
-    const KDL::Frame tool(KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2),
-                                        r(2, 0), r(2, 1), r(2, 2)),
-                          KDL::Vector(t.x(), t.y(), t.z()));
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), tool));
-  }
-  return chain;
-}
-
 struct Disagreement {
   double position = 0;          // m
   double rotation = 0;          // dimensionless
@@ -59,7 +43,7 @@ struct Disagreement {
 Disagreement compare_with_kdl(const RobotModel& model, std::uint64_t seed) {
   Chain chain;
   EXPECT_EQ(prepare_chain(model, chain).error, ModelError::kNone);
-  const KDL::Chain reference = kdl_chain(model);
+  const KDL::Chain reference = test::kdl_chain(model);
   KDL::ChainFkSolverPos_recursive fk(reference);
   KDL::ChainJntToJacSolver jac(reference);
   KDL::JntArray q_kdl(6);
@@ -145,7 +129,7 @@ TEST(KdlDifferential, EndFrameJacobianMatchesKdlChangeBase) {
   const RobotModel& model = *find_ur_preset("ur5e");
   Chain chain;
   ASSERT_EQ(prepare_chain(model, chain).error, ModelError::kNone);
-  const KDL::Chain reference = kdl_chain(model);
+  const KDL::Chain reference = test::kdl_chain(model);
   KDL::ChainFkSolverPos_recursive fk(reference);
   KDL::ChainJntToJacSolver jac(reference);
   std::mt19937_64 rng(7);

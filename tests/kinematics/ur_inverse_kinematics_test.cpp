@@ -18,13 +18,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/robot_file.h>
 #include <stiffis/kinematics/ur_inverse_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
+#include "allocation_counter.h"
 #include "random_postures.h"
 
 namespace stiffis::kinematics {
@@ -186,6 +191,427 @@ TEST(UrInverseKinematics, RoundTripsRandomPosturesOfEveryPresetOnAllBranches) {
         static_cast<double>(stats.solutions) / stats.postures, stats.undecided_counts,
         stats.worst_position, stats.worst_rotation, stats.worst_scaled_joint);
   }
+}
+
+// --- Singular postures, built so the factor is exactly (or to rounding) zero ---------------
+
+// Near a singular boundary the two flagged branches differ by up to ~sqrt(1e-12) rad (see the
+// header); the posture's own branch gives it back to the same.
+constexpr double kSingularJointTolerance = 1e-5;
+
+// Solves the pose of `q` with `reference` and checks every solution by FK. The solutions that
+// share the posture's choice of the bits in `shared` sit on the same singular boundary: each
+// must carry `flag`, and its partner across the `bit` boundary must exist and coincide. (The
+// other solutions put the wrist centre, or z1, elsewhere and are in general regular: the
+// elbow singularity of one q1 root is not that of the other.)
+IkSolutions expect_singular(const Chain& chain, const JointVector& q, const JointVector& reference,
+                            std::uint8_t flag, std::uint8_t bit, std::uint8_t shared) {
+  const Pose pose = forward_kinematics(chain, q);
+  const std::uint8_t own = ur_ik_branch_of(chain, q);
+  IkSolutions all;
+  EXPECT_EQ(solve_ur_ik(chain, pose, reference, all), IkStatus::kOk);
+  int on_boundary = 0;
+  for (std::uint8_t k = 0; k < all.count; ++k) {
+    const IkSolution& s = all.solution[k];
+    EXPECT_TRUE(s.q_rad.allFinite());
+    const PoseError error = pose_error(chain, s.q_rad, pose);
+    EXPECT_LE(error.position, kPoseTolerance);
+    EXPECT_LE(error.rotation, kPoseTolerance);
+    if ((s.branch & shared) != (own & shared)) continue;
+    ++on_boundary;
+    EXPECT_NE(s.singular & flag, 0) << "branch " << +s.branch << " not flagged";
+    bool partner_found = false;
+    for (std::uint8_t m = 0; m < all.count; ++m) {
+      if (all.solution[m].branch != (s.branch ^ bit)) continue;
+      partner_found = true;
+      EXPECT_LE(joint_distance(all.solution[m].q_rad, s.q_rad), kSingularJointTolerance);
+    }
+    EXPECT_TRUE(partner_found) << "branch " << +s.branch;
+  }
+  // The posture's own branch and its partner, at least.
+  EXPECT_GE(on_boundary, 2);
+  return all;
+}
+
+const IkSolution* on_branch(const IkSolutions& all, std::uint8_t branch) {
+  for (std::uint8_t k = 0; k < all.count; ++k) {
+    if (all.solution[k].branch == branch) return &all.solution[k];
+  }
+  return nullptr;
+}
+
+TEST(UrInverseKinematics, WristSingularTakesQ6FromTheReference) {
+  std::mt19937_64 rng(11);
+  int edge_cases = 0;
+  for (const RobotModel& preset : ur_presets()) {
+    const Chain chain = prepared(preset);
+    for (const double q5 : {0.0, std::numbers::pi, -std::numbers::pi, 2 * std::numbers::pi}) {
+      JointVector q = test::random_posture(preset, rng);
+      q(4) = q5;
+      const IkSolutions all = expect_singular(chain, q, q, kIkWristSingular, kIkBranchWristFlipped,
+                                              kIkBranchShoulderRight);
+      const IkSolution* own = on_branch(all, ur_ik_branch_of(chain, q));
+      ASSERT_NE(own, nullptr) << preset.name_view();
+      EXPECT_LE(joint_distance(own->q_rad, q), kSingularJointTolerance) << preset.name_view();
+      // Another reference for q6: q6 follows it, q2..q4 absorb the difference, FK still holds.
+      JointVector reference = q;
+      reference(5) += 0.7;
+      const IkSolutions moved = expect_singular(chain, q, reference, kIkWristSingular,
+                                                kIkBranchWristFlipped, kIkBranchShoulderRight);
+      const std::uint8_t own_shoulder = ur_ik_branch_of(chain, q) & kIkBranchShoulderRight;
+      for (std::uint8_t k = 0; k < moved.count; ++k) {
+        const IkSolution& s = moved.solution[k];
+        if ((s.branch & kIkBranchShoulderRight) != own_shoulder) continue;
+        const double from_reference = angle_distance(s.q_rad(5), reference(5));
+        if (from_reference > 1e-14) {
+          // The reference's q6 swung o4 out of the elbow's reach: the nearest q6 that reaches
+          // puts the elbow on the edge of its annulus, no farther than the posture's own q6.
+          ++edge_cases;
+          EXPECT_NE(s.singular & kIkElbowSingular, 0) << preset.name_view();
+          EXPECT_LE(from_reference, 0.7 + 1e-12) << preset.name_view();
+        }
+      }
+    }
+  }
+  // Both cases occur in these 28 postures (a fixed seed: the count is reproducible).
+  EXPECT_GT(edge_cases, 0);
+}
+
+TEST(UrInverseKinematics, ElbowSingularGivesBothElbowsEqual) {
+  std::mt19937_64 rng(12);
+  for (const RobotModel& preset : ur_presets()) {
+    const Chain chain = prepared(preset);
+    for (const double q3 : {0.0, std::numbers::pi, -std::numbers::pi}) {
+      JointVector q = test::random_posture(preset, rng);
+      q(2) = q3;
+      const IkSolutions all = expect_singular(chain, q, q, kIkElbowSingular, kIkBranchElbowDown,
+                                              kIkBranchShoulderRight | kIkBranchWristFlipped);
+      const IkSolution* own = on_branch(all, ur_ik_branch_of(chain, q));
+      ASSERT_NE(own, nullptr) << preset.name_view();
+      EXPECT_LE(joint_distance(own->q_rad, q), kSingularJointTolerance) << preset.name_view();
+    }
+  }
+}
+
+// A posture with rho = a2 c2 + a3 c23 + d5 s234 = 0: q2, q3 drawn until |a2 c2 + a3 c23| < |d5|,
+// then q4 puts s234 where it cancels.
+JointVector shoulder_singular_posture(const RobotModel& model, std::mt19937_64& rng) {
+  const auto& j = model.joints;
+  for (;;) {
+    JointVector q = test::random_posture(model, rng);
+    const double arm = j[1].a_m * std::cos(q(1)) + j[2].a_m * std::cos(q(1) + q(2));
+    if (std::abs(arm) >= 0.9 * std::abs(j[4].d_m)) continue;
+    q(3) = std::asin(-arm / j[4].d_m) - q(1) - q(2);
+    return q;
+  }
+}
+
+TEST(UrInverseKinematics, ShoulderSingularGivesBothShouldersEqual) {
+  std::mt19937_64 rng(13);
+  for (const RobotModel& preset : ur_presets()) {
+    const Chain chain = prepared(preset);
+    for (int n = 0; n < 4; ++n) {
+      const JointVector q = shoulder_singular_posture(preset, rng);
+      ASSERT_LT(std::abs(shoulder_rho(chain, q)), 1e-15);
+      const IkSolutions all =
+          expect_singular(chain, q, q, kIkShoulderSingular, kIkBranchShoulderRight, 0);
+      const IkSolution* own = on_branch(all, ur_ik_branch_of(chain, q));
+      ASSERT_NE(own, nullptr) << preset.name_view();
+      EXPECT_LE(joint_distance(own->q_rad, q), kSingularJointTolerance) << preset.name_view();
+    }
+  }
+}
+
+TEST(UrInverseKinematics, WristCentreOnAxis1TakesQ1FromTheReference) {
+  // d4 = 0 puts the wrist centre on axis 1 when rho = 0: every q1 reaches it.
+  RobotModel model = *find_ur_preset("ur5e");
+  model.joints[3].d_m = 0;
+  const Chain chain = prepared(model);
+  ASSERT_TRUE(chain.ur_structure);
+  std::mt19937_64 rng(14);
+  for (int n = 0; n < 4; ++n) {
+    const JointVector q = shoulder_singular_posture(model, rng);
+    JointVector reference = q;
+    reference(0) += 0.9;
+    const IkSolutions all =
+        expect_singular(chain, q, reference, kIkShoulderSingular, kIkBranchShoulderRight, 0);
+    for (std::uint8_t k = 0; k < all.count; ++k) {
+      EXPECT_LE(angle_distance(all.solution[k].q_rad(0), reference(0)), 1e-14);
+    }
+  }
+}
+
+TEST(UrInverseKinematics, FoldedArmWithEqualLinksTakesQ2FromTheReference) {
+  // |a2| = |a3| folded (q3 = pi) puts o4 on axis 2: every q2 reaches it.
+  RobotModel model = *find_ur_preset("ur5e");
+  model.joints[2].a_m = model.joints[1].a_m;
+  const Chain chain = prepared(model);
+  std::mt19937_64 rng(15);
+  for (int n = 0; n < 4; ++n) {
+    JointVector q = test::random_posture(model, rng);
+    q(2) = std::numbers::pi;
+    JointVector reference = q;
+    reference(1) += 0.6;
+    const IkSolutions all =
+        expect_singular(chain, q, reference, kIkElbowSingular, kIkBranchElbowDown,
+                        kIkBranchShoulderRight | kIkBranchWristFlipped);
+    const IkSolution* own = on_branch(all, ur_ik_branch_of(chain, q));
+    ASSERT_NE(own, nullptr);
+    EXPECT_LE(angle_distance(own->q_rad(1), reference(1)), 1e-14);
+  }
+}
+
+// --- Robot files, branches, wrapping --------------------------------------------------------
+
+TEST(UrInverseKinematics, RobotFileWithUrGeometryAndTool) {
+  // Not a preset: UR geometry with other lengths, degrees and millimetres, a tool, and limits
+  // that are not +-2 pi.
+  constexpr std::string_view kFile =
+      "stiffis-robot 1\n"
+      "name custom_ur\n"
+      "length-unit mm\n"
+      "angle-unit deg\n"
+      "joint 1  0     140   90  0  -360 360  3e5\n"
+      "joint 2  -500  0     0   0  -270 270  3e5\n"
+      "joint 3  -420  0     0   0  -180 180  2e5\n"
+      "joint 4  0     120   90  0  -360 360  5e4\n"
+      "joint 5  0     105  -90  0  -360 360  5e4\n"
+      "joint 6  0     95    0   0  -360 360  4e4\n"
+      "tool 10 -20 150  15 -30 45\n"
+      "end\n";
+  RobotModel model;
+  RobotFileError error;
+  ASSERT_TRUE(parse_robot_file(kFile, model, error)) << static_cast<int>(error.code);
+  const Chain chain = prepared(model);
+  ASSERT_TRUE(chain.ur_structure);
+  ASSERT_TRUE(model.has_tool);
+  std::mt19937_64 rng(16);
+  IkSolutions all;
+  int solutions = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const JointVector q = test::random_posture(model, rng);
+    const Pose pose = forward_kinematics(chain, q);
+    ASSERT_EQ(solve_ur_ik(chain, pose, q, all), IkStatus::kOk);
+    solutions += all.count;
+    const IkSolution* own = on_branch(all, ur_ik_branch_of(chain, q));
+    ASSERT_NE(own, nullptr) << n;
+    EXPECT_LE(joint_distance(own->q_rad, q), kJointTolerance / conditioning(chain, q)) << n;
+    for (std::uint8_t k = 0; k < all.count; ++k) {
+      const IkSolution& s = all.solution[k];
+      const PoseError e = pose_error(chain, s.q_rad, pose);
+      ASSERT_LE(e.position, kPoseTolerance);
+      ASSERT_LE(e.rotation, kPoseTolerance);
+      for (Eigen::Index i = 0; i < 6; ++i) {
+        const JointDh& joint = model.joints[static_cast<std::size_t>(i)];
+        ASSERT_GE(s.q_rad(i), joint.min_rad);
+        ASSERT_LE(s.q_rad(i), joint.max_rad);
+      }
+    }
+  }
+  // The +-180 deg elbow limit drops the wraps of q3 that a +-360 deg one would keep, but not
+  // whole branches: still more than the posture's own two per pose.
+  EXPECT_GT(solutions, 2 * 2000);
+}
+
+TEST(UrInverseKinematics, BranchSolverMatchesTheFullSolveOnEveryBranch) {
+  std::mt19937_64 rng(17);
+  for (const RobotModel& preset : ur_presets()) {
+    const Chain chain = prepared(preset);
+    for (int n = 0; n < 300; ++n) {
+      const JointVector q = test::random_posture(preset, rng);
+      const Pose pose = forward_kinematics(chain, q);
+      const JointVector reference = test::random_posture(preset, rng);
+      IkSolutions all;
+      ASSERT_EQ(solve_ur_ik(chain, pose, reference, all), IkStatus::kOk);
+      for (std::uint8_t branch = 0; branch < kMaxIkSolutions; ++branch) {
+        IkSolution one;
+        one.q_rad.setConstant(42);
+        const IkStatus status = solve_ur_ik_branch(chain, pose, branch, reference, one);
+        const IkSolution* full = on_branch(all, branch);
+        if (full == nullptr) {
+          EXPECT_EQ(status, IkStatus::kUnreachable) << preset.name_view();
+          EXPECT_EQ(one.q_rad, JointVector::Constant(42)) << "written although not kOk";
+          continue;
+        }
+        ASSERT_EQ(status, IkStatus::kOk) << preset.name_view();
+        EXPECT_EQ(one.branch, branch);
+        EXPECT_EQ(one.singular, full->singular);
+        EXPECT_EQ(one.q_rad, full->q_rad) << "the same arithmetic on both paths";
+      }
+    }
+  }
+}
+
+TEST(UrInverseKinematics, WrapsEachJointNearestTheReferenceWithinLimits) {
+  const RobotModel& preset = *find_ur_preset("ur10e");
+  const Chain chain = prepared(preset);
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> anywhere(-12.0, 12.0);
+  IkSolutions all;
+  for (int n = 0; n < 2000; ++n) {
+    const JointVector q = test::random_posture(preset, rng);
+    JointVector reference;
+    for (Eigen::Index i = 0; i < 6; ++i) reference(i) = anywhere(rng);  // outside limits too
+    ASSERT_EQ(solve_ur_ik(chain, forward_kinematics(chain, q), reference, all), IkStatus::kOk);
+    for (std::uint8_t k = 0; k < all.count; ++k) {
+      for (Eigen::Index i = 0; i < 6; ++i) {
+        const double value = all.solution[k].q_rad(i);
+        const JointDh& joint = preset.joints[static_cast<std::size_t>(i)];
+        ASSERT_GE(value, joint.min_rad);
+        ASSERT_LE(value, joint.max_rad);
+        // No other 2 pi multiple within the limits is nearer the reference.
+        for (const double other : {value - 2 * std::numbers::pi, value + 2 * std::numbers::pi}) {
+          if (other < joint.min_rad || other > joint.max_rad) continue;
+          ASSERT_LE(std::abs(value - reference(i)), std::abs(other - reference(i)) + 1e-12)
+              << "joint " << i + 1;
+        }
+      }
+    }
+  }
+}
+
+// --- Errors -----------------------------------------------------------------------------------
+
+TEST(UrInverseKinematics, RefusesAChainWithoutTheUrStructure) {
+  std::mt19937_64 rng(19);
+  const Chain general = prepared(test::random_arm(rng));
+  ASSERT_FALSE(general.ur_structure);
+  IkSolutions all;
+  all.count = 3;
+  IkSolution one;
+  const JointVector zero = JointVector::Zero();
+  EXPECT_EQ(solve_ur_ik(general, Pose{}, zero, all), IkStatus::kNotUrStructure);
+  EXPECT_EQ(all.count, 0) << "cleared first";
+  EXPECT_EQ(solve_ur_ik_branch(general, Pose{}, 0, zero, one), IkStatus::kNotUrStructure);
+  EXPECT_EQ(ur_ik_branch_of(general, zero), 0);
+  // UR alphas and offsets but no elbow link: the 2R would divide by a2 a3 = 0.
+  RobotModel no_elbow = *find_ur_preset("ur5");
+  no_elbow.joints[2].a_m = 0;
+  const Chain flat = prepared(no_elbow);
+  ASSERT_TRUE(flat.ur_structure);
+  EXPECT_EQ(solve_ur_ik(flat, forward_kinematics(flat, zero), zero, all),
+            IkStatus::kNotUrStructure);
+  EXPECT_STREQ(to_string(IkStatus::kNotUrStructure),
+               "robot is not of the UR structure (closed-form IK needs it)");
+}
+
+TEST(UrInverseKinematics, RefusesNonFiniteOrNonRotationInput) {
+  const Chain chain = prepared(*find_ur_preset("ur5e"));
+  const JointVector q = (JointVector() << 0.1, -1.2, 1.3, -1.4, -1.5, 0.6).finished();
+  const Pose good = forward_kinematics(chain, q);
+  IkSolutions all;
+  IkSolution one;
+  const auto refused = [&](const Pose& pose, const JointVector& reference) {
+    EXPECT_EQ(solve_ur_ik_branch(chain, pose, 0, reference, one), IkStatus::kNotFinite);
+    return solve_ur_ik(chain, pose, reference, all) == IkStatus::kNotFinite && all.count == 0;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  Pose bad = good;
+  bad.translation_m.y() = nan;
+  EXPECT_TRUE(refused(bad, q));
+  bad = good;
+  bad.rotation(2, 1) = inf;
+  EXPECT_TRUE(refused(bad, q));
+  JointVector bad_reference = q;
+  bad_reference(3) = nan;
+  EXPECT_TRUE(refused(good, bad_reference));
+  bad = good;
+  bad.rotation *= 1.001;  // not orthonormal
+  EXPECT_TRUE(refused(bad, q));
+  bad = good;
+  bad.rotation.col(0) = -bad.rotation.col(0);  // orthonormal, but a reflection
+  EXPECT_TRUE(refused(bad, q));
+  bad = good;
+  bad.rotation(0, 1) += 2e-9;  // beyond the 1e-9 orthonormality tolerance
+  EXPECT_TRUE(refused(bad, q));
+  bad = good;
+  bad.rotation(0, 1) += 1e-13;  // rounding-sized: accepted
+  EXPECT_EQ(solve_ur_ik(chain, bad, q, all), IkStatus::kOk);
+}
+
+TEST(UrInverseKinematics, ReportsPosesOutOfReach) {
+  const Chain chain = prepared(*find_ur_preset("ur5e"));
+  const JointVector zero = JointVector::Zero();
+  IkSolutions all;
+  IkSolution one;
+  Pose far;
+  far.translation_m = Vector3(2.0, 0.5, 0.3);  // beyond |a2| + |a3| + the wrist
+  EXPECT_EQ(solve_ur_ik(chain, far, zero, all), IkStatus::kUnreachable);
+  EXPECT_EQ(all.count, 0);
+  EXPECT_EQ(solve_ur_ik_branch(chain, far, 5, zero, one), IkStatus::kUnreachable);
+  // Wrist centre inside the cylinder of radius d4 around axis 1: no q1 root at all.
+  Pose inside;
+  inside.translation_m = Vector3(0.01, 0.02, 0.4 - 0.0996);  // z6 = z0: p5 = (0.01, 0.02, 0.4)
+  inside.rotation = Matrix3::Identity();
+  EXPECT_EQ(solve_ur_ik(chain, inside, zero, all), IkStatus::kUnreachable);
+  EXPECT_STREQ(to_string(IkStatus::kUnreachable), "pose out of reach");
+}
+
+TEST(UrInverseKinematics, ReportsPosesReachedOnlyOutsideTheLimits) {
+  RobotModel model = *find_ur_preset("ur5e");
+  const JointVector q = (JointVector() << 0.3, -1.2, 1.3, -1.4, -1.5, 0.6).finished();
+  IkSolutions all;
+  {
+    const Chain chain = prepared(model);
+    ASSERT_EQ(solve_ur_ik(chain, forward_kinematics(chain, q), q, all), IkStatus::kOk);
+  }
+  // A 0.01 rad window on joint 1 that contains no q1 of any solution (mod 2 pi).
+  double window = 0;
+  for (double start = -3.1; start < 3.1; start += 0.01) {
+    bool clear = true;
+    for (std::uint8_t k = 0; k < all.count; ++k) {
+      if (angle_distance(all.solution[k].q_rad(0), start + 0.005) < 0.01) clear = false;
+    }
+    if (clear) {
+      window = start;
+      break;
+    }
+  }
+  model.joints[0].min_rad = window;
+  model.joints[0].max_rad = window + 0.01;
+  const Chain limited = prepared(model);
+  const Pose pose = forward_kinematics(limited, q);
+  EXPECT_EQ(solve_ur_ik(limited, pose, q, all), IkStatus::kOutsideLimits);
+  EXPECT_EQ(all.count, 0);
+  IkSolution one;
+  one.q_rad.setConstant(42);
+  EXPECT_EQ(solve_ur_ik_branch(limited, pose, ur_ik_branch_of(limited, q), q, one),
+            IkStatus::kOutsideLimits);
+  EXPECT_EQ(one.q_rad, JointVector::Constant(42)) << "written although not kOk";
+  EXPECT_STREQ(to_string(IkStatus::kOutsideLimits), "pose reached only outside the joint limits");
+}
+
+TEST(UrInverseKinematics, RefusesABranchIndexAboveSeven) {
+  const Chain chain = prepared(*find_ur_preset("ur3"));
+  const JointVector q = JointVector::Constant(0.4);
+  IkSolution one;
+  EXPECT_EQ(solve_ur_ik_branch(chain, forward_kinematics(chain, q), 8, q, one),
+            IkStatus::kInvalidBranch);
+  EXPECT_STREQ(to_string(IkStatus::kInvalidBranch), "branch index above 7");
+}
+
+TEST(UrInverseKinematics, SolvingAllocatesNothing) {
+  const Chain chain = prepared(*find_ur_preset("ur16e"));
+  std::mt19937_64 rng(20);
+  std::vector<Pose> poses;
+  std::vector<JointVector> references;
+  for (int n = 0; n < 1000; ++n) {
+    const JointVector q = test::random_posture(chain.model, rng);
+    poses.push_back(forward_kinematics(chain, q));
+    references.push_back(q);
+  }
+  IkSolutions all;
+  IkSolution one;
+  int solved = 0;
+  test::AllocationScope scope;
+  for (std::size_t n = 0; n < poses.size(); ++n) {
+    solved += solve_ur_ik(chain, poses[n], references[n], all) == IkStatus::kOk;
+    const std::uint8_t branch = ur_ik_branch_of(chain, references[n]);
+    solved += solve_ur_ik_branch(chain, poses[n], branch, references[n], one) == IkStatus::kOk;
+  }
+  EXPECT_EQ(scope.count(), 0u);
+  EXPECT_EQ(solved, 2000);
 }
 
 }  // namespace

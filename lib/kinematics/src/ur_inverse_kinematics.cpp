@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <Eigen/LU>
 
 namespace stiffis::kinematics {
@@ -123,8 +124,47 @@ bool solve_shoulder(const Chain& chain, const Target& target, bool shoulder_righ
 
 // With z1 = (s1, -c1, 0) the flange axes satisfy z6.z1 = c5, x6.z1 = c6 s5, y6.z1 = -s6 s5,
 // and x4 = c5 (c6 x6 - s6 y6) - s5 z6 = c234 x1 + s234 z0.
-WristSolution solve_wrist(const Target& target, const ShoulderRoot& root, bool flipped,
-                          const JointVector& reference) {
+// At the wrist singularity the rotation fixes only q234 + sign(c5) q6, and q234 also swings
+// o4 = p5 - d5 z4 on a circle of radius d5 about the wrist centre: the reference's q6 can leave
+// the elbow out of reach where another q6 reaches. Then the nearest q234 (so the nearest q6) at
+// which the planar distance D lies in [||a2| - |a3||, |a2| + |a3|] is taken, from
+//   D^2 = W^2 + d5^2 - 2 d5 W sin(q234 - psi),  (W, psi) the polar form of (rho, p5z - d1).
+void keep_elbow_in_reach(const Chain& chain, const Target& target, const ShoulderRoot& root,
+                         Scalar c5, WristSolution& wrist) {
+  const UrGeometry g = geometry_of(chain);
+  const Scalar along = root.rho_m;
+  const Scalar up = target.wrist_centre_m.z() - g.d1;
+  const Scalar w = std::hypot(along, up);
+  const Scalar scale = 2 * g.d5 * w;
+  if (scale == 0) return;  // D does not depend on q234
+  const Scalar inner = std::abs(std::abs(g.a2) - std::abs(g.a3));
+  const Scalar outer = std::abs(g.a2) + std::abs(g.a3);
+  const Scalar base = w * w + g.d5 * g.d5;
+  Scalar low = (base - outer * outer) / scale;
+  Scalar high = (base - inner * inner) / scale;
+  if (scale < 0) std::swap(low, high);
+  low = std::max(low, Scalar(-1));
+  high = std::min(high, Scalar(1));
+  if (low > high) return;  // no q234 reaches: the elbow reports it unreachable
+  const Scalar sine = (wrist.s234 * along - wrist.c234 * up) / w;  // sin(q234 - psi)
+  if (sine >= low && sine <= high) return;
+  // sin(theta) in [low, high]: theta in [asin low, asin high] or [pi - asin high, pi - asin low].
+  const Scalar theta = wrist.q234 - std::atan2(up, along);
+  const Scalar edges[4] = {std::asin(low), std::asin(high), std::numbers::pi - std::asin(high),
+                           std::numbers::pi - std::asin(low)};
+  Scalar shift = std::remainder(edges[0] - theta, kTwoPi);
+  for (const Scalar edge : edges) {
+    const Scalar candidate = std::remainder(edge - theta, kTwoPi);
+    if (std::abs(candidate) < std::abs(shift)) shift = candidate;
+  }
+  wrist.q234 += shift;
+  wrist.q6 -= (c5 > 0 ? shift : -shift);
+  wrist.c234 = std::cos(wrist.q234);
+  wrist.s234 = std::sin(wrist.q234);
+}
+
+WristSolution solve_wrist(const Chain& chain, const Target& target, const ShoulderRoot& root,
+                          bool flipped, const JointVector& reference) {
   const Matrix3& r = target.flange.rotation;
   const Vector3 z1(root.s1, -root.c1, 0);
   const Scalar x6_z1 = r.col(0).dot(z1);
@@ -154,6 +194,7 @@ WristSolution solve_wrist(const Target& target, const ShoulderRoot& root, bool f
   wrist.c234 = along_x1 / norm;
   wrist.s234 = along_z0 / norm;
   wrist.q234 = std::atan2(along_z0, along_x1);
+  if (wrist.singular != 0) keep_elbow_in_reach(chain, target, root, c5, wrist);
   return wrist;
 }
 
@@ -166,7 +207,8 @@ bool solve_elbow(const Chain& chain, const Target& target, const ShoulderRoot& r
   const UrGeometry g = geometry_of(chain);
   const Scalar u = root.rho_m - g.d5 * wrist.s234;
   const Scalar v = target.wrist_centre_m.z() - g.d1 + g.d5 * wrist.c234;
-  Scalar c3 = (u * u + v * v - g.a2 * g.a2 - g.a3 * g.a3) / (2 * g.a2 * g.a3);
+  const Scalar distance_squared = u * u + v * v;
+  Scalar c3 = (distance_squared - g.a2 * g.a2 - g.a3 * g.a3) / (2 * g.a2 * g.a3);
   if (std::abs(c3) > 1 + kBoundaryTolerance) return false;
   std::uint8_t singular = root.singular | wrist.singular;
   if (std::abs(c3) >= 1 - kBoundaryTolerance) singular |= kIkElbowSingular;
@@ -179,8 +221,11 @@ bool solve_elbow(const Chain& chain, const Target& target, const ShoulderRoot& r
   const Scalar k2 = g.a3 * s3;
   const Scalar y = k1 * v - k2 * u;
   const Scalar x = k1 * u + k2 * v;
-  // Both zero: wrist centre on axis 2 (a folded arm with |a2| = |a3|), q2 is free.
-  const Scalar q2 = (x == 0 && y == 0) ? reference(1) : std::atan2(y, x);
+  // o4 on axis 2 (a folded arm with |a2| = |a3|): q2 is free. Any q2 then moves o4 by at most
+  // twice the distance, <= 2e-12 x reach.
+  const Scalar axis_tolerance = kBoundaryTolerance * chain.reach_m;
+  const bool on_axis_2 = distance_squared <= axis_tolerance * axis_tolerance;
+  const Scalar q2 = on_axis_2 ? reference(1) : std::atan2(y, x);
   solution.q_rad << root.q1, q2, q3, wrist.q234 - q2 - q3, wrist.q5, wrist.q6;
   solution.singular = singular;
   return true;
@@ -255,7 +300,7 @@ IkStatus solve_ur_ik(const Chain& chain, const Pose& end_pose, const JointVector
     ShoulderRoot root;
     if (!solve_shoulder(chain, target, shoulder != 0, reference_rad, root)) continue;
     for (std::uint8_t flipped = 0; flipped < 2; ++flipped) {
-      const WristSolution wrist = solve_wrist(target, root, flipped != 0, reference_rad);
+      const WristSolution wrist = solve_wrist(chain, target, root, flipped != 0, reference_rad);
       for (std::uint8_t elbow = 0; elbow < 2; ++elbow) {
         const auto branch = static_cast<std::uint8_t>(shoulder * kIkBranchShoulderRight +
                                                       flipped * kIkBranchWristFlipped + elbow);
@@ -284,7 +329,7 @@ IkStatus solve_ur_ik_branch(const Chain& chain, const Pose& end_pose, std::uint8
     return IkStatus::kUnreachable;
   }
   const WristSolution wrist =
-      solve_wrist(target, root, (branch & kIkBranchWristFlipped) != 0, reference_rad);
+      solve_wrist(chain, target, root, (branch & kIkBranchWristFlipped) != 0, reference_rad);
   IkSolution solution;
   const BranchOutcome outcome =
       solve_one(chain, target, root, wrist, branch, reference_rad, solution);
