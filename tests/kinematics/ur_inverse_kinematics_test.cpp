@@ -1,7 +1,7 @@
 // Closed-form UR inverse kinematics: FK round trips on random postures of every preset (all
 // branches, each checked by FK and by the branch its own posture reports), constructed singular
 // postures, a robot file with a tool, the error statuses, zero heap, and KDL's numeric IK as an
-// independent anchor.
+// independent anchor (its tolerance is stated at that test).
 //
 // Tolerances
 //  - FK of every solution: 1e-10 x reach in position, 1e-10 in rotation (Frobenius): the
@@ -15,6 +15,10 @@
 
 #include <gtest/gtest.h>
 
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +27,7 @@
 #include <random>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <stiffis/kinematics/forward_kinematics.h>
@@ -30,6 +35,7 @@
 #include <stiffis/kinematics/ur_inverse_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include "allocation_counter.h"
+#include "kdl_chain.h"
 #include "random_postures.h"
 
 namespace stiffis::kinematics {
@@ -612,6 +618,136 @@ TEST(UrInverseKinematics, SolvingAllocatesNothing) {
   }
   EXPECT_EQ(scope.count(), 0u);
   EXPECT_EQ(solved, 2000);
+}
+
+// --- KDL's numeric IK, the independent anchor --------------------------------------------------
+
+// Levenberg-Marquardt (KDL::ChainIkSolverPos_LMA) with unit weights, stopping at a twist error
+// norm of 1e-12 (m and rad). KDL measures the rotation error with Rotation::GetRot(), which
+// returns 0 for any rotation whose antisymmetric part is below KDL::epsilon (1e-6 by default):
+// with that, converged results were up to 1e-6 rad off in rotation. The test lowers
+// KDL::epsilon to 1e-15 while it runs. Converged, a result is then within ~1e-12 / conditioning
+// rad of an exact solution (the worst seen here is 2.2e-9 rad). It matches one of ours when
+// every joint agrees to 1e-7 rad (mod 2 pi): a 45-fold margin over that, and four decades below
+// the spacing of distinct solutions on the postures kept (conditioning >= 1e-3, so branches
+// across a boundary are >= ~1e-3 rad apart). Postures nearer a singularity are skipped: there
+// the numeric solver's joint error grows without bound while the pose error stays tiny.
+constexpr double kKdlEpsilon = 1e-12;
+constexpr double kKdlMatch = 1e-7;  // rad
+constexpr double kKdlMinConditioning = 1e-3;
+#ifdef STIFFIS_SANITIZED
+constexpr int kKdlPosesPerPreset = 5;
+#else
+constexpr int kKdlPosesPerPreset = 40;
+#endif
+constexpr int kKdlRandomStarts = 4;
+
+KDL::Frame kdl_frame(const Pose& pose) {
+  const Matrix3& r = pose.rotation;
+  const Vector3& t = pose.translation_m;
+  return KDL::Frame(KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
+                                  r(2, 1), r(2, 2)),
+                    KDL::Vector(t.x(), t.y(), t.z()));
+}
+
+// The solution of `all` nearest `q` (mod 2 pi), and its distance.
+std::pair<const IkSolution*, double> nearest(const IkSolutions& all, const JointVector& q) {
+  std::pair<const IkSolution*, double> best{nullptr, 1e9};
+  for (std::uint8_t k = 0; k < all.count; ++k) {
+    const double distance = joint_distance(all.solution[k].q_rad, q);
+    if (distance < best.second) best = {&all.solution[k], distance};
+  }
+  return best;
+}
+
+// KDL::epsilon lowered for one scope (see above), restored after.
+class KdlEpsilon {
+ public:
+  explicit KdlEpsilon(double value) : saved_(KDL::epsilon) { KDL::epsilon = value; }
+  ~KdlEpsilon() { KDL::epsilon = saved_; }
+  KdlEpsilon(const KdlEpsilon&) = delete;
+  KdlEpsilon& operator=(const KdlEpsilon&) = delete;
+
+ private:
+  double saved_;
+};
+
+TEST(UrInverseKinematics, EverySolutionKdlNumericIkConvergesToIsOneOfOurs) {
+  const KdlEpsilon resolution(1e-15);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> nudge(-0.05, 0.05);
+  int seeded_runs = 0, seeded_converged = 0, seeded_back = 0;
+  int random_runs = 0, random_converged = 0;
+  int skipped = 0;
+  double worst_match = 0;
+  std::uint8_t branches_reached_from_random = 0;  // bit b: branch b was found from a random start
+  for (const RobotModel& preset : ur_presets()) {
+    RobotModel model = preset;
+    if (model.name_view() == "ur10e") {  // one preset with a tool: KDL solves for the TCP too
+      model.has_tool = true;
+      model.tool = test::typical_tool();
+    }
+    const Chain chain = prepared(model);
+    const KDL::Chain reference = test::kdl_chain(model);
+    KDL::ChainIkSolverPos_LMA lma(reference, Eigen::Matrix<double, 6, 1>::Ones(), kKdlEpsilon);
+    KDL::JntArray seed(6), result(6);
+    for (int n = 0; n < kKdlPosesPerPreset;) {
+      const JointVector q = test::random_posture(model, rng);
+      if (conditioning(chain, q) < kKdlMinConditioning) {
+        ++skipped;
+        continue;
+      }
+      ++n;
+      const Pose pose = forward_kinematics(chain, q);
+      IkSolutions all;
+      ASSERT_EQ(solve_ur_ik(chain, pose, q, all), IkStatus::kOk);
+      bool all_regular = true;
+      for (std::uint8_t k = 0; k < all.count; ++k) {
+        all_regular =
+            all_regular && conditioning(chain, all.solution[k].q_rad) >= kKdlMinConditioning;
+      }
+      const KDL::Frame goal = kdl_frame(pose);
+      const auto check = [&](const JointVector& start) {
+        for (int i = 0; i < 6; ++i) seed(static_cast<unsigned>(i)) = start(i);
+        if (lma.CartToJnt(seed, goal, result) != 0) return static_cast<const IkSolution*>(nullptr);
+        JointVector found;
+        for (int i = 0; i < 6; ++i) found(i) = result(static_cast<unsigned>(i));
+        const auto [match, distance] = nearest(all, found);
+        // A converged result must be one of ours unless it is near-singular itself.
+        if (conditioning(chain, found) >= kKdlMinConditioning) {
+          EXPECT_LE(distance, kKdlMatch) << model.name_view() << " KDL found a solution we miss";
+          worst_match = std::max(worst_match, distance);
+        }
+        return match;
+      };
+      for (std::uint8_t k = 0; k < all.count && all_regular; ++k) {
+        JointVector start = all.solution[k].q_rad;
+        for (Eigen::Index i = 0; i < 6; ++i) start(i) += nudge(rng);
+        ++seeded_runs;
+        const IkSolution* match = check(start);
+        if (match == nullptr) continue;
+        ++seeded_converged;
+        seeded_back += match == &all.solution[k];
+      }
+      for (int r = 0; r < kKdlRandomStarts; ++r) {
+        ++random_runs;
+        const IkSolution* match = check(test::random_posture(model, rng));
+        if (match == nullptr) continue;
+        ++random_converged;
+        branches_reached_from_random |= static_cast<std::uint8_t>(1u << match->branch);
+      }
+    }
+  }
+  std::printf(
+      "KDL LMA: seeded near ours %d runs, %d converged, %d back to the seed's solution; "
+      "random starts %d runs, %d converged, branches reached 0x%02x; %d near-singular "
+      "postures skipped; worst KDL-to-ours distance %.2e rad\n",
+      seeded_runs, seeded_converged, seeded_back, random_runs, random_converged,
+      branches_reached_from_random, skipped, worst_match);
+  // Started 0.05 rad from a solution, Levenberg-Marquardt returns to it: most runs must (a
+  // solver that never converged would make the comparison empty).
+  EXPECT_GT(seeded_back, seeded_runs * 9 / 10);
+  EXPECT_GT(random_converged, random_runs / 4);
 }
 
 }  // namespace
