@@ -551,6 +551,13 @@ TEST(UrInverseKinematics, ReportsPosesOutOfReach) {
   inside.translation_m = Vector3(0.01, 0.02, 0.4 - 0.0996);  // z6 = z0: p5 = (0.01, 0.02, 0.4)
   inside.rotation = Matrix3::Identity();
   EXPECT_EQ(solve_ur_ik(chain, inside, zero, all), IkStatus::kUnreachable);
+  // Far enough for squares of the coordinates to overflow: still unreachable, never NaN.
+  for (const double huge : {1e150, 1e200, 1e300}) {
+    Pose overflowing;
+    overflowing.translation_m = Vector3(huge, 0.3 * huge, -huge);
+    EXPECT_EQ(solve_ur_ik(chain, overflowing, zero, all), IkStatus::kUnreachable) << huge;
+    EXPECT_EQ(solve_ur_ik_branch(chain, overflowing, 0, zero, one), IkStatus::kUnreachable);
+  }
   EXPECT_STREQ(to_string(IkStatus::kUnreachable), "pose out of reach");
 }
 

@@ -84,6 +84,9 @@ IkStatus prepare_target(const Chain& chain, const Pose& end_pose, const JointVec
   }
   target.flange = chain.model.has_tool ? end_pose * inverse(chain.model.tool) : end_pose;
   target.wrist_centre_m = target.flange.translation_m - g.d6 * target.flange.rotation.col(2);
+  // The wrist centre lies within |d1| + |a2| + |a3| + |d4| + |d5| <= reach of the base. Refusing
+  // it beyond keeps every later square finite (a 1e200 m pose would overflow to inf and NaN).
+  if (!(scaled_norm(target.wrist_centre_m) <= chain.reach_m)) return IkStatus::kUnreachable;
   return IkStatus::kOk;
 }
 
@@ -96,10 +99,10 @@ bool solve_shoulder(const Chain& chain, const Target& target, bool shoulder_righ
   const UrGeometry g = geometry_of(chain);
   const Scalar px = target.wrist_centre_m.x();
   const Scalar py = target.wrist_centre_m.y();
-  const Scalar radius = std::hypot(px, py);
+  const Scalar radius = std::sqrt(px * px + py * py);
   const Scalar tolerance = kBoundaryTolerance * chain.reach_m;
   const Scalar excess = radius - std::abs(g.d4);
-  if (excess < -tolerance) return false;
+  if (!(excess >= -tolerance)) return false;
   root = ShoulderRoot{};
   if (radius <= tolerance) {
     // Wrist centre on axis 1 (only possible with d4 = 0): every q1 reaches it.
@@ -114,7 +117,7 @@ bool solve_shoulder(const Chain& chain, const Target& target, bool shoulder_righ
   if (!shoulder_right) rho = -rho;
   // Divided by |(rho, d4)| |p5 xy| rather than |p5 xy|^2 so that (c1, s1) stays a unit vector
   // when rho was clamped: z1 must be unit for the rotation to be exact.
-  const Scalar scale = std::hypot(rho, g.d4) * radius;
+  const Scalar scale = std::sqrt(rho * rho + g.d4 * g.d4) * radius;
   root.c1 = (rho * px - g.d4 * py) / scale;
   root.s1 = (g.d4 * px + rho * py) / scale;
   root.q1 = std::atan2(root.s1, root.c1);
@@ -134,7 +137,7 @@ void keep_elbow_in_reach(const Chain& chain, const Target& target, const Shoulde
   const UrGeometry g = geometry_of(chain);
   const Scalar along = root.rho_m;
   const Scalar up = target.wrist_centre_m.z() - g.d1;
-  const Scalar w = std::hypot(along, up);
+  const Scalar w = std::sqrt(along * along + up * up);
   const Scalar scale = 2 * g.d5 * w;
   if (scale == 0) return;  // D does not depend on q234
   const Scalar inner = std::abs(std::abs(g.a2) - std::abs(g.a3));
@@ -163,15 +166,16 @@ void keep_elbow_in_reach(const Chain& chain, const Target& target, const Shoulde
   wrist.s234 = std::sin(wrist.q234);
 }
 
+// The wrist with sin q5 >= 0; wrist_flipped() gives the other sign.
 WristSolution solve_wrist(const Chain& chain, const Target& target, const ShoulderRoot& root,
-                          bool flipped, const JointVector& reference) {
+                          const JointVector& reference) {
   const Matrix3& r = target.flange.rotation;
   const Vector3 z1(root.s1, -root.c1, 0);
   const Scalar x6_z1 = r.col(0).dot(z1);
   const Scalar y6_z1 = r.col(1).dot(z1);
   WristSolution wrist;
   const Scalar c5 = r.col(2).dot(z1);
-  Scalar s5 = std::hypot(x6_z1, y6_z1);
+  Scalar s5 = std::sqrt(x6_z1 * x6_z1 + y6_z1 * y6_z1);
   Scalar c6 = 0;
   Scalar s6 = 0;
   if (s5 < kWristSinTolerance) {
@@ -181,7 +185,6 @@ WristSolution solve_wrist(const Chain& chain, const Target& target, const Should
     s6 = std::sin(wrist.q6);
     wrist.singular = kIkWristSingular;
   } else {
-    if (flipped) s5 = -s5;
     c6 = x6_z1 / s5;
     s6 = -y6_z1 / s5;
     wrist.q6 = std::atan2(s6, c6);
@@ -190,7 +193,7 @@ WristSolution solve_wrist(const Chain& chain, const Target& target, const Should
   const Vector3 x4 = c5 * (c6 * r.col(0) - s6 * r.col(1)) - s5 * r.col(2);
   const Scalar along_x1 = x4.x() * root.c1 + x4.y() * root.s1;
   const Scalar along_z0 = x4.z();
-  const Scalar norm = std::hypot(along_x1, along_z0);
+  const Scalar norm = std::sqrt(along_x1 * along_x1 + along_z0 * along_z0);
   wrist.c234 = along_x1 / norm;
   wrist.s234 = along_z0 / norm;
   wrist.q234 = std::atan2(along_z0, along_x1);
@@ -198,54 +201,89 @@ WristSolution solve_wrist(const Chain& chain, const Target& target, const Should
   return wrist;
 }
 
+// The other sign of sin q5: s5 -> -s5 turns (c6, s6) into (-c6, -s6) and x4 into -x4, so
+// q5 -> -q5, q6 -> q6 + pi, q234 -> q234 + pi, with no trigonometric call. At the wrist
+// singularity both signs are the same solution.
+WristSolution wrist_flipped(const WristSolution& wrist) {
+  if (wrist.singular != 0) return wrist;
+  WristSolution flipped = wrist;
+  flipped.q5 = -wrist.q5;
+  flipped.q6 = wrist.q6 + std::numbers::pi;
+  flipped.q234 = wrist.q234 + std::numbers::pi;
+  flipped.c234 = -wrist.c234;
+  flipped.s234 = -wrist.s234;
+  return flipped;
+}
+
+WristSolution solve_wrist_branch(const Chain& chain, const Target& target, const ShoulderRoot& root,
+                                 bool flipped, const JointVector& reference) {
+  const WristSolution wrist = solve_wrist(chain, target, root, reference);
+  return flipped ? wrist_flipped(wrist) : wrist;
+}
+
 // Planar 2R in the arm plane (x1, z0) from o1 to o4 = p5 - d5 z4, z4 = s234 x1 - c234 z0:
-//   u = a2 c2 + a3 c23 = rho - d5 s234,  v = a2 s2 + a3 s23 = p5z - d1 + d5 c234.
-// Returns false when the elbow cannot reach (|cos q3| beyond 1 by more than the tolerance).
-bool solve_elbow(const Chain& chain, const Target& target, const ShoulderRoot& root,
-                 const WristSolution& wrist, bool elbow_down, const JointVector& reference,
-                 IkSolution& solution) {
+//   u = a2 c2 + a3 c23 = rho - d5 s234,  v = a2 s2 + a3 s23 = p5z - d1 + d5 c234,
+// shared by both elbows: they differ only in the sign of s3 (and so of q3).
+struct ElbowPair {
+  Scalar u = 0, v = 0, c3 = 1, s3 = 0, q3 = 0;  // s3 >= 0, q3 = atan2(s3, c3)
+  bool on_axis_2 = false;
+  std::uint8_t singular = 0;
+};
+
+// False when the elbow cannot reach (|cos q3| beyond 1 by more than the tolerance).
+bool solve_elbow_pair(const Chain& chain, const Target& target, const ShoulderRoot& root,
+                      const WristSolution& wrist, ElbowPair& pair) {
   const UrGeometry g = geometry_of(chain);
-  const Scalar u = root.rho_m - g.d5 * wrist.s234;
-  const Scalar v = target.wrist_centre_m.z() - g.d1 + g.d5 * wrist.c234;
-  const Scalar distance_squared = u * u + v * v;
-  Scalar c3 = (distance_squared - g.a2 * g.a2 - g.a3 * g.a3) / (2 * g.a2 * g.a3);
-  if (std::abs(c3) > 1 + kBoundaryTolerance) return false;
-  std::uint8_t singular = root.singular | wrist.singular;
-  if (std::abs(c3) >= 1 - kBoundaryTolerance) singular |= kIkElbowSingular;
-  c3 = std::clamp(c3, Scalar(-1), Scalar(1));
-  Scalar s3 = std::sqrt((1 - c3) * (1 + c3));
-  if (elbow_down) s3 = -s3;
-  const Scalar q3 = std::atan2(s3, c3);
-  // (u, v) is (a2 + a3 c3, a3 s3) turned by q2.
-  const Scalar k1 = g.a2 + g.a3 * c3;
-  const Scalar k2 = g.a3 * s3;
-  const Scalar y = k1 * v - k2 * u;
-  const Scalar x = k1 * u + k2 * v;
+  pair.u = root.rho_m - g.d5 * wrist.s234;
+  pair.v = target.wrist_centre_m.z() - g.d1 + g.d5 * wrist.c234;
+  const Scalar distance_squared = pair.u * pair.u + pair.v * pair.v;
+  const Scalar c3 = (distance_squared - g.a2 * g.a2 - g.a3 * g.a3) / (2 * g.a2 * g.a3);
+  if (!(std::abs(c3) <= 1 + kBoundaryTolerance)) return false;
+  pair.singular = root.singular | wrist.singular;
+  if (std::abs(c3) >= 1 - kBoundaryTolerance) pair.singular |= kIkElbowSingular;
+  pair.c3 = std::clamp(c3, Scalar(-1), Scalar(1));
+  pair.s3 = std::sqrt((1 - pair.c3) * (1 + pair.c3));
+  pair.q3 = std::atan2(pair.s3, pair.c3);
   // o4 on axis 2 (a folded arm with |a2| = |a3|): q2 is free. Any q2 then moves o4 by at most
   // twice the distance, <= 2e-12 x reach.
   const Scalar axis_tolerance = kBoundaryTolerance * chain.reach_m;
-  const bool on_axis_2 = distance_squared <= axis_tolerance * axis_tolerance;
-  const Scalar q2 = on_axis_2 ? reference(1) : std::atan2(y, x);
-  solution.q_rad << root.q1, q2, q3, wrist.q234 - q2 - q3, wrist.q5, wrist.q6;
-  solution.singular = singular;
+  pair.on_axis_2 = distance_squared <= axis_tolerance * axis_tolerance;
   return true;
+}
+
+void solve_elbow(const Chain& chain, const ShoulderRoot& root, const WristSolution& wrist,
+                 const ElbowPair& pair, bool elbow_down, const JointVector& reference,
+                 IkSolution& solution) {
+  const UrGeometry g = geometry_of(chain);
+  const Scalar s3 = elbow_down ? -pair.s3 : pair.s3;
+  const Scalar q3 = elbow_down ? -pair.q3 : pair.q3;
+  // (u, v) is (a2 + a3 c3, a3 s3) turned by q2.
+  const Scalar k1 = g.a2 + g.a3 * pair.c3;
+  const Scalar k2 = g.a3 * s3;
+  const Scalar y = k1 * pair.v - k2 * pair.u;
+  const Scalar x = k1 * pair.u + k2 * pair.v;
+  const Scalar q2 = pair.on_axis_2 ? reference(1) : std::atan2(y, x);
+  solution.q_rad << root.q1, q2, q3, wrist.q234 - q2 - q3, wrist.q5, wrist.q6;
+  solution.singular = pair.singular;
 }
 
 // The 2 pi multiple of `angle_rad` nearest `reference_rad` (ties to the lower value) within
 // [min_rad, max_rad]; false when no multiple fits. The distance is convex in the multiple, so
-// the nearest admissible one is the unconstrained nearest clamped to the admissible range.
-// Doubles throughout: a far reference or wide limits cannot overflow an integer.
+// when the unconstrained nearest lies beyond a limit, the admissible multiple nearest that limit
+// is the answer. Doubles throughout: a far reference or wide limits cannot overflow an integer.
 bool wrap_into_limits(Scalar angle_rad, Scalar reference_rad, const JointDh& joint,
                       Scalar& wrapped_rad) {
-  const Scalar lowest = std::ceil((joint.min_rad - angle_rad) / kTwoPi);
-  const Scalar highest = std::floor((joint.max_rad - angle_rad) / kTwoPi);
-  Scalar turns = std::ceil((reference_rad - angle_rad) / kTwoPi - 0.5);
-  if (turns < lowest) turns = lowest;
-  if (turns > highest) turns = highest;
-  Scalar candidate = angle_rad + turns * kTwoPi;
-  // The divisions round: step once inward when the candidate lands just outside.
-  if (candidate < joint.min_rad) candidate += kTwoPi;
+  constexpr Scalar kTurnsPerRad = 1 / kTwoPi;
+  Scalar candidate =
+      angle_rad + kTwoPi * std::ceil((reference_rad - angle_rad) * kTurnsPerRad - 0.5);
+  if (candidate > joint.max_rad) {
+    candidate -= kTwoPi * std::ceil((candidate - joint.max_rad) * kTurnsPerRad);
+  } else if (candidate < joint.min_rad) {
+    candidate += kTwoPi * std::ceil((joint.min_rad - candidate) * kTurnsPerRad);
+  }
+  // The products round: step once inward when the candidate lands just outside.
   if (candidate > joint.max_rad) candidate -= kTwoPi;
+  if (candidate < joint.min_rad) candidate += kTwoPi;
   if (candidate < joint.min_rad || candidate > joint.max_rad) return false;
   wrapped_rad = candidate;
   return true;
@@ -261,24 +299,19 @@ bool wrap_solution(const Chain& chain, const JointVector& reference, IkSolution&
   return true;
 }
 
-// Counts of what the branches reached, to tell kUnreachable from kOutsideLimits.
+// Whether a branch reached the pose and fitted the limits, to tell kUnreachable from
+// kOutsideLimits.
 struct BranchOutcome {
   bool reached = false;
   bool within_limits = false;
 };
 
-BranchOutcome solve_one(const Chain& chain, const Target& target, const ShoulderRoot& root,
-                        const WristSolution& wrist, std::uint8_t branch,
-                        const JointVector& reference, IkSolution& solution) {
-  BranchOutcome outcome;
-  if (!solve_elbow(chain, target, root, wrist, (branch & kIkBranchElbowDown) != 0, reference,
-                   solution)) {
-    return outcome;
-  }
-  outcome.reached = true;
+bool finish(const Chain& chain, const ShoulderRoot& root, const WristSolution& wrist,
+            const ElbowPair& pair, std::uint8_t branch, const JointVector& reference,
+            IkSolution& solution) {
+  solve_elbow(chain, root, wrist, pair, (branch & kIkBranchElbowDown) != 0, reference, solution);
   solution.branch = branch;
-  outcome.within_limits = wrap_solution(chain, reference, solution);
-  return outcome;
+  return wrap_solution(chain, reference, solution);
 }
 
 IkStatus status_of(bool reached, bool within_limits) {
@@ -294,28 +327,27 @@ IkStatus solve_ur_ik(const Chain& chain, const Pose& end_pose, const JointVector
   Target target;
   const IkStatus prepared = prepare_target(chain, end_pose, reference_rad, target);
   if (prepared != IkStatus::kOk) return prepared;
-  bool reached = false;
-  bool within_limits = false;
+  BranchOutcome outcome;
   for (std::uint8_t shoulder = 0; shoulder < 2; ++shoulder) {
     ShoulderRoot root;
     if (!solve_shoulder(chain, target, shoulder != 0, reference_rad, root)) continue;
+    const WristSolution unflipped = solve_wrist(chain, target, root, reference_rad);
     for (std::uint8_t flipped = 0; flipped < 2; ++flipped) {
-      const WristSolution wrist = solve_wrist(chain, target, root, flipped != 0, reference_rad);
+      const WristSolution wrist = flipped != 0 ? wrist_flipped(unflipped) : unflipped;
+      ElbowPair pair;
+      if (!solve_elbow_pair(chain, target, root, wrist, pair)) continue;
+      outcome.reached = true;
       for (std::uint8_t elbow = 0; elbow < 2; ++elbow) {
         const auto branch = static_cast<std::uint8_t>(shoulder * kIkBranchShoulderRight +
                                                       flipped * kIkBranchWristFlipped + elbow);
-        IkSolution& slot = out.solution[out.count];
-        const BranchOutcome outcome =
-            solve_one(chain, target, root, wrist, branch, reference_rad, slot);
-        reached = reached || outcome.reached;
-        if (outcome.within_limits) {
-          within_limits = true;
+        if (finish(chain, root, wrist, pair, branch, reference_rad, out.solution[out.count])) {
+          outcome.within_limits = true;
           ++out.count;
         }
       }
     }
   }
-  return status_of(reached, within_limits);
+  return status_of(outcome.reached, outcome.within_limits);
 }
 
 IkStatus solve_ur_ik_branch(const Chain& chain, const Pose& end_pose, std::uint8_t branch,
@@ -329,12 +361,15 @@ IkStatus solve_ur_ik_branch(const Chain& chain, const Pose& end_pose, std::uint8
     return IkStatus::kUnreachable;
   }
   const WristSolution wrist =
-      solve_wrist(chain, target, root, (branch & kIkBranchWristFlipped) != 0, reference_rad);
+      solve_wrist_branch(chain, target, root, (branch & kIkBranchWristFlipped) != 0, reference_rad);
+  ElbowPair pair;
+  if (!solve_elbow_pair(chain, target, root, wrist, pair)) return IkStatus::kUnreachable;
   IkSolution solution;
-  const BranchOutcome outcome =
-      solve_one(chain, target, root, wrist, branch, reference_rad, solution);
-  if (outcome.within_limits) out = solution;
-  return status_of(outcome.reached, outcome.within_limits);
+  if (!finish(chain, root, wrist, pair, branch, reference_rad, solution)) {
+    return IkStatus::kOutsideLimits;
+  }
+  out = solution;
+  return IkStatus::kOk;
 }
 
 std::uint8_t ur_ik_branch_of(const Chain& chain, const JointVector& q_rad) {
