@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
 #include <stiffis/canproto/messages.h>
@@ -18,6 +19,7 @@
 #include <stiffis/cycle/rule_set.h>
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/ur_inverse_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/node/answer.h>
 #include <stiffis/node/sample_assembler.h>
@@ -258,6 +260,64 @@ class KdlKinematics : public Workload {
   KDL::Jacobian jacobian_{6};
 };
 
+// Inverse kinematics of the poses of postures(): stiffis all eight branches in closed form, KDL
+// one solution by Levenberg-Marquardt (ChainIkSolverPos_LMA at its defaults) started 0.1 rad
+// from the posture in every joint, as a tracking controller would start from the last one.
+class StiffisInverseKinematics : public Workload {
+ public:
+  StiffisInverseKinematics() : q_(postures()) {
+    if (kinematics::prepare_chain(ur5e(), chain_).error != kinematics::ModelError::kNone)
+      throw std::runtime_error("ur5e preset invalid");
+    for (const auto& q : q_) poses_.push_back(kinematics::forward_kinematics(chain_, q));
+  }
+  double step(std::size_t i) override {
+    const std::size_t n = i % kInputCount;
+    (void)kinematics::solve_ur_ik(chain_, poses_[n], q_[n], out_);
+    return out_.solution[0].q_rad(0) + out_.count;
+  }
+
+ private:
+  std::vector<kinematics::JointVector> q_;
+  std::vector<kinematics::Pose> poses_;
+  kinematics::Chain chain_;
+  kinematics::IkSolutions out_;
+};
+
+class KdlInverseKinematics : public Workload {
+ public:
+  KdlInverseKinematics() {
+    for (const auto& j : ur5e().joints)
+      chain_.addSegment(
+          KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
+                       KDL::Frame::DH(j.a_m, j.alpha_rad, j.d_m, j.theta_offset_rad)));
+    KDL::ChainFkSolverPos_recursive fk(chain_);
+    lma_ = std::make_unique<KDL::ChainIkSolverPos_LMA>(chain_);
+    for (const auto& v : postures()) {
+      KDL::JntArray q(6), seed(6);
+      for (unsigned j = 0; j < 6; ++j) {
+        q(j) = v[j];
+        seed(j) = v[j] + 0.1;
+      }
+      KDL::Frame pose;
+      fk.JntToCart(q, pose);
+      goals_.push_back(pose);
+      seeds_.push_back(seed);
+    }
+  }
+  double step(std::size_t i) override {
+    const std::size_t n = i % kInputCount;
+    lma_->CartToJnt(seeds_[n], goals_[n], result_);
+    return result_(0);
+  }
+
+ private:
+  KDL::Chain chain_;
+  std::unique_ptr<KDL::ChainIkSolverPos_LMA> lma_;
+  std::vector<KDL::Frame> goals_;
+  std::vector<KDL::JntArray> seeds_;
+  KDL::JntArray result_{6};
+};
+
 class StiffnessKernel : public Workload {
  public:
   StiffnessKernel() : q_(postures()) {
@@ -411,6 +471,11 @@ const std::vector<WorkloadInfo>& workloads() {
     const char* fkj = "kinematics: UR5e forward kinematics + Jacobian";
     w.push_back({fkj, "stiffis", "fk_jacobian/stiffis", make<StiffisKinematics, true>});
     w.push_back({fkj, "KDL", "fk_jacobian/kdl", make<KdlKinematics, true>});
+    const char* ik =
+        "kinematics: UR5e inverse kinematics (stiffis: all 8 solutions, closed form; "
+        "KDL: 1 solution, LMA from 0.1 rad away)";
+    w.push_back({ik, "stiffis", "ur_ik/stiffis", make<StiffisInverseKinematics>});
+    w.push_back({ik, "KDL", "ur_ik/kdl", make<KdlInverseKinematics>});
     w.push_back({"stiffness kernel: FK, J, compliance, deflection, all indices", "stiffis",
                  "kernel/stiffis", make<StiffnessKernel>});
     w.push_back(
