@@ -42,12 +42,14 @@ namespace stiffis::kinematics {
 namespace {
 
 #ifdef STIFFIS_SANITIZED
-constexpr int kRoundTripPosturesPerPreset = 2000;
+constexpr int kRoundTripPosturesPerPreset = 2000;  // readme-tests: ur-inverse 2,000
 #else
-constexpr int kRoundTripPosturesPerPreset = 100000;
+constexpr int kRoundTripPosturesPerPreset = 100000;  // readme-tests: ur-inverse 100,000
 #endif
-constexpr double kPoseTolerance = 1e-10;   // relative to the reach (position), rotation absolute
-constexpr double kJointTolerance = 1e-10;  // rad, divided by the conditioning (file comment)
+// Relative to the reach (position); the rotation tolerance is absolute.
+constexpr double kPoseTolerance = 1e-10;  // readme-tests: ur-inverse 1e-10
+// Radians, divided by the conditioning (see the file comment).
+constexpr double kJointTolerance = 1e-10;  // readme-tests: ur-inverse 1e-10
 
 Chain prepared(const RobotModel& model) {
   Chain chain;
@@ -639,15 +641,15 @@ TEST(UrInverseKinematics, SolvingAllocatesNothing) {
 // the spacing of distinct solutions on the postures kept (conditioning >= 1e-3, so branches
 // across a boundary are >= ~1e-3 rad apart). Postures nearer a singularity are skipped: there
 // the numeric solver's joint error grows without bound while the pose error stays tiny.
-constexpr double kKdlEpsilon = 1e-12;
-constexpr double kKdlMatch = 1e-7;  // rad
+constexpr double kKdlEpsilon = 1e-12;  // readme-tests: ur-inverse 1e-12
+constexpr double kKdlMatch = 1e-7;     // readme-tests: ur-inverse 1e-7
 constexpr double kKdlMinConditioning = 1e-3;
 #ifdef STIFFIS_SANITIZED
 constexpr int kKdlPosesPerPreset = 5;
 #else
-constexpr int kKdlPosesPerPreset = 40;
+constexpr int kKdlPosesPerPreset = 40;               // readme-tests: ur-inverse 40
 #endif
-constexpr int kKdlRandomStarts = 4;
+constexpr int kKdlRandomStarts = 4;  // readme-tests: ur-inverse 4
 
 KDL::Frame kdl_frame(const Pose& pose) {
   const Matrix3& r = pose.rotation;
@@ -680,9 +682,9 @@ class KdlEpsilon {
 };
 
 TEST(UrInverseKinematics, EverySolutionKdlNumericIkConvergesToIsOneOfOurs) {
-  const KdlEpsilon resolution(1e-15);
+  const KdlEpsilon resolution(1e-15);  // readme-tests: ur-inverse 1e-15
   std::mt19937_64 rng(21);
-  std::uniform_real_distribution<double> nudge(-0.05, 0.05);
+  std::uniform_real_distribution<double> nudge(-0.05, 0.05);  // readme-tests: ur-inverse 0.05
   int seeded_runs = 0, seeded_converged = 0, seeded_back = 0;
   int random_runs = 0, random_converged = 0;
   int skipped = 0;
