@@ -226,13 +226,17 @@ class StiffisKinematics : public Workload {
   kinematics::Jacobian jacobian_;
 };
 
+KDL::Chain kdl_ur5e() {
+  KDL::Chain chain;
+  for (const auto& j : ur5e().joints)
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
+                                  KDL::Frame::DH(j.a_m, j.alpha_rad, j.d_m, j.theta_offset_rad)));
+  return chain;
+}
+
 class KdlKinematics : public Workload {
  public:
-  explicit KdlKinematics(bool with_jacobian) : with_jacobian_(with_jacobian) {
-    for (const auto& j : ur5e().joints)
-      chain_.addSegment(
-          KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
-                       KDL::Frame::DH(j.a_m, j.alpha_rad, j.d_m, j.theta_offset_rad)));
+  explicit KdlKinematics(bool with_jacobian) : with_jacobian_(with_jacobian), chain_(kdl_ur5e()) {
     fk_ = std::make_unique<KDL::ChainFkSolverPos_recursive>(chain_);
     jac_solver_ = std::make_unique<KDL::ChainJntToJacSolver>(chain_);
     for (const auto& v : postures()) {
@@ -285,11 +289,7 @@ class StiffisInverseKinematics : public Workload {
 
 class KdlInverseKinematics : public Workload {
  public:
-  KdlInverseKinematics() {
-    for (const auto& j : ur5e().joints)
-      chain_.addSegment(
-          KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
-                       KDL::Frame::DH(j.a_m, j.alpha_rad, j.d_m, j.theta_offset_rad)));
+  KdlInverseKinematics() : chain_(kdl_ur5e()) {
     KDL::ChainFkSolverPos_recursive fk(chain_);
     lma_ = std::make_unique<KDL::ChainIkSolverPos_LMA>(chain_);
     for (const auto& v : postures()) {

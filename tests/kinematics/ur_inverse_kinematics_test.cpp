@@ -421,6 +421,27 @@ TEST(UrInverseKinematics, RobotFileWithUrGeometryAndTool) {
   EXPECT_GT(solutions, 2 * 2000);
 }
 
+TEST(UrInverseKinematics, ShoulderBitIsTheSideOfTheD4Offset) {
+  // The header's geometric reading of bit 2 for d4 > 0: 0 when d4 z1 points to the + side of
+  // the plane of axis 1 and the wrist centre (normal z0 x p5), from the frames themselves.
+  std::mt19937_64 rng(22);
+  for (const RobotModel& preset : ur_presets()) {
+    const Chain chain = prepared(preset);
+    ASSERT_GT(preset.joints[3].d_m, 0);
+    for (int n = 0; n < 2000; ++n) {
+      const JointVector q = test::random_posture(preset, rng);
+      std::array<Pose, kJointCount> frames;
+      link_poses(chain, q, frames);
+      const Vector3 p5 = frames[4].translation_m;
+      const Vector3 z1 = frames[0].rotation.col(2);
+      const double side = z1.dot(Vector3::UnitZ().cross(Vector3(p5.x(), p5.y(), 0)));
+      if (std::abs(side) < 1e-9) continue;  // on the plane: the boundary, either reading
+      const bool left = (ur_ik_branch_of(chain, q) & kIkBranchShoulderRight) == 0;
+      ASSERT_EQ(left, side > 0) << preset.name_view() << " posture " << n;
+    }
+  }
+}
+
 TEST(UrInverseKinematics, BranchSolverMatchesTheFullSolveOnEveryBranch) {
   std::mt19937_64 rng(17);
   for (const RobotModel& preset : ur_presets()) {

@@ -37,8 +37,8 @@
 // reached pose by <= ~1e-12 x reach, so every solution reproduces the pose by FK to 1e-10 x
 // Chain::reach_m in position and 1e-10 in rotation (Frobenius norm), as the tests check.
 //
-// Cost: O(1) fixed, a bounded number of trigonometric calls per solution, no iteration
-// (about 20 atan2/sqrt/hypot calls for all eight).
+// Cost: O(1) fixed, no iteration: for all eight solutions 20 atan2 and about 15 square roots
+// (about 6,200 instructions on a UR5e pose, docs/performance.md); one branch 6 atan2.
 // Memory: no heap; results go to caller-owned values. Re-entrancy: pure functions.
 // Errors: an IkStatus, never an assertion.
 
@@ -55,11 +55,11 @@ inline constexpr std::size_t kMaxIkSolutions = 8;
 /// Bits of the branch index (see the file comment).
 inline constexpr std::uint8_t kIkBranchElbowDown = 1u << 0;      ///< sin(q3) < 0
 inline constexpr std::uint8_t kIkBranchWristFlipped = 1u << 1;   ///< sin(q5) < 0
-inline constexpr std::uint8_t kIkBranchShoulderRight = 1u << 2;  ///< the second q1 root
+inline constexpr std::uint8_t kIkBranchShoulderRight = 1u << 2;  ///< rho > 0 (file comment)
 
 /// Bits of IkSolution::singular.
 enum IkSingularFlag : std::uint8_t {
-  kIkShoulderSingular = 1u << 0,  ///< wrist centre on axis 1: q1 taken from the reference
+  kIkShoulderSingular = 1u << 0,  ///< rho = 0: the q1 roots meet (q1 from the reference on axis 1)
   kIkElbowSingular = 1u << 1,     ///< sin(q3) = 0: arm stretched or folded
   kIkWristSingular = 1u << 2,     ///< sin(q5) = 0: axes 4 and 6 parallel, q6 from the reference
 };
@@ -68,7 +68,7 @@ enum IkSingularFlag : std::uint8_t {
 enum class IkStatus : std::uint8_t {
   kOk,              ///< at least one solution
   kNotUrStructure,  ///< the chain is not of the UR structure (or a2 or a3 is 0: no elbow)
-  kNotFinite,       ///< a pose or reference entry is NaN/inf, or the rotation is not orthonormal
+  kNotFinite,       ///< a pose/reference entry is NaN/inf, or |R^T R - I| >= 1e-9 or det R <= 0
   kUnreachable,     ///< no branch reaches the pose
   kOutsideLimits,   ///< the pose is reached, but no solution fits the joint limits
   kInvalidBranch,   ///< solve_ur_ik_branch() was given a branch index above 7
@@ -98,7 +98,7 @@ struct IkSolutions {
                                           IkSolution& out);
 
 /// The branch index of a posture (0..7); on a singular boundary the lower choice; 0 for a
-/// chain without the UR structure. O(1) (four sin/cos), pure.
+/// chain without the UR structure. O(1) (five sin/cos), pure.
 [[nodiscard]] std::uint8_t ur_ik_branch_of(const Chain& chain, const JointVector& q_rad);
 
 /// English name of a status, e.g. "pose out of reach".
