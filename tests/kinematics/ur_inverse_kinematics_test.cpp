@@ -41,10 +41,14 @@
 namespace stiffis::kinematics {
 namespace {
 
+// Sanitized builds (unoptimised, instrumented: ~190x slower here) sample less: 2,000 postures per
+// preset took 8.9 s there, 500 take about 2 s.
 #ifdef STIFFIS_SANITIZED
-constexpr int kRoundTripPosturesPerPreset = 2000;  // readme-tests: ur-inverse 2,000
+constexpr int kRoundTripPosturesPerPreset = 500;  // readme-tests: ur-inverse 500
+constexpr int kFewer = 10;                        // the other loops run a tenth
 #else
 constexpr int kRoundTripPosturesPerPreset = 100000;  // readme-tests: ur-inverse 100,000
+constexpr int kFewer = 1;
 #endif
 // Relative to the reach (position); the rotation tolerance is absolute.
 constexpr double kPoseTolerance = 1e-10;  // readme-tests: ur-inverse 1e-10
@@ -396,7 +400,8 @@ TEST(UrInverseKinematics, RobotFileWithUrGeometryAndTool) {
   std::mt19937_64 rng(16);
   IkSolutions all;
   int solutions = 0;
-  for (int n = 0; n < 2000; ++n) {
+  constexpr int kPostures = 2000 / kFewer;
+  for (int n = 0; n < kPostures; ++n) {
     const JointVector q = test::random_posture(model, rng);
     const Pose pose = forward_kinematics(chain, q);
     ASSERT_EQ(solve_ur_ik(chain, pose, q, all), IkStatus::kOk);
@@ -418,7 +423,7 @@ TEST(UrInverseKinematics, RobotFileWithUrGeometryAndTool) {
   }
   // The +-180 deg elbow limit drops the wraps of q3 that a +-360 deg one would keep, but not
   // whole branches: still more than the posture's own two per pose.
-  EXPECT_GT(solutions, 2 * 2000);
+  EXPECT_GT(solutions, 2 * kPostures);
 }
 
 TEST(UrInverseKinematics, ShoulderBitIsTheSideOfTheD4Offset) {
@@ -428,7 +433,7 @@ TEST(UrInverseKinematics, ShoulderBitIsTheSideOfTheD4Offset) {
   for (const RobotModel& preset : ur_presets()) {
     const Chain chain = prepared(preset);
     ASSERT_GT(preset.joints[3].d_m, 0);
-    for (int n = 0; n < 2000; ++n) {
+    for (int n = 0; n < 2000 / kFewer; ++n) {
       const JointVector q = test::random_posture(preset, rng);
       std::array<Pose, kJointCount> frames;
       link_poses(chain, q, frames);
@@ -446,7 +451,7 @@ TEST(UrInverseKinematics, BranchSolverMatchesTheFullSolveOnEveryBranch) {
   std::mt19937_64 rng(17);
   for (const RobotModel& preset : ur_presets()) {
     const Chain chain = prepared(preset);
-    for (int n = 0; n < 300; ++n) {
+    for (int n = 0; n < 300 / kFewer; ++n) {
       const JointVector q = test::random_posture(preset, rng);
       const Pose pose = forward_kinematics(chain, q);
       const JointVector reference = test::random_posture(preset, rng);
@@ -477,7 +482,7 @@ TEST(UrInverseKinematics, WrapsEachJointNearestTheReferenceWithinLimits) {
   std::mt19937_64 rng(18);
   std::uniform_real_distribution<double> anywhere(-12.0, 12.0);
   IkSolutions all;
-  for (int n = 0; n < 2000; ++n) {
+  for (int n = 0; n < 2000 / kFewer; ++n) {
     const JointVector q = test::random_posture(preset, rng);
     JointVector reference;
     for (Eigen::Index i = 0; i < 6; ++i) reference(i) = anywhere(rng);  // outside limits too
@@ -668,7 +673,7 @@ constexpr double kKdlMinConditioning = 1e-3;
 #ifdef STIFFIS_SANITIZED
 constexpr int kKdlPosesPerPreset = 5;
 #else
-constexpr int kKdlPosesPerPreset = 40;               // readme-tests: ur-inverse 40
+constexpr int kKdlPosesPerPreset = 40;  // readme-tests: ur-inverse 40
 #endif
 constexpr int kKdlRandomStarts = 4;  // readme-tests: ur-inverse 4
 
