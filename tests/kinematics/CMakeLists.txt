@@ -1,5 +1,6 @@
 # Kinematics: differential tests against Orocos KDL (required: the anchor must run, never skip),
-# finite-difference checks of J and dJ/dq, presets, singularity formula, robot file format.
+# finite-difference checks of J and dJ/dq, presets, singularity formula, robot file format, and
+# the closed-form UR inverse kinematics.
 find_package(orocos_kdl REQUIRED)
 
 stiffis_add_test(kinematics_kdl_differential_test kdl_differential_test.cpp

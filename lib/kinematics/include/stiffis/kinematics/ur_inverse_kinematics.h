@@ -28,8 +28,8 @@
 //  - wrist (sin q5 = 0: axes 4 and 6 parallel): q6 is taken from the reference and q2..q4
 //    absorb the rest; when that q6 would leave the elbow out of reach (q234 also swings the
 //    wrist point on a circle of radius d5), the nearest q6 that reaches is taken instead;
-//  - elbow (sin q3 = 0: arm stretched or folded): q3 = 0 or pi; if the folded arm puts p5 on
-//    axis 2 (|a2| = |a3|) q2 is free and is taken from the reference.
+//  - elbow (sin q3 = 0: arm stretched or folded): q3 = 0 or pi; if the folded arm puts the
+//    wrist point o4 = p5 - d5 z4 on axis 2 (|a2| = |a3|) q2 is free and taken from the reference.
 // Tolerances: a square-root or acos argument within 1e-12 (relative; its rounding error is
 // ~1e-15) of its boundary is flagged singular, and clamped onto the boundary when it lies past
 // it by less than that; further past, the branch is unreachable. |sin q5| < 1e-12 counts as 0.
