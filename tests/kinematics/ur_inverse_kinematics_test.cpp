@@ -254,6 +254,7 @@ const IkSolution* on_branch(const IkSolutions& all, std::uint8_t branch) {
 
 TEST(UrInverseKinematics, WristSingularTakesQ6FromTheReference) {
   std::mt19937_64 rng(11);
+  int followed = 0;
   int edge_cases = 0;
   for (const RobotModel& preset : ur_presets()) {
     const Chain chain = prepared(preset);
@@ -275,7 +276,9 @@ TEST(UrInverseKinematics, WristSingularTakesQ6FromTheReference) {
         const IkSolution& s = moved.solution[k];
         if ((s.branch & kIkBranchShoulderRight) != own_shoulder) continue;
         const double from_reference = angle_distance(s.q_rad(5), reference(5));
-        if (from_reference > 1e-14) {
+        if (from_reference <= 1e-14) {
+          ++followed;
+        } else {
           // The reference's q6 swung o4 out of the elbow's reach: the nearest q6 that reaches
           // puts the elbow on the edge of its annulus, no farther than the posture's own q6.
           ++edge_cases;
@@ -285,7 +288,8 @@ TEST(UrInverseKinematics, WristSingularTakesQ6FromTheReference) {
       }
     }
   }
-  // Both cases occur in these 28 postures (a fixed seed: the count is reproducible).
+  // Both cases occur in these 28 postures (a fixed seed: the counts are reproducible).
+  EXPECT_GT(followed, 0);
   EXPECT_GT(edge_cases, 0);
 }
 
@@ -747,13 +751,14 @@ TEST(UrInverseKinematics, EverySolutionKdlNumericIkConvergesToIsOneOfOurs) {
         if (lma.CartToJnt(seed, goal, result) != 0) return static_cast<const IkSolution*>(nullptr);
         JointVector found;
         for (int i = 0; i < 6; ++i) found(i) = result(static_cast<unsigned>(i));
-        const auto [match, distance] = nearest(all, found);
-        // A converged result must be one of ours unless it is near-singular itself.
-        if (conditioning(chain, found) >= kKdlMinConditioning) {
-          EXPECT_LE(distance, kKdlMatch) << model.name_view() << " KDL found a solution we miss";
-          worst_match = std::max(worst_match, distance);
+        // A near-singular result is not compared (see above), nor counted as converged.
+        if (conditioning(chain, found) < kKdlMinConditioning) {
+          return static_cast<const IkSolution*>(nullptr);
         }
-        return match;
+        const auto [match, distance] = nearest(all, found);
+        EXPECT_LE(distance, kKdlMatch) << model.name_view() << " KDL found a solution we miss";
+        worst_match = std::max(worst_match, distance);
+        return distance <= kKdlMatch ? match : nullptr;
       };
       for (std::uint8_t k = 0; k < all.count && all_regular; ++k) {
         JointVector start = all.solution[k].q_rad;
