@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -23,6 +22,7 @@
 #include "args.h"
 #include "commands.h"
 #include "csv.h"
+#include "hostio/read_file.h"
 #include "hostio/replace_file.h"
 #include "plot/plan_plot.h"
 #include "plot/raster_canvas.h"
@@ -417,8 +417,12 @@ int run(const ParsedArgs& args) {
       throw UsageError("--points and --seconds belong to --raster");
     }
     const std::string file = *args.value("path");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::runtime_error(file + ": cannot open");
+    std::string text;
+    std::string reason;
+    if (!hostio::read_file(file, hostio::kCsvFileLimit, text, reason)) {
+      throw std::runtime_error(file + ": cannot read: " + reason);
+    }
+    std::istringstream in(std::move(text));
     path = read_tool_path_csv(in, file);
     names = {true, file};
   }

@@ -244,6 +244,7 @@ TEST(CliPlan, BadArgumentsAndRowsAreNamed) {
       {kQuick + "--path mixed.csv --out o.csv", 1,
        "mixed.csv:1: give the orientation as qw,qx,qy,qz or as roll_deg,pitch_deg,yaw_deg"},
       {kQuick + "--path extra.csv --out o.csv", 1, "extra.csv:1: column 7 'speed': unknown"},
+      {kQuick + "--path . --out o.csv", 1, ".: cannot read: is a directory"},
       {kQuick + "--path far.csv --out o.csv", 1,
        "no feasible plan: far.csv:2 (point 0): no branch and tool-axis rotation reaches it"},
   };
