@@ -224,6 +224,7 @@ TEST(CliPlan, BadArgumentsAndRowsAreNamed) {
   const std::string raster = "--raster polish --points 10 --out o.csv ";
   const BadCase cases[] = {
       {kQuick + "--raster polish", 2, "--out FILE (the trajectory CSV) is required"},
+      {kQuick + raster + "--frobnicate", 2, "unknown flag '--frobnicate'"},
       {kQuick + raster + "--path rpy.csv", 2, "give exactly one of --path FILE or --raster polish"},
       {kQuick + "--raster spiral --out o.csv", 2, "--raster: unknown 'spiral' (polish)"},
       {"plan --robot ur5e --tool-axis-free 10:0:5 " + raster, 2,
@@ -248,6 +249,9 @@ TEST(CliPlan, BadArgumentsAndRowsAreNamed) {
       {kQuick + "--path far.csv --out o.csv", 1,
        "no feasible plan: far.csv:2 (point 0): no branch and tool-axis rotation reaches it"},
   };
+  const Outcome help = run_stiffis(dir, "plan --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_EQ(help.out.rfind("usage: stiffis plan", 0), 0u) << help.out;
   for (const BadCase& c : cases) {
     const Outcome r = run_stiffis(dir, c.args);
     EXPECT_EQ(r.exit_code, c.exit_code) << c.args << "\n" << r.err;
