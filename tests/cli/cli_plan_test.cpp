@@ -34,8 +34,23 @@ using stiffis::test::write_text;
 const std::string kSource = STIFFIS_SOURCE_DIR;
 const std::string kBinary = std::string(STIFFIS_BINARY_DIR) + "/bin/stiffis";
 constexpr double kDeg = std::numbers::pi / 180.0;
-// Quick grids keep each run well under a second: 60 raster points, 36 rotations.
+// Quick grids keep each run well under a second: 60 raster points 40 ms apart, 36 rotations;
+// under sanitizers (the program then runs about 30 times slower) 20 points and 12 rotations.
+#ifdef STIFFIS_SANITIZED
+constexpr std::size_t kPoints = 20;
+constexpr int kRotations = 12;
+const std::string kQuick = "plan --robot ur5e --tool 0,100,150 --tool-axis-free -180:180:30 ";
+#else
+constexpr std::size_t kPoints = 60;
+constexpr int kRotations = 36;
 const std::string kQuick = "plan --robot ur5e --tool 0,100,150 --tool-axis-free -180:180:10 ";
+#endif
+
+// `--raster polish` with `points` points at the same spacing whatever their number.
+std::string raster_of(std::size_t points) {
+  return "--raster polish --points " + std::to_string(points) + " --seconds " +
+         std::to_string(0.04 * static_cast<double>(points)) + " ";
+}
 
 fs::path scratch() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -87,23 +102,24 @@ stiffis::kinematics::Chain ur5e_with_tool() {
 
 TEST(CliPlan, RasterTrajectoryPlaysInHostsimAndReachesThePath) {
   const fs::path dir = scratch();
-  const Outcome r =
-      run_stiffis(dir, kQuick +
-                           "--raster polish --points 60 --seconds 2.4 --out plan.csv --report "
-                           "report.csv --plot plan.svg --max-joint-step-deg 8");
+  const Outcome r = run_stiffis(dir, kQuick + raster_of(kPoints) +
+                                         "--out plan.csv --report "
+                                         "report.csv --plot plan.svg --max-joint-step-deg 8");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // One summary line with both gains.
   const std::regex summary(
-      R"(^plan: 60 points, branch [0-7] \(baseline [0-7]\), 36 tool-axis rotations; working stiffness N/mm: min ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\), mean ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\); [0-9]+ candidates .* evaluated in [0-9.]+ s \([12] threads?\), programme [0-9.]+ s\n$)");
+      "^plan: " + std::to_string(kPoints) + " points, branch [0-7] \\(baseline [0-7]\\), " +
+      std::to_string(kRotations) +
+      R"( tool-axis rotations; working stiffness N/mm: min ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\), mean ([0-9.]+) \(baseline ([0-9.]+), [-+][0-9.]+ %\); [0-9]+ candidates .* evaluated in [0-9.]+ s \([12] threads?\), programme [0-9.]+ s\n$)");
   std::smatch m;
   ASSERT_TRUE(std::regex_match(r.out, m, summary)) << r.out;
 
   std::string error;
   const auto trajectory = stiffis::hostsim::read_csv_trajectory((dir / "plan.csv").string(), error);
   ASSERT_TRUE(trajectory) << error;
-  ASSERT_EQ(trajectory->size(), 60u);
+  ASSERT_EQ(trajectory->size(), kPoints);
   const auto report = read_report(dir / "report.csv");
-  ASSERT_EQ(report.size(), 60u);
+  ASSERT_EQ(report.size(), kPoints);
 
   const stiffis::kinematics::Chain chain = ur5e_with_tool();
   JointVector q_start;
@@ -114,7 +130,7 @@ TEST(CliPlan, RasterTrajectoryPlaysInHostsimAndReachesThePath) {
   double min = 1e300;
   double sum = 0;
   JointVector previous = JointVector::Zero();
-  for (std::size_t i = 0; i < 60; ++i) {
+  for (std::size_t i = 0; i < kPoints; ++i) {
     JointVector q;
     for (Eigen::Index j = 0; j < 6; ++j) q(j) = trajectory->q_rad[i][static_cast<std::size_t>(j)];
     const stiffis::kinematics::Pose pose = stiffis::kinematics::forward_kinematics(chain, q);
@@ -137,20 +153,16 @@ TEST(CliPlan, RasterTrajectoryPlaysInHostsimAndReachesThePath) {
     EXPECT_NEAR(report[i][8], 100 * (report[i][6] - report[i][7]) / report[i][7], 1e-9);
   }
   EXPECT_NEAR(std::stod(m[1]), min, 0.05 + 1e-9);
-  EXPECT_NEAR(std::stod(m[3]), sum / 60, 0.05 + 1e-9);
+  EXPECT_NEAR(std::stod(m[3]), sum / static_cast<double>(kPoints), 0.05 + 1e-9);
   EXPECT_NE(read_text(dir / "plan.svg").find("<svg"), std::string::npos);
 }
 
 TEST(CliPlan, ThePlanDoesNotDependOnTheThreadCount) {
   const fs::path dir = scratch();
-  ASSERT_EQ(run_stiffis(
-                dir, kQuick + "--raster polish --points 30 --seconds 1.2 --threads 1 --out one.csv")
-                .exit_code,
-            0);
-  ASSERT_EQ(run_stiffis(
-                dir, kQuick + "--raster polish --points 30 --seconds 1.2 --threads 2 --out two.csv")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_stiffis(dir, kQuick + raster_of(kPoints / 2) + "--threads 1 --out one.csv").exit_code, 0);
+  ASSERT_EQ(
+      run_stiffis(dir, kQuick + raster_of(kPoints / 2) + "--threads 2 --out two.csv").exit_code, 0);
   EXPECT_EQ(read_text(dir / "one.csv"), read_text(dir / "two.csv"));
   EXPECT_FALSE(read_text(dir / "one.csv").empty());
 }
@@ -197,11 +209,10 @@ TEST(CliPlan, QuaternionAndRollPitchYawPathsGiveTheSamePlan) {
 
 TEST(CliPlan, StabilityObjectiveUsesTheRuleFile) {
   const fs::path dir = scratch();
-  const Outcome r =
-      run_stiffis(dir, kQuick +
-                           "--raster polish --points 20 --seconds 0.8 --objective stability "
-                           "--rules '" +
-                           kSource + "/rules/ur5e_stability.fcl' --out s.csv");
+  const Outcome r = run_stiffis(dir, kQuick + raster_of(kPoints / 3) +
+                                         "--objective stability "
+                                         "--rules '" +
+                                         kSource + "/rules/ur5e_stability.fcl' --out s.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("; stability: min "), std::string::npos) << r.out;
 }
