@@ -3,10 +3,9 @@
 // the one free degree of freedom of a spindle or polishing head) makes the arm stiffest, without
 // leaving the current IK branch.
 //
-//   planner::ToolAxisSearchSettings settings;          // 36 samples over a full turn
+//   planner::ToolAxisSearchSettings settings;  // 36 samples over a full turn
 //   planner::ToolAxisAdvice advice;
-//   if (planner::search_tool_axis(model, ws, q_rad, settings, advice) ==
-//   planner::SearchStatus::kOk)
+//   if (search_tool_axis(model, ws, q_rad, settings, advice) == SearchStatus::kOk)
 //     ...publish advice.rotation_rad, advice.objective_best - advice.objective_now...
 //
 // Samples: rotation 0 (the current posture, evaluated directly from q_now) plus `samples`
@@ -64,7 +63,8 @@ struct ToolAxisAdvice {
 /// Outcome of a search.
 enum class SearchStatus : std::uint8_t {
   kOk,                ///< `out` holds the advice (rotation 0 when nothing is better)
-  kRejectedInput,     ///< q_now not finite or outside the joint limits (kernel's verdict)
+  kRejectedInput,     ///< q_now not finite or outside the joint limits (the kernel's verdict),
+                      ///< or the evaluator refused it (kStability)
   kNoFeasibleSample,  ///< no sample solvable and clear of singularities: `out` says rotation 0
                       ///< with objective_now (feasible / near_singular tell why)
   kSettingsInvalid,   ///< samples 0 or > kMaxToolAxisSamples, range not in [0, 2 pi],
