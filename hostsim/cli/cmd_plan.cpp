@@ -611,16 +611,12 @@ int run(const ParsedArgs& args) {
   const double baseline_mean = baseline_sum / static_cast<double>(points);
   const char* unit = planner::objective_unit(point_settings.objective);
   const std::string objective_name = planner::to_string(point_settings.objective);
-  const auto number = [](double v) {
+  const auto fixed = [](double v, int digits) {
     char text[32];
-    std::snprintf(text, sizeof text, "%.1f", v);
+    std::snprintf(text, sizeof text, "%.*f", digits, v);
     return std::string(text);
   };
-  const auto number2 = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f", v);
-    return std::string(text);
-  };
+  const auto number = [&](double v) { return fixed(v, 1); };
   const std::string baseline_min_text = baseline_complete ? number(baseline_min) : "incomplete";
   const std::string baseline_mean_text = baseline_complete ? number(baseline_mean) : "incomplete";
   const std::string summary =
@@ -643,9 +639,9 @@ int run(const ParsedArgs& args) {
   }
   std::cout << "; " << points * planner::kPathBranches * samples * placements.size()
             << " candidates (points x 8 branches x rotations, " << feasible_candidates
-            << " of the plan's placement feasible) evaluated in " << number2(evaluation_seconds)
+            << " of the plan's placement feasible) evaluated in " << fixed(evaluation_seconds, 2)
             << " s (" << used_threads << (used_threads == 1 ? " thread" : " threads")
-            << "), programme " << number2(dp_seconds) << " s\n";
+            << "), programme " << fixed(dp_seconds, 2) << " s\n";
   if (!plot_path.empty()) {
     plot::PlanFigure figure;
     figure.title = "stiffis plan: " + objective_name + " along " + path.source;
