@@ -61,12 +61,7 @@ Outcome run_stiffis(const std::string& args, const std::string& input = "") {
   const std::string command = "cd '" + kSource + "' && '" + kBinary + "' " + args + " <'" +
                               (dir / "stdin").string() + "' >'" + (dir / "stdout").string() +
                               "' 2>'" + (dir / "stderr").string() + "'";
-  const int status = std::system(command.c_str());
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = read_text(dir / "stdout");
-  r.err = read_text(dir / "stderr");
-  return r;
+  return stiffis::test::run_shell(command, dir);
 }
 
 std::unique_ptr<fuzzy::System> load(const std::string& path) {

@@ -64,12 +64,7 @@ fs::path scratch() {
 Outcome run_stiffis(const fs::path& dir, const std::string& args) {
   const std::string command =
       "cd '" + dir.string() + "' && '" + kBinary + "' " + args + " </dev/null >stdout 2>stderr";
-  const int status = std::system(command.c_str());
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = read_text(dir / "stdout");
-  r.err = read_text(dir / "stderr");
-  return r;
+  return stiffis::test::run_shell(command, dir);
 }
 
 std::vector<std::vector<double>> read_report(const fs::path& file) {

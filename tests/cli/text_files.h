@@ -2,6 +2,9 @@
 // Whole-file text helpers and the outcome of a program run, for the tests that run the built
 // binaries or look at the files they write.
 
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -29,5 +32,16 @@ struct Outcome {
   std::string out;
   std::string err;
 };
+
+/// Runs `command` with the shell; it must send its stdout and stderr to the files `stdout` and
+/// `stderr` of `dir`, which the Outcome then holds.
+inline Outcome run_shell(const std::string& command, const std::filesystem::path& dir) {
+  const int status = std::system(command.c_str());
+  Outcome r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_text(dir / "stdout");
+  r.err = read_text(dir / "stderr");
+  return r;
+}
 
 }  // namespace stiffis::test
