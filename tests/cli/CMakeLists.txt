@@ -55,6 +55,7 @@ endif()
 # `stiffis plan` end to end: its trajectory read back with hostsim's own CSV reader and checked
 # by forward kinematics in-process, its report and summary, and its refusals.
 stiffis_add_test(cli_plan_test cli_plan_test.cpp ${cli_dir}/args.cpp ${cli_dir}/csv.cpp
-                 LIBS stiffis_hostsim_core stiffis_kinematics stiffis_ruleformat stiffis_hostio)
+                 LIBS stiffis_hostsim_core stiffis_stiffness stiffis_kinematics stiffis_ruleformat
+                      stiffis_hostio)
 target_include_directories(cli_plan_test PRIVATE ${cli_dir})
 add_dependencies(cli_plan_test stiffis)

@@ -18,6 +18,7 @@
 
 #include <stiffis/kinematics/forward_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/stiffness/kernel.h>
 #include "csv.h"
 #include "sim/trajectory.h"
 #include "text_files.h"
@@ -85,14 +86,25 @@ std::vector<std::vector<double>> read_report(const fs::path& file) {
   return rows;
 }
 
-stiffis::kinematics::Chain ur5e_with_tool() {
+// The arm of kQuick: the ur5e with its head 100 mm off the flange axis, 150 mm out.
+stiffis::kinematics::RobotModel ur5e_with_head() {
   stiffis::kinematics::RobotModel robot = *stiffis::kinematics::find_ur_preset("ur5e");
   robot.has_tool = true;
   robot.tool.translation_m = stiffis::kinematics::Vector3(0, 0.1, 0.15);
+  return robot;
+}
+
+stiffis::kinematics::Chain ur5e_with_tool() {
   stiffis::kinematics::Chain chain;
-  EXPECT_EQ(stiffis::kinematics::prepare_chain(robot, chain).error,
+  EXPECT_EQ(stiffis::kinematics::prepare_chain(ur5e_with_head(), chain).error,
             stiffis::kinematics::ModelError::kNone);
   return chain;
+}
+
+JointVector planned_posture(const stiffis::hostsim::Trajectory& t, std::size_t i) {
+  JointVector q;
+  for (Eigen::Index j = 0; j < 6; ++j) q(j) = t.q_rad[i][static_cast<std::size_t>(j)];
+  return q;
 }
 
 TEST(CliPlan, RasterTrajectoryPlaysInHostsimAndReachesThePath) {
@@ -126,8 +138,7 @@ TEST(CliPlan, RasterTrajectoryPlaysInHostsimAndReachesThePath) {
   double sum = 0;
   JointVector previous = JointVector::Zero();
   for (std::size_t i = 0; i < kPoints; ++i) {
-    JointVector q;
-    for (Eigen::Index j = 0; j < 6; ++j) q(j) = trajectory->q_rad[i][static_cast<std::size_t>(j)];
+    const JointVector q = planned_posture(*trajectory, i);
     const stiffis::kinematics::Pose pose = stiffis::kinematics::forward_kinematics(chain, q);
     // The TCP is on the raster point of the report, its z axis the start pose's, and it is
     // turned about that axis by the reported rotation.
@@ -200,6 +211,82 @@ TEST(CliPlan, QuaternionAndRollPitchYawPathsGiveTheSamePlan) {
   for (std::size_t i = 0; i < 20; ++i) {
     for (std::size_t j = 0; j < 6; ++j) EXPECT_NEAR(ta->q_rad[i][j], tb->q_rad[i][j], 1e-9);
   }
+}
+
+// The per-point force: the report's objective at each planned posture must be the kernel's under
+// the force the options describe, computed here from the trajectory (normal:N along -z of the
+// tool) and from the report's positions (feed:N against the central difference of the path).
+TEST(CliPlan, TheForceFollowsTheToolAxisOrTheFeed) {
+  const fs::path dir = scratch();
+  const std::size_t points = kPoints / 3;
+  for (const std::string mode : {"normal", "feed"}) {
+    SCOPED_TRACE(mode);
+    const Outcome r = run_stiffis(
+        dir, kQuick + raster_of(points) + "--force " + mode + ":40 --objective " +
+                 (mode == "feed" ? "normal" : "working") + " --out p.csv --report r.csv");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::string error;
+    const auto trajectory = stiffis::hostsim::read_csv_trajectory((dir / "p.csv").string(), error);
+    ASSERT_TRUE(trajectory) << error;
+    const auto report = read_report(dir / "r.csv");
+    ASSERT_EQ(report.size(), points);
+    const stiffis::kinematics::Chain chain = ur5e_with_tool();
+    for (std::size_t i = 1; i + 1 < points; ++i) {
+      const JointVector q = planned_posture(*trajectory, i);
+      const stiffis::kinematics::Vector3 tool_axis =
+          stiffis::kinematics::forward_kinematics(chain, q).rotation.col(2);
+      stiffis::stiffness::Settings settings;
+      stiffis::kinematics::Vector3 force = -40 * tool_axis;
+      if (mode == "feed") {
+        const stiffis::kinematics::Vector3 ahead(report[i + 1][1], report[i + 1][2],
+                                                 report[i + 1][3]);
+        const stiffis::kinematics::Vector3 behind(report[i - 1][1], report[i - 1][2],
+                                                  report[i - 1][3]);
+        force = -40 * (ahead - behind).normalized();
+      }
+      settings.working_wrench << force, stiffis::kinematics::Vector3::Zero();
+      settings.surface_normal = tool_axis;
+      stiffis::stiffness::Model model;
+      ASSERT_TRUE(
+          stiffis::stiffness::prepare_model(ur5e_with_head(), settings, model).settings_valid);
+      stiffis::stiffness::Workspace ws;
+      stiffis::stiffness::Output out;
+      ASSERT_NE(stiffis::stiffness::compute(model, ws, q, out),
+                stiffis::stiffness::Status::kRejectedOutOfLimits);
+      const double expected =
+          mode == "feed" ? out.normal_stiffness_n_per_mm : out.working_stiffness_n_per_mm;
+      // The same kernel; the posture read back from degrees and the feed from millimetres.
+      EXPECT_NEAR(report[i][6], expected, 1e-9 * expected) << "point " << i;
+    }
+  }
+}
+
+TEST(CliPlan, APlacementGridKeepsTheBestPlacement) {
+  const fs::path dir = scratch();
+  const std::string run = kQuick + raster_of(kPoints / 3) + "--out p.csv ";
+  const Outcome here = run_stiffis(dir, run + "--report here.csv");
+  ASSERT_EQ(here.exit_code, 0) << here.err;
+  const Outcome grid = run_stiffis(dir, run + "--report grid.csv --place 40,0 --place-step 40");
+  ASSERT_EQ(grid.exit_code, 0) << grid.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(grid.out, m, std::regex("; placement (-?[0-9.]+),(-?[0-9.]+) mm;")))
+      << grid.out;
+  const double dx = std::stod(m[1]);
+  EXPECT_TRUE(dx == -40 || dx == 0 || dx == 40) << dx;
+  EXPECT_EQ(std::stod(m[2]), 0);
+  const auto a = read_report(dir / "here.csv");
+  const auto b = read_report(dir / "grid.csv");
+  ASSERT_EQ(a.size(), b.size());
+  double min_here = 1e300;
+  double min_grid = 1e300;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_NEAR(b[i][1] - a[i][1], dx, 1e-9);  // the path moved by the placement
+    EXPECT_NEAR(b[i][2], a[i][2], 1e-9);
+    EXPECT_EQ(b[i][7], a[i][7]);  // the baseline stays at the part's own place
+    min_here = std::min(min_here, a[i][6]);
+    min_grid = std::min(min_grid, b[i][6]);
+  }
+  EXPECT_GE(min_grid, min_here);  // the grid holds the part's own place
 }
 
 TEST(CliPlan, StabilityObjectiveUsesTheRuleFile) {
