@@ -59,6 +59,11 @@ endif()
 # Each directory finds the packages its own targets use (Eigen in the modules that need it,
 # libpng in hostsim/, GoogleTest in tests/), so a component pulls in only its own dependencies.
 add_subdirectory(lib)
+# The wasm preset: the core, the lint and their C ABI for the `stiffis studio` page, nothing else.
+if(CMAKE_SYSTEM_NAME STREQUAL "Emscripten")
+  add_subdirectory(hostsim/studio/wasm)
+  return()
+endif()
 if(STIFFIS_FUZZ)
   add_subdirectory(tests/fuzz)
   return()

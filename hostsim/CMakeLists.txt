@@ -11,7 +11,7 @@ target_link_libraries(stiffis_svg_canvas PRIVATE stiffis_warnings)
 add_executable(stiffis
   cli/main.cpp cli/cmd_check.cpp cli/cmd_eval.cpp cli/cmd_convert.cpp cli/cmd_surface.cpp
   cli/cmd_kin.cpp cli/cmd_stiffness.cpp cli/cmd_calibrate.cpp cli/robot_input.cpp
-  cli/args.cpp cli/csv.cpp cli/rule_file.cpp cli/source_excerpt.cpp
+  cli/args.cpp cli/csv.cpp cli/rule_file.cpp cli/rule_writer.cpp cli/source_excerpt.cpp
   cli/lint/lint.cpp cli/lint/rule_view.cpp cli/lint/term_shape.cpp cli/lint/trend_spec.cpp
   cli/plot/axis_ticks.cpp cli/plot/figure_frame.cpp cli/plot/mf_plot.cpp
   cli/plot/raster_canvas.cpp cli/plot/raster_font.cpp cli/plot/surface_plot.cpp

@@ -45,7 +45,10 @@ int stiffis::cli::run_check(int argc, char** argv) {
     }
     LintOptions options;
     for (const std::string& spec : args.values("trends")) {
-      for (const Trend& t : parse_trends(spec, *file.system)) options.trends.push_back(t);
+      std::string error;
+      if (!parse_trends(spec, *file.system, options.trends, error)) {
+        throw UsageError("--trends " + error);
+      }
     }
     const std::vector<Finding> findings = lint(*file.system, options);
     for (const Finding& f : findings) {

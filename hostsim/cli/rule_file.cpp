@@ -2,20 +2,10 @@
 
 #include "args.h"
 #include "hostio/read_file.h"
-#include "plot/units.h"
+#include "rule_writer.h"
 #include "source_excerpt.h"
 
 namespace stiffis::cli {
-
-namespace {
-
-// The ruleformat writers' sink over a growing string (the host side may allocate).
-bool append_to_string(void* context, std::string_view text) {
-  static_cast<std::string*>(context)->append(text);
-  return true;
-}
-
-}  // namespace
 
 ruleformat::RuleFormat rule_format_for(const std::string& path) {
   const ruleformat::RuleFormat f = ruleformat::format_of(path);
@@ -64,22 +54,9 @@ RuleFile load_rule_file(const std::string& path) {
 
 std::string write_rules(const RuleFile& in, ruleformat::RuleFormat format,
                         const std::string& path_for_messages) {
-  const fuzzy::System& system = *in.system;
-  const std::map<std::string, std::string> unit_of = plot::units_from_comments(in.text, system);
-  ruleformat::VariableUnits units;
-  const auto unit = [&](const fuzzy::Name& name) -> std::string_view {
-    const auto found = unit_of.find(plot::lower(name.view()));
-    return found == unit_of.end() ? std::string_view() : std::string_view(found->second);
-  };
-  for (std::size_t i = 0; i < system.input_count; ++i)
-    units.inputs[i] = unit(system.inputs[i].name);
-  for (std::size_t o = 0; o < system.output_count; ++o) {
-    units.outputs[o] = unit(system.outputs[o].name);
-  }
   std::string text;
-  ruleformat::TextSink sink(append_to_string, &text);
   fuzzy::Diagnostic error;
-  if (!ruleformat::write(format, system, sink, error, units)) {
+  if (!write_rule_text(in.text, *in.system, format, text, error)) {
     throw RuleFileError(path_for_messages + ": error: " + std::string(error.message()) + "\n");
   }
   return text;

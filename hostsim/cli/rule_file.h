@@ -52,10 +52,9 @@ struct RuleFile {
                                          fuzzy::SourceLocation where, std::string_view severity,
                                          std::string_view message, bool excerpt);
 
-/// The rules of `in` as the text of `format` (the ruleformat writers over a growing string),
-/// with the variables' units that `in`'s comments state (the ones `surface` labels its axes
-/// with), so that a conversion keeps them. Throws RuleFileError "FILE: error: <writer's
-/// message>" when the format cannot express the System or a unit.
+/// The rules of `in` as the text of `format` (write_rule_text(), rule_writer.h). Throws
+/// RuleFileError "FILE: error: <writer's message>" when the format cannot express the System or a
+/// unit.
 [[nodiscard]] std::string write_rules(const RuleFile& in, ruleformat::RuleFormat format,
                                       const std::string& path_for_messages);
 

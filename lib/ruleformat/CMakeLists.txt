@@ -2,6 +2,7 @@
 # No heap, no exceptions, no OS calls (the core's rules); writers emit into a TextSink.
 stiffis_add_core_library(ruleformat
   src/text.cpp
+  src/decimal_fallback.cpp
   src/echo.cpp
   src/reserved_words.cpp
   src/units.cpp

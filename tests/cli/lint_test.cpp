@@ -23,14 +23,18 @@ namespace {
 std::vector<std::string> lines(const std::vector<cli::Finding>& findings) {
   std::vector<std::string> out;
   for (const auto& f : findings) {
-    out.push_back(std::to_string(f.where.line) + ": " + f.message + " [" + f.check + "]");
+    std::string rules;  // the rule indices the finding names, as "{a,b}"
+    for (std::size_t r : f.rules) rules.append(rules.empty() ? "{" : ",").append(std::to_string(r));
+    if (!rules.empty()) rules.append("}");
+    out.push_back(std::to_string(f.where.line) + ": " + f.message + " [" + f.check + "]" + rules);
   }
   return out;
 }
 
 cli::LintOptions study_trends(const fuzzy::System& s) {
   cli::LintOptions o;
-  o.trends = cli::parse_trends("stability:+stiffness,-deformation,-damping", s);
+  std::string error;
+  EXPECT_TRUE(cli::parse_trends("stability:+stiffness,-deformation,-damping", s, o.trends, error));
   return o;
 }
 
@@ -43,10 +47,11 @@ TEST(Lint, ShippedRulesAreClean) {
 
 TEST(Lint, AsPrintedRulesShowExactlyTheKnownDefects) {
   const auto s = ur5e_like(as_printed_rules());
+  // {a,b}: the rules' indices in file order; ur5e_like() puts rule index k on line 100 + k.
   const std::vector<std::string> expected = {
       "121: rule 27 contradicts rule 14 (line 113): same antecedent (stiffness IS medium AND "
       "deformation IS medium AND damping IS medium) but 'stability IS less' instead of "
-      "'stability IS moderate' [contradiction]",
+      "'stability IS moderate' [contradiction]{13,21}",
       "99: no rule covers stiffness IS medium AND deformation IS high AND damping IS medium "
       "[missing-combination]",
       "99: no rule covers stiffness IS medium AND deformation IS high AND damping IS high "
@@ -58,13 +63,13 @@ TEST(Lint, AsPrintedRulesShowExactlyTheKnownDefects) {
       "99: no rule covers stiffness IS high AND deformation IS low AND damping IS high "
       "[missing-combination]",
       "121: rules 27 and 15 (lines 121, 114) break stability:-damping: damping medium -> high "
-      "but stability rises less -> moderate [trend]",
+      "but stability rises less -> moderate [trend]{21,14}",
       "122: rules 13 and 28 (lines 112, 122) break stability:+stiffness: stiffness medium -> "
-      "high but stability falls high -> less [trend]",
+      "high but stability falls high -> less [trend]{12,22}",
       "122: rules 28 and 22 (lines 122, 116) break stability:-damping: damping low -> medium "
-      "but stability rises less -> moderate [trend]",
+      "but stability rises less -> moderate [trend]{22,16}",
       "122: rules 28 and 24 (lines 122, 118) break stability:-deformation: deformation medium "
-      "-> high but stability rises less -> moderate [trend]",
+      "-> high but stability rises less -> moderate [trend]{22,18}",
   };
   EXPECT_EQ(lines(cli::lint(s, study_trends(s))), expected);
 }
@@ -77,7 +82,7 @@ TEST(Lint, ExactDuplicateIsNotAContradiction) {
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0],
             "127: rule 28 duplicates rule 1 (line 100) (IF stiffness IS low AND deformation IS "
-            "low AND damping IS low THEN stability IS high) [duplicate]");
+            "low AND damping IS low THEN stability IS high) [duplicate]{0,27}");
 }
 
 TEST(Lint, WildcardRulesCoverTheirWholeSlice) {
@@ -202,13 +207,18 @@ TEST(RuleView, InfixTextKeepsTheRpnStructure) {
 
 TEST(TrendSpec, ParsesAndRejects) {
   const auto s = ur5e_like(shipped_rules());
-  const auto t = cli::parse_trends("Stability:+stiffness,-Damping", s);
+  std::vector<cli::Trend> t;
+  std::string error;
+  ASSERT_TRUE(cli::parse_trends("Stability:+stiffness,-Damping", s, t, error)) << error;
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t[1].input, 2);
   EXPECT_EQ(t[1].sign, -1);
   for (const char* bad : {"stability", "nope:+stiffness", "stability:stiffness", "stability:+nope",
                           "stability:", "stability:+stiffness,+stiffness"}) {
-    EXPECT_THROW((void)cli::parse_trends(bad, s), cli::UsageError) << bad;
+    error.clear();
+    EXPECT_FALSE(cli::parse_trends(bad, s, t, error)) << bad;
+    EXPECT_EQ(error.rfind(std::string("'").append(bad).append("': "), 0), 0u) << error;
+    EXPECT_EQ(t.size(), 2u) << bad << ": a refused spec appends nothing";
   }
 }
 

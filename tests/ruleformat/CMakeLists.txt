@@ -10,6 +10,8 @@ stiffis_add_test(ruleformat_fuzzylite_test fuzzylite_test.cpp LIBS stiffis_rulef
 stiffis_add_test(ruleformat_property_test property_test.cpp LIBS stiffis_ruleformat)
 stiffis_add_test(ruleformat_location_test location_test.cpp LIBS stiffis_ruleformat)
 stiffis_add_test(ruleformat_message_test message_test.cpp LIBS stiffis_ruleformat)
+# The <charconv>-free number text of builds without it (wasm), against <charconv>.
+stiffis_add_test(ruleformat_decimal_fallback_test decimal_fallback_test.cpp LIBS stiffis_ruleformat)
 # Every enum value through both formats' spelling tables, by value.
 stiffis_add_test(ruleformat_spelling_test spelling_test.cpp LIBS stiffis_ruleformat)
 # The caret excerpt of the host CLI's diagnostics (hostsim/cli/source_excerpt.cpp, no CLI deps).

@@ -106,7 +106,8 @@ void check_unused_terms(const fuzzy::System& s, std::vector<Finding>& out) {
       out.push_back({in.terms[t].where,
                      "term " + quoted(name_of(in.terms[t].name)) + " of input " +
                          quoted(name_of(in.name)) + " is used by no rule",
-                     "unused-term"});
+                     "unused-term",
+                     {}});
     }
   }
   for (std::size_t o = 0; o < s.output_count; ++o) {
@@ -123,7 +124,8 @@ void check_unused_terms(const fuzzy::System& s, std::vector<Finding>& out) {
       out.push_back({var.terms[t].where,
                      "term " + quoted(name_of(var.terms[t].name)) + " of output " +
                          quoted(name_of(var.name)) + " is concluded by no rule",
-                     "unused-term"});
+                     "unused-term",
+                     {}});
     }
   }
 }
@@ -160,7 +162,8 @@ void check_coverage(const fuzzy::System& s, const LintOptions& opt, std::vector<
                            number_text(opt.coverage_threshold) + " on [" + number_text(a) + ", " +
                            number_text(b) + "] (highest " + number_text(hole_peak) +
                            "); inputs there fire almost no rule",
-                       "coverage-hole"});
+                       "coverage-hole",
+                       {}});
         hole_start = -1;
       }
     }
@@ -189,7 +192,8 @@ void check_duplicates(const fuzzy::System& s, const std::vector<std::optional<Co
                              rule_ref(s, a) + ": same antecedent (" + antecedent_text(s, rb) +
                              ") but '" + consequent_phrase(s, cb) + "' instead of '" +
                              consequent_phrase(s, ca) + "'",
-                         "contradiction"});
+                         "contradiction",
+                         {a, b}});
           reported = true;
         }
       }
@@ -202,7 +206,8 @@ void check_duplicates(const fuzzy::System& s, const std::vector<std::optional<Co
         out.push_back({rb.where,
                        "rule " + std::to_string(rule_label(s, b)) + " duplicates " +
                            rule_ref(s, a) + " (" + rule_text(s, rb) + ")",
-                       "duplicate"});
+                       "duplicate",
+                       {a, b}});
       }
     }
   }
@@ -242,7 +247,7 @@ void check_missing(const fuzzy::System& s, const std::vector<std::optional<Conju
         if (missing < opt.max_missing_reported) {
           std::string text = "no rule covers " + conjunction_text(s, Conjunction{combo});
           if (s.output_count > 1) text += " for output " + quoted(name_of(s.outputs[o].name));
-          out.push_back({where, text, "missing-combination"});
+          out.push_back({where, text, "missing-combination", {}});
         }
         ++missing;
       }
@@ -260,7 +265,8 @@ void check_missing(const fuzzy::System& s, const std::vector<std::optional<Conju
       out.push_back({where,
                      "... and " + std::to_string(missing - opt.max_missing_reported) +
                          " more uncovered combinations",
-                     "missing-combination"});
+                     "missing-combination",
+                     {}});
     }
   }
 }
@@ -321,7 +327,8 @@ void check_trends(const fuzzy::System& s, const std::vector<std::optional<Conjun
                            term_name(in, conj[upper]->term[v]) + " but " + name_of(var.name) + " " +
                            direction(step) + " " + term_name(var, *c_lower) + " -> " +
                            term_name(var, *c_upper),
-                       "trend"});
+                       "trend",
+                       {lower, upper}});
       }
     }
   }
@@ -340,7 +347,8 @@ void check_outputs(const fuzzy::System& s, std::vector<Finding>& out) {
     out.push_back({{},
                    "the system has no rules: every output is its default (the firmware "
                    "refuses such a file)",
-                   "no-rules"});
+                   "no-rules",
+                   {}});
   }
   for (std::size_t o = 0; o < s.output_count; ++o) {
     const auto& var = s.outputs[o];
@@ -352,7 +360,8 @@ void check_outputs(const fuzzy::System& s, std::vector<Finding>& out) {
                      "output " + quoted(name_of(var.name)) + ": DEFAULT " + number_text(value) +
                          " is outside its range [" + number_text(lo) + ", " + number_text(hi) +
                          "] (the firmware refuses such a file)",
-                     "default-range"});
+                     "default-range",
+                     {}});
     }
     if (!is_sampled(var.defuzzifier)) continue;
     const double cells = var.weighting == fuzzy::SampleWeighting::kMidpoint
@@ -369,7 +378,8 @@ void check_outputs(const fuzzy::System& s, std::vector<Finding>& out) {
                          " with " + std::to_string(var.sample_count) +
                          " samples): it can fall between the samples, and a rule firing it then "
                          "gives the default (raise the sample count or use the exact centroid)",
-                     "narrow-term"});
+                     "narrow-term",
+                     {}});
     }
   }
 }

@@ -31,9 +31,10 @@ namespace stiffis::cli {
 
 /// One lint finding.
 struct Finding {
-  fuzzy::SourceLocation where{};  ///< construct the finding is about (line 0: whole file)
-  std::string message;            ///< one line, names rules by number and line
-  std::string check;              ///< the check's name, e.g. "contradiction"
+  fuzzy::SourceLocation where{};   ///< construct the finding is about (line 0: whole file)
+  std::string message;             ///< one line, names rules by number and line
+  std::string check;               ///< the check's name, e.g. "contradiction"
+  std::vector<std::size_t> rules;  ///< indices (file order) of the rules it is about, if any
 };
 
 /// Options of lint().

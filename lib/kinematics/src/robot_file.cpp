@@ -3,7 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
+#include <version>
 
 namespace stiffis::kinematics {
 namespace {
@@ -41,8 +43,25 @@ bool parse_number(std::string_view token, Scalar& value) {
   const char* last = first + token.size();
   if (first != last && *first == '+') ++first;  // from_chars does not accept a leading '+'
   Scalar parsed = 0;
+#if defined(__cpp_lib_to_chars)
   const auto result = std::from_chars(first, last, parsed);
   if (result.ec != std::errc() || result.ptr != last || !std::isfinite(parsed)) return false;
+#else
+  // A C++ library without floating-point from_chars (emscripten's libc++ 14): strtod on a
+  // NUL-terminated copy (a token is shorter than a line), without the hex form from_chars
+  // refuses. Both round correctly, so the double is the same.
+  char copy[kMaxRobotFileLineLength + 1];
+  const auto length = static_cast<std::size_t>(last - first);
+  if (length == 0 || length > kMaxRobotFileLineLength) return false;
+  for (std::size_t i = 0; i < length; ++i) {
+    if (first[i] == 'x' || first[i] == 'X') return false;
+    copy[i] = first[i];
+  }
+  copy[length] = '\0';
+  char* end = nullptr;
+  parsed = std::strtod(copy, &end);
+  if (end != copy + length || !std::isfinite(parsed)) return false;
+#endif
   value = parsed;
   return true;
 }

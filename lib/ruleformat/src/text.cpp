@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <version>
 
+#include "decimal_fallback.h"
 #include "echo.h"
 #include "fcl_spelling.h"
 
@@ -15,7 +17,7 @@ char ascii_lower(char c) {
 
 // Decimal exponent of the first significant digit of a well-formed decimal, saturated: only its
 // sign matters, to tell a too-small magnitude from a too-large one.
-long long leading_exponent(std::string_view text) {
+[[maybe_unused]] long long leading_exponent(std::string_view text) {  // from_chars only
   std::size_t i = 0;
   long long digits_before_point = 0;
   long long first_significant = -1;  // index among all mantissa digits
@@ -67,6 +69,7 @@ NumberStatus parse_number(std::string_view text, fuzzy::Scalar& value) {
   const char first = text.front() == '-' && text.size() > 1 ? text[1] : text.front();
   if (!(first == '.' || (first >= '0' && first <= '9'))) return NumberStatus::kMalformed;
   fuzzy::Scalar parsed{};
+#if defined(__cpp_lib_to_chars)
   const auto result =
       std::from_chars(text.data(), text.data() + text.size(), parsed, std::chars_format::general);
   if (result.ptr != text.data() + text.size()) return NumberStatus::kMalformed;
@@ -74,6 +77,20 @@ NumberStatus parse_number(std::string_view text, fuzzy::Scalar& value) {
     return leading_exponent(text) < 0 ? NumberStatus::kUnderflow : NumberStatus::kOverflow;
   }
   if (result.ec != std::errc{}) return NumberStatus::kMalformed;
+#else
+  // A C++ library without floating-point from_chars (emscripten's libc++ 14).
+  static_assert(sizeof(fuzzy::Scalar) == sizeof(double), "the fallback parses double only");
+  switch (detail::decimal_to_double(text, parsed)) {
+    case detail::DecimalParse::kOk:
+      break;
+    case detail::DecimalParse::kMalformed:
+      return NumberStatus::kMalformed;
+    case detail::DecimalParse::kUnderflow:
+      return NumberStatus::kUnderflow;
+    case detail::DecimalParse::kOverflow:
+      return NumberStatus::kOverflow;
+  }
+#endif
   if (!std::isfinite(parsed)) return NumberStatus::kOverflow;
   value = parsed;
   return NumberStatus::kOk;
@@ -108,9 +125,13 @@ void set_number_error(fuzzy::Diagnostic& error, fuzzy::SourceLocation at, std::s
 
 std::string_view format_scalar(fuzzy::Scalar value, char (&buffer)[kMaxScalarChars + 1]) {
   if (value == 0) value = 0;  // print -0 as 0
+#if defined(__cpp_lib_to_chars)
   const auto result = std::to_chars(buffer, buffer + kMaxScalarChars, value);
   const std::size_t length =
       result.ec == std::errc{} ? static_cast<std::size_t>(result.ptr - buffer) : 0;
+#else
+  const std::size_t length = detail::double_to_shortest(value, buffer, kMaxScalarChars);
+#endif
   buffer[length] = '\0';
   return {buffer, length};
 }

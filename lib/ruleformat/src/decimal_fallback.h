@@ -1,0 +1,36 @@
+#pragma once
+// Internal to ruleformat: decimal text <-> double without <charconv>'s floating-point overloads,
+// for C++ libraries that lack them (emscripten 3.1.6's libc++ 14, the studio's WebAssembly
+// build). text.cpp uses these only where __cpp_lib_to_chars is not defined; they are built
+// everywhere so that tests/ruleformat checks them against std::to_chars / std::from_chars.
+// Contract: no heap, no exceptions, no state (re-entrant); the C library's strtod and snprintf
+// in the "C" locale (the core never sets another), both correctly rounded in glibc and musl.
+
+#include <cstddef>
+#include <string_view>
+
+namespace stiffis::ruleformat::detail {
+
+/// What decimal_to_double() found.
+enum class DecimalParse : unsigned char {
+  kOk,         ///< `value` holds the correctly rounded double
+  kMalformed,  ///< not [-]digits[.digits][(e|E)[+-]digits] with a digit in the mantissa, or
+               ///< longer than kMaxDecimalChars
+  kUnderflow,  ///< a non-zero mantissa that rounds to 0
+  kOverflow,   ///< rounds to infinity
+};
+
+/// Longest number text decimal_to_double() takes (strtod needs a NUL-terminated copy); 767
+/// significant digits decide every double, so no real rule file comes near it.
+inline constexpr std::size_t kMaxDecimalChars = 1023;
+
+/// All of `text` as a double, as std::from_chars(general) reads it: subnormals are values,
+/// results that round to 0 or infinity are out of range. `value` is written only on kOk.
+[[nodiscard]] DecimalParse decimal_to_double(std::string_view text, double& value);
+
+/// std::to_chars(first, last, value) for a finite value: the shortest digits that read back to
+/// `value`, in %f or %e style, whichever is shorter (%f on a tie). Returns the characters
+/// written (no NUL), or 0 when they do not fit in `capacity`.
+[[nodiscard]] std::size_t double_to_shortest(double value, char* buffer, std::size_t capacity);
+
+}  // namespace stiffis::ruleformat::detail
