@@ -15,12 +15,23 @@ add_executable(stiffis
   cli/lint/lint.cpp cli/lint/rule_view.cpp cli/lint/term_shape.cpp cli/lint/trend_spec.cpp
   cli/plot/axis_ticks.cpp cli/plot/figure_frame.cpp cli/plot/mf_plot.cpp
   cli/plot/raster_canvas.cpp cli/plot/raster_font.cpp cli/plot/surface_plot.cpp
-  cli/plot/units.cpp)
+  cli/plot/units.cpp
+  cli/cmd_studio.cpp studio/server/http_message.cpp studio/server/page_files.cpp
+  studio/wasm/json_writer.cpp)
 target_link_libraries(stiffis PRIVATE stiffis_warnings)
+# `stiffis studio`: the page the wasm preset builds and the shipped rules, when the program is
+# run from this tree (an installed one looks beside itself first).
+set(STIFFIS_STUDIO_DIR ${PROJECT_SOURCE_DIR}/build-wasm/studio CACHE PATH
+    "The studio page folder the wasm preset writes (stiffis studio's default --web-root)")
+target_include_directories(stiffis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(stiffis PRIVATE
+  STIFFIS_STUDIO_WEB_ROOT="${STIFFIS_STUDIO_DIR}"
+  STIFFIS_SHIPPED_RULES="${PROJECT_SOURCE_DIR}/rules/ur5e_stability.fcl")
 # PNG figures of `stiffis surface`: libpng is the reference PNG codec (Debian libpng-dev, in
 # .ci/deps already), small, and keeps zlib/CRC details out of this project.
 find_package(PNG REQUIRED)
 target_link_libraries(stiffis PRIVATE PNG::PNG)
 target_link_libraries(stiffis PRIVATE stiffis_fuzzy stiffis_ruleformat stiffis_kinematics
-                      stiffis_stiffness stiffis_calibration stiffis_hostio stiffis_svg_canvas)
+                      stiffis_stiffness stiffis_calibration stiffis_hostio stiffis_svg_canvas
+                      stiffis_loop_base)  # loop_base: the signalfd of `studio`
 add_subdirectory(sim)

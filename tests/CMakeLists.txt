@@ -56,7 +56,7 @@ stiffis_add_test(allocation_counter_test support/allocation_counter_test.cpp)
 include(${PROJECT_SOURCE_DIR}/hostsim/vcan/vcan_test.cmake)
 
 foreach(component fuzzy ruleformat kinematics stiffness calibration canproto transport cycle node cli docs
-                  cli_robot firmware hostsim portability e2e benchmarks)
+                  cli_robot firmware hostsim portability e2e benchmarks studio)
   add_subdirectory(${component})
 endforeach()
 add_subdirectory(consumer)  # stiffis from outside: installed and as a sub-project

@@ -11,5 +11,6 @@ int run_surface(int argc, char** argv);    ///< control surface / MF plots (cmd_
 int run_kin(int argc, char** argv);        ///< forward kinematics + Jacobian (cmd_kin.cpp)
 int run_stiffness(int argc, char** argv);  ///< stiffness kernel per posture (cmd_stiffness.cpp)
 int run_calibrate(int argc, char** argv);  ///< joint stiffness identification (cmd_calibrate.cpp)
+int run_studio(int argc, char** argv);     ///< serve the rule editor page (cmd_studio.cpp)
 
 }  // namespace stiffis::cli

@@ -22,6 +22,7 @@ constexpr Subcommand kSubcommands[] = {
     {"kin", stiffis::cli::run_kin, "forward kinematics and Jacobian per posture (CSV)"},
     {"stiffness", stiffis::cli::run_stiffness, "Cartesian stiffness and indices per posture (CSV)"},
     {"calibrate", stiffis::cli::run_calibrate, "identify joint stiffness from measurements"},
+    {"studio", stiffis::cli::run_studio, "serve the rule editor page on 127.0.0.1"},
 };
 
 void print_usage(std::FILE* to) {

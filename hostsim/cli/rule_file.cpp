@@ -39,10 +39,15 @@ std::string format_located(const std::string& path, std::string_view text,
 }
 
 RuleFile load_rule_file(const std::string& path) {
+  (void)rule_format_for(path);  // an unknown extension is a usage error before any read
+  return load_rule_text(path, read_file(path));
+}
+
+RuleFile load_rule_text(const std::string& path, std::string text) {
   RuleFile file;
   file.path = path;
   file.format = rule_format_for(path);
-  file.text = read_file(path);
+  file.text = std::move(text);
   file.system = std::make_unique<fuzzy::System>();
   fuzzy::Diagnostic error;
   if (!ruleformat::load(file.format, file.text, *file.system, error)) {

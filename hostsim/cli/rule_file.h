@@ -45,6 +45,10 @@ struct RuleFile {
 /// Read and load `path`. Throws UsageError for an unknown extension, RuleFileError otherwise.
 [[nodiscard]] RuleFile load_rule_file(const std::string& path);
 
+/// Load `text` as the rules of `path` (format by its extension, messages naming it), as
+/// load_rule_file() loads what it read. Throws as load_rule_file().
+[[nodiscard]] RuleFile load_rule_text(const std::string& path, std::string text);
+
 /// `FILE:LINE:COL: SEVERITY: MESSAGE` (`FILE:` alone when the line is 0), ending in '\n'; with
 /// `excerpt` and a location inside `text`, followed by the source line and a caret under the
 /// column.
