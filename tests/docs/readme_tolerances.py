@@ -42,7 +42,7 @@ PROSE_NUMBER = re.compile(r"(?<![\w.^/%-])(\d{1,3}(?:,\d{3})+|\d+(?:\.\d+)?(?:e-
 CODE_NUMBER = re.compile(r"(?<![\w.])(\d[\d']*(?:\.\d*)?(?:[eE][-+]?\d+)?)(?:[uUlLfFzZ]*)(?![\w.])")
 MEASURED = re.compile(r"measured|seen|about|~")
 CLAUSE_START = re.compile(r".*(?:[();:\[]|, )", re.S)
-SOURCE_EXTENSIONS = (".cpp", ".h", ".sh", ".py", ".txt", ".cmake")
+SOURCE_EXTENSIONS = (".cpp", ".h", ".js", ".sh", ".py", ".txt", ".cmake")
 SELF = os.path.join("tests", "docs", os.path.basename(__file__))
 
 
@@ -94,7 +94,7 @@ def evaluate(expression):
 
 
 def strip_comment(line, cpp):
-    """The code of a line: before `//` (C++) or `#` (scripts). Good enough for marked lines."""
+    """The code of a line: before `//` (C++, JS) or `#` (scripts). Good enough for marked lines."""
     cut = line.find("//") if cpp else line.find("#")
     return line if cut < 0 else line[:cut]
 
@@ -114,7 +114,7 @@ def markers(source_dir):
                 lines = open(path, encoding="utf-8").read().splitlines()
             except (UnicodeDecodeError, OSError):
                 continue
-            cpp = name.endswith((".cpp", ".h"))
+            cpp = name.endswith((".cpp", ".h", ".js"))  # `//` comments
             for i, line in enumerate(lines):
                 m = MARKER.search(line)
                 if not m:

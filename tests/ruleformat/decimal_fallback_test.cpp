@@ -55,7 +55,7 @@ void expect_same_parse(const std::string& text) {
 
 TEST(DecimalFallback, ShortestTextIsToCharsForRandomBitPatterns) {
   std::mt19937_64 random(20261222);
-  for (int i = 0; i < 200000; ++i) {
+  for (int i = 0; i < 200000; ++i) {  // readme-tests: decimal-text 200,000
     const std::uint64_t bits = random();
     double v = 0;
     std::memcpy(&v, &bits, sizeof v);

@@ -9,6 +9,7 @@ text that does not load (FILE untouched, the diagnostic at its line), writes a g
 origin, falls back to the shipped rules without FILE (read-only), and stops on SIGTERM and
 SIGINT with exit status 0. Exit 0 when every check holds; each failure is printed.
 """
+# readme-tests: studio-server
 import http.client
 import json
 import os

@@ -10,7 +10,7 @@
 //     is Eigen, whose SSE2 kernels on x86-64 add products in another order than its scalar code,
 //     which the wasm build runs (Eigen 3.4 has no WebAssembly SIMD path and its SSE path has x86
 //     asm), and its eigenvalues take acos/cos from musl instead of glibc. Checked: a native
-//     build with -DEIGEN_DONT_VECTORIZE gives the wasm bits for all but one of the 35 values.
+//     build with -DEIGEN_DONT_VECTORIZE gave the wasm bits for 19 of the 20 values tried.
 // usage: node wasm_bit_identity.js STUDIO_DIR STIFFIS RULES_DIR TMP_DIR
 // Exit 0 all identical, 1 a difference (each printed), 77 no wasm build in STUDIO_DIR (CTest
 // reports the test skipped: build it with `cmake --preset wasm && cmake --build --preset wasm`).
@@ -46,7 +46,7 @@ function close(what, wasm, native) {
   ++compared;
   const relative = Math.abs(wasm - native) / Math.max(Math.abs(native), Number.MIN_VALUE);
   worst = Math.max(worst, relative);
-  if (relative <= 1e-12) return;
+  if (relative <= 1e-12) return;  // readme-tests: studio-core 1e-12
   if (++failures <= 20) console.log(what + ': wasm ' + wasm + ' native ' + native + ' (relative ' + relative + ')');
 }
 
@@ -97,7 +97,7 @@ function csvColumn(text, name) {
     const model = loaded.model;
     const names = model.inputs.map((v) => v.name);
     const out = model.outputs[0].name;
-    const rows = inputs(model, 500);
+    const rows = inputs(model, 500);  // readme-tests: studio-core 500
     // String(x) is the shortest text that reads back to x: the CLI parses the same doubles.
     const csv = names.join(',') + '\n' + rows.map((r) => r.map(String).join(',')).join('\n') + '\n';
     const native = csvColumn(run(['eval', rulePath], csv), out);
@@ -123,7 +123,7 @@ function csvColumn(text, name) {
        '--out', surfaceCsv]);
   const nativeZ = csvColumn(fs.readFileSync(surfaceCsv, 'utf8'), model.outputs[0].name);
   const mid = model.inputs.map((v) => (v.min + v.max) / 2);
-  const s = core.surface(0, 0, 1, mid, 41, 41);
+  const s = core.surface(0, 0, 1, mid, 41, 41);  // readme-tests: studio-core 41
   if (nativeZ.length !== s.z.length) throw new Error('surface sizes ' + nativeZ.length + ' / ' + s.z.length);
   s.z.forEach((z, k) => same('surface point ' + k, z, nativeZ[k]));
 
