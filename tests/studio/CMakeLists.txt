@@ -1,6 +1,7 @@
 # `stiffis studio` end to end (python3, stdlib only; its own page folder, no wasm needed), and
-# the studio's WebAssembly core against the native CLI to the last bit (node; label `wasm`: it
-# needs the wasm preset's build, STIFFIS_STUDIO_DIR, and reports itself skipped without it).
+# the studio's WebAssembly core: its API, and its numbers against the native CLI to the last bit
+# (node; label `wasm`: they need the wasm preset's build, STIFFIS_STUDIO_DIR, and report
+# themselves skipped without it).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME studio_server
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/studio_server_test.py
@@ -12,6 +13,12 @@ find_program(STIFFIS_NODE NAMES node nodejs)  # comes with emscripten (.ci/deps 
 if(NOT STIFFIS_NODE)
   set(STIFFIS_NODE node)  # the test then fails to start, visibly, where the wasm tests run
 endif()
+# The StiffisCore API call by call (edits, errors, the writer against convert, the lint).
+add_test(NAME studio_core_api
+         COMMAND ${STIFFIS_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/studio_core_api_test.js
+                 ${STIFFIS_STUDIO_DIR} $<TARGET_FILE:stiffis> ${PROJECT_SOURCE_DIR}/rules
+                 ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(studio_core_api PROPERTIES LABELS wasm SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME studio_wasm_bit_identity
          COMMAND ${STIFFIS_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/wasm_bit_identity.js
                  ${STIFFIS_STUDIO_DIR} $<TARGET_FILE:stiffis> ${PROJECT_SOURCE_DIR}/rules

@@ -46,7 +46,7 @@ function close(what, wasm, native) {
   ++compared;
   const relative = Math.abs(wasm - native) / Math.max(Math.abs(native), Number.MIN_VALUE);
   worst = Math.max(worst, relative);
-  if (relative <= 1e-12) return;  // readme-tests: studio-core 1e-12
+  if (relative <= 1e-12) return;  // readme-tests: studio-core-wasm 1e-12
   if (++failures <= 20) console.log(what + ': wasm ' + wasm + ' native ' + native + ' (relative ' + relative + ')');
 }
 
@@ -97,7 +97,7 @@ function csvColumn(text, name) {
     const model = loaded.model;
     const names = model.inputs.map((v) => v.name);
     const out = model.outputs[0].name;
-    const rows = inputs(model, 500);  // readme-tests: studio-core 500
+    const rows = inputs(model, 500);  // readme-tests: studio-core-wasm 500
     // String(x) is the shortest text that reads back to x: the CLI parses the same doubles.
     const csv = names.join(',') + '\n' + rows.map((r) => r.map(String).join(',')).join('\n') + '\n';
     const native = csvColumn(run(['eval', rulePath], csv), out);
@@ -123,7 +123,7 @@ function csvColumn(text, name) {
        '--out', surfaceCsv]);
   const nativeZ = csvColumn(fs.readFileSync(surfaceCsv, 'utf8'), model.outputs[0].name);
   const mid = model.inputs.map((v) => (v.min + v.max) / 2);
-  const s = core.surface(0, 0, 1, mid, 41, 41);  // readme-tests: studio-core 41
+  const s = core.surface(0, 0, 1, mid, 41, 41);  // readme-tests: studio-core-wasm 41
   if (nativeZ.length !== s.z.length) throw new Error('surface sizes ' + nativeZ.length + ' / ' + s.z.length);
   s.z.forEach((z, k) => same('surface point ' + k, z, nativeZ[k]));
 
