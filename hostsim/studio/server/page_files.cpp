@@ -3,19 +3,13 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <charconv>
 #include <climits>
 #include <cstdlib>
 
 namespace stiffis::studio {
 
 namespace {
-
-int hex_value(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 // %XX decoded; false for a malformed escape.
 bool percent_decode(std::string_view in, std::string& out) {
@@ -25,11 +19,12 @@ bool percent_decode(std::string_view in, std::string& out) {
       out.push_back(in[i]);
       continue;
     }
-    if (i + 2 >= in.size()) return false;
-    const int hi = hex_value(in[i + 1]);
-    const int lo = hex_value(in[i + 2]);
-    if (hi < 0 || lo < 0) return false;
-    out.push_back(static_cast<char>(hi * 16 + lo));
+    unsigned char byte = 0;
+    const char* digits = in.data() + i + 1;
+    if (i + 2 >= in.size() || std::from_chars(digits, digits + 2, byte, 16).ptr != digits + 2) {
+      return false;
+    }
+    out.push_back(static_cast<char>(byte));
     i += 2;
   }
   return true;
