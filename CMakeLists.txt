@@ -59,8 +59,9 @@ endif()
 # Each directory finds the packages its own targets use (Eigen in the modules that need it,
 # libpng in hostsim/, GoogleTest in tests/), so a component pulls in only its own dependencies.
 add_subdirectory(lib)
-# The wasm preset: the core, the lint and their C ABI for the `stiffis studio` page, nothing else.
-if(CMAKE_SYSTEM_NAME STREQUAL "Emscripten")
+# The wasm preset: the core, the lint and their C ABI for the `stiffis studio` page, nothing else
+# (a project that builds stiffis for the web as its sub-project gets the libraries only).
+if(CMAKE_SYSTEM_NAME STREQUAL "Emscripten" AND PROJECT_IS_TOP_LEVEL)
   add_subdirectory(hostsim/studio/wasm)
   return()
 endif()
