@@ -8,9 +8,13 @@
 #include <emscripten/emscripten.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,17 +51,17 @@ std::string g_answer;
 /// The current system and what evaluates it. The centroid twins answer the rule viewer's
 /// "sampled and exact centroid" whatever the file's own method.
 struct Session {
-  bool loaded = false;
-  std::string source_text;  ///< the loaded text: write() keeps the units its comments state
-  fuzzy::System system{};
+  bool loaded = false;        ///< a system was loaded: every call but load() needs one
+  std::string source_text;    ///< the loaded text: write() keeps the units its comments state
+  fuzzy::System system{};     ///< the current system, as loaded and edited
   fuzzy::Workspace engine{};  ///< evaluate(): one running workspace, as `stiffis eval --set`
-  fuzzy::Workspace batch{};   ///< evaluateMany() and surface(): reset per call
-  fuzzy::System sampled{};
-  fuzzy::System exact{};
-  fuzzy::Workspace sampled_engine{};
-  fuzzy::Workspace exact_engine{};
+  fuzzy::Workspace batch{};   ///< evaluateMany(), surface(), kernel(): reset per call
+  fuzzy::System sampled{};    ///< `system` with its centroid outputs sampled
+  fuzzy::System exact{};      ///< `system` with its centroid outputs exact
+  fuzzy::Workspace sampled_engine{};                     ///< evaluates `sampled`
+  fuzzy::Workspace exact_engine{};                       ///< evaluates `exact`
   std::array<bool, fuzzy::kMaxOutputs> has_centroids{};  ///< false: weighted average output
-  bool centroids_valid = false;
+  bool centroids_valid = false;  ///< both twins validated (else no centroid lines)
 };
 
 Session g_session;
