@@ -167,6 +167,38 @@ function throws(f, pattern, what) {
   throws(() => core.kernel('ur5e', [0, 0, 0, 0, 0, 1e6]), /limits/, 'an angle out of limits');
   throws(() => core.kernel('ur5e', [0, 0, 0]), /6 angles/, 'too few angles');
 
+  // Mutated rule texts (a fixed sequence of cuts, insertions and digit swaps) never abort the
+  // core: each is loaded or refused, and a loaded one evaluates, lints and writes.
+  let state = 1n;
+  const next = () => {
+    state = (state * 0x5DEECE66Dn + 0xBn) & ((1n << 48n) - 1n);
+    return Number(state) / 2 ** 48;
+  };
+  const twins = [fcl, fs.readFileSync(path.join(rulesDir, 'ur5e_stability.fis'), 'utf8')];
+  let loaded = 0;
+  for (let i = 0; i < 600; ++i) {  // readme-tests: studio-core-api 600
+    const text = twins[i % 2].split('');
+    for (let e = 1 + Math.floor(next() * 5); e > 0; --e) {
+      const at = Math.floor(next() * text.length);
+      const op = next();
+      if (op < 0.4) text.splice(at, 1 + Math.floor(next() * 20));
+      else if (op < 0.7) text.splice(at, 0, String.fromCharCode(32 + Math.floor(next() * 95)));
+      else text[at] = '0123456789.-eE;:()[]'.charAt(Math.floor(next() * 20));
+    }
+    try {
+      const mutated = core.load(text.join(''));
+      if (!mutated.ok) continue;
+      ++loaded;
+      core.evaluate(mutated.model.inputs.map((v) => (v.min + v.max) / 2));
+      core.lint('');
+      core.write('fcl');
+    } catch (e) {
+      check(false, 'mutated text ' + i + ' threw ' + e);
+      break;
+    }
+  }
+  check(loaded > 0, 'some mutated texts still load (' + loaded + ' of 600)');
+
   console.log(checks + ' checks, ' + failures + ' failed');
   process.exit(failures === 0 ? 0 : 1);
 })().catch((e) => {
