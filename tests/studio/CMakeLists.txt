@@ -2,6 +2,11 @@
 # the studio's WebAssembly core: its API, and its numbers against the native CLI to the last bit
 # (node; label `wasm`: they need the wasm preset's build, STIFFIS_STUDIO_DIR, and report
 # themselves skipped without it).
+# Native builds only: in a cross build the CLI they compare with is the emulated target's, whose
+# libm may differ by an ulp (docs/testing.md), and the server has not been tried under qemu-user.
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME studio_server
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/studio_server_test.py
