@@ -12,5 +12,6 @@ int run_kin(int argc, char** argv);        ///< forward kinematics + Jacobian (c
 int run_stiffness(int argc, char** argv);  ///< stiffness kernel per posture (cmd_stiffness.cpp)
 int run_calibrate(int argc, char** argv);  ///< joint stiffness identification (cmd_calibrate.cpp)
 int run_plan(int argc, char** argv);  ///< stiffness-optimal postures along a path (cmd_plan.cpp)
+int run_studio(int argc, char** argv);     ///< serve the rule editor page (cmd_studio.cpp)
 
 }  // namespace stiffis::cli

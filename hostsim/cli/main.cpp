@@ -24,6 +24,7 @@ constexpr Subcommand kSubcommands[] = {
     {"calibrate", stiffis::cli::run_calibrate, "identify joint stiffness from measurements"},
     {"plan", stiffis::cli::run_plan,
      "stiffness-optimal branch and tool-axis rotation along a path"},
+    {"studio", stiffis::cli::run_studio, "serve the rule editor page on 127.0.0.1"},
 };
 
 void print_usage(std::FILE* to) {

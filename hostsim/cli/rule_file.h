@@ -45,6 +45,10 @@ struct RuleFile {
 /// Read and load `path`. Throws UsageError for an unknown extension, RuleFileError otherwise.
 [[nodiscard]] RuleFile load_rule_file(const std::string& path);
 
+/// Load `text` as the rules of `path` (format by its extension, messages naming it), as
+/// load_rule_file() loads what it read. Throws as load_rule_file().
+[[nodiscard]] RuleFile load_rule_text(const std::string& path, std::string text);
+
 /// `FILE:LINE:COL: SEVERITY: MESSAGE` (`FILE:` alone when the line is 0), ending in '\n'; with
 /// `excerpt` and a location inside `text`, followed by the source line and a caret under the
 /// column.
@@ -52,10 +56,9 @@ struct RuleFile {
                                          fuzzy::SourceLocation where, std::string_view severity,
                                          std::string_view message, bool excerpt);
 
-/// The rules of `in` as the text of `format` (the ruleformat writers over a growing string),
-/// with the variables' units that `in`'s comments state (the ones `surface` labels its axes
-/// with), so that a conversion keeps them. Throws RuleFileError "FILE: error: <writer's
-/// message>" when the format cannot express the System or a unit.
+/// The rules of `in` as the text of `format` (write_rule_text(), rule_writer.h). Throws
+/// RuleFileError "FILE: error: <writer's message>" when the format cannot express the System or a
+/// unit.
 [[nodiscard]] std::string write_rules(const RuleFile& in, ruleformat::RuleFormat format,
                                       const std::string& path_for_messages);
 
