@@ -180,8 +180,8 @@ class Parser {
       return true;
     }
     if (key == "output_base_id") {
-      if (!read_uint(key, value, 0, 0x7FF - 2,
-                     "an 11-bit CAN ID 0x000..0x7FD (the 3 output IDs start here)", integer)) {
+      if (!read_uint(key, value, 0, 0x7FF - 3,
+                     "an 11-bit CAN ID 0x000..0x7FC (the 4 output IDs start here)", integer)) {
         return false;
       }
       config_.output_base_id = static_cast<std::uint16_t>(integer);
@@ -338,12 +338,12 @@ class Parser {
     }
     const unsigned in_first = config_.input_base_id;
     const unsigned out_first = config_.output_base_id;
-    if (in_first <= out_first + 2 && out_first <= in_first + 4) {
+    if (in_first <= out_first + 3 && out_first <= in_first + 4) {
       line_ = std::max(line_of("input_base_id"), line_of("output_base_id"));
       char text[160];
       std::snprintf(text, sizeof text,
                     "input IDs 0x%03X..0x%03X and output IDs 0x%03X..0x%03X overlap", in_first,
-                    in_first + 4, out_first, out_first + 2);
+                    in_first + 4, out_first, out_first + 3);
       if (line_ == 0) line_ = 1;
       return fail(text);
     }
@@ -410,7 +410,7 @@ ConfigResult load_config(const std::string& path) {
 const char* config_key_summary() {
   return "  can_interface = NAME                 SocketCAN interface (default vcan0)\n"
          "  input_base_id = ID                   JOINTS_12 ID, 4 more follow (default 0x110)\n"
-         "  output_base_id = ID                  RESULT ID, 2 more follow (default 0x190)\n"
+         "  output_base_id = ID                  RESULT ID, 3 more follow (default 0x190)\n"
          "  can_receive_buffer_bytes = BYTES     receive socket buffer (1048576; 0 = kernel's)\n"
          "  robot_model = PRESET                 ur3 ur5 ur10 ur3e ur5e ur10e ur16e (default "
          "ur5e)\n"

@@ -30,7 +30,7 @@ struct FirmwareConfig {
 
   std::string can_interface = "vcan0";   ///< SocketCAN interface name (<= 15 characters)
   std::uint16_t input_base_id = 0x110;   ///< JOINTS_12; JOINTS_34..PROCESS follow (+1..+4)
-  std::uint16_t output_base_id = 0x190;  ///< RESULT; STATUS, INDICES follow (+1, +2)
+  std::uint16_t output_base_id = 0x190;  ///< RESULT; STATUS, INDICES, ADVICE follow (+1..+3)
   /// Receive socket buffer asked of the kernel, bytes (0 = kernel default): what a descheduled
   /// receive thread can fall behind by without a frame lost.
   std::uint32_t can_receive_buffer_bytes = 1 << 20;

@@ -77,6 +77,17 @@ TEST(CodecLayout, ResultStatusIndices) {
   EXPECT_EQ(f, bytes(0x192, {0xE8, 0x03, 0x01, 0x00, 0xD2, 0x04}, 3));
 }
 
+TEST(CodecLayout, AdviceIsInt16CentidegreesThenTwoStiffnessFieldsAtOutputPlusThree) {
+  // -12.34 deg = -1234 = 0xFB2E; 1530.5 N/mm = 15305 = 0x3BC9; -0.3 N/mm = -3 = 0xFFFD
+  AdviceMessage a{-12.34, 1530.5, -0.3, 77};
+  Frame f;
+  EXPECT_EQ(encode(a, kDefault, f), 0);
+  EXPECT_EQ(f, bytes(0x193, {0x2E, 0xFB, 0xC9, 0x3B, 0xFD, 0xFF}, 77));
+  EXPECT_EQ(classify(0x193, kDefault), MessageKind::kAdvice);
+  EXPECT_EQ(id_of(MessageKind::kAdvice, kDefault), 0x193);
+  EXPECT_FALSE(is_input(MessageKind::kAdvice));
+}
+
 TEST(CodecLayout, BaseIdsAreConfigurable) {
   ProtocolConfig c;
   c.input_base_id = 0x300;
@@ -87,6 +98,8 @@ TEST(CodecLayout, BaseIdsAreConfigurable) {
   j.pair = JointPair::k56;
   (void)encode(j, c, f);
   EXPECT_EQ(f.id, 0x302);
+  (void)encode(AdviceMessage{}, c, f);
+  EXPECT_EQ(f.id, 0x023);
   (void)encode(IndicesMessage{}, c, f);
   EXPECT_EQ(f.id, 0x022);
   IndicesMessage back;
@@ -105,14 +118,18 @@ TEST(CodecConfig, ValidateRefusesBadRanges) {
   c.input_base_id = 0x7FB;
   EXPECT_EQ(validate(c), ConfigStatus::kOk);
   c = {};
-  c.output_base_id = 0x7FE;
+  c.output_base_id = 0x7FD;  // ADVICE would be 0x800
   EXPECT_EQ(validate(c), ConfigStatus::kOutputIdsOutOfRange);
+  c.output_base_id = 0x7FC;
+  EXPECT_EQ(validate(c), ConfigStatus::kOk);
   c = {};
   c.output_base_id = 0x114;  // RESULT on PROCESS
   EXPECT_EQ(validate(c), ConfigStatus::kIdsOverlap);
   c.output_base_id = 0x10E;  // INDICES on JOINTS_12
   EXPECT_EQ(validate(c), ConfigStatus::kIdsOverlap);
-  c.output_base_id = 0x10D;  // adjacent, no overlap
+  c.output_base_id = 0x10D;  // ADVICE on JOINTS_12: reserved even when not published
+  EXPECT_EQ(validate(c), ConfigStatus::kIdsOverlap);
+  c.output_base_id = 0x10C;  // adjacent, no overlap
   EXPECT_EQ(validate(c), ConfigStatus::kOk);
   c = {};
   c.max_abs_joint_urad = 0;
@@ -196,6 +213,17 @@ TEST(CodecRoundTrip, EveryMessageRandomValuesWithinHalfAnLsb) {
                 0.05 + 1e-9);
     EXPECT_NEAR(ib.condition_number, i.condition_number, 0.005 + 1e-9);
     ASSERT_EQ(encode(ib, kDefault, again), 0);
+    EXPECT_EQ(again, f);
+
+    AdviceMessage a{uni(-180, 180), uni(0, 6553), uni(-3276, 3276), seq};
+    ASSERT_EQ(encode(a, kDefault, f), 0);
+    AdviceMessage ab;
+    ASSERT_EQ(decode(f, kDefault, ab), DecodeStatus::kOk);
+    EXPECT_NEAR(ab.rotation_deg, a.rotation_deg, 0.005 + 1e-9);
+    EXPECT_NEAR(ab.objective_n_per_mm, a.objective_n_per_mm, 0.05 + 1e-9);
+    EXPECT_NEAR(ab.gain_n_per_mm, a.gain_n_per_mm, 0.05 + 1e-9);
+    EXPECT_EQ(ab.sequence, seq);
+    ASSERT_EQ(encode(ab, kDefault, again), 0);
     EXPECT_EQ(again, f);
   }
 }
@@ -296,6 +324,38 @@ TEST(CodecSaturation, StatusComputeTimeAndEnumsSaturate) {
   EXPECT_EQ(back.flags, kStatusFlagMask);
 }
 
+TEST(CodecSaturation, AdviceSaturatesAtItsRangeNeverWraps) {
+  Frame f;
+  AdviceMessage a{400.0, 7000.0, 4000.0, 0};
+  EXPECT_EQ(encode(a, kDefault, f), kEncodeClamped);
+  AdviceMessage back;
+  ASSERT_EQ(decode(f, kDefault, back), DecodeStatus::kOk);
+  EXPECT_DOUBLE_EQ(back.rotation_deg, 180.0);  // not 400 - 360 = 40: saturated, not wrapped
+  EXPECT_DOUBLE_EQ(back.objective_n_per_mm, 6553.5);
+  EXPECT_DOUBLE_EQ(back.gain_n_per_mm, 3276.7);
+  a = {-kInf, -1.0, -4000.0, 0};
+  EXPECT_EQ(encode(a, kDefault, f), kEncodeClamped);
+  ASSERT_EQ(decode(f, kDefault, back), DecodeStatus::kOk);
+  EXPECT_DOUBLE_EQ(back.rotation_deg, -180.0);
+  EXPECT_DOUBLE_EQ(back.objective_n_per_mm, 0.0);
+  EXPECT_DOUBLE_EQ(back.gain_n_per_mm, -3276.8);
+  // 180.004 deg rounds to the limit without being "clamped"; 180.005 is clamped.
+  a = {180.004, 0.0, 0.0, 0};
+  EXPECT_EQ(encode(a, kDefault, f), 0);
+  a.rotation_deg = 180.005;
+  EXPECT_EQ(encode(a, kDefault, f), kEncodeClamped);
+}
+
+TEST(CodecSaturation, AdviceNaNIsFlaggedSoTheSenderRefusesIt) {
+  Frame f;
+  for (int field = 0; field < 3; ++field) {
+    AdviceMessage a{10.0, 1000.0, 5.0, 1};
+    (field == 0 ? a.rotation_deg : field == 1 ? a.objective_n_per_mm : a.gain_n_per_mm) = kNaN;
+    EXPECT_EQ(encode(a, kDefault, f) & kEncodeNotFinite, kEncodeNotFinite) << field;
+  }
+  EXPECT_EQ(encode(AdviceMessage{10.0, 1000.0, 5.0, 1}, kDefault, f), 0);
+}
+
 TEST(CodecSaturation, NaNEncodesAsZeroWithAFlag) {
   Frame f;
   ResultMessage r{kNaN, 10.0, kNaN, 0};
@@ -341,6 +401,8 @@ std::vector<AnyMessage> one_of_each() {
   all.push_back({MessageKind::kStatus, f});
   (void)encode(IndicesMessage{1, 2, 3, 17}, kDefault, f);
   all.push_back({MessageKind::kIndices, f});
+  (void)encode(AdviceMessage{-20, 1500, 12.5, 17}, kDefault, f);
+  all.push_back({MessageKind::kAdvice, f});
   return all;
 }
 
@@ -370,6 +432,10 @@ DecodeStatus decode_as(MessageKind kind, const Frame& f, const ProtocolConfig& c
     }
     case MessageKind::kIndices: {
       IndicesMessage m;
+      return decode(f, c, m);
+    }
+    case MessageKind::kAdvice: {
+      AdviceMessage m;
       return decode(f, c, m);
     }
     case MessageKind::kUnknown:
@@ -419,7 +485,7 @@ TEST(CodecMalformed, BadCrcAnySingleBitFlip) {
 
 TEST(CodecMalformed, UnknownIds) {
   Frame f = one_of_each()[0].frame;
-  for (unsigned id : {0x000u, 0x10Fu, 0x115u, 0x18Fu, 0x193u, 0x7FFu, 0x800u, 0xFFFFu}) {
+  for (unsigned id : {0x000u, 0x10Fu, 0x115u, 0x18Fu, 0x194u, 0x7FFu, 0x800u, 0xFFFFu}) {
     f.id = static_cast<std::uint16_t>(id & 0xFFFFu);
     seal(f, 1);
     EXPECT_EQ(classify(f.id, kDefault), MessageKind::kUnknown) << id;
@@ -472,6 +538,17 @@ TEST(CodecMalformed, OutOfRange) {
             DecodeStatus::kOutOfRange);
   EXPECT_EQ(decode_as(MessageKind::kStatus, bytes(0x191, {4, 2, 0, 0, 0, 0}, 0)),
             DecodeStatus::kOk);
+  // ADVICE rotation: +-18000 (180.00 deg) decodes, one more on either side does not.
+  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0x50, 0x46, 0, 0, 0, 0}, 0)),
+            DecodeStatus::kOk);
+  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0xB0, 0xB9, 0, 0, 0, 0}, 0)),
+            DecodeStatus::kOk);
+  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0x51, 0x46, 0, 0, 0, 0}, 0)),
+            DecodeStatus::kOutOfRange);
+  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0xAF, 0xB9, 0, 0, 0, 0}, 0)),
+            DecodeStatus::kOutOfRange);
+  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0xFF, 0x7F, 0, 0, 0, 0}, 0)),
+            DecodeStatus::kOutOfRange);
 }
 
 TEST(CodecMalformed, ChecksComeInTheDocumentedOrder) {

@@ -154,6 +154,14 @@ std::map<std::string, std::map<std::string, Expectation>> expectations() {
       {"NormalStiffness", stiff},
       {"MinTranslationalStiffness", stiff},
       {"ConditionNumber", {kConditionPerBit, false, 16, 0, 65535 * kConditionPerBit, ""}}};
+  e["ADVICE"] = {
+      {"Rotation",
+       {kAdviceRotationDegPerBit, true, 16, -kAdviceMaxAbsRotationRaw * kAdviceRotationDegPerBit,
+        kAdviceMaxAbsRotationRaw * kAdviceRotationDegPerBit, "deg"}},
+      {"Objective", stiff},
+      {"Gain",
+       {kStiffnessNPerMmPerBit, true, 16, -32768 * kStiffnessNPerMmPerBit,
+        32767 * kStiffnessNPerMmPerBit, "N/mm"}}};
   for (auto& [name, signals] : e) {
     signals["SequenceCounter"] = seq;
     signals["CRC"] = seq;
@@ -235,6 +243,14 @@ std::pair<Frame, Values> random_instance(const std::string& message, std::mt1993
     v = {{"NormalStiffness", d.normal_stiffness_n_per_mm},
          {"MinTranslationalStiffness", d.min_translational_stiffness_n_per_mm},
          {"ConditionNumber", d.condition_number}};
+  } else if (message == "ADVICE") {
+    AdviceMessage m{uni(-181, 181), uni(0, 7000), uni(-3300, 3300), seq};
+    (void)encode(m, c, f);
+    AdviceMessage d;
+    EXPECT_EQ(decode(f, c, d), DecodeStatus::kOk);
+    v = {{"Rotation", d.rotation_deg},
+         {"Objective", d.objective_n_per_mm},
+         {"Gain", d.gain_n_per_mm}};
   } else {
     ADD_FAILURE() << "no codec for " << message;
   }
@@ -250,7 +266,8 @@ TEST(Dbc, MessagesMatchTheCodec) {
       {"JOINTS_12", MessageKind::kJoints12}, {"JOINTS_34", MessageKind::kJoints34},
       {"JOINTS_56", MessageKind::kJoints56}, {"LOAD", MessageKind::kLoad},
       {"PROCESS", MessageKind::kProcess},    {"RESULT", MessageKind::kResult},
-      {"STATUS", MessageKind::kStatus},      {"INDICES", MessageKind::kIndices}};
+      {"STATUS", MessageKind::kStatus},      {"INDICES", MessageKind::kIndices},
+      {"ADVICE", MessageKind::kAdvice}};
   ASSERT_EQ(dbc.size(), kinds.size());
   for (const auto& [name, kind] : kinds) {
     ASSERT_TRUE(dbc.count(name)) << name << " missing from the DBC";
@@ -333,6 +350,15 @@ TEST(Dbc, ExtremesDecodeAtTheDbcRange) {
   EXPECT_DOUBLE_EQ(dbc_physical(result[0], f), result[0].max);
   EXPECT_DOUBLE_EQ(dbc_physical(result[1], f), result[1].min);
   EXPECT_DOUBLE_EQ(dbc_physical(result[2], f), result[2].max);
+  (void)encode(AdviceMessage{-1e3, 1e9, 1e9, 0}, c, f);
+  const auto& advice = dbc.at("ADVICE").signals;
+  EXPECT_DOUBLE_EQ(dbc_physical(advice[0], f), advice[0].min);
+  EXPECT_DOUBLE_EQ(dbc_physical(advice[1], f), advice[1].max);
+  EXPECT_DOUBLE_EQ(dbc_physical(advice[2], f), advice[2].max);
+  (void)encode(AdviceMessage{1e3, -1, -1e9, 0}, c, f);
+  EXPECT_DOUBLE_EQ(dbc_physical(advice[0], f), advice[0].max);
+  EXPECT_DOUBLE_EQ(dbc_physical(advice[1], f), advice[1].min);
+  EXPECT_DOUBLE_EQ(dbc_physical(advice[2], f), advice[2].min);
   JointsMessage j;
   j.q_rad = {kJointLimitRad, -kJointLimitRad};
   (void)encode(j, c, f);

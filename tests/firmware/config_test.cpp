@@ -184,12 +184,14 @@ const ErrorCase kErrorCases[] = {
      "0x000..0x7FB (the 5 input IDs start here)"},
     {"rule_file = a.fcl\noutput_base_id = -1\n",
      "test.conf:2: error: invalid value '-1' for 'output_base_id': expected an 11-bit CAN ID "
-     "0x000..0x7FD (the 3 output IDs start here)"},
+     "0x000..0x7FC (the 4 output IDs start here)"},
     {"rule_file = a.fcl\ncan_receive_buffer_bytes = 1e6\n",
      "test.conf:2: error: invalid value '1e6' for 'can_receive_buffer_bytes': expected bytes "
      "0..268435456 (0 = the kernel's default)"},
     {"rule_file = a.fcl\ninput_base_id = 0x18E\n",
-     "test.conf:2: error: input IDs 0x18E..0x192 and output IDs 0x190..0x192 overlap"},
+     "test.conf:2: error: input IDs 0x18E..0x192 and output IDs 0x190..0x193 overlap"},
+    {"rule_file = a.fcl\noutput_base_id = 0x10D\n",  // only ADVICE (0x110) on JOINTS_12
+     "test.conf:2: error: input IDs 0x110..0x114 and output IDs 0x10D..0x110 overlap"},
     {"rule_file = a.fcl\nrobot_model = ur5e!\n",
      "test.conf:2: error: invalid value 'ur5e!' for 'robot_model': expected a preset name such "
      "as ur5e"},

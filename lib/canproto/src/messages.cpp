@@ -199,6 +199,19 @@ std::uint8_t encode(const IndicesMessage& m, const ProtocolConfig& c, Frame& out
   return flags;
 }
 
+std::uint8_t encode(const AdviceMessage& m, const ProtocolConfig& c, Frame& out) {
+  std::uint8_t flags = 0;
+  Frame f = blank(MessageKind::kAdvice, c);
+  put_u16(f, 0,
+          quantize(m.rotation_deg, kAdviceRotationDegPerBit, -kAdviceMaxAbsRotationRaw,
+                   kAdviceMaxAbsRotationRaw, &flags));
+  put_u16(f, 2, quantize(m.objective_n_per_mm, kStiffnessNPerMmPerBit, 0, kU16Max, &flags));
+  put_u16(f, 4, quantize(m.gain_n_per_mm, kStiffnessNPerMmPerBit, kI16Min, kI16Max, &flags));
+  seal(f, m.sequence);
+  out = f;
+  return flags;
+}
+
 // ---- decoders ----------------------------------------------------------------------------
 
 DecodeStatus decode(const Frame& f, const ProtocolConfig& c, JointsMessage& out) {
@@ -277,6 +290,22 @@ DecodeStatus decode(const Frame& f, const ProtocolConfig& c, IndicesMessage& out
   out.normal_stiffness_n_per_mm = scaled(get_u16(f, 0), kStiffnessNPerMmPerBit);
   out.min_translational_stiffness_n_per_mm = scaled(get_u16(f, 2), kStiffnessNPerMmPerBit);
   out.condition_number = scaled(get_u16(f, 4), kConditionPerBit);
+  out.sequence = f.data[kSequenceByte];
+  return DecodeStatus::kOk;
+}
+
+DecodeStatus decode(const Frame& f, const ProtocolConfig& c, AdviceMessage& out) {
+  if (const DecodeStatus s = check_envelope(f, is_kind(f, c, MessageKind::kAdvice));
+      s != DecodeStatus::kOk) {
+    return s;
+  }
+  const std::int32_t rotation = get_i16(f, 0);
+  if (rotation > kAdviceMaxAbsRotationRaw || rotation < -kAdviceMaxAbsRotationRaw) {
+    return DecodeStatus::kOutOfRange;
+  }
+  out.rotation_deg = scaled(rotation, kAdviceRotationDegPerBit);
+  out.objective_n_per_mm = scaled(get_u16(f, 2), kStiffnessNPerMmPerBit);
+  out.gain_n_per_mm = scaled(get_i16(f, 4), kStiffnessNPerMmPerBit);
   out.sequence = f.data[kSequenceByte];
   return DecodeStatus::kOk;
 }

@@ -25,7 +25,7 @@ const char* to_string(ConfigStatus status) {
     case ConfigStatus::kInputIdsOutOfRange:
       return "input base id + 4 exceeds 0x7FF";
     case ConfigStatus::kOutputIdsOutOfRange:
-      return "output base id + 2 exceeds 0x7FF";
+      return "output base id + 3 exceeds 0x7FF";
     case ConfigStatus::kIdsOverlap:
       return "input and output id ranges overlap";
     case ConfigStatus::kBadJointLimit:
@@ -72,6 +72,8 @@ const char* to_string(MessageKind kind) {
       return "STATUS";
     case MessageKind::kIndices:
       return "INDICES";
+    case MessageKind::kAdvice:
+      return "ADVICE";
     case MessageKind::kUnknown:
       return "UNKNOWN";
   }

@@ -114,6 +114,7 @@ PushResult SampleAssembler::push(const Frame& frame, std::int64_t rx_time_ns, Jo
     case MessageKind::kResult:
     case MessageKind::kStatus:
     case MessageKind::kIndices:
+    case MessageKind::kAdvice:
     case MessageKind::kUnknown:
       break;
   }

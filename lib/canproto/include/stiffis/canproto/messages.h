@@ -1,5 +1,5 @@
 #pragma once
-// Encoders and decoders for the eight protocol messages (layout: protocol.h, stiffis.dbc).
+// Encoders and decoders for the nine protocol messages (layout: protocol.h, stiffis.dbc).
 //
 // Encoding quantizes with round-to-nearest (ties away from zero) and SATURATES at the field's
 // range, never wraps. A NaN value encodes as raw 0 and sets kEncodeNotFinite; +inf/-inf
@@ -10,7 +10,7 @@
 //   ID not the expected message -> kUnknownId, dlc != 8 -> kWrongDlc, CRC -> kBadCrc,
 //   reserved bytes/bits nonzero -> kReservedNonzero, field outside its legal set -> kOutOfRange.
 //
-// Units: as named per field (rad, N, N/mm, um, ns; damping, stability and condition number are
+// Units: as named per field (rad, deg, N, N/mm, um, ns; damping, stability and condition number are
 // dimensionless). Cost: O(1), constant work per field plus one frame CRC; no OS calls.
 // Memory: no heap; messages and frames are caller-owned values. Errors: encoders never fail
 // (they saturate and report EncodeFlag bits); decoders return a DecodeStatus and leave the
@@ -117,6 +117,22 @@ struct IndicesMessage {
   std::uint8_t sequence = 0;                          ///< sequence of the joint sample answered
 };
 
+/// Largest |rotation| ADVICE carries, in its 0.01 deg units: +-180.00 deg, the farthest a
+/// rotation about the tool axis can be from the current one within a full turn centred on it.
+inline constexpr std::int32_t kAdviceMaxAbsRotationRaw = 18000;
+
+/// ADVICE: the posture hint, the best rotation about the tool axis that the in-loop search found
+/// for one joint sample (same IK branch, same TCP). Sent only when the search succeeded: a
+/// sender must not put a frame on the bus whose encode() reported kEncodeNotFinite (a NaN
+/// advice is no advice; the encoder still returns a sealed frame, as every encoder does).
+struct AdviceMessage {
+  double rotation_deg = 0.0;  ///< best rotation relative to the current one, +-180.00 deg
+  /// The objective at that rotation (the configured stiffness objective), 0 .. 6553.5 N/mm.
+  double objective_n_per_mm = 0.0;
+  double gain_n_per_mm = 0.0;  ///< objective there minus objective now, +-3276.7 N/mm
+  std::uint8_t sequence = 0;   ///< sequence of the joint sample the search started from
+};
+
 // Encoders: write a complete frame into `out`; return EncodeFlag bits (0 = exact up to
 // quantization). STATUS: state > 4 is sent as kFault, class > 2 as kHigh, reserved flag bits
 // are dropped; each sets kEncodeClamped.
@@ -126,15 +142,18 @@ struct IndicesMessage {
 [[nodiscard]] std::uint8_t encode(const ResultMessage& m, const ProtocolConfig& c, Frame& out);
 [[nodiscard]] std::uint8_t encode(const StatusMessage& m, const ProtocolConfig& c, Frame& out);
 [[nodiscard]] std::uint8_t encode(const IndicesMessage& m, const ProtocolConfig& c, Frame& out);
+[[nodiscard]] std::uint8_t encode(const AdviceMessage& m, const ProtocolConfig& c, Frame& out);
 
 // Decoders: check `f` as described at the top; on kOk fill `out` (for JOINTS, out.pair comes
-// from the frame's ID: any of the three JOINTS IDs is accepted).
+// from the frame's ID: any of the three JOINTS IDs is accepted; ADVICE refuses a rotation
+// beyond kAdviceMaxAbsRotationRaw as kOutOfRange).
 [[nodiscard]] DecodeStatus decode(const Frame& f, const ProtocolConfig& c, JointsMessage& out);
 [[nodiscard]] DecodeStatus decode(const Frame& f, const ProtocolConfig& c, LoadMessage& out);
 [[nodiscard]] DecodeStatus decode(const Frame& f, const ProtocolConfig& c, ProcessMessage& out);
 [[nodiscard]] DecodeStatus decode(const Frame& f, const ProtocolConfig& c, ResultMessage& out);
 [[nodiscard]] DecodeStatus decode(const Frame& f, const ProtocolConfig& c, StatusMessage& out);
 [[nodiscard]] DecodeStatus decode(const Frame& f, const ProtocolConfig& c, IndicesMessage& out);
+[[nodiscard]] DecodeStatus decode(const Frame& f, const ProtocolConfig& c, AdviceMessage& out);
 
 // Raw quantizers (used by the encoders; public so that a checker can compare "after
 // quantization" without building frames). Same rounding/saturation/NaN rules as above.

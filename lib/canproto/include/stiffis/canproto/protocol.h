@@ -4,7 +4,7 @@
 //
 // Every frame is 8 bytes: bytes 0..5 payload (little-endian fields), byte 6 the sequence
 // counter, byte 7 the CRC-8 of crc8.h. Input messages sit at input_base_id + 0..4, output
-// messages at output_base_id + 0..2.
+// messages at output_base_id + 0..3.
 //
 // Cost: constants and O(1) functions. Memory: no heap; ProtocolConfig is a caller-owned value.
 // Errors: validate() names the first problem of a config; id_of() returns 0xFFFF for kUnknown.
@@ -24,17 +24,20 @@ enum class MessageKind : std::uint8_t {
   kResult,    ///< output base + 0: working stiffness, deformation, stability (uint16 each)
   kStatus,    ///< output base + 1: state, class, flags, reserved, compute time
   kIndices,   ///< output base + 2: normal stiffness, min translational stiffness, condition
+  kAdvice,    ///< output base + 3: best tool-axis rotation, objective there, gain over now
   kUnknown,   ///< not one of ours
 };
 
 /// Default ID of JOINTS_12; the other input messages follow at +1 .. +4.
 inline constexpr std::uint16_t kDefaultInputBaseId = 0x110;
-/// Default ID of RESULT; STATUS and INDICES follow at +1, +2.
+/// Default ID of RESULT; STATUS, INDICES and ADVICE follow at +1, +2, +3.
 inline constexpr std::uint16_t kDefaultOutputBaseId = 0x190;
 /// Number of consecutive IDs used from the input base.
 inline constexpr std::uint16_t kInputMessageCount = 5;
 /// Number of consecutive IDs used from the output base.
-inline constexpr std::uint16_t kOutputMessageCount = 3;
+/// (ADVICE's ID is reserved even when the firmware does not publish it, so that enabling it
+/// never moves an ID or makes a working ID plan overlap.)
+inline constexpr std::uint16_t kOutputMessageCount = 4;
 
 /// Every protocol frame has exactly this DLC.
 inline constexpr std::uint8_t kFrameDlc = 8;
@@ -44,14 +47,16 @@ inline constexpr std::uint8_t kSequenceByte = 6;
 inline constexpr std::uint8_t kCrcByte = 7;
 
 // Scales: physical value = raw * scale (offset 0 for every signal).
-inline constexpr double kJointRadPerBit = 1e-6;            ///< JOINTS: 1 urad per bit
-inline constexpr double kForceNPerBit = 0.01;              ///< LOAD: 0.01 N per bit
-inline constexpr double kDampingPerBit = 1e-5;             ///< PROCESS: damping ratio per bit
-inline constexpr double kStiffnessNPerMmPerBit = 0.1;      ///< RESULT/INDICES stiffness: 0.1 N/mm
-inline constexpr double kDeformationUmPerBit = 0.1;        ///< RESULT deformation: 0.1 um per bit
-inline constexpr double kStabilityPerBit = 0.001;          ///< RESULT stability: 0.001 per bit
-inline constexpr double kConditionPerBit = 0.01;           ///< INDICES condition number: 0.01
+inline constexpr double kJointRadPerBit = 1e-6;  ///< JOINTS: 1 urad per bit
+inline constexpr double kForceNPerBit = 0.01;    ///< LOAD: 0.01 N per bit
+inline constexpr double kDampingPerBit = 1e-5;   ///< PROCESS: damping ratio per bit
+inline constexpr double kStiffnessNPerMmPerBit =
+    0.1;                                             ///< RESULT/INDICES/ADVICE stiffness: 0.1 N/mm
+inline constexpr double kDeformationUmPerBit = 0.1;  ///< RESULT deformation: 0.1 um per bit
+inline constexpr double kStabilityPerBit = 0.001;    ///< RESULT stability: 0.001 per bit
+inline constexpr double kConditionPerBit = 0.01;     ///< INDICES condition number: 0.01
 inline constexpr std::uint32_t kComputeTimeNsPerBit = 10;  ///< STATUS compute time: 10 ns
+inline constexpr double kAdviceRotationDegPerBit = 0.01;   ///< ADVICE rotation: 0.01 deg
 
 /// int24 range of a joint field.
 inline constexpr std::int32_t kInt24Min = -(1 << 23);
@@ -72,7 +77,7 @@ struct ProtocolConfig {
 enum class ConfigStatus : std::uint8_t {
   kOk,
   kInputIdsOutOfRange,   ///< input_base_id + 4 > 0x7FF
-  kOutputIdsOutOfRange,  ///< output_base_id + 2 > 0x7FF
+  kOutputIdsOutOfRange,  ///< output_base_id + 3 > 0x7FF
   kIdsOverlap,           ///< the input and output ID ranges share an ID
   kBadJointLimit,        ///< max_abs_joint_urad not in 1 .. 2^23 - 1
 };
