@@ -302,6 +302,7 @@ class Parser {
       config_.stability_output = std::string(value);
       return true;
     }
+    if (key.starts_with("advice.")) return apply_advice(key, value);
     if (key.starts_with("input.")) {
       const std::string_view name = key.substr(6);
       if (!is_identifier(name)) {
@@ -318,6 +319,57 @@ class Parser {
       return true;
     }
     return fail(cat({"unknown key '", key, "' (valid keys: see firmware/stiffis.conf)"}));
+  }
+
+  bool apply_advice(std::string_view key, std::string_view value) {
+    AdviceConfig& advice = config_.advice;
+    long long integer = 0;
+    if (key == "advice.enabled") {
+      if (value != "true" && value != "false") return bad_value(key, value, "true or false");
+      advice.enabled = value == "true";
+      return true;
+    }
+    if (key == "advice.samples") {
+      if (!read_uint(key, value, 1, kMaxAdviceSamples,
+                     cat({"a count of rotations 1..", std::to_string(kMaxAdviceSamples)}),
+                     integer)) {
+        return false;
+      }
+      advice.samples = static_cast<std::uint16_t>(integer);
+      return true;
+    }
+    if (key == "advice.every_n_cycles") {
+      if (!read_uint(key, value, 1, 1'000'000,
+                     "a count of published samples 1..1000000 (1 = every sample)", integer)) {
+        return false;
+      }
+      advice.every_n_cycles = static_cast<std::uint32_t>(integer);
+      return true;
+    }
+    if (key == "advice.objective") {
+      const auto quantity = cycle::parse_quantity(value);
+      if (!quantity || (*quantity != cycle::Quantity::kWorkingStiffness &&
+                        *quantity != cycle::Quantity::kNormalStiffness &&
+                        *quantity != cycle::Quantity::kMinStiffness)) {
+        return bad_value(key, value,
+                         "working_stiffness, normal_stiffness or min_stiffness (the stiffness "
+                         "objectives the search ranks in the loop)");
+      }
+      advice.objective = *quantity;
+      return true;
+    }
+    if (key == "advice.range_deg") {
+      const auto number = parse_double(value);
+      if (!number || !(*number > 0.0) || *number > 360.0) {
+        return bad_value(key, value,
+                         "degrees in (0, 360], the span centred on the current rotation");
+      }
+      advice.range_deg = *number;
+      return true;
+    }
+    return fail(cat({"unknown key '", key,
+                     "' (the advice keys are advice.enabled, advice.samples, "
+                     "advice.every_n_cycles, advice.objective, advice.range_deg)"}));
   }
 
   std::uint32_t line_of(std::string_view key) const {
@@ -428,7 +480,13 @@ const char* config_key_summary() {
          "  cpu = N|any                          CPU of the real-time threads (any)\n"
          "  priority = P                         SCHED_FIFO 1..99, 0 = normal (80)\n"
          "  stability_output = NAME              fuzzy output sent as RESULT stability\n"
-         "  input.NAME = QUANTITY                bind fuzzy input NAME to a kernel quantity\n";
+         "  input.NAME = QUANTITY                bind fuzzy input NAME to a kernel quantity\n"
+         "  advice.enabled = true|false          publish ADVICE, the posture hint (false)\n"
+         "  advice.samples = N                   tool-axis rotations per search, 1..720 (36)\n"
+         "  advice.every_n_cycles = K            search on every K-th published sample (1)\n"
+         "  advice.objective = QUANTITY          working_stiffness, normal_stiffness, "
+         "min_stiffness\n"
+         "  advice.range_deg = D                 span searched, centred on now, (0, 360] (360)\n";
 }
 
 }  // namespace stiffis::firmware

@@ -23,6 +23,22 @@ struct ConfiguredBinding {
   std::uint32_t line = 0;    ///< the line that set it (0 for the built-in default bindings)
 };
 
+/// Largest advice.samples: the tool-axis search's capacity (planner::kMaxToolAxisSamples).
+inline constexpr std::uint16_t kMaxAdviceSamples = 720;
+
+/// `advice.*`: the in-loop posture hint, an ADVICE frame after the RESULT frames of every
+/// `every_n_cycles`-th published sample (docs/protocol.md). Off by default, so a config without
+/// these keys behaves, and answers byte for byte, as before.
+struct AdviceConfig {
+  bool enabled = false;              ///< advice.enabled = true|false
+  std::uint16_t samples = 36;        ///< advice.samples: rotations tried, 1..kMaxAdviceSamples
+  std::uint32_t every_n_cycles = 1;  ///< advice.every_n_cycles: search on every k-th sample
+  /// advice.objective: what the search maximises (working_stiffness, normal_stiffness or
+  /// min_stiffness: the stiffness quantities the search can rank, all N/mm).
+  cycle::Quantity objective = cycle::Quantity::kWorkingStiffness;
+  double range_deg = 360.0;  ///< advice.range_deg: span searched, centred on the current rotation
+};
+
 /// Everything the firmware reads from its config file. Defaults are the shipped values.
 struct FirmwareConfig {
   std::string source_file;  ///< the config file's path (relative paths below are resolved
@@ -58,6 +74,8 @@ struct FirmwareConfig {
 
   int cpu = -1;       ///< CPU for the real-time threads, -1 = no affinity
   int priority = 80;  ///< SCHED_FIFO priority 1..99; 0 = stay SCHED_OTHER
+
+  AdviceConfig advice{};  ///< the posture hint (advice.*)
 
   std::string stability_output = "stability";  ///< fuzzy output published as RESULT stability
   std::vector<ConfiguredBinding> bindings;     ///< fuzzy input -> kernel quantity (>= 1)

@@ -61,6 +61,40 @@ TEST(FirmwareConfig, ShippedFileParsesToTheDocumentedDefaults) {
   EXPECT_EQ(c.bindings[2].input_name, "damping");
   EXPECT_EQ(c.bindings[2].quantity, cycle::Quantity::kDamping);
   EXPECT_GT(c.bindings[0].line, 0u);
+  EXPECT_FALSE(c.advice.enabled);  // off: the shipped answers stay RESULT, INDICES, STATUS
+  EXPECT_EQ(c.advice.samples, 36u);
+  EXPECT_EQ(c.advice.every_n_cycles, 1u);
+  EXPECT_EQ(c.advice.objective, cycle::Quantity::kWorkingStiffness);
+  EXPECT_DOUBLE_EQ(c.advice.range_deg, 360.0);
+}
+
+TEST(FirmwareConfig, TheShippedAdviceKeysAreTheBuiltInDefaults) {
+  const FirmwareConfig shipped =
+      *load_config(std::string(STIFFIS_SOURCE_DIR) + "/firmware/stiffis.conf").config;
+  const FirmwareConfig built_in = parse_ok("rule_file = a.fcl\n");
+  EXPECT_EQ(shipped.advice.enabled, built_in.advice.enabled);
+  EXPECT_EQ(shipped.advice.samples, built_in.advice.samples);
+  EXPECT_EQ(shipped.advice.every_n_cycles, built_in.advice.every_n_cycles);
+  EXPECT_EQ(shipped.advice.objective, built_in.advice.objective);
+  EXPECT_EQ(shipped.advice.range_deg, built_in.advice.range_deg);
+}
+
+TEST(FirmwareConfig, EveryAdviceKeyIsRead) {
+  const FirmwareConfig c = parse_ok(
+      "rule_file = a.fcl\n"
+      "advice.enabled = true\n"
+      "advice.samples = 720\n"
+      "advice.every_n_cycles = 5\n"
+      "advice.objective = min_stiffness\n"
+      "advice.range_deg = 90.5\n");
+  EXPECT_TRUE(c.advice.enabled);
+  EXPECT_EQ(c.advice.samples, 720u);
+  EXPECT_EQ(c.advice.every_n_cycles, 5u);
+  EXPECT_EQ(c.advice.objective, cycle::Quantity::kMinStiffness);
+  EXPECT_DOUBLE_EQ(c.advice.range_deg, 90.5);
+  EXPECT_EQ(parse_ok("rule_file = a.fcl\nadvice.objective = normal_stiffness\n").advice.objective,
+            cycle::Quantity::kNormalStiffness);
+  EXPECT_FALSE(parse_ok("rule_file = a.fcl\nadvice.enabled = false\n").advice.enabled);
 }
 
 TEST(FirmwareConfig, DefaultsApplyWithOnlyTheRuleFile) {
@@ -259,6 +293,37 @@ const ErrorCase kErrorCases[] = {
     {"rule_file = a.fcl\ninput.a = damping\ninput.b = deformation\ninput.a = damping\n",
      "test.conf:4: error: 'input.a' is set twice (first on line 2)"},
     {"priority = 1\n", "test.conf: error: required key 'rule_file' is missing"},
+    {"rule_file = a.fcl\nadvice.enabled = yes\n",
+     "test.conf:2: error: invalid value 'yes' for 'advice.enabled': expected true or false"},
+    {"rule_file = a.fcl\nadvice.samples = 0\n",
+     "test.conf:2: error: invalid value '0' for 'advice.samples': expected a count of rotations "
+     "1..720"},
+    {"rule_file = a.fcl\n\nadvice.samples = 721\n",
+     "test.conf:3: error: invalid value '721' for 'advice.samples': expected a count of rotations "
+     "1..720"},
+    {"rule_file = a.fcl\nadvice.every_n_cycles = 0\n",
+     "test.conf:2: error: invalid value '0' for 'advice.every_n_cycles': expected a count of "
+     "published samples 1..1000000 (1 = every sample)"},
+    {"rule_file = a.fcl\nadvice.objective = stability\n",
+     "test.conf:2: error: invalid value 'stability' for 'advice.objective': expected "
+     "working_stiffness, normal_stiffness or min_stiffness (the stiffness objectives the search "
+     "ranks in the loop)"},
+    {"rule_file = a.fcl\nadvice.objective = deformation\n",
+     "test.conf:2: error: invalid value 'deformation' for 'advice.objective': expected "
+     "working_stiffness, normal_stiffness or min_stiffness (the stiffness objectives the search "
+     "ranks in the loop)"},
+    {"rule_file = a.fcl\nadvice.range_deg = 0\n",
+     "test.conf:2: error: invalid value '0' for 'advice.range_deg': expected degrees in (0, 360], "
+     "the span centred on the current rotation"},
+    {"rule_file = a.fcl\nadvice.range_deg = 360.5\n",
+     "test.conf:2: error: invalid value '360.5' for 'advice.range_deg': expected degrees in (0, "
+     "360], the span centred on the current rotation"},
+    {"rule_file = a.fcl\nadvice.range_deg = nan\n",
+     "test.conf:2: error: invalid value 'nan' for 'advice.range_deg': expected degrees in (0, "
+     "360], the span centred on the current rotation"},
+    {"rule_file = a.fcl\nadvice.enable = true\n",
+     "test.conf:2: error: unknown key 'advice.enable' (the advice keys are advice.enabled, "
+     "advice.samples, advice.every_n_cycles, advice.objective, advice.range_deg)"},
 };
 
 // Stable, readable CTest names (by default gtest prints the struct's bytes, i.e. pointers):
