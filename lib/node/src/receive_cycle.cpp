@@ -65,6 +65,21 @@ void ReceiveCycle::answer(const JointSample& sample, FrameSink& sink) {
     counters_.send_dropped += answer.size() - queued;
     queued_ns = clock_.now_ns();
     answer_ns_.record(non_negative(queued_ns - sample.last_frame_ns));
+    // After the answer, so that the search never delays RESULT; inside the compute time, so
+    // that the deadline judges the whole cycle.
+    canproto::Frame advice;
+    const AdviceStatus advised = advise_sample(setup_.advice, workspace_, sample,
+                                               setup_.assembler.protocol, advice_, advice);
+    if (advised == AdviceStatus::kReady) {
+      if (sink.send(std::span<const canproto::Frame>(&advice, 1)) == 1) {
+        ++counters_.advice_sent;
+      } else {
+        ++counters_.advice_dropped;
+      }
+    }
+    if (advised != AdviceStatus::kOff && advised != AdviceStatus::kNotDue) {
+      queued_ns = clock_.now_ns();  // a search ran, sent or not
+    }
   } else {
     ++counters_.not_published;
     queued_ns = clock_.now_ns();

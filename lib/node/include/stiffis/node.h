@@ -1,7 +1,8 @@
 #pragma once
 // stiffis::node: the portable controller node (sample assembly, receive cycle, supervision,
-// the answer's wire mapping) and the interfaces its driver implements.
+// the answer's wire mapping, the ADVICE posture hint) and the interfaces its driver implements.
 
+#include <stiffis/node/advice.h>
 #include <stiffis/node/answer.h>
 #include <stiffis/node/clock.h>
 #include <stiffis/node/frame_sink.h>

@@ -10,7 +10,10 @@
 //
 // Units: times in ns on the clock passed in (rx_ns must be on the same clock).
 // Cost per frame: one assembler push (O(1)); per complete sample additionally one pipeline run
-// (see cycle::process), two encodes, one send of RESULT + INDICES together and two clock reads.
+// (see cycle::process), two encodes, one send of RESULT + INDICES together and two clock reads;
+// with ADVICE enabled, on each scheduled sample one tool-axis search (see advice.h), one more
+// encode, one more send and one more clock read. The compute time (and so the deadline) runs
+// from the sample's completion to its last frame queued: the search is part of the cycle.
 // Memory: no heap; a ReceiveCycle is a large fixed-size object (three latency histograms and a
 // cycle::Workspace): keep it static or allocate it at start-up. No locks, no blocking (the sink
 // must not block either). Errors: bad frames, refused sends, unpublishable samples and late
@@ -24,6 +27,7 @@
 #include <stiffis/canproto/frame.h>
 #include <stiffis/cycle/latency_histogram.h>
 #include <stiffis/cycle/pipeline.h>
+#include <stiffis/node/advice.h>
 #include <stiffis/node/answer.h>
 #include <stiffis/node/clock.h>
 #include <stiffis/node/frame_sink.h>
@@ -38,6 +42,7 @@ struct ReceiveSetup {
   const cycle::Model* model = nullptr;   ///< prepared pipeline model (outlives the cycle)
   AssemblerConfig assembler{};           ///< protocol, defaults, span and resync times
   std::int64_t deadline_ns = 1'000'000;  ///< compute time above this raises a deadline overrun
+  AdviceSetup advice{};                  ///< the posture hint (off by default)
 };
 
 /// Counters of the receive cycle (64-bit: a firmware runs for months).
@@ -52,6 +57,8 @@ struct ReceiveCounters {
   std::uint64_t output_saturated = 0;   ///< samples with a RESULT/INDICES value saturated
   std::uint64_t deadline_overruns = 0;  ///< samples whose compute time exceeded the deadline
   std::uint64_t rules_adopted = 0;      ///< hot-reloaded rule sets taken into use
+  std::uint64_t advice_sent = 0;        ///< ADVICE frames queued
+  std::uint64_t advice_dropped = 0;     ///< ADVICE frames the sink refused
 };
 
 class ReceiveCycle {
@@ -76,7 +83,9 @@ class ReceiveCycle {
   }
   /// Pipeline counters (singular, no rule fired, clamped, rejected, ...).
   [[nodiscard]] const cycle::Counters& pipeline_counters() const { return workspace_.counters; }
-  /// Sample complete -> RESULT and INDICES queued (ns).
+  /// The advice path's counters and last good advice (advice.h).
+  [[nodiscard]] const AdviceWorkspace& advice() const { return advice_; }
+  /// Sample complete -> its last frame (RESULT and INDICES, or ADVICE after them) queued (ns).
   [[nodiscard]] const cycle::LatencyHistogram& compute_time() const { return compute_ns_; }
   /// Kernel receive time of the first frame of a wake-up -> thread running (ns).
   [[nodiscard]] const cycle::LatencyHistogram& wake_latency() const { return wake_ns_; }
@@ -99,6 +108,7 @@ class ReceiveCycle {
   cycle::PreparedRules* active_ = nullptr;
   SampleAssembler assembler_;
   cycle::Workspace workspace_;
+  AdviceWorkspace advice_;
   cycle::Result result_;
   ResultFrames frames_;
   JointSample sample_;
