@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <stiffis/cycle/input_binding.h>
+#include <stiffis/planner/tool_axis_search.h>
 
 namespace stiffis::firmware {
 
@@ -23,8 +24,8 @@ struct ConfiguredBinding {
   std::uint32_t line = 0;    ///< the line that set it (0 for the built-in default bindings)
 };
 
-/// Largest advice.samples: the tool-axis search's capacity (planner::kMaxToolAxisSamples).
-inline constexpr std::uint16_t kMaxAdviceSamples = 720;
+/// Largest advice.samples: the tool-axis search's capacity.
+inline constexpr std::uint16_t kMaxAdviceSamples = planner::kMaxToolAxisSamples;
 
 /// `advice.*`: the in-loop posture hint, an ADVICE frame after the RESULT frames of every
 /// `every_n_cycles`-th published sample (docs/protocol.md). Off by default, so a config without

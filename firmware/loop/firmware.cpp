@@ -129,10 +129,17 @@ int run_firmware(const FirmwareOptions& options) {
   if (options.check_only) {
     const unsigned inputs = initial_rules->system.input_count;
     const unsigned rules = initial_rules->system.rule_count;
-    std::fprintf(stdout, "%s: ok: %s, rules %s (%u input%s, %u rule%s), interface %s\n",
+    std::fprintf(stdout, "%s: ok: %s, rules %s (%u input%s, %u rule%s), interface %s",
                  options.config_path.c_str(), setup.robot_description.c_str(),
                  config.rule_file.c_str(), inputs, inputs == 1 ? "" : "s", rules,
                  rules == 1 ? "" : "s", config.can_interface.c_str());
+    if (config.advice.enabled) {
+      std::fprintf(stdout, ", ADVICE every %u published sample%s (%u rotations over %g deg, %s)",
+                   config.advice.every_n_cycles, config.advice.every_n_cycles == 1 ? "" : "s",
+                   unsigned{config.advice.samples}, config.advice.range_deg,
+                   std::string(cycle::quantity_name(config.advice.objective)).c_str());
+    }
+    std::fputc('\n', stdout);
     return 0;  // main() checks that the line reached stdout
   }
 

@@ -18,6 +18,7 @@ namespace stiffis::firmware {
 /// What the receive thread owns: the cycle's counters and histograms and its socket's counters.
 struct ReceiveStats {
   node::ReceiveCounters cycle{};                ///< samples, answers, drops, reloads adopted
+  node::AdviceCounters advice{};                ///< ADVICE searches and their outcomes
   node::AssemblerCounters assembler{};          ///< decode and assembly, per cause
   cycle::Counters pipeline{};                   ///< kernel and engine outcomes, per cause
   transport::TransportCounters socket{};        ///< RX (and RESULT/INDICES TX) socket
@@ -37,6 +38,7 @@ struct SupervisionStats {
 inline void capture(const node::ReceiveCycle& cycle, const transport::TransportCounters& socket,
                     ReceiveStats& out) {
   out.cycle = cycle.counters();
+  out.advice = cycle.advice().counters;
   out.assembler = cycle.assembler_counters();
   out.pipeline = cycle.pipeline_counters();
   out.socket = socket;

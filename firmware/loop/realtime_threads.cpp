@@ -186,6 +186,7 @@ bool set_up_threads(const FirmwareConfig& config, const CycleSetup& setup,
   receive_setup.model = &model;
   receive_setup.assembler = setup.assembler;
   receive_setup.deadline_ns = static_cast<std::int64_t>(config.deadline_us) * 1000;
+  receive_setup.advice = setup.advice;
   ctx.receive =
       std::make_unique<node::ReceiveCycle>(receive_setup, *ctx.rules, ctx.shared, ctx.clock);
   node::SupervisorSetup supervisor_setup;

@@ -3,6 +3,7 @@
 #include <sched.h>
 
 #include <array>
+#include <numbers>
 
 #include <stiffis/kinematics/robot_file.h>
 #include <stiffis/kinematics/ur_presets.h>
@@ -75,6 +76,27 @@ bool check_cpu(const FirmwareConfig& config, std::string& error) {
   return false;
 }
 
+planner::Objective objective_of(cycle::Quantity quantity) {
+  switch (quantity) {
+    case cycle::Quantity::kNormalStiffness:
+      return planner::Objective::kNormalStiffness;
+    case cycle::Quantity::kMinStiffness:
+      return planner::Objective::kMinTranslationalStiffness;
+    default:  // the parser admits only these three
+      return planner::Objective::kWorkingStiffness;
+  }
+}
+
+node::AdviceSetup advice_setup(const AdviceConfig& config) {
+  node::AdviceSetup advice;
+  advice.enabled = config.enabled;
+  advice.every_n_cycles = config.every_n_cycles;
+  advice.search.samples = config.samples;
+  advice.search.range_rad = config.range_deg * (std::numbers::pi / 180.0);
+  advice.search.objective = objective_of(config.objective);
+  return advice;
+}
+
 }  // namespace
 
 bool build_cycle_setup(const FirmwareConfig& config, CycleSetup& out, std::string& error) {
@@ -133,6 +155,7 @@ bool build_cycle_setup(const FirmwareConfig& config, CycleSetup& out, std::strin
 
   out.settings = settings;
   out.assembler = assembler;
+  out.advice = advice_setup(config.advice);
   out.bindings.clear();
   out.binding_lines.clear();
   for (const ConfiguredBinding& b : config.bindings) {

@@ -1,14 +1,15 @@
 #pragma once
 // Turning a parsed FirmwareConfig into the cycle's set-up: the robot (preset or robot file, with
 // the joint stiffness override), the kernel settings (default load, surface normal), the
-// assembler's protocol and defaults, and the rule bindings. Start-up only (may allocate). Errors
-// name the config line of the key responsible, or the robot file's own FILE:LINE.
+// assembler's protocol and defaults, the ADVICE search, and the rule bindings. Start-up only (may
+// allocate). Errors name the config line of the key responsible, or the robot file's own FILE:LINE.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include <stiffis/cycle/pipeline.h>
+#include <stiffis/node/advice.h>
 #include <stiffis/node/sample_assembler.h>
 #include "loop/config.h"
 #include "loop/rule_loader.h"
@@ -19,6 +20,7 @@ namespace stiffis::firmware {
 struct CycleSetup {
   cycle::Settings settings{};                ///< pipeline settings (robot, kernel, damping)
   node::AssemblerConfig assembler{};         ///< protocol IDs, default load/damping
+  node::AdviceSetup advice{};                ///< the posture hint (advice.* keys)
   std::vector<cycle::Binding> bindings;      ///< views into the config's binding names
   std::vector<std::uint32_t> binding_lines;  ///< config line of each binding, for messages
   std::string robot_description;             ///< "preset ur5e" or "robot file PATH", for logs

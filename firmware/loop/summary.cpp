@@ -29,6 +29,11 @@ bool write_summary(const SummaryInputs& in, std::FILE* out) {
     line(out, "indices", r.indices_sent);
     line(out, "not_published", r.not_published);
     line(out, "answer_send_dropped", r.send_dropped);
+    line(out, "advice", r.advice_sent);
+    line(out, "advice_send_dropped", r.advice_dropped);
+    line(out, "advice_searches", in.receive->advice.searches);
+    line(out, "advice_search_failed",
+         in.receive->advice.search_failed + in.receive->advice.not_finite);
     line(out, "frames", r.frames);
     line(out, "frames_accepted", a.frames_accepted);
     line(out, "bad_crc", a.bad_crc);

@@ -229,9 +229,18 @@ TEST_F(Loop, ComputeTimeAboveTheDeadlineRaisesTheOverrunFlag) {
 }
 
 // The zero-heap proof of the loop body: exactly the code the receive thread runs per wake-up and
-// per frame, over 10,000 samples with LOAD/PROCESS frames, faults, and a hot reload in between.
+// per frame, over 10,000 samples with LOAD/PROCESS frames, faults, and a hot reload in between,
+// with ADVICE on (the tool-axis search on every 3rd published sample, the shipped N).
 TEST_F(Loop, LoopBodyAllocatesNothingOver10000Samples) {
   constexpr int kSamples = 10'000;  // readme-tests: zero-heap 10,000
+  ReceiveSetup with_advice;
+  with_advice.model = shipped.model.get();
+  with_advice.assembler = shipped.setup.assembler;
+  with_advice.deadline_ns = 1'000'000'000;
+  with_advice.advice = shipped.setup.advice;
+  with_advice.advice.enabled = true;
+  with_advice.advice.every_n_cycles = 3;
+  cycle = std::make_unique<ReceiveCycle>(with_advice, *exchange, shared, clock);
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> angle(-3.0, 3.0);
   std::vector<canproto::Frame> frames;
@@ -252,7 +261,7 @@ TEST_F(Loop, LoopBodyAllocatesNothingOver10000Samples) {
       frames.push_back(f);
     }
   }
-  BufferSink sink(2 * kSamples);
+  BufferSink sink(3 * kSamples);
   // A reload published before the run; adopted by the first begin_wakeup() inside the scope.
   cycle::RuleSet& spare = exchange->spare();
   spare = *shipped.rules;
@@ -271,7 +280,15 @@ TEST_F(Loop, LoopBodyAllocatesNothingOver10000Samples) {
   EXPECT_EQ(cycle->counters().samples, static_cast<std::uint64_t>(kSamples));
   EXPECT_EQ(cycle->counters().results_sent + cycle->counters().not_published,
             static_cast<std::uint64_t>(kSamples));
-  EXPECT_EQ(sink.frames().size(), 2 * cycle->counters().results_sent);
+  EXPECT_EQ(sink.frames().size(),
+            2 * cycle->counters().results_sent + cycle->counters().advice_sent);
+  // Every 3rd published sample searched; most random postures have a feasible rotation.
+  const node::AdviceCounters& advice = cycle->advice().counters;
+  EXPECT_EQ(advice.published_samples, cycle->counters().results_sent);
+  EXPECT_EQ(advice.searches, (advice.published_samples + 2) / 3);
+  EXPECT_EQ(advice.ready + advice.search_failed + advice.not_finite, advice.searches);
+  EXPECT_EQ(cycle->counters().advice_sent, advice.ready);
+  EXPECT_GT(advice.ready, advice.searches / 2);
   EXPECT_EQ(cycle->counters().rules_adopted, 1u);
   EXPECT_EQ(cycle->assembler_counters().bad_crc, 100u);
   // Forces (i % 3, -50, 0) every 100 samples: the first equals the default, the 99 others are new.
