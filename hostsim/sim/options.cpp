@@ -79,11 +79,13 @@ const char* usage_text() {
 
 Plays the robot on a CAN interface: sends JOINTS_12/34/56 per sample (sequence counter +1 per
 sample), LOAD/PROCESS when given (on change and every --latched-every samples), listens to
-RESULT/STATUS/INDICES, computes the same pipeline in-process from the firmware's config and
-checks every answer exactly after quantization. Exit 0 only with no mismatch and no loss
+RESULT/STATUS/INDICES (and ADVICE when the config's advice.enabled is true), computes the same
+pipeline in-process from the firmware's config and checks every answer exactly after
+quantization. Exit 0 only with no mismatch and no loss
 beyond --max-loss (1 on failure, 2 on bad usage or set-up).
 
-  --config FILE            the firmware's config (IDs, robot, rules, bindings, defaults)
+  --config FILE            the firmware's config (IDs, robot, rules, bindings, defaults,
+                           advice.*: the ADVICE check follows the firmware's own keys)
   --interface NAME         CAN interface (default: the config's can_interface)
   --rate HZ                joint samples per second (default 500)
   --trajectory LIST        comma-separated, played in order (default postures):

@@ -27,6 +27,7 @@
 #include <stiffis/cycle/pipeline.h>
 #include <stiffis/kinematics/chain.h>
 #include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/node/advice.h>
 #include <stiffis/node/answer.h>
 #include <stiffis/node/sample_assembler.h>
 #include <stiffis/transport/can_socket.h>
@@ -65,13 +66,16 @@ struct ReceivedAnswer {
   // every other socket, the firmware's included) went through a SampleAssembler configured like
   // the firmware's. A sample it completed must be answered; one it did not must not be.
   bool complete = false;
+  std::uint64_t completed_as = 0;  // its place among the samples the mirror completed (from 1)
   node::JointSample sample{};
   std::array<double, 3> force_n{};
   double damping_ratio = 0;
   std::uint8_t result_copies = 0;
   std::uint8_t indices_copies = 0;
+  std::uint8_t advice_copies = 0;
   Frame result{};
   Frame indices{};
+  Frame advice{};
   std::int64_t latency_ns = -1;
   bool have_status = false;
   bool status_inconsistent = false;  // two STATUS frames for this sample disagreed
@@ -311,6 +315,9 @@ void receive_loop(BusListener& rx, const ExpectedPipeline& pipeline, Shared& sha
     if (h.kind == MessageKind::kResult) {
       canproto::ResultMessage m;
       ok = canproto::decode(h.frame, protocol, m) == canproto::DecodeStatus::kOk;
+    } else if (h.kind == MessageKind::kAdvice) {
+      canproto::AdviceMessage m;
+      ok = canproto::decode(h.frame, protocol, m) == canproto::DecodeStatus::kOk;
     } else {
       canproto::IndicesMessage m;
       ok = canproto::decode(h.frame, protocol, m) == canproto::DecodeStatus::kOk;
@@ -333,6 +340,9 @@ void receive_loop(BusListener& rx, const ExpectedPipeline& pipeline, Shared& sha
         shared.results_seen.fetch_add(1, std::memory_order_release);
       }
       if (answer.result_copies < 255) ++answer.result_copies;
+    } else if (h.kind == MessageKind::kAdvice) {
+      if (answer.advice_copies == 0) answer.advice = h.frame;
+      if (answer.advice_copies < 255) ++answer.advice_copies;
     } else {
       if (answer.indices_copies == 0) answer.indices = h.frame;
       if (answer.indices_copies < 255) ++answer.indices_copies;
@@ -385,6 +395,7 @@ void receive_loop(BusListener& rx, const ExpectedPipeline& pipeline, Shared& sha
           ReceivedAnswer& answer = shared.received[static_cast<std::size_t>(index)];
           unanswered.push_back(static_cast<std::size_t>(index));
           answer.complete = true;
+          answer.completed_as = shared.complete_on_bus.load(std::memory_order_relaxed) + 1;
           answer.sample = sample;
           answer.force_n = mirror.force_n();
           answer.damping_ratio = mirror.damping_ratio();
@@ -394,6 +405,7 @@ void receive_loop(BusListener& rx, const ExpectedPipeline& pipeline, Shared& sha
         }
         case MessageKind::kResult:
         case MessageKind::kIndices:
+        case MessageKind::kAdvice:
           held.push_back({in.frame, kind, t_ns, stats.last_complete_ns});
           break;
         case MessageKind::kStatus:
@@ -944,10 +956,14 @@ const char* state_name(canproto::State s) {
 struct Verdict {
   bool expected_answer = false;  // the pipeline publishes RESULT + INDICES for it
   bool answered = false;         // a RESULT came back
-  bool result_ok = true, indices_ok = true, status_ok = true, extra_ok = true;
+  bool result_ok = true, indices_ok = true, status_ok = true, extra_ok = true, advice_ok = true;
   cycle::Result expected{};
   node::ResultFrames expected_frames{};
-  [[nodiscard]] bool ok() const { return result_ok && indices_ok && status_ok && extra_ok; }
+  node::AdviceStatus expected_advice = node::AdviceStatus::kOff;  // kReady: ADVICE is due
+  Frame expected_advice_frame{};
+  [[nodiscard]] bool ok() const {
+    return result_ok && indices_ok && status_ok && extra_ok && advice_ok;
+  }
 };
 
 struct CheckTotals {
@@ -956,6 +972,10 @@ struct CheckTotals {
   std::uint64_t result_mismatch = 0, indices_mismatch = 0, status_mismatch = 0;
   std::uint64_t unexpected = 0;  // answers to samples that must not be answered, or extra copies
   std::uint64_t bus_spread = 0;  // clean samples the bus mirror could not complete (timing)
+  // ADVICE (only with advice.enabled in the config): frames due, received, wrong bytes, missing
+  // from an answered sample, or sent for a sample not due (or not answerable).
+  std::uint64_t advice_expected = 0, advice_received = 0, advice_mismatch = 0;
+  std::uint64_t advice_missing = 0, advice_unexpected = 0;
   std::uint64_t mismatches = 0;  // samples with any of the above
   std::int64_t last_lost_record = -1;
   LatencyStats host_compute;
@@ -966,6 +986,63 @@ std::string describe_frame(const Frame& f) {
   std::snprintf(b, sizeof b, "%03X#%02X%02X%02X%02X%02X%02X%02X%02X (dlc %u)", f.id, f.data[0],
                 f.data[1], f.data[2], f.data[3], f.data[4], f.data[5], f.data[6], f.data[7], f.dlc);
   return b;
+}
+
+// The ADVICE each complete sample must carry: the node's advise_sample() after its
+// answer_sample(), over the samples in the order the bus completed them (the firmware's order,
+// which the schedule of every k-th published sample counts in).
+void expect_advice(const ExpectedPipeline& pipeline, const Shared& shared, std::size_t records,
+                   std::vector<Verdict>& verdicts) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < records; ++i)
+    if (shared.received[i].complete) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return shared.received[a].completed_as < shared.received[b].completed_as;
+  });
+  auto ws = std::make_unique<cycle::Workspace>();
+  node::AdviceWorkspace advice_ws;
+  for (const std::size_t i : order) {
+    const ReceivedAnswer& r = shared.received[i];
+    cycle::Result result;
+    node::ResultFrames frames;
+    if (expected_answer(pipeline, *ws, r, result, frames) != cycle::CycleStatus::kPublished)
+      continue;
+    verdicts[i].expected_advice =
+        node::advise_sample(pipeline.setup.advice, *ws, r.sample, pipeline.assembler.protocol,
+                            advice_ws, verdicts[i].expected_advice_frame);
+  }
+}
+
+// ADVICE against its expectation: byte for byte when due; a missing one counts only when the
+// sample's RESULT and INDICES arrived (otherwise the answer is lost as a whole, and counted so).
+template <typename Report>
+void check_advice(std::size_t i, const ReceivedAnswer& r, Verdict& v, CheckTotals& totals,
+                  const Report& report) {
+  if (r.advice_copies > 0) ++totals.advice_received;
+  if (v.expected_advice == node::AdviceStatus::kReady) {
+    ++totals.advice_expected;
+    if (r.advice_copies == 0) {
+      if (r.result_copies > 0 && r.indices_copies > 0) {
+        v.advice_ok = false;
+        ++totals.advice_missing;
+        report(i, "ADVICE", "expected " + describe_frame(v.expected_advice_frame) + ", got none");
+      }
+      return;
+    }
+    if (!(r.advice == v.expected_advice_frame) || r.advice_copies > 1) {
+      v.advice_ok = false;
+      ++totals.advice_mismatch;
+      report(i, "ADVICE",
+             "expected " + describe_frame(v.expected_advice_frame) + ", got " +
+                 describe_frame(r.advice) + " (" + std::to_string(r.advice_copies) + " frames)");
+    }
+  } else if (r.advice_copies > 0) {
+    v.advice_ok = false;
+    ++totals.advice_unexpected;
+    report(i, "ADVICE",
+           std::string("sent although none is due (") + node::to_string(v.expected_advice) +
+               "): " + describe_frame(r.advice));
+  }
 }
 
 std::vector<Verdict> check_answers(const ExpectedPipeline& pipeline, const Shared& shared,
@@ -979,6 +1056,7 @@ std::vector<Verdict> check_answers(const ExpectedPipeline& pipeline, const Share
                    shared.sent[i].sequence, what, detail.c_str());
     }
   };
+  if (pipeline.setup.advice.enabled) expect_advice(pipeline, shared, records, verdicts);
   for (std::size_t i = 0; i < records; ++i) {
     const SentSample& s = shared.sent[i];
     const ReceivedAnswer& r = shared.received[i];
@@ -1058,6 +1136,7 @@ std::vector<Verdict> check_answers(const ExpectedPipeline& pipeline, const Share
                std::string(cycle::to_string(status)));
       }
     }
+    check_advice(i, r, v, totals, report);
     if (!v.ok()) ++totals.mismatches;
   }
   if (reported > 10)
@@ -1496,6 +1575,12 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       us(stale.detect_max_ns) / 1000.0, rx_stats.flag_count[0], rx_stats.flag_count[1],
       rx_stats.flag_count[2], rx_stats.flag_count[3], rx_stats.flag_count[4],
       rx_stats.flag_count[5], rx_stats.flag_count[6], rx_stats.flag_count[7]);
+  if (pipeline.setup.advice.enabled) {
+    std::printf("advice: %" PRIu64 " expected, %" PRIu64 " received, %" PRIu64
+                " mismatched, %" PRIu64 " missing, %" PRIu64 " unexpected\n",
+                totals.advice_expected, totals.advice_received, totals.advice_mismatch,
+                totals.advice_missing, totals.advice_unexpected);
+  }
   if (record_written)
     std::printf("recorded %zu frames to %s\n", record.lines(), o.record_path.c_str());
 
@@ -1515,7 +1600,10 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       " stale_episodes=%" PRIu64 " stale_in_stalls=%" PRIu64
       " stale_detect_min_us=%.0f stale_detect_max_us=%.0f flag_reloaded=%" PRIu64
       " flag_reload_rejected=%" PRIu64 " flag_crc=%" PRIu64 " flag_gap=%" PRIu64
-      " flag_foreign=%" PRIu64 " flag_link_was_down=%" PRIu64 " rate_hz=%.1f elapsed_s=%.3f",
+      " flag_foreign=%" PRIu64 " flag_link_was_down=%" PRIu64
+      " rate_hz=%.1f elapsed_s=%.3f"
+      " advice_expected=%" PRIu64 " advice_received=%" PRIu64 " advice_mismatch=%" PRIu64
+      " advice_missing=%" PRIu64 " advice_unexpected=%" PRIu64,
       trajectory ? trajectory->size() : static_cast<std::size_t>(shared.complete_on_bus.load()),
       totals.complete, totals.expected_answers, totals.answered, totals.lost, totals.half_answered,
       totals.last_lost_record, totals.mismatches, totals.result_mismatch, totals.indices_mismatch,
@@ -1529,7 +1617,9 @@ int run_simulation(const Options& o, const ExpectedPipeline& pipeline) {
       rx_stats.status_frames, stale.spontaneous + stale.in_stalls, stale.in_stalls,
       us(stale.detect_min_ns), us(stale.detect_max_ns), rx_stats.flag_count[0],
       rx_stats.flag_count[1], rx_stats.flag_count[3], rx_stats.flag_count[4],
-      rx_stats.flag_count[6], rx_stats.flag_count[7], trajectory ? o.rate_hz : 0.0, seconds);
+      rx_stats.flag_count[6], rx_stats.flag_count[7], trajectory ? o.rate_hz : 0.0, seconds,
+      totals.advice_expected, totals.advice_received, totals.advice_mismatch, totals.advice_missing,
+      totals.advice_unexpected);
   for (std::size_t k = 0; k < kFaultKindCount; ++k)
     std::printf(" injected_%s=%u", fault_name(static_cast<FaultKind>(k)), tx_stats.injected[k]);
   std::printf(" noise_wrong_dlc=%u noise_bad_crc=%u noise_foreign_id=%u", tx_stats.noise_wrong_dlc,
