@@ -7,7 +7,9 @@
 # project's code), and the firmware's answers are captured with `candump -L`. Their CRC and sequence are checked here;
 # then stiffis-hostsim replays the captured log (--replay) against the firmware, checks every
 # answer exactly against its pipeline, records the exchange (--record), and the RESULT/INDICES
-# frames of both runs must be byte-identical.
+# frames of both runs must be byte-identical. Last, in the same guest boot, a short run with
+# ADVICE enabled, every ADVICE frame checked byte for byte by stiffis-hostsim and three of them
+# for their CRC here.
 source "$(dirname "$0")/e2e_lib.sh" "$1" "$2"
 
 crc8() {  # crc8 BYTE... -> CRC-8 SAE J1850 (poly 0x1D, init 0xFF, xorout 0xFF)
@@ -103,4 +105,46 @@ for id in 190 192; do
   b=$(grep " $id#" "$record" | sed 's/.*#//' | tr '\n' ' ')
   expect_eq "0x$id frames identical in the can-utils session and the replay" "$b" "$a"
 done
+expect_eq "no ADVICE with the shipped config (advice.enabled = false)" "$(grep -c ' 193#' "$capture" || true)" 0
+
+# ADVICE on, in the same guest boot: the tool-axis search on every 2nd published sample (the
+# shipped 36 rotations over 360 deg), a few hundred samples at 250 Hz (under QEMU's TCG a search
+# costs about a millisecond of emulated CPU). stiffis-hostsim, reading the same config, expects
+# ADVICE exactly on the samples the firmware's schedule names and compares every one byte for
+# byte with its own advise_sample(); candump keeps the ADVICE frames for a CRC check in bash.
+# The arm carries a tool whose TCP is off the flange axis (the shipped ur5e robot file plus
+# 100 mm along y, 150 mm along z): at the bare flange every tool-axis rotation is the same arm
+# posture, so every ADVICE would be rotation 0 with gain 0, and the check would prove less.
+robot="$E2E_TMP/ur5e-tool.robot"
+sed 's/^end$/tool 0 0.1 0.15 0 0 0\nend/' "$E2E_SRC/rules/robots/ur5e.robot" >"$robot"
+conf_advice=$(e2e_config advice advice.enabled=true advice.every_n_cycles=2 robot_file="$robot")
+sed -i '/^robot_model *=/d' "$conf_advice"
+advice_dump="$E2E_TMP/advice.log"
+candump -L "$E2E_IFACE,193:7FF" >"$advice_dump" &
+advice_dump_pid=$!
+e2e_stop_at_exit "$advice_dump_pid"
+e2e_start_firmware "$conf_advice"
+e2e_hostsim --config "$conf_advice" --rate 250 --trajectory postures,polish --hold 0.2 \
+  --segment-seconds 0.6 || e2e_fail "stiffis-hostsim with ADVICE reported a failure"
+e2e_stop_firmware
+kill -INT "$advice_dump_pid"; wait "$advice_dump_pid" || true
+expect_eq "mismatched samples (ADVICE on)" "$(hs mismatches)" 0
+expect_eq "firmware: searches, on the 1st, 3rd, 5th, ... answered sample" "$(fw advice_searches)" \
+  "$((($(hs expected_answers) + 1) / 2))"
+expect_eq "ADVICE frames due (the searches that succeeded)" "$(hs advice_expected)" \
+  "$(($(fw advice_searches) - $(fw advice_search_failed)))"
+expect_ge "ADVICE frames due" "$(hs advice_expected)" 150
+expect_eq "ADVICE frames received" "$(hs advice_received)" "$(hs advice_expected)"
+for c in advice_mismatch advice_missing advice_unexpected; do expect_eq "$c" "$(hs $c)" 0; done
+expect_eq "firmware: advice sent" "$(fw advice)" "$(hs advice_received)"
+expect_eq "ADVICE frames captured by candump" "$(grep -c ' 193#' "$advice_dump" || true)" "$(hs advice_received)"
+# Not all of them "stay where you are": some advise a rotation (bytes 0-1 non-zero).
+expect_ge "ADVICE frames with a rotation" "$(grep ' 193#' "$advice_dump" | grep -vc ' 193#0000' || true)" 1
+while read -r line; do
+  data=${line##*#}
+  bytes=()
+  for i in 0 1 2 3 4 5 6 7; do bytes+=($((16#${data:$((2 * i)):2}))); done
+  want=$(crc8 $((0x193 & 255)) $((0x193 >> 8)) "${bytes[@]:0:7}")
+  [ "$want" -eq "${bytes[7]}" ] || e2e_fail "bad CRC in ADVICE: $line"
+done < <(head -3 "$advice_dump")
 e2e_pass e2e_can_utils
