@@ -19,6 +19,7 @@
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/kinematics/forward_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/node/advice.h>
 #include <stiffis/node/answer.h>
 #include <stiffis/node/sample_assembler.h>
 #include <stiffis/planner/path_plan.h>
@@ -283,12 +284,16 @@ class StiffnessKernel : public Workload {
 
 // The ur5e with a polishing head 100 mm off the flange axis and 150 mm out (the README's plan):
 // a rotation about the tool axis then really moves the arm.
-stiffness::Model ur5e_with_head() {
+kinematics::RobotModel ur5e_head_robot() {
   kinematics::RobotModel robot = ur5e();
   robot.has_tool = true;
   robot.tool.translation_m = kinematics::Vector3(0, 0.1, 0.15);
+  return robot;
+}
+
+stiffness::Model ur5e_with_head() {
   stiffness::Model model;
-  if (stiffness::prepare_model(robot, stiffness::Settings{}, model).robot.error !=
+  if (stiffness::prepare_model(ur5e_head_robot(), stiffness::Settings{}, model).robot.error !=
       kinematics::ModelError::kNone)
     throw std::runtime_error("ur5e preset invalid");
   return model;
@@ -358,14 +363,20 @@ class PathDpPoint : public Workload {
 // With a reload, every sample comes right after a hot reload (two rule sets taken in turn): the
 // firmware's way (rules prepared on the reloader's thread, adoption a pointer swap) or the
 // former one (the cycle resets the engine for rules it has not seen) for comparison.
+// With ADVICE, every sample also gets the tool-axis search the firmware runs when
+// advice.enabled (the shipped 36 rotations over 360 deg) and its ADVICE frame.
 enum class Reload { kNone, kPreparedOffTheCycle, kResetInTheCycle };
+enum class Advice { kOff, kEverySample };
 
 class WholeCycle : public Workload {
  public:
-  explicit WholeCycle(Reload reload = Reload::kNone)
+  explicit WholeCycle(Reload reload = Reload::kNone, Advice advice = Advice::kOff)
       : reload_(reload), rules_(std::make_unique<cycle::PreparedRules[]>(2)) {
+    advice_.enabled = advice == Advice::kEverySample;
     cycle::Settings settings;
-    settings.robot = ur5e();
+    // ADVICE on the arm with the head, as the search row: at the bare flange every rotation is
+    // the same posture (the cost is the same, the answers trivial).
+    settings.robot = advice == Advice::kEverySample ? ur5e_head_robot() : ur5e();
     if (cycle::prepare(settings, model_) != cycle::SetupError::kNone)
       throw std::runtime_error("cycle set-up refused");
     fuzzy::Diagnostic error;
@@ -392,10 +403,11 @@ class WholeCycle : public Workload {
         (void)canproto::encode(m, protocol_, frames_[i][pair]);
       }
     }
-    // Every sample must be answered, or the benchmark would time an early exit.
+    // Every sample must be answered (and advised), or the benchmark would time an early exit.
     for (std::size_t i = 0; i < kInputCount; ++i)
       if (step(i) < 0)
-        throw std::runtime_error("whole cycle did not publish sample " + std::to_string(i));
+        throw std::runtime_error("whole cycle did not publish (or advise) sample " +
+                                 std::to_string(i));
     assembler_.reset();
   }
   double step(std::size_t i) override {
@@ -420,7 +432,15 @@ class WholeCycle : public Workload {
     if (cycle_status != cycle::CycleStatus::kPublished) return -2;
     const canproto::StatusMessage status = node::status_for(result, sample.sequence);
     (void)canproto::encode(status, protocol_, status_frame_);
-    return result.stability + out.result.data[0] + status_frame_.data[7];
+    // A search that tried every rotation and found none feasible costs what a successful one
+    // does; any other refusal would be an early exit.
+    if (advice_.enabled &&
+        node::advise_sample(advice_, workspace_, sample, protocol_, advice_ws_, advice_frame_) !=
+            node::AdviceStatus::kReady &&
+        advice_ws_.last_search != planner::SearchStatus::kNoFeasibleSample) {
+      return -3;
+    }
+    return result.stability + out.result.data[0] + status_frame_.data[7] + advice_frame_.data[7];
   }
 
  private:
@@ -433,6 +453,9 @@ class WholeCycle : public Workload {
   std::vector<std::array<canproto::Frame, 3>> frames_ =
       std::vector<std::array<canproto::Frame, 3>>(kInputCount);
   canproto::Frame status_frame_;
+  node::AdviceSetup advice_;
+  node::AdviceWorkspace advice_ws_;
+  canproto::Frame advice_frame_;
   std::int64_t now_ns_ = 0;
 };
 
@@ -501,6 +524,10 @@ const std::vector<WorkloadInfo>& workloads() {
                  "tool_axis_search/stiffis", make<ToolAxisSearch>});
     w.push_back({"planner: path DP, one point (8 branches x 36 rotations, max-min)", "stiffis",
                  "path_dp_point/stiffis", make<PathDpPoint>});
+    w.push_back(
+        {"whole cycle + ADVICE on every sample (UR5e with the head): the tool-axis search at N = "
+         "36 over 360 deg, encode ADVICE",
+         "stiffis", "cycle_advice/stiffis", make<WholeCycle, Reload::kNone, Advice::kEverySample>});
     return w;
   }();
   return all;
@@ -515,6 +542,7 @@ std::vector<Footprint> footprints() {
       {"stiffness::Output", sizeof(stiffness::Output)},
       {"cycle::Workspace (kernel + engine workspaces)", sizeof(cycle::Workspace)},
       {"node::SampleAssembler", sizeof(node::SampleAssembler)},
+      {"node::AdviceWorkspace", sizeof(node::AdviceWorkspace)},
   };
 }
 
