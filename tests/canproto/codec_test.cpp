@@ -539,16 +539,20 @@ TEST(CodecMalformed, OutOfRange) {
   EXPECT_EQ(decode_as(MessageKind::kStatus, bytes(0x191, {4, 2, 0, 0, 0, 0}, 0)),
             DecodeStatus::kOk);
   // ADVICE rotation: +-18000 (180.00 deg) decodes, one more on either side does not.
-  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0x50, 0x46, 0, 0, 0, 0}, 0)),
-            DecodeStatus::kOk);
-  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0xB0, 0xB9, 0, 0, 0, 0}, 0)),
-            DecodeStatus::kOk);
-  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0x51, 0x46, 0, 0, 0, 0}, 0)),
-            DecodeStatus::kOutOfRange);
-  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0xAF, 0xB9, 0, 0, 0, 0}, 0)),
-            DecodeStatus::kOutOfRange);
-  EXPECT_EQ(decode_as(MessageKind::kAdvice, bytes(0x193, {0xFF, 0x7F, 0, 0, 0, 0}, 0)),
-            DecodeStatus::kOutOfRange);
+  const auto advice_with_rotation = [](std::int32_t raw) {
+    const auto u = static_cast<std::uint32_t>(raw);
+    return bytes(
+        0x193,
+        {static_cast<std::uint8_t>(u & 0xFF), static_cast<std::uint8_t>(u >> 8 & 0xFF), 0, 0, 0, 0},
+        0);
+  };
+  for (const std::int32_t raw : {18000, -18000, 0}) {
+    EXPECT_EQ(decode_as(MessageKind::kAdvice, advice_with_rotation(raw)), DecodeStatus::kOk) << raw;
+  }
+  for (const std::int32_t raw : {18001, -18001, 0x7FFF, -0x8000}) {
+    EXPECT_EQ(decode_as(MessageKind::kAdvice, advice_with_rotation(raw)), DecodeStatus::kOutOfRange)
+        << raw;
+  }
 }
 
 TEST(CodecMalformed, ChecksComeInTheDocumentedOrder) {

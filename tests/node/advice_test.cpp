@@ -2,7 +2,8 @@
 // quantized as the protocol says; the schedule is the 1st, k+1st, ... published sample; a
 // sample the cycle does not publish, or a search that fails, sends nothing, is not counted as a
 // search that succeeded and leaves the last good advice alone; the receive cycle sends ADVICE
-// right after RESULT and INDICES, counts the search in its compute time, and allocates nothing.
+// right after RESULT and INDICES and counts the search in its compute time (its zero-heap proof is
+// node_test's and the firmware loop test's, with ADVICE on).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -15,7 +16,6 @@
 #include <stiffis/canproto/messages.h>
 #include <stiffis/node/advice.h>
 #include <stiffis/node/receive_cycle.h>
-#include "allocation_counter.h"
 #include "fakes.h"
 #include "node_fixture.h"
 
@@ -24,23 +24,11 @@ namespace {
 
 using fake::FakeClock;
 using fake::FixedRules;
+using fake::joints_frames;
+using fake::kPosture;
 using fake::RecordingSink;
 
-constexpr std::array<double, 6> kPosture = {-0.06, 0.675, 0.213, 0.852, 0.447, -0.092};
 const std::array<double, 3> kDefaultForce = {0.0, -50.0, 0.0};
-
-std::array<canproto::Frame, 3> joints_frames(const std::array<double, 6>& q, std::uint8_t seq,
-                                             const canproto::ProtocolConfig& protocol = {}) {
-  std::array<canproto::Frame, 3> frames{};
-  for (std::uint8_t pair = 0; pair < 3; ++pair) {
-    canproto::JointsMessage m;
-    m.pair = static_cast<canproto::JointPair>(pair);
-    m.q_rad = {q[2u * pair], q[2u * pair + 1u]};
-    m.sequence = seq;
-    (void)canproto::encode(m, protocol, frames[pair]);
-  }
-  return frames;
-}
 
 JointSample sample_at(const std::array<double, 6>& q, std::uint8_t seq) {
   JointSample s;
@@ -263,30 +251,6 @@ TEST_F(AdviceCycle, TheSearchIsInTheComputeTimeAndARefusedAdviceIsCounted) {
   EXPECT_EQ(cycle->counters().advice_sent, 0u);
   EXPECT_EQ(cycle->counters().advice_dropped, 1u);
   EXPECT_EQ(cycle->counters().send_dropped, 0u);  // RESULT/INDICES only
-}
-
-TEST_F(AdviceCycle, ReceiveCycleWithAdviceOnEverySampleAllocatesNothing) {
-  auto cycle = std::make_unique<ReceiveCycle>(setup(1), source, shared, clock);
-  std::vector<std::array<canproto::Frame, 3>> samples;
-  for (int i = 0; i < 200; ++i) {
-    std::array<double, 6> q = kPosture;
-    q[0] += 0.001 * i;
-    samples.push_back(joints_frames(q, static_cast<std::uint8_t>(i)));
-  }
-  clock.step_ns = 10'000;
-  std::int64_t rx_ns = 0;
-  test::AllocationScope scope;
-  for (const auto& frames : samples) {
-    cycle->begin_wakeup();
-    for (const canproto::Frame& f : frames) {
-      rx_ns += 100'000;
-      cycle->on_frame(f, rx_ns, sink);
-    }
-    sink.frames().clear();
-  }
-  EXPECT_EQ(scope.count(), 0u);
-  EXPECT_EQ(cycle->counters().samples, 200u);
-  EXPECT_EQ(cycle->counters().advice_sent, 200u);
 }
 
 }  // namespace

@@ -1,20 +1,41 @@
 #pragma once
 // What the node tests answer with: the UR5e preset and the shipped rule file, bound as the
-// shipped firmware config binds them. Set up once per test (heap allowed: start-up).
+// shipped firmware config binds them (set up once per test: heap allowed, start-up), and the
+// JOINTS frames of a posture.
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
 
+#include <stiffis/canproto/messages.h>
 #include <stiffis/cycle/pipeline.h>
 #include <stiffis/cycle/rule_set.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/ruleformat/fcl.h>
 
 namespace stiffis::node::fake {
+
+/// Posture 3 of the study (rad).
+inline constexpr std::array<double, 6> kPosture = {-0.06, 0.675, 0.213, 0.852, 0.447, -0.092};
+
+/// The three JOINTS frames of posture `q` (rad) with counter `seq`.
+inline std::array<canproto::Frame, 3> joints_frames(const std::array<double, 6>& q,
+                                                    std::uint8_t seq,
+                                                    const canproto::ProtocolConfig& protocol = {}) {
+  std::array<canproto::Frame, 3> frames{};
+  for (std::uint8_t pair = 0; pair < 3; ++pair) {
+    canproto::JointsMessage m;
+    m.pair = static_cast<canproto::JointPair>(pair);
+    m.q_rad = {q[2u * pair], q[2u * pair + 1u]};
+    m.sequence = seq;
+    EXPECT_EQ(canproto::encode(m, protocol, frames[pair]), 0);
+  }
+  return frames;
+}
 
 struct NodeFixture {
   std::unique_ptr<cycle::Model> model = std::make_unique<cycle::Model>();

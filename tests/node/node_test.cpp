@@ -21,21 +21,9 @@ namespace {
 
 using fake::FakeClock;
 using fake::FixedRules;
+using fake::joints_frames;
+using fake::kPosture;
 using fake::RecordingSink;
-
-std::array<canproto::Frame, 3> joints_frames(const std::array<double, 6>& q, std::uint8_t seq) {
-  std::array<canproto::Frame, 3> frames{};
-  for (std::uint8_t pair = 0; pair < 3; ++pair) {
-    canproto::JointsMessage m;
-    m.pair = static_cast<canproto::JointPair>(pair);
-    m.q_rad = {q[2u * pair], q[2u * pair + 1u]};
-    m.sequence = seq;
-    EXPECT_EQ(canproto::encode(m, canproto::ProtocolConfig{}, frames[pair]), 0);
-  }
-  return frames;
-}
-
-constexpr std::array<double, 6> kPosture = {-0.06, 0.675, 0.213, 0.852, 0.447, -0.092};
 
 class Node : public ::testing::Test, public fake::NodeFixture {
  protected:
@@ -116,29 +104,36 @@ TEST_F(Node, ARefusedSendIsCountedPerFrame) {
   EXPECT_EQ(cycle->counters().send_dropped, 1u);
 }
 
+// Also with ADVICE on every sample (the tool-axis search and its frame after the answer).
 TEST_F(Node, ReceiveCycleAllocatesNothingOnAFakeClock) {
-  auto cycle = std::make_unique<ReceiveCycle>(setup(), source, shared, clock);
-  std::vector<std::array<canproto::Frame, 3>> samples;
-  // readme-tests: node 1,000
-  for (int i = 0; i < 1000; ++i) {
-    std::array<double, 6> q = kPosture;
-    q[0] += 0.001 * i;
-    samples.push_back(joints_frames(q, static_cast<std::uint8_t>(i)));
-  }
-  clock.step_ns = 10'000;
-  std::int64_t rx_ns = 0;
-  test::AllocationScope scope;
-  for (const auto& frames : samples) {
-    cycle->begin_wakeup();
-    for (const canproto::Frame& f : frames) {
-      rx_ns += 100'000;
-      cycle->on_frame(f, rx_ns, sink);
+  for (const bool advice : {false, true}) {
+    SCOPED_TRACE(advice ? "ADVICE on" : "ADVICE off");
+    ReceiveSetup s = setup();
+    s.advice.enabled = advice;
+    auto cycle = std::make_unique<ReceiveCycle>(s, source, shared, clock);
+    std::vector<std::array<canproto::Frame, 3>> samples;
+    // readme-tests: node 1,000
+    for (int i = 0; i < 1000; ++i) {
+      std::array<double, 6> q = kPosture;
+      q[0] += 0.001 * i;
+      samples.push_back(joints_frames(q, static_cast<std::uint8_t>(i)));
     }
-    sink.frames().clear();
+    clock.step_ns = 10'000;
+    std::int64_t rx_ns = 0;
+    test::AllocationScope scope;
+    for (const auto& frames : samples) {
+      cycle->begin_wakeup();
+      for (const canproto::Frame& f : frames) {
+        rx_ns += 100'000;
+        cycle->on_frame(f, rx_ns, sink);
+      }
+      sink.frames().clear();
+    }
+    EXPECT_EQ(scope.count(), 0u);  // readme-tests: node 0
+    EXPECT_EQ(cycle->counters().samples, 1000u);
+    EXPECT_EQ(cycle->counters().results_sent, 1000u);
+    EXPECT_EQ(cycle->counters().advice_sent, advice ? 1000u : 0u);
   }
-  EXPECT_EQ(scope.count(), 0u);  // readme-tests: node 0
-  EXPECT_EQ(cycle->counters().samples, 1000u);
-  EXPECT_EQ(cycle->counters().results_sent, 1000u);
 }
 
 }  // namespace
