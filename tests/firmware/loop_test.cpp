@@ -230,7 +230,14 @@ TEST_F(Loop, ComputeTimeAboveTheDeadlineRaisesTheOverrunFlag) {
 
 // The zero-heap proof of the loop body: exactly the code the receive thread runs per wake-up and
 // per frame, over 10,000 samples with LOAD/PROCESS frames, faults, and a hot reload in between,
-// with ADVICE on (the tool-axis search on every 3rd published sample, the shipped N).
+// with ADVICE on (the tool-axis search at the shipped N on every 3rd published sample; in the
+// sanitizer build, where a search costs about 25 ms, on every 100th).
+#ifdef STIFFIS_SANITIZED
+constexpr std::uint32_t kAdviceEvery = 100;
+#else
+constexpr std::uint32_t kAdviceEvery = 3;
+#endif
+
 TEST_F(Loop, LoopBodyAllocatesNothingOver10000Samples) {
   constexpr int kSamples = 10'000;  // readme-tests: zero-heap 10,000
   ReceiveSetup with_advice;
@@ -239,7 +246,7 @@ TEST_F(Loop, LoopBodyAllocatesNothingOver10000Samples) {
   with_advice.deadline_ns = 1'000'000'000;
   with_advice.advice = shipped.setup.advice;
   with_advice.advice.enabled = true;
-  with_advice.advice.every_n_cycles = 3;
+  with_advice.advice.every_n_cycles = kAdviceEvery;
   cycle = std::make_unique<ReceiveCycle>(with_advice, *exchange, shared, clock);
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> angle(-3.0, 3.0);
@@ -282,10 +289,10 @@ TEST_F(Loop, LoopBodyAllocatesNothingOver10000Samples) {
             static_cast<std::uint64_t>(kSamples));
   EXPECT_EQ(sink.frames().size(),
             2 * cycle->counters().results_sent + cycle->counters().advice_sent);
-  // Every 3rd published sample searched; most random postures have a feasible rotation.
+  // Every k-th published sample searched; most random postures have a feasible rotation.
   const node::AdviceCounters& advice = cycle->advice().counters;
   EXPECT_EQ(advice.published_samples, cycle->counters().results_sent);
-  EXPECT_EQ(advice.searches, (advice.published_samples + 2) / 3);
+  EXPECT_EQ(advice.searches, (advice.published_samples + kAdviceEvery - 1) / kAdviceEvery);
   EXPECT_EQ(advice.ready + advice.search_failed + advice.not_finite, advice.searches);
   EXPECT_EQ(cycle->counters().advice_sent, advice.ready);
   EXPECT_GT(advice.ready, advice.searches / 2);

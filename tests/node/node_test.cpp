@@ -104,12 +104,21 @@ TEST_F(Node, ARefusedSendIsCountedPerFrame) {
   EXPECT_EQ(cycle->counters().send_dropped, 1u);
 }
 
-// Also with ADVICE on every sample (the tool-axis search and its frame after the answer).
+// Also with ADVICE (the tool-axis search and its frame after the answer): on every sample; in the
+// sanitizer build, where a search costs about 25 ms, on every 25th (it looks for memory errors;
+// only the release build counts malloc, see allocation_counter.h).
+#ifdef STIFFIS_SANITIZED
+constexpr std::uint32_t kAdviceEvery = 25;
+#else
+constexpr std::uint32_t kAdviceEvery = 1;
+#endif
+
 TEST_F(Node, ReceiveCycleAllocatesNothingOnAFakeClock) {
   for (const bool advice : {false, true}) {
     SCOPED_TRACE(advice ? "ADVICE on" : "ADVICE off");
     ReceiveSetup s = setup();
     s.advice.enabled = advice;
+    s.advice.every_n_cycles = kAdviceEvery;
     auto cycle = std::make_unique<ReceiveCycle>(s, source, shared, clock);
     std::vector<std::array<canproto::Frame, 3>> samples;
     // readme-tests: node 1,000
@@ -132,7 +141,8 @@ TEST_F(Node, ReceiveCycleAllocatesNothingOnAFakeClock) {
     EXPECT_EQ(scope.count(), 0u);  // readme-tests: node 0
     EXPECT_EQ(cycle->counters().samples, 1000u);
     EXPECT_EQ(cycle->counters().results_sent, 1000u);
-    EXPECT_EQ(cycle->counters().advice_sent, advice ? 1000u : 0u);
+    EXPECT_EQ(cycle->counters().advice_sent,
+              advice ? (1000u + kAdviceEvery - 1) / kAdviceEvery : 0u);
   }
 }
 
