@@ -20,23 +20,25 @@
 // tool, else the flange).
 //
 // Singular cases give the solutions that exist, flagged, never NaN. On a singular boundary
-// the two branches across it coincide: both are returned, equal and flagged, so every branch
-// index that reaches the pose has a solution.
+// the two branches across it coincide: both are returned and flagged, so every branch index
+// that reaches the pose has a solution.
 //  - shoulder (rho = 0: p5 on the plane through axis 1 parallel to axis 2, |p5 xy| = |d4|):
 //    the two q1 roots meet; only when p5 lies on axis 1 itself (possible only with d4 = 0) is
 //    q1 free, and then it is taken from the reference;
 //  - wrist (sin q5 = 0: axes 4 and 6 parallel): q6 is taken from the reference and q2..q4
-//    absorb the rest;
-//  - elbow (sin q3 = 0: arm stretched or folded): q3 = 0 or pi; if the folded arm puts p5 on
-//    axis 2 (|a2| = |a3|) q2 is free and is taken from the reference.
-// Tolerances: a square-root or acos argument past its boundary by less than 1e-12 (relative;
-// the rounding error is ~1e-15) is clamped onto it and flagged, beyond that the branch is
-// unreachable; |sin q5| < 1e-12 counts as 0. Clamping moves the reached pose by <= ~1e-12 x
-// reach, so every solution reproduces the pose by FK to 1e-10 x Chain::reach_m in position and
-// 1e-10 in rotation (Frobenius norm), the accuracy the tests check.
+//    absorb the rest; when that q6 would leave the elbow out of reach (q234 also swings the
+//    wrist point on a circle of radius d5), the nearest q6 that reaches is taken instead;
+//  - elbow (sin q3 = 0: arm stretched or folded): q3 = 0 or pi; if the folded arm puts the
+//    wrist point o4 = p5 - d5 z4 on axis 2 (|a2| = |a3|) q2 is free and taken from the reference.
+// Tolerances: a square-root or acos argument within 1e-12 (relative; its rounding error is
+// ~1e-15) of its boundary is flagged singular, and clamped onto the boundary when it lies past
+// it by less than that; further past, the branch is unreachable. |sin q5| < 1e-12 counts as 0.
+// Near a boundary the two flagged branches differ by at most ~1e-6 rad. Clamping moves the
+// reached pose by <= ~1e-12 x reach, so every solution reproduces the pose by FK to 1e-10 x
+// Chain::reach_m in position and 1e-10 in rotation (Frobenius norm), as the tests check.
 //
-// Cost: O(1) fixed, a bounded number of trigonometric calls per solution, no iteration
-// (about 20 atan2/sqrt/hypot calls for all eight).
+// Cost: O(1) fixed, no iteration: for all eight solutions 20 atan2 and about 15 square roots
+// (about 6,200 instructions on a UR5e pose, docs/performance.md); one branch 6 atan2.
 // Memory: no heap; results go to caller-owned values. Re-entrancy: pure functions.
 // Errors: an IkStatus, never an assertion.
 
@@ -53,11 +55,11 @@ inline constexpr std::size_t kMaxIkSolutions = 8;
 /// Bits of the branch index (see the file comment).
 inline constexpr std::uint8_t kIkBranchElbowDown = 1u << 0;      ///< sin(q3) < 0
 inline constexpr std::uint8_t kIkBranchWristFlipped = 1u << 1;   ///< sin(q5) < 0
-inline constexpr std::uint8_t kIkBranchShoulderRight = 1u << 2;  ///< the second q1 root
+inline constexpr std::uint8_t kIkBranchShoulderRight = 1u << 2;  ///< rho > 0 (file comment)
 
 /// Bits of IkSolution::singular.
 enum IkSingularFlag : std::uint8_t {
-  kIkShoulderSingular = 1u << 0,  ///< wrist centre on axis 1: q1 taken from the reference
+  kIkShoulderSingular = 1u << 0,  ///< rho = 0: the q1 roots meet (q1 from the reference on axis 1)
   kIkElbowSingular = 1u << 1,     ///< sin(q3) = 0: arm stretched or folded
   kIkWristSingular = 1u << 2,     ///< sin(q5) = 0: axes 4 and 6 parallel, q6 from the reference
 };
@@ -66,7 +68,7 @@ enum IkSingularFlag : std::uint8_t {
 enum class IkStatus : std::uint8_t {
   kOk,              ///< at least one solution
   kNotUrStructure,  ///< the chain is not of the UR structure (or a2 or a3 is 0: no elbow)
-  kNotFinite,       ///< a pose or reference entry is NaN/inf, or the rotation is not orthonormal
+  kNotFinite,       ///< a pose/reference entry is NaN/inf, or |R^T R - I| >= 1e-9 or det R <= 0
   kUnreachable,     ///< no branch reaches the pose
   kOutsideLimits,   ///< the pose is reached, but no solution fits the joint limits
   kInvalidBranch,   ///< solve_ur_ik_branch() was given a branch index above 7
@@ -96,7 +98,7 @@ struct IkSolutions {
                                           IkSolution& out);
 
 /// The branch index of a posture (0..7); on a singular boundary the lower choice; 0 for a
-/// chain without the UR structure. O(1) (four sin/cos), pure.
+/// chain without the UR structure. O(1) (five sin/cos), pure.
 [[nodiscard]] std::uint8_t ur_ik_branch_of(const Chain& chain, const JointVector& q_rad);
 
 /// English name of a status, e.g. "pose out of reach".
