@@ -36,6 +36,19 @@ void expect_same_model(const RobotModel& a, const RobotModel& b) {
     EXPECT_EQ(x.min_rad, y.min_rad) << "joint " << i + 1;
     EXPECT_EQ(x.max_rad, y.max_rad) << "joint " << i + 1;
     EXPECT_EQ(x.stiffness_nm_per_rad, y.stiffness_nm_per_rad) << "joint " << i + 1;
+    const LinkCompliance& u = a.links[i];
+    const LinkCompliance& v = b.links[i];
+    EXPECT_EQ(u.kind, v.kind) << "link " << i + 1;
+    if (u.kind == LinkComplianceKind::kBeam && v.kind == u.kind) {
+      EXPECT_EQ(u.beam.length_m, v.beam.length_m) << "link " << i + 1;
+      EXPECT_EQ(u.beam.axial_rigidity_n, v.beam.axial_rigidity_n) << "link " << i + 1;
+      EXPECT_EQ(u.beam.torsional_rigidity_nm2, v.beam.torsional_rigidity_nm2) << "link " << i + 1;
+      EXPECT_EQ(u.beam.bending_rigidity_1_nm2, v.beam.bending_rigidity_1_nm2) << "link " << i + 1;
+      EXPECT_EQ(u.beam.bending_rigidity_2_nm2, v.beam.bending_rigidity_2_nm2) << "link " << i + 1;
+    }
+    if (u.kind == LinkComplianceKind::kMatrix && v.kind == u.kind) {
+      EXPECT_EQ(u.matrix, v.matrix) << "link " << i + 1;
+    }
   }
   EXPECT_EQ(a.has_tool, b.has_tool);
 }
@@ -58,7 +71,9 @@ TEST(RobotFile, WrittenFilesParseBackToTheSameModel) {
       model.has_tool = true;
       model.tool = test::typical_tool();
     }
-    char buffer[2048];
+    if (n % 2 == 1) test::add_random_link_compliance(model, rng);
+    ASSERT_EQ(validate_robot_model(model).error, ModelError::kNone);
+    char buffer[8192];
     const int needed = write_robot_file(model, buffer, sizeof buffer);
     ASSERT_GT(needed, 0);
     ASSERT_LT(static_cast<std::size_t>(needed), sizeof buffer);
@@ -79,6 +94,39 @@ TEST(RobotFile, WriterReportsTheFullLengthWhenTheBufferIsShort) {
   char small[64];
   EXPECT_EQ(write_robot_file(*find_ur_preset("ur3"), small, sizeof small), needed);
   EXPECT_EQ(std::string(small), std::string(full).substr(0, sizeof small - 1));
+}
+
+TEST(RobotFile, LinkBeamsAndMatricesAreReadInTheFileUnits) {
+  const char* text =
+      "stiffis-robot 1\nname arm\nlength-unit mm\nangle-unit deg\n"
+      "joint 1 0 162.5 90 0 -360 360 1e5\n"
+      "joint 2 -425 0 0 0 -360 360 1e5\n"
+      "joint 3 -392.2 0 0 0 -360 360 1e5\n"
+      "link 3 beam 400 rigid 2.5e5 3e5 +3.5e5  # comment\n"
+      "joint 4 0 133.3 90 0 -360 360 1e5\n"
+      "link 5 row 1 1e-6 0 0 0 0 0\nlink 5 row 2 0 2e-6 0 0 0 0\n"
+      "link 5 row 3 0 0 3e-6 0 0 0\nlink 5 row 4 0 0 0 4e-6 0 0\n"
+      "link 5 row 5 0 0 0 0 5e-6 1e-6\nlink 5 row 6 0 0 0 0 1e-6 6e-6\n"
+      "joint 5 0 99.7 -90 0 -360 360 1e5\n"
+      "joint 6 0 99.6 0 0 -360 360 1e5\n"
+      "end\n";
+  RobotModel model;
+  RobotFileError error;
+  ASSERT_TRUE(parse_robot_file(text, model, error))
+      << static_cast<int>(error.code) << " line " << error.line;
+  EXPECT_EQ(model.compliant_link_mask(), 0b10100);
+  const BeamSection& beam = model.links[2].beam;
+  EXPECT_EQ(model.links[2].kind, LinkComplianceKind::kBeam);
+  EXPECT_DOUBLE_EQ(beam.length_m, 0.4);  // length-unit mm; rigidities always SI
+  EXPECT_EQ(beam.axial_rigidity_n, kInfinitelyRigid);
+  EXPECT_EQ(beam.torsional_rigidity_nm2, 2.5e5);
+  EXPECT_EQ(beam.bending_rigidity_1_nm2, 3e5);
+  EXPECT_EQ(beam.bending_rigidity_2_nm2, 3.5e5);
+  EXPECT_EQ(model.links[4].kind, LinkComplianceKind::kMatrix);
+  EXPECT_EQ(model.links[4].matrix(4, 5), 1e-6);
+  EXPECT_EQ(model.links[4].matrix(5, 4), 1e-6);
+  EXPECT_EQ(model.links[4].matrix(3, 3), 4e-6);
+  EXPECT_EQ(model.links[0].kind, LinkComplianceKind::kRigid);
 }
 
 TEST(RobotFile, UnitsToolAndCommentsAreApplied) {
@@ -136,11 +184,67 @@ const Malformed kMalformed[] = {
     {"stiffis-robot 2\n", "arm.robot:1: unsupported robot file version '2'"},
     {"stiffis-robot\n",
      "arm.robot:1: wrong number of fields (joint i a d alpha theta_offset min max "
-     "stiffness_nm_per_rad; tool x y z roll pitch yaw; name/length-unit/angle-unit one value; end "
-     "none) 'stiffis-robot'"},
-    {HEAD "link 1\n",
+     "stiffness_nm_per_rad; tool x y z roll pitch yaw; link i beam L EA GJ EI1 EI2; link i row r "
+     "c1..c6; name/length-unit/angle-unit one value; end none) 'stiffis-robot'"},
+    {HEAD "spring 1\n",
      "arm.robot:5: unknown keyword (stiffis-robot, name, length-unit, angle-unit, joint, tool, "
-     "end) 'link'"},
+     "link, end) 'spring'"},
+    // Link compliance: every key's refusal names the line and what is wrong.
+    {"stiffis-robot 1\nname a\nlink 2 beam 0.4 rigid 1e5 1e5 1e5\n",
+     "arm.robot:3: length-unit and angle-unit must come before 'link'"},
+    {HEAD "link 1\n",
+     "arm.robot:5: wrong number of fields (joint i a d alpha theta_offset min max "
+     "stiffness_nm_per_rad; tool x y z roll pitch yaw; link i beam L EA GJ EI1 EI2; link i row r "
+     "c1..c6; name/length-unit/angle-unit one value; end none) 'link'"},
+    {HEAD "link 7 beam 0.4 rigid 1e5 1e5 1e5\n", "arm.robot:5: link index must be 1..6 '7'"},
+    {HEAD "link 2 spring 0.4\n", "arm.robot:5: expected 'beam' or 'row' after 'link i' 'spring'"},
+    {HEAD "link 2 beam 0.4 rigid 1e5 1e5\n",
+     "arm.robot:5: wrong number of fields (joint i a d alpha theta_offset min max "
+     "stiffness_nm_per_rad; tool x y z roll pitch yaw; link i beam L EA GJ EI1 EI2; link i row r "
+     "c1..c6; name/length-unit/angle-unit one value; end none) 'link'"},
+    {HEAD "link 2 beam 0.4 stiff 1e5 1e5 1e5\n", "arm.robot:5: not a finite number 'stiff'"},
+    {HEAD "link 2 beam rigid rigid 1e5 1e5 1e5\n", "arm.robot:5: not a finite number 'rigid'"},
+    {HEAD "link 2 beam 0.4 rigid 1e5 1e5 1e5\nlink 2 beam 0.4 rigid 1e5 1e5 1e5\n",
+     "arm.robot:6: statement given twice 'link'"},
+    {HEAD "link 3 row 2 1 0 0 0 0 0\n",
+     "arm.robot:5: link matrix row out of order (rows 1 to 6, in order) '2'"},
+    {HEAD "link 3 row 1 1e-6 0 0 0 0 0\nlink 3 row 2 0 1e-6 0 0 0 0\n" JOINTS "end\n",
+     "arm.robot:6: link matrix has fewer than 6 rows; its last 'row'"},
+    {HEAD JOINTS "link 3 row 1 1e-6 0 0 0 0 0\nlink 4 row 1 1e-6 0 0 0 0 0\n",
+     "arm.robot:11: link matrix has fewer than 6 rows; its last 'row'"},
+    {HEAD JOINTS "link 3 row 1 1e-6 0 0 0 0 0\n",
+     "arm.robot:11: link matrix has fewer than 6 rows; its last 'row'"},
+    {HEAD JOINTS "link 2 beam 0 rigid 1e5 1e5 1e5\nend\n",
+     "arm.robot:11: invalid robot model: link 2: beam length must lie within (0, 10] m"},
+    {HEAD JOINTS "link 2 beam 0.4 rigid 1e5 0.5 1e5\nend\n",
+     "arm.robot:11: invalid robot model: link 2: beam rigidity must be 'rigid' or within [1, 1e15] "
+     "(N, N m^2)"},
+    {HEAD JOINTS "link 2 beam 0.4 rigid 1e5 1e16 1e5\nend\n",
+     "arm.robot:11: invalid robot model: link 2: beam rigidity must be 'rigid' or within [1, 1e15] "
+     "(N, N m^2)"},
+    {HEAD "joint 1 0 0.1625 1.57 0 -6 6 1e5\n"
+          "joint 2 0 0 0 0 -6 6 1e5\n"
+          "joint 3 -0.3922 0 0 0 -6 6 1e5\n"
+          "joint 4 0 0.1333 1.57 0 -6 6 1e5\n"
+          "joint 5 0 0.0997 -1.57 0 -6 6 1e5\n"
+          "joint 6 0 0.0996 0 0 -6 6 1e5\n"
+          "link 2 beam 0.4 rigid 1e5 1e5 1e5\nend\n",
+     "arm.robot:11: invalid robot model: link 2: a beam needs a link with a or d non-zero (its "
+     "axis); give a compliance matrix"},
+    {HEAD JOINTS "link 4 row 1 1e-6 0 0 0 0 0\nlink 4 row 2 0 1e-6 0 0 0 0\n"
+                 "link 4 row 3 0 0 1e-6 0 0 0\nlink 4 row 4 0 0 0 1e-6 0 0\n"
+                 "link 4 row 5 0 0 0 0 1e-6 0\nlink 4 row 6 1e-7 0 0 0 0 1e-6\nend\n",
+     "arm.robot:16: invalid robot model: link 4: link compliance matrix is not symmetric"},
+    {HEAD JOINTS "link 4 row 1 1e-6 0 0 0 0 0\nlink 4 row 2 0 1e-6 0 0 0 0\n"
+                 "link 4 row 3 0 0 1e-6 0 0 0\nlink 4 row 4 0 0 0 1e-6 0 0\n"
+                 "link 4 row 5 0 0 0 0 1e-6 2e-6\nlink 4 row 6 0 0 0 0 2e-6 1e-6\nend\n",
+     "arm.robot:16: invalid robot model: link 4: link compliance matrix is not positive "
+     "semi-definite"},
+    {HEAD JOINTS "link 4 row 1 1e4 0 0 0 0 0\nlink 4 row 2 0 1e-6 0 0 0 0\n"
+                 "link 4 row 3 0 0 1e-6 0 0 0\nlink 4 row 4 0 0 0 1e-6 0 0\n"
+                 "link 4 row 5 0 0 0 0 1e-6 0\nlink 4 row 6 0 0 0 0 0 1e-6\nend\n",
+     "arm.robot:16: invalid robot model: link 4: link compliance entry not finite or above 1e3 "
+     "(SI)"},
     {HEAD "name other\n", "arm.robot:5: statement given twice 'name'"},
     {"stiffis-robot 1\nname ur5e!\n",
      "arm.robot:2: robot name must be 1-31 characters from [A-Za-z0-9_.-] 'ur5e!'"},
@@ -160,8 +264,8 @@ const Malformed kMalformed[] = {
     {HEAD "joint 1 0 0,5 1.57 0 -6 6 1\n", "arm.robot:5: not a finite number '0,5'"},
     {HEAD "joint 1 0 0.1625 1.57 0 -6 6\n",
      "arm.robot:5: wrong number of fields (joint i a d alpha theta_offset min max "
-     "stiffness_nm_per_rad; tool x y z roll pitch yaw; name/length-unit/angle-unit one value; end "
-     "none) 'joint'"},
+     "stiffness_nm_per_rad; tool x y z roll pitch yaw; link i beam L EA GJ EI1 EI2; link i row r "
+     "c1..c6; name/length-unit/angle-unit one value; end none) 'joint'"},
     {HEAD "joint 2 0 0.1625 1.57 0 -6 6 1\n",
      "arm.robot:5: joint index out of order (joints 1 to 6, each once, in order) '2'"},
     {HEAD JOINTS "joint 7 0 0 0 0 -6 6 1\n",
@@ -176,8 +280,8 @@ const Malformed kMalformed[] = {
     {HEAD JOINTS "end\njoint 1 0 0 0 0 -6 6 1\n", "arm.robot:12: statement after 'end' 'joint'"},
     {HEAD JOINTS "end extra\n",
      "arm.robot:11: wrong number of fields (joint i a d alpha theta_offset min max "
-     "stiffness_nm_per_rad; tool x y z roll pitch yaw; name/length-unit/angle-unit one value; end "
-     "none) 'end'"},
+     "stiffness_nm_per_rad; tool x y z roll pitch yaw; link i beam L EA GJ EI1 EI2; link i row r "
+     "c1..c6; name/length-unit/angle-unit one value; end none) 'end'"},
     {HEAD JOINTS "tool 0 0 0.1 0 0 0\ntool 0 0 0.1 0 0 0\nend\n",
      "arm.robot:12: statement given twice 'tool'"},
     {HEAD "joint 1 0 0.1625 1.57 0 6 -6 1e5\n"
@@ -242,10 +346,17 @@ TEST(RobotFile, OverlongLineIsAnErrorNotATruncation) {
 
 TEST(RobotFile, ParsingAllocatesNothing) {
   const std::string text = read_file(std::string(STIFFIS_SOURCE_DIR) + "/rules/robots/ur5e.robot");
+  std::mt19937_64 rng(22);
+  RobotModel with_links = *find_ur_preset("ur5e");
+  test::add_random_link_compliance(with_links, rng);
+  ASSERT_NE(with_links.compliant_link_mask(), 0);
+  char links_text[8192];
+  ASSERT_LT(write_robot_file(with_links, links_text, sizeof links_text), 8192);
   RobotModel model;
   RobotFileError error;
   char message[256];
   test::AllocationScope scope;
+  EXPECT_TRUE(parse_robot_file(links_text, model, error));
   EXPECT_TRUE(parse_robot_file(text, model, error));
   EXPECT_FALSE(parse_robot_file("stiffis-robot 1\nname x!\n", model, error));
   format_robot_file_error(error, "a.robot", message, sizeof message);

@@ -66,6 +66,15 @@ bool parse_number(std::string_view token, Scalar& value) {
   return true;
 }
 
+// A rigidity: a finite number or `rigid` (kInfinitelyRigid).
+bool parse_rigidity(std::string_view token, Scalar& value) {
+  if (token == "rigid") {
+    value = kInfinitelyRigid;
+    return true;
+  }
+  return parse_number(token, value);
+}
+
 bool valid_name(std::string_view name) {
   if (name.empty() || name.size() > kMaxRobotNameLength) return false;
   for (const char c : name) {
@@ -111,12 +120,18 @@ class Parser {
     }
     last_line_ = line_number == 0 ? 1 : line_number;
     if (!have_header_) return fail(RobotFileErrorCode::kMissingHeader, last_line_, {});
+    if (matrix_link_ != 0) {
+      return fail(RobotFileErrorCode::kLinkMatrixIncomplete, link_lines_[matrix_link_ - 1u], "row");
+    }
     if (!have_end_) return fail(RobotFileErrorCode::kMissingEnd, last_line_, {});
     const ModelCheck check = validate_robot_model(model_);
     if (check.error != ModelError::kNone) {
-      const std::uint32_t line =
-          check.joint >= 1 ? joint_lines_[check.joint - 1u] : (tool_line_ ? tool_line_ : end_line_);
-      fail(RobotFileErrorCode::kInvalidModel, line, check.joint >= 1 ? "joint" : "tool");
+      const bool link = is_link_error(check.error);
+      const std::uint32_t line = check.joint >= 1
+                                     ? (link ? link_lines_ : joint_lines_)[check.joint - 1u]
+                                     : (tool_line_ ? tool_line_ : end_line_);
+      fail(RobotFileErrorCode::kInvalidModel, line,
+           check.joint >= 1 ? (link ? "link" : "joint") : "tool");
       error_.model_error = check;
       return false;
     }
@@ -160,6 +175,10 @@ class Parser {
       have_header_ = true;
       return true;
     }
+    // A matrix's six rows are consecutive: anything else before its sixth row is an error there.
+    if (matrix_link_ != 0 && !(keyword == "link" && t.count >= 3 && t.items[2] == "row")) {
+      return fail(RobotFileErrorCode::kLinkMatrixIncomplete, link_lines_[matrix_link_ - 1u], "row");
+    }
     if (keyword == "name") {
       if (have_name_) return fail(RobotFileErrorCode::kDuplicateStatement, line, keyword);
       if (t.count != 2) return fail(RobotFileErrorCode::kWrongFieldCount, line, keyword);
@@ -186,6 +205,7 @@ class Parser {
     }
     if (keyword == "joint") return joint(t, line);
     if (keyword == "tool") return tool(t, line);
+    if (keyword == "link") return link(t, line);
     if (keyword == "end") {
       if (t.count != 1) return fail(RobotFileErrorCode::kWrongFieldCount, line, keyword);
       if (!have_name_) return fail(RobotFileErrorCode::kMissingName, line, keyword);
@@ -237,6 +257,63 @@ class Parser {
     return true;
   }
 
+  // `link i beam ...` or one `link i row r ...` of a matrix.
+  bool link(const Tokens& t, std::uint32_t line) {
+    if (!have_length_unit_ || !have_angle_unit_) {
+      return fail(RobotFileErrorCode::kUnitsMissing, line, t.items[0]);
+    }
+    if (t.count < 3) return fail(RobotFileErrorCode::kWrongFieldCount, line, t.items[0]);
+    const std::string_view index = t.items[1];
+    if (index.size() != 1 || index[0] < '1' || index[0] > '6') {
+      return fail(RobotFileErrorCode::kBadLinkIndex, line, index);
+    }
+    const auto i = static_cast<std::size_t>(index[0] - '1');
+    LinkCompliance& out = model_.links[i];
+    const std::string_view form = t.items[2];
+    if (form == "beam") {
+      if (link_lines_[i] != 0) return fail(RobotFileErrorCode::kDuplicateStatement, line, "link");
+      if (t.count != 8) return fail(RobotFileErrorCode::kWrongFieldCount, line, t.items[0]);
+      Scalar length = 0;
+      if (!numbers(t, 3, 1, &length, line)) return false;
+      Scalar rigidity[4];
+      for (std::size_t k = 0; k < 4; ++k) {
+        if (!parse_rigidity(t.items[4 + k], rigidity[k])) {
+          return fail(RobotFileErrorCode::kBadNumber, line, t.items[4 + k]);
+        }
+      }
+      out.kind = LinkComplianceKind::kBeam;
+      out.beam =
+          BeamSection{length * length_scale_, rigidity[0], rigidity[1], rigidity[2], rigidity[3]};
+      link_lines_[i] = line;
+      return true;
+    }
+    if (form != "row") return fail(RobotFileErrorCode::kBadLinkForm, line, form);
+    const bool continuing = matrix_link_ == i + 1;
+    if (!continuing && link_lines_[i] != 0) {
+      return fail(RobotFileErrorCode::kDuplicateStatement, line, "link");
+    }
+    if (matrix_link_ != 0 && !continuing) {
+      return fail(RobotFileErrorCode::kLinkMatrixIncomplete, link_lines_[matrix_link_ - 1u], "row");
+    }
+    if (t.count != 10) return fail(RobotFileErrorCode::kWrongFieldCount, line, t.items[0]);
+    const char expected = static_cast<char>('1' + (continuing ? matrix_rows_ : 0));
+    if (t.items[3].size() != 1 || t.items[3][0] != expected) {
+      return fail(RobotFileErrorCode::kLinkRowOutOfOrder, line, t.items[3]);
+    }
+    Scalar row[6];
+    if (!numbers(t, 4, 6, row, line)) return false;
+    if (!continuing) {
+      out.kind = LinkComplianceKind::kMatrix;
+      out.matrix.setZero();
+      matrix_link_ = i + 1;
+      matrix_rows_ = 0;
+    }
+    for (Eigen::Index c = 0; c < 6; ++c) out.matrix(Eigen::Index(matrix_rows_), c) = row[c];
+    link_lines_[i] = line;  // the last row's line: where an invalid matrix is reported
+    if (++matrix_rows_ == 6) matrix_link_ = 0;
+    return true;
+  }
+
   RobotModel& out_;
   RobotFileError& error_;
   RobotModel model_{};
@@ -249,6 +326,9 @@ class Parser {
   Scalar length_scale_ = 1;
   std::size_t joints_seen_ = 0;
   std::array<std::uint32_t, kJointCount> joint_lines_{};
+  std::array<std::uint32_t, kJointCount> link_lines_{};
+  std::size_t matrix_link_ = 0;  // 1..6 while that link's matrix rows are being read, else 0
+  std::size_t matrix_rows_ = 0;  // rows of matrix_link_ read so far
   std::uint32_t tool_line_ = 0;
   std::uint32_t end_line_ = 0;
   std::uint32_t last_line_ = 0;
@@ -263,7 +343,8 @@ const char* message(RobotFileErrorCode code) {
     case RobotFileErrorCode::kUnsupportedVersion:
       return "unsupported robot file version";
     case RobotFileErrorCode::kUnknownKeyword:
-      return "unknown keyword (stiffis-robot, name, length-unit, angle-unit, joint, tool, end)";
+      return "unknown keyword (stiffis-robot, name, length-unit, angle-unit, joint, tool, link, "
+             "end)";
     case RobotFileErrorCode::kDuplicateStatement:
       return "statement given twice";
     case RobotFileErrorCode::kBadName:
@@ -276,7 +357,8 @@ const char* message(RobotFileErrorCode code) {
       return "not a finite number";
     case RobotFileErrorCode::kWrongFieldCount:
       return "wrong number of fields (joint i a d alpha theta_offset min max stiffness_nm_per_rad;"
-             " tool x y z roll pitch yaw; name/length-unit/angle-unit one value; end none)";
+             " tool x y z roll pitch yaw; link i beam L EA GJ EI1 EI2; link i row r c1..c6;"
+             " name/length-unit/angle-unit one value; end none)";
     case RobotFileErrorCode::kJointOutOfOrder:
       return "joint index out of order (joints 1 to 6, each once, in order)";
     case RobotFileErrorCode::kMissingJoints:
@@ -291,6 +373,14 @@ const char* message(RobotFileErrorCode code) {
       return "line longer than 256 characters, starting";
     case RobotFileErrorCode::kInvalidModel:
       return "invalid robot model";
+    case RobotFileErrorCode::kBadLinkIndex:
+      return "link index must be 1..6";
+    case RobotFileErrorCode::kBadLinkForm:
+      return "expected 'beam' or 'row' after 'link i'";
+    case RobotFileErrorCode::kLinkRowOutOfOrder:
+      return "link matrix row out of order (rows 1 to 6, in order)";
+    case RobotFileErrorCode::kLinkMatrixIncomplete:
+      return "link matrix has fewer than 6 rows; its last";
   }
   return "unknown error";
 }
@@ -309,10 +399,10 @@ int format_robot_file_error(const RobotFileError& error, std::string_view file_n
   const char* token = error.token.data();
   if (error.code == RobotFileErrorCode::kInvalidModel) {
     if (error.model_error.joint >= 1) {
-      return std::snprintf(buffer, buffer_size, "%.*s:%u: %s: joint %u: %s", name_length,
-                           file_name.data(), error.line, message(error.code),
-                           static_cast<unsigned>(error.model_error.joint),
-                           to_string(error.model_error.error));
+      return std::snprintf(
+          buffer, buffer_size, "%.*s:%u: %s: %s %u: %s", name_length, file_name.data(), error.line,
+          message(error.code), is_link_error(error.model_error.error) ? "link" : "joint",
+          static_cast<unsigned>(error.model_error.joint), to_string(error.model_error.error));
     }
     return std::snprintf(buffer, buffer_size, "%.*s:%u: %s: %s", name_length, file_name.data(),
                          error.line, message(error.code), to_string(error.model_error.error));
@@ -356,6 +446,32 @@ int write_robot_file(const RobotModel& model, char* buffer, std::size_t buffer_s
     const Vector3& t = model.tool.translation_m;
     append(std::snprintf(at(), rest(), "tool %.17g %.17g %.17g %.17g %.17g %.17g\n", t.x(), t.y(),
                          t.z(), roll, pitch, yaw));
+  }
+  auto rigidity = [](Scalar value, char(&text)[32]) {
+    if (value == kInfinitelyRigid) {
+      std::snprintf(text, sizeof text, "rigid");
+    } else {
+      std::snprintf(text, sizeof text, "%.17g", value);
+    }
+    return text;
+  };
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const LinkCompliance& link = model.links[i];
+    if (link.kind == LinkComplianceKind::kBeam) {
+      const BeamSection& b = link.beam;
+      char ea[32], gj[32], ei1[32], ei2[32];
+      append(std::snprintf(at(), rest(), "link %zu beam %.17g %s %s %s %s\n", i + 1, b.length_m,
+                           rigidity(b.axial_rigidity_n, ea), rigidity(b.torsional_rigidity_nm2, gj),
+                           rigidity(b.bending_rigidity_1_nm2, ei1),
+                           rigidity(b.bending_rigidity_2_nm2, ei2)));
+    } else if (link.kind == LinkComplianceKind::kMatrix) {
+      for (Eigen::Index r = 0; r < 6; ++r) {
+        const auto row = link.matrix.row(r);
+        append(std::snprintf(at(), rest(), "link %zu row %d %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                             i + 1, static_cast<int>(r + 1), row(0), row(1), row(2), row(3), row(4),
+                             row(5)));
+      }
+    }
   }
   append(std::snprintf(at(), rest(), "end\n"));
   return total;

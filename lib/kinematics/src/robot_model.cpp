@@ -1,13 +1,84 @@
 #include <stiffis/kinematics/robot_model.h>
 
 #include <cmath>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 namespace stiffis::kinematics {
 
 static_assert(kMaxLinkLengthM == 10 && kMinJointStiffnessNmPerRad == 1 &&
-                  kMaxJointStiffnessNmPerRad == 1e9,
+                  kMaxJointStiffnessNmPerRad == 1e9 && kMinBeamRigidity == 1 &&
+                  kMaxBeamRigidity == 1e15 && kMaxLinkComplianceEntry == 1e3,
               "to_string(ModelError) states these bounds");
+
+namespace {
+
+bool rigidity_valid(Scalar rigidity) {
+  return rigidity == kInfinitelyRigid ||
+         (rigidity >= kMinBeamRigidity && rigidity <= kMaxBeamRigidity);
+}
+
+ModelError check_link(const JointDh& joint, const LinkCompliance& link) {
+  switch (link.kind) {
+    case LinkComplianceKind::kRigid:
+      return ModelError::kNone;
+    case LinkComplianceKind::kBeam: {
+      const BeamSection& b = link.beam;
+      if (!(b.length_m > 0 && b.length_m <= kMaxLinkLengthM)) {
+        return ModelError::kBeamLengthOutOfRange;
+      }
+      if (!rigidity_valid(b.axial_rigidity_n) || !rigidity_valid(b.torsional_rigidity_nm2) ||
+          !rigidity_valid(b.bending_rigidity_1_nm2) || !rigidity_valid(b.bending_rigidity_2_nm2)) {
+        return ModelError::kBeamRigidityOutOfRange;
+      }
+      // The axis is the DH link vector; 1 nm is far below any real link and far above rounding.
+      if (std::abs(joint.a_m) + std::abs(joint.d_m) < 1e-9) return ModelError::kBeamAxisUndefined;
+      return ModelError::kNone;
+    }
+    case LinkComplianceKind::kMatrix: {
+      const Matrix6& c = link.matrix;
+      if (!c.allFinite() || !(c.cwiseAbs().maxCoeff() <= kMaxLinkComplianceEntry)) {
+        return ModelError::kLinkComplianceOutOfRange;
+      }
+      const Scalar size = c.norm();
+      if (!((c - c.transpose()).norm() <= 1e-9 * size)) {
+        return ModelError::kLinkComplianceNotSymmetric;
+      }
+      // Fixed-size solver: no heap. Text rounded to 17 digits stays within 1e-12 of PSD.
+      const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(c, Eigen::EigenvaluesOnly);
+      const Scalar largest = eigen.eigenvalues().cwiseAbs().maxCoeff();
+      if (eigen.info() != Eigen::Success || eigen.eigenvalues().minCoeff() < -1e-12 * largest) {
+        return ModelError::kLinkComplianceNotPositiveSemidefinite;
+      }
+      return ModelError::kNone;
+    }
+  }
+  return ModelError::kLinkComplianceOutOfRange;
+}
+
+}  // namespace
+
+bool is_link_error(ModelError error) {
+  switch (error) {
+    case ModelError::kBeamLengthOutOfRange:
+    case ModelError::kBeamRigidityOutOfRange:
+    case ModelError::kBeamAxisUndefined:
+    case ModelError::kLinkComplianceOutOfRange:
+    case ModelError::kLinkComplianceNotSymmetric:
+    case ModelError::kLinkComplianceNotPositiveSemidefinite:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::uint8_t RobotModel::compliant_link_mask() const {
+  unsigned mask = 0;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    if (links[i].kind != LinkComplianceKind::kRigid) mask |= 1u << i;
+  }
+  return static_cast<std::uint8_t>(mask);
+}
 
 std::string_view RobotModel::name_view() const {
   std::size_t length = 0;
@@ -55,6 +126,10 @@ ModelCheck validate_robot_model(const RobotModel& model) {
       return {ModelError::kLengthOutOfRange, joint};
     }
   }
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const ModelError link = check_link(model.joints[i], model.links[i]);
+    if (link != ModelError::kNone) return {link, static_cast<std::uint8_t>(i + 1)};
+  }
   if (model.has_tool) {
     if (!model.tool.rotation.allFinite() || !model.tool.translation_m.allFinite()) {
       return {ModelError::kNotFinite, 0};
@@ -89,6 +164,18 @@ const char* to_string(ModelError error) {
       return "robot name is empty";
     case ModelError::kLengthOutOfRange:
       return "link length or tool offset above 10 m";
+    case ModelError::kBeamLengthOutOfRange:
+      return "beam length must lie within (0, 10] m";
+    case ModelError::kBeamRigidityOutOfRange:
+      return "beam rigidity must be 'rigid' or within [1, 1e15] (N, N m^2)";
+    case ModelError::kBeamAxisUndefined:
+      return "a beam needs a link with a or d non-zero (its axis); give a compliance matrix";
+    case ModelError::kLinkComplianceOutOfRange:
+      return "link compliance entry not finite or above 1e3 (SI)";
+    case ModelError::kLinkComplianceNotSymmetric:
+      return "link compliance matrix is not symmetric";
+    case ModelError::kLinkComplianceNotPositiveSemidefinite:
+      return "link compliance matrix is not positive semi-definite";
   }
   return "unknown model error";
 }

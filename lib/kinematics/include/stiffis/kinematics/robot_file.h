@@ -11,7 +11,16 @@
 //   joint 1  0        0.1625  90     0             -360  360   3.2e5
 //   ...                             # joints 1..6, each exactly once, in order
 //   tool  0 0 0.05  0 0 0           # optional: x y z (length unit) roll pitch yaw (angle unit)
+//   link 2 beam 0.425 rigid 3.1e5 4.1e5 4.1e5   # optional link compliance, see below
 //   end                             # required last statement
+//
+// Link compliance (optional, each link 1..6 at most once, after the units; a link not given is
+// rigid, as in every file written before these keys existed):
+//   link i beam L EA GJ EI1 EI2     # cantilever (kinematics::BeamSection): L in length-unit,
+//                                   # EA in N, GJ/EI1/EI2 in N m^2, each a number or `rigid`
+//   link i row r c_r1 .. c_r6       # explicit 6x6 at frame i's origin in frame i's axes, SI
+//                                   # (m/N, m/(N m), rad/(N m)), rows r = 1..6 in order on
+//                                   # consecutive statements; symmetric PSD (validated)
 //
 // The tool rotation is R = Rz(yaw) Ry(pitch) Rx(roll) (fixed axes X, then Y, then Z). Joint
 // stiffness is always in Nm/rad, regardless of the units chosen. Limits are joint angles
@@ -40,22 +49,26 @@ inline constexpr std::size_t kMaxErrorTokenLength = 39;
 /// What is wrong with a robot file.
 enum class RobotFileErrorCode : std::uint8_t {
   kNone,
-  kMissingHeader,       ///< first statement is not `stiffis-robot 1`
-  kUnsupportedVersion,  ///< `stiffis-robot N` with N != 1
-  kUnknownKeyword,      ///< a statement that is none of the keywords
-  kDuplicateStatement,  ///< name/units/tool/end given twice
-  kBadName,             ///< empty, too long or with characters outside [A-Za-z0-9_.-]
-  kBadUnit,             ///< unit is not m/mm or rad/deg
-  kUnitsMissing,        ///< joint/tool before length-unit and angle-unit
-  kBadNumber,           ///< a token that is not a finite number
-  kWrongFieldCount,     ///< too few or too many fields in a statement
-  kJointOutOfOrder,     ///< joint index not the next expected (1..6 in order)
-  kMissingJoints,       ///< fewer than six joints before `end`
-  kMissingName,         ///< no `name` before `end`
-  kMissingEnd,          ///< the buffer ends before `end`
-  kTextAfterEnd,        ///< a statement after `end`
-  kLineTooLong,         ///< a line longer than kMaxRobotFileLineLength
-  kInvalidModel,        ///< parsed, but validate_robot_model() failed (see model_error)
+  kMissingHeader,         ///< first statement is not `stiffis-robot 1`
+  kUnsupportedVersion,    ///< `stiffis-robot N` with N != 1
+  kUnknownKeyword,        ///< a statement that is none of the keywords
+  kDuplicateStatement,    ///< name/units/tool/end given twice
+  kBadName,               ///< empty, too long or with characters outside [A-Za-z0-9_.-]
+  kBadUnit,               ///< unit is not m/mm or rad/deg
+  kUnitsMissing,          ///< joint/tool before length-unit and angle-unit
+  kBadNumber,             ///< a token that is not a finite number
+  kWrongFieldCount,       ///< too few or too many fields in a statement
+  kJointOutOfOrder,       ///< joint index not the next expected (1..6 in order)
+  kMissingJoints,         ///< fewer than six joints before `end`
+  kMissingName,           ///< no `name` before `end`
+  kMissingEnd,            ///< the buffer ends before `end`
+  kTextAfterEnd,          ///< a statement after `end`
+  kLineTooLong,           ///< a line longer than kMaxRobotFileLineLength
+  kInvalidModel,          ///< parsed, but validate_robot_model() failed (see model_error)
+  kBadLinkIndex,          ///< `link` index not 1..6
+  kBadLinkForm,           ///< `link i` followed by neither `beam` nor `row`
+  kLinkRowOutOfOrder,     ///< a `row` number not the next expected (1..6, consecutive statements)
+  kLinkMatrixIncomplete,  ///< a link's matrix has fewer than 6 rows
 };
 
 /// First error found: where and what.
