@@ -5,6 +5,9 @@ stiffis_add_test(stiffness_kernel_test kernel_test.cpp LIBS stiffis_stiffness)
 target_include_directories(stiffness_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
 stiffis_add_test(stiffness_eigenvalues_test kernel_eigenvalues_test.cpp LIBS stiffis_stiffness)
 stiffis_add_test(stiffness_cct_test cct_test.cpp LIBS stiffis_stiffness)
+stiffis_add_test(stiffness_link_compliance_test link_compliance_test.cpp LIBS stiffis_stiffness)
+target_include_directories(stiffness_link_compliance_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/kinematics)
 target_include_directories(stiffness_cct_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
 
 # Eigen checks "no malloc" only in code compiled with EIGEN_RUNTIME_NO_MALLOC and assertions on,
@@ -13,7 +16,7 @@ set(kernel_sources)
 foreach(src robot_model ur_presets chain forward_kinematics ur_singularity robot_file)
   list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/kinematics/src/${src}.cpp)
 endforeach()
-foreach(src compliance kernel)
+foreach(src compliance kernel link_compliance)
   list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/stiffness/src/${src}.cpp)
 endforeach()
 stiffis_add_test(stiffness_eigen_no_malloc_test eigen_no_malloc_test.cpp ${kernel_sources}

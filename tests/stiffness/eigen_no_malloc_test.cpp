@@ -54,6 +54,32 @@ TEST(EigenNoMalloc, ComputeOnEveryPresetWithCctAndCartesianStiffness) {
   }
 }
 
+TEST(EigenNoMalloc, ComputeWithLinkComplianceOnEveryLink) {
+  std::mt19937_64 rng(53);
+  for (bool cct : {false, true}) {
+    kinematics::RobotModel robot = *kinematics::find_ur_preset("ur5e");
+    test::add_random_link_compliance(robot, rng);
+    for (std::size_t i = 0; i < 6; ++i) {  // and every link compliant, whatever the draw
+      if (robot.links[i].kind != kinematics::LinkComplianceKind::kRigid) continue;
+      robot.links[i].kind = kinematics::LinkComplianceKind::kBeam;
+      robot.links[i].beam = kinematics::BeamSection{0.3, 1e8, 8e4, 1e5, 1e5};
+    }
+    Settings settings;
+    settings.complementary_stiffness = cct;
+    Model model;
+    ASSERT_TRUE(prepare_model(robot, settings, model).settings_valid);
+    ASSERT_EQ(model.links.compliant_mask, 0x3F);
+    Workspace ws;
+    Output out;
+    test::AllocationScope scope;
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (int n = 0; n < 500; ++n) (void)compute(model, ws, test::random_posture(robot, rng), out);
+    Eigen::internal::set_is_malloc_allowed(true);
+    EXPECT_EQ(scope.count(), 0u);
+    EXPECT_EQ(ws.accepted, 500u);
+  }
+}
+
 TEST(EigenNoMalloc, NonUrArmUsesTheLuDeterminantWithoutAllocating) {
   std::mt19937_64 rng(52);
   Model model;

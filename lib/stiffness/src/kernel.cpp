@@ -61,6 +61,7 @@ ModelStatus prepare_model(const kinematics::RobotModel& robot, const Settings& s
   const Vector3 force = settings.working_wrench.head<3>();
   model.force_n = kinematics::scaled_norm(force);
   model.force_direction = model.force_n > 0 ? Vector3(force / model.force_n) : Vector3::Zero();
+  prepare_link_compliances(robot, model.links);
   return status;
 }
 
@@ -118,6 +119,10 @@ Status compute(const Model& model, Workspace& ws, const JointVector& q_rad, Outp
     } else {
       flags |= kFlagCctNotPositiveDefinite;
     }
+  }
+  // Links add to either compliance; the CCT's geometric stiffness covers the joints only.
+  if (model.links.compliant_mask != 0) {
+    add_link_compliance(chain, ws.frames, model.links, out.compliance);
   }
 
   const Matrix6& compliance = out.compliance;

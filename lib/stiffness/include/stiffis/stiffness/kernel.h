@@ -16,7 +16,9 @@
 //
 // Cost: O(1) per compute(), fixed: one forward pass over the six joints, fixed-size products,
 // Eigen's closed-form 3x3 eigenvalues (SelfAdjointEigenSolver::computeDirect); no iteration and
-// no data-dependent loop (the CCT adds a fixed O(joints^2) term). Measured cost and sizes:
+// no data-dependent loop (the CCT adds a fixed O(joints^2) term, each compliant link a fixed
+// number of 3x3 products, stiffness/link_compliance.h; a model without link compliance runs
+// exactly the joint-only code). Measured cost and sizes:
 // docs/performance.md. Memory: Model, Workspace and Output are caller-owned plain values of
 // fixed size; no heap, no exceptions, no OS calls. Re-entrancy: compute() only reads the Model
 // (share it between threads) and writes its Workspace and Output (one of each per thread).
@@ -28,6 +30,7 @@
 
 #include <stiffis/kinematics/ur_singularity.h>
 #include <stiffis/stiffness/compliance.h>
+#include <stiffis/stiffness/link_compliance.h>
 
 #include <cstdint>
 
@@ -85,6 +88,7 @@ struct Model {
   Settings settings{};        ///< with surface_normal normalised
   Scalar force_n = 50;        ///< |working force|, N
   Vector3 force_direction = Vector3(0, -1, 0);  ///< working force / |force| (0 if no force)
+  LinkCompliances links{};  ///< the robot's link compliances (none: the joint-only kernel)
 };
 
 /// Validates `robot` and `settings` and fills `model`; on error `model` is untouched. O(1), no
@@ -114,8 +118,8 @@ enum OutputFlag : std::uint32_t {
 /// Everything the kernel computes for one posture.
 struct Output {
   kinematics::Pose pose{};  ///< end frame (TCP or flange) in the base frame
-  kinematics::Jacobian jacobian = Jacobian::Zero();    ///< base frame, ref. point end frame origin
-  Matrix6 compliance = Matrix6::Zero();                ///< C (SI), conventional or CCT (see flags)
+  kinematics::Jacobian jacobian = Jacobian::Zero();  ///< base frame, ref. point end frame origin
+  Matrix6 compliance = Matrix6::Zero();  ///< C (SI), conventional or CCT (flags), + links' D C D^T
   Matrix3 translational_compliance = Matrix3::Zero();  ///< C_t, upper-left block, m/N
   Matrix3 translational_stiffness = Matrix3::Zero();   ///< K_t = C_t^-1, N/m
   Matrix6 cartesian_stiffness = Matrix6::Zero();       ///< K_X, valid only with the flag
