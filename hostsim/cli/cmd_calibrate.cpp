@@ -1,9 +1,14 @@
-// `stiffis calibrate FILE.csv [--groups G] [--robot NAME|--robot-file F] [--degrees]`: identify
-// joint stiffness from measured deflections (Dumas et al. 2011) and print the fit report.
+// `stiffis calibrate FILE.csv [--groups G] [--links L] [--leave-one-out] [--robot NAME|
+// --robot-file F] [--degrees]`: identify joint stiffness (Dumas et al. 2011) and link compliance
+// (virtual-joint method) from measured deflections and print the fit report.
 #include <stiffis/calibration/fit.h>
+#include <stiffis/calibration/leave_one_out.h>
+#include <stiffis/calibration/link_parameters.h>
 #include <stiffis/kinematics/chain.h>
+#include <stiffis/kinematics/robot_file.h>
 #include <stiffis/kinematics/ur_presets.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -41,7 +46,14 @@ rotation); otherwise its magnitude (1 equation). Any other column is an error.
 Model: dX = J K^-1 J^T w = A(q, w) x, x = (1/k_1..1/k_6), A's column i = J_i (J_i^T w). Only
 vectors: non-negative linear least squares. Any magnitude: bounded Levenberg-Marquardt on
 |A x| = |dp| (1 + 2 * unknowns starts). --groups makes joints share one value ("1-3,4-6": the
-UR's two joint sizes; '+' joins, e.g. "1+2,3,4-6"; default: six unknowns).
+UR's two joint sizes; '+' joins, e.g. "1+2,3,4-6"; default: six unknowns; "none": every joint
+kept at the robot's stiffness). --links adds link compliance (virtual-joint method) in the
+same syntax, each link at most once ("2+3": links 2 and 3 share one value): a link with a
+compliance in the robot file gets a fitted multiplier of it; any other link a beam along its
+DH link, of the DH length, EI1 = EI2 = EI, GJ = 0.75 EI (thin tube, nu = 1/3), axially rigid,
+whose EI (N m^2) is fitted. Links not listed keep the robot file's compliance (or none).
+--leave-one-out refits without each record in turn and prints each one's prediction error
+and whether the measured stiffness ranking of the records is reproduced.
 An underdetermined problem is refused (exit 1) with what it needs: more records, a grouping, or
 measurements that see a joint (translations at the flange never see joint 6).
 
@@ -50,9 +62,13 @@ and the Jacobian at the solution: > 100 % means the data do not determine that v
 record the measured and model |dp| (mm), residual and k = |F| / |dp| (N/mm), the rms residual,
 the condition number of the column-scaled problem, and a line to paste:
   --joint-stiffness k1,k2,k3,k4,k5,k6   (%.17g)
+With --links, per link its EI (or multiplier) and relative standard error, and the robot-file
+lines ('link i beam ...', docs/kinematics-and-stiffness.md) that give the fitted compliance.
 Exit status: 0 fitted, 1 bad file or refused fit, 2 usage error.
 Example:
-  stiffis calibrate rules/calibration/ur5e_study_fea.csv --groups 1-3,4-6)";
+  stiffis calibrate rules/calibration/ur5e_study_fea.csv --groups 1-3,4-6
+  stiffis calibrate rules/calibration/ur5e_study_fea.csv --groups 1-6 --links 2+3 \
+      --leave-one-out)";
 
 enum class Role { kId, kForce, kMoment, kMagnitude, kVector, kRotation };
 
@@ -218,7 +234,169 @@ std::string g17(double value) {
   return buffer;
 }
 
-void print_report(const std::string& source, const std::string& robot_name,
+// The fitted k, and the robot's own (not 1 / (1 / k), which may differ in the last digit) for
+// the fixed joints.
+kinematics::JointVector reported_stiffness(const kinematics::RobotModel& robot,
+                                           const calibration::JointGroups& groups,
+                                           const calibration::FitResult& fit) {
+  kinematics::JointVector k = fit.stiffness_nm_per_rad;
+  for (std::size_t j = 0; j < 6; ++j) {
+    if (groups.group_of_joint[j] == calibration::kFixed) {
+      k(static_cast<Eigen::Index>(j)) = robot.joints[j].stiffness_nm_per_rad;
+    }
+  }
+  return k;
+}
+
+std::string group_text(std::uint8_t group) {
+  return group == calibration::kFixed ? std::string("fixed") : std::to_string(group + 1);
+}
+
+std::string error_text(std::uint8_t group, double relative) {
+  char text[32];
+  if (group == calibration::kFixed) {
+    std::snprintf(text, sizeof text, "(not fitted)");
+  } else if (std::isnan(relative)) {
+    std::snprintf(text, sizeof text, "n/a");
+  } else {
+    std::snprintf(text, sizeof text, "%.3g %%", relative * 100);
+  }
+  return text;
+}
+
+// The links' part of the report: what was fitted, and the robot-file lines that hold it.
+void print_links(const kinematics::RobotModel& robot, const calibration::JointGroups& groups,
+                 const calibration::FitResult& fit) {
+  bool any = robot.compliant_link_mask() != 0;
+  for (std::size_t i = 0; i < 6; ++i) any = any || groups.group_of_link[i] != calibration::kFixed;
+  if (!any) return;
+  std::printf(
+      "\nlink   group  scale                   meaning                        rel_std_error\n");
+  kinematics::RobotModel fitted = robot;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const std::uint8_t group = groups.group_of_link[i];
+    const double scale = fit.link_scale(static_cast<Eigen::Index>(i));
+    char meaning[64];
+    if (calibration::uses_default_link_pattern(robot, i)) {
+      if (scale > 0) {
+        std::snprintf(meaning, sizeof meaning, "EI = %.6g N m^2", 1 / scale);
+      } else {
+        std::snprintf(meaning, sizeof meaning, "rigid");
+      }
+    } else {
+      std::snprintf(meaning, sizeof meaning, "x the robot file's compliance");
+    }
+    std::printf(
+        "%-6zu %-6s %-23.10g %-30s %s\n", i + 1, group_text(group).c_str(), scale, meaning,
+        error_text(group, fit.link_relative_standard_error(static_cast<Eigen::Index>(i))).c_str());
+    fitted.links[i] = calibration::scaled_link(robot, i, scale);
+  }
+  fitted.set_joint_stiffness(reported_stiffness(robot, groups, fit));
+  // The fitted model as a robot file; only its link lines are printed, for pasting.
+  std::string text(16384, '\0');
+  const int length = kinematics::write_robot_file(fitted, text.data(), text.size());
+  text.resize(static_cast<std::size_t>(std::max(0, std::min<int>(length, 16383))));
+  std::printf("\nrobot file link lines (rigidities N, N m^2; length m):\n");
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("link ", 0) == 0) std::printf("%s\n", line.c_str());
+  }
+  if (kinematics::validate_robot_model(fitted).error != kinematics::ModelError::kNone) {
+    std::printf("warning: the fitted links are outside the robot file's bounds: %s\n",
+                kinematics::to_string(kinematics::validate_robot_model(fitted).error));
+  }
+}
+
+// Ranks records by stiffness |F| / |dp|, stiffest first, as 1-based record numbers.
+std::vector<int> ranking(const std::vector<double>& stiffness) {
+  std::vector<int> order(stiffness.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return stiffness[static_cast<std::size_t>(a)] > stiffness[static_cast<std::size_t>(b)];
+  });
+  return order;
+}
+
+// Pairs the measurement tells apart (more than kTie apart) that `model` orders the same way.
+struct PairCount {
+  int agree = 0;
+  int distinguishable = 0;
+};
+constexpr double kTie = 1e-3;  // 0.1 %: the study's postures 4 and 5 differ by 0.01 %
+
+PairCount pairs_in_order(const std::vector<double>& measured, const std::vector<double>& model) {
+  PairCount count;
+  for (std::size_t a = 0; a < measured.size(); ++a) {
+    for (std::size_t b = a + 1; b < measured.size(); ++b) {
+      const double apart = (measured[a] - measured[b]) / std::max(measured[a], measured[b]);
+      if (std::abs(apart) <= kTie) continue;
+      ++count.distinguishable;
+      if ((apart > 0) == (model[a] > model[b])) ++count.agree;
+    }
+  }
+  return count;
+}
+
+std::string ranking_text(const std::vector<int>& order, const std::vector<RecordInfo>& info) {
+  std::string text;
+  for (const int r : order) {
+    if (!text.empty()) text += " > ";
+    const std::string& id = info[static_cast<std::size_t>(r)].id;
+    text += id.empty() ? std::to_string(r + 1) : id;
+  }
+  return text;
+}
+
+void print_leave_one_out(const calibration::RecordSet& records, const std::vector<RecordInfo>& info,
+                         const calibration::FitResult& fit,
+                         const calibration::LeaveOneOutResult& loo) {
+  std::printf(
+      "\nleave-one-out (each record predicted by the fit of the others, same groups):\n"
+      "record  %-12s measured_mm   fit_mm        loo_mm        loo_error_mm  loo_error_%%  "
+      "fold\n",
+      "id");
+  std::vector<double> measured_k, fit_k, loo_k;
+  for (int r = 0; r < records.size(); ++r) {
+    const auto at = static_cast<std::size_t>(r);
+    const calibration::LeaveOneOutFold& fold = loo.folds[at];
+    const double measured_mm = info[at].measured_m * 1e3;
+    const double fit_mm = fit.predicted_magnitude_m[at] * 1e3;
+    const bool ok = fold.status == calibration::FitStatus::kOk;
+    const double loo_mm = fold.predicted_magnitude_m * 1e3;
+    std::printf("%-7d %-12s %-13.6g %-13.6g ", r + 1, info[at].id.c_str(), measured_mm, fit_mm);
+    if (ok) {
+      std::printf("%-13.6g %-+13.5g %-+12.3g fitted\n", loo_mm, fold.error * 1e3,
+                  measured_mm > 0 ? 100 * fold.error * 1e3 / measured_mm : 0.0);
+    } else {
+      std::printf("%-13s %-13s %-12s refused: %s\n", "-", "-", "-",
+                  calibration::to_string(fold.status));
+    }
+    measured_k.push_back(measured_mm > 0 ? info[at].force_n / measured_mm : 0.0);
+    fit_k.push_back(fit_mm > 0 ? info[at].force_n / fit_mm : 0.0);
+    loo_k.push_back(ok && loo_mm > 0 ? info[at].force_n / loo_mm : 0.0);
+  }
+  std::printf("leave-one-out rms error: %.6g mm over %d fold%s", loo.rms_error * 1e3,
+              records.size() - loo.refused_folds,
+              records.size() - loo.refused_folds == 1 ? "" : "s");
+  if (loo.refused_folds) std::printf(" (%d refused)", loo.refused_folds);
+  std::printf("\n\nranking by stiffness |F|/|dp|, stiffest first (ties: within %.1f %%):\n",
+              100 * kTie);
+  std::printf("  measured:      %s\n", ranking_text(ranking(measured_k), info).c_str());
+  const PairCount fit_pairs = pairs_in_order(measured_k, fit_k);
+  const PairCount loo_pairs = pairs_in_order(measured_k, loo_k);
+  std::printf("  fit:           %s  (%d of %d distinguishable pairs in the measured order)\n",
+              ranking_text(ranking(fit_k), info).c_str(), fit_pairs.agree,
+              fit_pairs.distinguishable);
+  std::printf("  leave-one-out: %s  (%d of %d)\n", ranking_text(ranking(loo_k), info).c_str(),
+              loo_pairs.agree, loo_pairs.distinguishable);
+  std::printf(
+      "measured ranking reproduced: fit %s, leave-one-out %s\n",
+      fit_pairs.agree == fit_pairs.distinguishable ? "yes" : "no",
+      loo_pairs.agree == loo_pairs.distinguishable && loo.refused_folds == 0 ? "yes" : "no");
+}
+
+void print_report(const std::string& source, const kinematics::RobotModel& robot,
                   const std::string& groups_text, const calibration::JointGroups& groups,
                   const calibration::RecordSet& records, const std::vector<RecordInfo>& info,
                   const calibration::FitResult& fit) {
@@ -226,8 +404,8 @@ void print_report(const std::string& source, const std::string& robot_name,
   for (int r = 0; r < records.size(); ++r) {
     magnitudes += records[r].measured.quantity == calibration::MeasuredQuantity::kMagnitude;
   }
-  std::printf("stiffis calibrate: %s, robot %s, groups %s\n", source.c_str(), robot_name.c_str(),
-              groups_text.c_str());
+  std::printf("stiffis calibrate: %s, robot %s, groups %s\n", source.c_str(),
+              std::string(robot.name_view()).c_str(), groups_text.c_str());
   std::printf("records: %d (%s, %s)\n", records.size(), count_of(magnitudes, "magnitude").c_str(),
               count_of(records.size() - magnitudes, "vector").c_str());
   std::printf("method: %s", method_text(fit.method));
@@ -238,17 +416,12 @@ void print_report(const std::string& source, const std::string& robot_name,
               fit.unknowns, fit.equations, fit.independent_equations, fit.condition_number);
   std::printf("joint  group  k_nm_per_rad            compliance_rad_per_nm   rel_std_error\n");
   for (int j = 0; j < 6; ++j) {
-    const double se = fit.relative_standard_error(j);
-    char se_text[32];
-    if (std::isnan(se)) {
-      std::snprintf(se_text, sizeof se_text, "n/a");
-    } else {
-      std::snprintf(se_text, sizeof se_text, "%.3g %%", se * 100);
-    }
-    std::printf("%-6d %-6d %-23.10g %-23.10g %s\n", j + 1,
-                groups.group_of_joint[static_cast<std::size_t>(j)] + 1, fit.stiffness_nm_per_rad(j),
-                fit.compliance_rad_per_nm(j), se_text);
+    const std::uint8_t group = groups.group_of_joint[static_cast<std::size_t>(j)];
+    std::printf("%-6d %-6s %-23.10g %-23.10g %s\n", j + 1, group_text(group).c_str(),
+                reported_stiffness(robot, groups, fit)(j), fit.compliance_rad_per_nm(j),
+                error_text(group, fit.relative_standard_error(j)).c_str());
   }
+  print_links(robot, groups, fit);
   std::printf(
       "\nrecord  line  %-12s measured_mm   model_mm      residual_mm   residual_%%  "
       "k_measured_n_per_mm  k_model_n_per_mm\n",
@@ -266,6 +439,22 @@ void print_report(const std::string& source, const std::string& robot_name,
                 model_mm > 0 ? i.force_n / model_mm : 0.0);
   }
   std::printf("\nrms residual: %.6g mm\n", fit.rms_residual * 1e3);
+  if (fit.at_bound_link_mask) {
+    std::printf("warning: links %s ended on a bound (0 = rigid, or 1e6 x the mean)\n",
+                joints_text(fit.at_bound_link_mask).c_str());
+  }
+  std::uint8_t poor_links = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (fit.link_relative_standard_error(i) > 1.0) {
+      poor_links = static_cast<std::uint8_t>(poor_links | (1u << i));
+    }
+  }
+  if (poor_links) {
+    std::printf(
+        "warning: links %s are not determined by these records (relative standard error > "
+        "100 %%)\n",
+        joints_text(poor_links).c_str());
+  }
   if (fit.at_bound_joint_mask) {
     std::printf(
         "warning: joints %s ended on a bound (0 = rigid: the data want no compliance "
@@ -283,9 +472,10 @@ void print_report(const std::string& source, const std::string& robot_name,
         joints_text(poor).c_str());
   }
   std::string line = "--joint-stiffness ";
+  const kinematics::JointVector k = reported_stiffness(robot, groups, fit);
   for (int j = 0; j < 6; ++j) {
     if (j) line += ',';
-    line += g17(fit.stiffness_nm_per_rad(j));
+    line += g17(k(j));
   }
   std::printf("\n%s\n", line.c_str());
 }
@@ -294,11 +484,16 @@ void print_report(const std::string& source, const std::string& robot_name,
 
 int run_calibrate(int argc, char** argv) {
   ArgParser parser("stiffis calibrate",
-                   "FILE.csv [--groups G] [--robot NAME|--robot-file FILE] [--degrees]",
-                   "Identify joint stiffness (Nm/rad) from measured deflections under known "
-                   "loads (Dumas et al. 2011) and print the fit report.");
+                   "FILE.csv [--groups G] [--links L] [--leave-one-out] [--robot NAME|--robot-file "
+                   "FILE] [--degrees]",
+                   "Identify joint stiffness (Nm/rad) and link compliance from measured "
+                   "deflections under known loads (Dumas et al. 2011; links in the virtual-joint "
+                   "method) and print the fit report.");
   parser.positional("FILE", "measurement records, CSV ('-' for stdin)");
-  parser.option("groups", "G", "joints sharing one value, e.g. 1-3,4-6 (default: 1,2,3,4,5,6)");
+  parser.option("groups", "G",
+                "joints sharing one value, e.g. 1-3,4-6 (default: 1,2,3,4,5,6; none: all fixed)");
+  parser.option("links", "L", "links to fit, sharing values as --groups, e.g. 2+3 (default: none)");
+  parser.flag("leave-one-out", "also predict each record from a fit of the others");
   parser.option(
       "robot", "NAME",
       std::string("Universal Robots preset (default ur5e): ") + kinematics::ur_preset_names());
@@ -327,6 +522,30 @@ int run_calibrate(int argc, char** argv) {
         message += " at character " + std::to_string(parse.position + 1);
         throw UsageError(message);
       }
+    }
+    std::string report_groups = groups_text;
+    if (args.has("links")) {
+      const std::string links_text = args.value_or("links", "");
+      const calibration::GroupsParse parse = calibration::parse_link_groups(links_text, groups);
+      if (parse.error != calibration::GroupsError::kNone) {
+        std::string message = "--links '" + links_text + "': ";
+        switch (parse.error) {
+          case calibration::GroupsError::kBadJoint:
+            message += "expected a link number 1..6";
+            break;
+          case calibration::GroupsError::kJointRepeated:
+            message += "link " + std::to_string(parse.joint) + " listed twice";
+            break;
+          default:
+            message += to_string(parse.error);
+        }
+        message += " at character " + std::to_string(parse.position + 1);
+        throw UsageError(message);
+      }
+      report_groups += ", links " + links_text;
+    }
+    if (groups.group_count == 0) {
+      throw UsageError("--groups none: nothing to fit; give --links, or joint groups");
     }
 
     const std::string path = args.positionals().at(0);
@@ -413,16 +632,21 @@ int run_calibrate(int argc, char** argv) {
     }
 
     calibration::FitResult fit;
+    const calibration::FixedValues fixed = calibration::fixed_values_of(robot);
     const calibration::FitStatus status =
-        calibration::fit_joint_stiffness(records, groups, calibration::FitOptions{}, fit);
+        calibration::fit_stiffness(records, groups, fixed, calibration::FitOptions{}, fit);
     char message[1024];
     (void)calibration::describe_fit(fit, message, sizeof message);
     if (status != calibration::FitStatus::kOk && status != calibration::FitStatus::kNotConverged) {
       std::fprintf(stderr, "stiffis calibrate: %s: %s\n", in.source().c_str(), message);
       return 1;
     }
-    print_report(in.source(), std::string(robot.name_view()), groups_text, groups, records, info,
-                 fit);
+    print_report(in.source(), robot, report_groups, groups, records, info, fit);
+    if (args.has("leave-one-out")) {
+      calibration::LeaveOneOutResult loo;
+      calibration::leave_one_out(records, groups, fixed, calibration::FitOptions{}, loo);
+      print_leave_one_out(records, info, fit, loo);
+    }
     if (status == calibration::FitStatus::kNotConverged) {
       std::fflush(stdout);
       std::fprintf(stderr, "stiffis calibrate: %s\n", message);

@@ -6,54 +6,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <memory>
-#include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <stiffis/calibration/fit.h>
 #include <stiffis/kinematics/ur5e_joint_stiffness.h>
+#include "study_table.h"
 #include "synthetic.h"
 
 namespace stiffis::calibration {
 namespace {
 
-struct StudyPosture {
-  JointVector q_rad = JointVector::Zero();
-  Vector6 wrench = Vector6::Zero();
-  double deflection_m = 0;
-};
-
-// The shipped CSV has no quoting and a fixed header; a plain split is enough here.
-std::vector<StudyPosture> read_study_file() {
-  std::ifstream in(STIFFIS_SOURCE_DIR "/rules/calibration/ur5e_study_fea.csv");
-  EXPECT_TRUE(in.good());
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "id,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg,fx_n,fy_n,fz_n,d_m");
-  std::vector<StudyPosture> postures;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream fields(line);
-    std::string field;
-    std::getline(fields, field, ',');  // id
-    StudyPosture p;
-    for (int j = 0; j < 6; ++j) {
-      std::getline(fields, field, ',');
-      p.q_rad(j) = std::stod(field) / 180.0 * std::numbers::pi;
-    }
-    for (int j = 0; j < 3; ++j) {
-      std::getline(fields, field, ',');
-      p.wrench(j) = std::stod(field);
-    }
-    std::getline(fields, field, ',');
-    p.deflection_m = std::stod(field);
-    postures.push_back(p);
-  }
-  return postures;
-}
+using test::read_study_file;
+using test::StudyPosture;
 
 std::unique_ptr<FitResult> fit_study(const std::vector<StudyPosture>& postures) {
   kinematics::Chain chain;

@@ -4,6 +4,7 @@
 // bad input must name line and column, exit non-zero, and leave no partial row on stdout.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -457,6 +458,101 @@ TEST(CliCalibrate, VectorsThroughCsvRecoverKnownStiffnessExactly) {
   for (std::size_t j = 0; j < 6; ++j) EXPECT_NEAR(k[j] / truth(static_cast<int>(j)), 1.0, 1e-9);
 }
 
+// The value after `key` on the report's line that starts with `line_start`.
+double report_value(const std::string& report, const std::string& line_start,
+                    const std::string& key) {
+  for (const std::string& line : lines(report)) {
+    if (line.rfind(line_start, 0) != 0) continue;
+    const std::size_t at = line.find(key);
+    if (at == std::string::npos) continue;
+    return std::strtod(line.c_str() + at + key.size(), nullptr);
+  }
+  ADD_FAILURE() << "no '" << line_start << "..." << key << "' in:\n" << report;
+  return 0;
+}
+
+TEST(CliCalibrate, LeaveOneOutReportsEachPostureAndTheRanking) {
+  const Invocation run = stiffis(std::string("calibrate ") + STIFFIS_SOURCE_DIR +
+                                 "/rules/calibration/ur5e_study_fea.csv --groups 1-3,4-6 "
+                                 "--leave-one-out");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // A record's fold does not see it: its prediction error exceeds the in-sample residual.
+  const double in_sample = report_value(run.out, "rms residual:", ": ");
+  const double loo = report_value(run.out, "leave-one-out rms error:", ": ");
+  EXPECT_GT(loo, in_sample);
+  for (int r = 1; r <= 5; ++r) {
+    EXPECT_NE(run.out.find("posture " + std::to_string(r)), std::string::npos);
+  }
+  EXPECT_NE(
+      run.out.find("measured:      posture 4 > posture 5 > posture 3 > posture 2 > posture 1"),
+      std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("measured ranking reproduced: fit no, leave-one-out no"),
+            std::string::npos)
+      << run.out;
+}
+
+TEST(CliCalibrate, FittedLinkLinesPastedIntoARobotFileGiveTheFitsDeflections) {
+  const std::string study =
+      std::string(STIFFIS_SOURCE_DIR) + "/rules/calibration/ur5e_study_fea.csv";
+  const std::string shipped = std::string(STIFFIS_SOURCE_DIR) + "/rules/robots/ur5e_links.robot";
+  const Invocation run =
+      stiffis("calibrate " + study + " --robot-file " + shipped + " --groups none --links 2+3");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::string link_lines;
+  std::vector<double> model_mm;
+  for (const std::string& line : lines(run.out)) {
+    std::istringstream words(line);
+    if (line.rfind("link ", 0) == 0 && line.find(" beam ") != std::string::npos) {
+      link_lines += line + "\n";
+    }
+    if (line.find("x the robot file's compliance") != std::string::npos) {
+      int link = 0, group = 0;
+      double scale = 0;
+      words >> link >> group >> scale;
+      // The file is the fit (to its six digits): the multiplier of its own compliance is 1.
+      EXPECT_NEAR(scale, 1.0, 1e-5) << line;
+    }
+    // Record rows: record, line, "posture", N, measured_mm, model_mm, ...
+    int record = 0, file_line = 0, id_number = 0;
+    std::string posture;
+    double measured = 0, model = 0;
+    if (words >> record >> file_line >> posture >> id_number >> measured >> model &&
+        posture == "posture") {
+      model_mm.push_back(model);
+    }
+  }
+  ASSERT_EQ(model_mm.size(), 5u) << run.out;
+  ASSERT_NE(link_lines.find("link 2 beam 0.42499999999999999 rigid"), std::string::npos) << run.out;
+  // The shipped file with its link lines replaced by the printed ones.
+  std::string pasted;
+  for (const std::string& line : lines(read_all(shipped))) {
+    if (line.rfind("link ", 0) == 0) continue;
+    if (line == "end") pasted += link_lines;
+    pasted += line + "\n";
+  }
+  const std::string path = scratch("fitted.robot");
+  write_file(path, pasted);
+  std::string postures = "q1,q2,q3,q4,q5,q6\n";
+  for (const std::string& line : lines(read_all(study))) {
+    const std::vector<std::string> f = split(line, ',');
+    if (f[0] == "id") continue;
+    postures += f[1] + "," + f[2] + "," + f[3] + "," + f[4] + "," + f[5] + "," + f[6] + "\n";
+  }
+  const Invocation kernel = stiffis("stiffness --robot-file '" + path + "' --degrees", postures);
+  ASSERT_EQ(kernel.exit_code, 0) << kernel.err;
+  const std::vector<std::string> rows = lines(kernel.out);
+  ASSERT_EQ(rows.size(), 6u);
+  const std::vector<std::string> header = split(rows[0], ',');
+  const auto column = static_cast<std::size_t>(
+      std::find(header.begin(), header.end(), "deflection_mm") - header.begin());
+  ASSERT_LT(column, header.size());
+  // The kernel with the pasted file against the fit's model |dp| (printed to 6 digits).
+  for (std::size_t r = 0; r < 5; ++r) {
+    EXPECT_NEAR(number(split(rows[r + 1], ',')[column]) / model_mm[r], 1.0, 1e-5) << r + 1;
+  }
+}
+
 TEST(CliCalibrate, BadFilesNameLineAndColumn) {
   Invocation run = stiffis("calibrate - --degrees", "q1,q2,q3,q4,q5,q6,fx_n,fy_n,fz_n,d_mm,temp\n");
   EXPECT_EQ(run.exit_code, 1);
@@ -490,6 +586,14 @@ TEST(CliCalibrate, BadFilesNameLineAndColumn) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("/nonexistent.csv"), std::string::npos);
   EXPECT_EQ(stiffis("calibrate --help").exit_code, 0);
+  run = stiffis("calibrate - --links 2+2", "q1\n");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--links '2+2': link 2 listed twice"), std::string::npos) << run.err;
+  run = stiffis("calibrate - --links 9", "q1\n");
+  EXPECT_NE(run.err.find("--links '9': expected a link number 1..6"), std::string::npos) << run.err;
+  run = stiffis("calibrate - --groups none", "q1\n");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("nothing to fit"), std::string::npos) << run.err;
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ Vector6 end_motion_by_finite_differences(const kinematics::Chain& chain, const J
 TEST(LinkCompliance, EndDeflectionMatchesFiniteDifferencesOfEachLinksDeformation) {
   std::mt19937_64 rng(61);
   int links_checked = 0;
-  for (int arm = 0; arm < 40; ++arm) {
+  for (int arm = 0; arm < 40; ++arm) {  // readme-tests: link-compliance 40
     RobotModel robot =
         arm < 7 ? kinematics::ur_presets()[static_cast<std::size_t>(arm)] : test::random_arm(rng);
     if (arm % 2 == 1) {
@@ -107,6 +107,7 @@ TEST(LinkCompliance, EndDeflectionMatchesFiniteDifferencesOfEachLinksDeformation
     // 1e-7 relative: the differences' truncation (~1e-10) and J K^-1 J^T's rounding subtracted
     // from the total (joint part up to ~1e3 x the link part: ~1e-13 x 1e3), with margin.
     const double scale = expected.cwiseAbs().maxCoeff() + 1e-300;
+    // readme-tests: link-compliance 1e-7
     EXPECT_LE((kernel - expected).cwiseAbs().maxCoeff() / scale, 1e-7) << "arm " << arm;
   }
   EXPECT_GT(links_checked, 60);
@@ -140,6 +141,7 @@ TEST(LinkCompliance, OneLinkArmDeflectsAsTheClosedFormCantilever) {
     };
     // Exact formulas; 1e-12 relative covers the rotations' rounding.
     const Vector6 bend_2 = deflection(f * b1, Vector3::Zero());  // along b1: bends about b2
+    // readme-tests: link-compliance 1e-12
     EXPECT_NEAR(bend_2.head<3>().dot(b1), f * L * L * L / (3 * EI2), 1e-12 * f * L * L * L / EI2);
     EXPECT_NEAR(bend_2.tail<3>().dot(b2), f * L * L / (2 * EI2), 1e-12 * f * L * L / EI2);
     const Vector6 bend_1 = deflection(f * b2, Vector3::Zero());  // along b2: bends about b1
@@ -158,7 +160,7 @@ TEST(LinkCompliance, OneLinkArmDeflectsAsTheClosedFormCantilever) {
 
 TEST(LinkCompliance, EveryLinkTermIsSymmetricPositiveSemidefinite) {
   std::mt19937_64 rng(62);
-  for (int n = 0; n < 200; ++n) {
+  for (int n = 0; n < 200; ++n) {  // readme-tests: link-compliance 200
     RobotModel robot = test::random_arm(rng);
     test::add_random_link_compliance(robot, rng);
     const Model model = make_model(robot);

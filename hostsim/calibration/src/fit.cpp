@@ -80,16 +80,41 @@ std::uint8_t joints_of_groups(const JointGroups& groups, unsigned group_mask) {
   return static_cast<std::uint8_t>(mask);
 }
 
-// The problem in scaled group unknowns u (u_k = scale_k * y_k, y the group compliances): each
-// record's B = A G diag(1/scale), so that every column has unit norm over the stacked rows.
-// All six rows of every record are kept (6 * records x groups); rows_of() says which are used.
+std::uint8_t links_of_groups(const JointGroups& groups, unsigned group_mask) {
+  unsigned mask = 0;
+  for (int g = 0; g < groups.group_count; ++g) {
+    if (group_mask & (1u << g)) mask |= groups.link_mask(g);
+  }
+  return static_cast<std::uint8_t>(mask);
+}
+
+// The problem in scaled group unknowns u (u_k = scale_k * y_k, y the group compliances and link
+// scales): each record's B = [A L] G diag(1/scale), so that every column has unit norm over the
+// stacked rows, and its offset o, the fixed joints' and links' deflection. All six rows of every
+// record are kept (6 * records x groups); rows_of() says which are used.
 class ScaledProblem {
  public:
-  ScaledProblem(const RecordSet& records, const JointGroups& groups)
-      : records_(records), b_(Matrix::Zero(6 * Index{records.size()}, groups.group_count)) {
+  ScaledProblem(const RecordSet& records, const JointGroups& groups, const FixedValues& fixed)
+      : records_(records),
+        b_(Matrix::Zero(6 * Index{records.size()}, groups.group_count)),
+        offset_(Vector::Zero(6 * Index{records.size()})) {
     for (int r = 0; r < records.size(); ++r) {
+      const Record& record_r = records[r];
       for (int j = 0; j < kJoints; ++j) {
-        b_.block<6, 1>(6 * Index{r}, groups.group_of_joint[at(j)]) += records[r].sensitivity.col(j);
+        const std::uint8_t joint_group = groups.group_of_joint[at(j)];
+        if (joint_group == kFixed) {
+          offset_.segment<6>(6 * Index{r}) +=
+              record_r.sensitivity.col(j) * fixed.joint_compliance_rad_per_nm(j);
+        } else {
+          b_.block<6, 1>(6 * Index{r}, joint_group) += record_r.sensitivity.col(j);
+        }
+        const std::uint8_t link_group = groups.group_of_link[at(j)];
+        if (link_group == kFixed) {
+          offset_.segment<6>(6 * Index{r}) +=
+              record_r.link_sensitivity.col(j) * fixed.link_scale(j);
+        } else {
+          b_.block<6, 1>(6 * Index{r}, link_group) += record_r.link_sensitivity.col(j);
+        }
       }
     }
     column_norm_sq_ = Vector::Zero(b_.cols());
@@ -106,6 +131,10 @@ class ScaledProblem {
   // The scaled 6 x groups block of record r.
   [[nodiscard]] Eigen::Block<const Matrix, 6, Eigen::Dynamic> record(int r) const {
     return b_.middleRows<6>(6 * Index{r});
+  }
+  // The fixed part's deflection of record r.
+  [[nodiscard]] Eigen::VectorBlock<const Vector, 6> offset(int r) const {
+    return offset_.segment<6>(6 * Index{r});
   }
   [[nodiscard]] const Vector& column_norm_sq() const { return column_norm_sq_; }
   [[nodiscard]] const Vector& scale() const { return scale_; }
@@ -133,7 +162,7 @@ class ScaledProblem {
       if (record_r.measured.quantity == MeasuredQuantity::kMagnitude) {
         d.segment(row, used).setZero();
       } else {
-        d.segment(row, used) = record_r.measured.deflection.head(used);
+        d.segment(row, used) = (record_r.measured.deflection - offset(r)).head(used);
       }
       row += used;
     }
@@ -148,7 +177,7 @@ class ScaledProblem {
     for (int r = 0; r < records_.size(); ++r) {
       const Record& record_r = records_[r];
       const auto b = record(r);
-      const Vector6 predicted = b * u;
+      const Vector6 predicted = b * u + offset(r);
       if (record_r.measured.quantity == MeasuredQuantity::kMagnitude) {
         const double magnitude = predicted.head<3>().norm();
         residual(row) = magnitude - record_r.measured.magnitude_m;
@@ -168,6 +197,7 @@ class ScaledProblem {
  private:
   const RecordSet& records_;
   Matrix b_;
+  Vector offset_;
   Vector scale_;
   Vector column_norm_sq_;
 };
@@ -355,7 +385,8 @@ void fill_residuals(const RecordSet& records, FitResult& result) {
   result.predicted_magnitude_m.assign(at(records.size()), 0.0);
   for (int r = 0; r < records.size(); ++r) {
     const Record& record = records[r];
-    const Vector6 predicted = predicted_deflection(record, result.compliance_rad_per_nm);
+    const Vector6 predicted =
+        predicted_deflection(record, result.compliance_rad_per_nm, result.link_scale);
     result.predicted_magnitude_m[at(r)] = predicted.head<3>().norm();
     if (record.measured.quantity == MeasuredQuantity::kMagnitude) {
       result.residual[at(r)] = predicted.head<3>().norm() - record.measured.magnitude_m;
@@ -385,23 +416,31 @@ void set_standard_errors(const ScaledProblem& problem, const JointGroups& groups
   const double smallest_pivot = factor.vectorD().minCoeff();
   const double largest_pivot = factor.vectorD().maxCoeff();
   const bool invertible = factor.info() == Eigen::Success && smallest_pivot > 1e-14 * largest_pivot;
-  for (int j = 0; j < kJoints; ++j) {
-    const int g = groups.group_of_joint[at(j)];
+  auto relative_error = [&](int g) {
+    if (g == kFixed) return 0.0;
     double relative = std::numeric_limits<double>::infinity();
     if (invertible && u(g) > 0) {
       const double covariance = factor.solve(Vector::Unit(n, g))(g);
       relative = std::sqrt(variance * covariance) / u(g);
     }
-    result.relative_standard_error(j) = relative;
+    return relative;
+  };
+  for (int j = 0; j < kJoints; ++j) {
+    result.relative_standard_error(j) = relative_error(groups.group_of_joint[at(j)]);
+    result.link_relative_standard_error(j) = relative_error(groups.group_of_link[at(j)]);
   }
 }
 
-// Fills the per-joint values from scaled group values u.
-void set_values(const ScaledProblem& problem, const JointGroups& groups, const Vector& u,
-                FitResult& result) {
+// Fills the per-joint and per-link values from scaled group values u and the fixed ones.
+void set_values(const ScaledProblem& problem, const JointGroups& groups, const FixedValues& fixed,
+                const Vector& u, FitResult& result) {
   for (int j = 0; j < kJoints; ++j) {
+    const int link_group = groups.group_of_link[at(j)];
+    result.link_scale(j) =
+        link_group == kFixed ? fixed.link_scale(j) : u(link_group) / problem.scale()(link_group);
     const int g = groups.group_of_joint[at(j)];
-    const double compliance = u(g) / problem.scale()(g);
+    const double compliance =
+        g == kFixed ? fixed.joint_compliance_rad_per_nm(j) : u(g) / problem.scale()(g);
     result.compliance_rad_per_nm(j) = compliance;
     result.stiffness_nm_per_rad(j) =
         compliance > 0 ? 1.0 / compliance : std::numeric_limits<double>::infinity();
@@ -410,14 +449,32 @@ void set_values(const ScaledProblem& problem, const JointGroups& groups, const V
 
 }  // namespace
 
+FixedValues fixed_values_of(const kinematics::RobotModel& robot) {
+  FixedValues fixed;
+  fixed.joint_compliance_rad_per_nm = robot.joint_stiffness().cwiseInverse();
+  for (int j = 0; j < kJoints; ++j) {
+    fixed.link_scale(j) = robot.links[at(j)].kind == kinematics::LinkComplianceKind::kRigid ? 0 : 1;
+  }
+  return fixed;
+}
+
 FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& groups,
                               const FitOptions& options, FitResult& result) {
+  return fit_stiffness(records, groups, FixedValues{}, options, result);
+}
+
+FitStatus fit_stiffness(const RecordSet& records, const JointGroups& groups,
+                        const FixedValues& fixed, const FitOptions& options, FitResult& result) {
   result = FitResult{};
   const int n = groups.group_count;
   result.unknowns = n;
-  bool groups_valid = n >= 1 && n <= kJoints;
+  bool groups_valid = n >= 1 && n <= kMaxGroups && fixed.joint_compliance_rad_per_nm.allFinite() &&
+                      fixed.link_scale.allFinite();
   for (int j = 0; j < kJoints; ++j) {
-    groups_valid = groups_valid && groups.group_of_joint[at(j)] < n;
+    const std::uint8_t joint_group = groups.group_of_joint[at(j)];
+    const std::uint8_t link_group = groups.group_of_link[at(j)];
+    groups_valid = groups_valid && (joint_group == kFixed || joint_group < n) &&
+                   (link_group == kFixed || link_group < n);
   }
   if (!groups_valid) return result.status = FitStatus::kInvalidGroups;
   if (records.size() == 0) return result.status = FitStatus::kNoRecords;
@@ -438,15 +495,16 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
     }
   }
 
-  const ScaledProblem problem(records, groups);
+  const ScaledProblem problem(records, groups, fixed);
   // A group whose column is zero in every measured row changes nothing that was measured.
   {
     unsigned unloaded = 0;
     const double largest = problem.column_norm_sq().maxCoeff();
     for (int k = 0; k < n; ++k) {
-      if (!(problem.column_norm_sq()(k) > 1e-24 * largest)) unloaded |= groups.joint_mask(k);
+      if (!(problem.column_norm_sq()(k) > 1e-24 * largest)) unloaded |= 1u << k;
     }
-    result.unobservable_joint_mask = static_cast<std::uint8_t>(unloaded);
+    result.unobservable_joint_mask = joints_of_groups(groups, unloaded);
+    result.unobservable_link_mask = links_of_groups(groups, unloaded);
   }
 
   // Rank of the stacked linear sensitivity, columns normalised.
@@ -460,7 +518,9 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   auto needed_records = [&](int deficit) {
     return (deficit + fewest_equations_per_record - 1) / fewest_equations_per_record;
   };
-  if (result.unobservable_joint_mask != 0) return result.status = FitStatus::kJointUnobservable;
+  if (result.unobservable_joint_mask != 0 || result.unobservable_link_mask != 0) {
+    return result.status = FitStatus::kJointUnobservable;
+  }
   if (result.equations < n) {
     result.more_records_needed = needed_records(n - result.equations);
     return result.status = FitStatus::kTooFewEquations;
@@ -468,6 +528,7 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   if (linear_rank.rank < n) {
     result.more_records_needed = needed_records(n - linear_rank.rank);
     result.undetermined_joint_mask = joints_of_groups(groups, linear_rank.undetermined_group_mask);
+    result.undetermined_link_mask = links_of_groups(groups, linear_rank.undetermined_group_mask);
     return result.status = FitStatus::kRankDeficient;
   }
   if (!any_deflection) return result.status = FitStatus::kZeroDeflection;
@@ -475,9 +536,12 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   if (all_vectors) {
     result.method = FitMethod::kNonNegativeLeastSquares;
     const Vector u = solve_nonnegative(linear_b, linear_d);
-    set_values(problem, groups, u, result);
+    set_values(problem, groups, fixed, u, result);
     for (int k = 0; k < n; ++k) {
-      if (u(k) == 0) result.at_bound_joint_mask |= groups.joint_mask(k);
+      if (u(k) == 0) {
+        result.at_bound_joint_mask |= groups.joint_mask(k);
+        result.at_bound_link_mask |= groups.link_mask(k);
+      }
     }
     fill_residuals(records, result);
     set_standard_errors(problem, groups, u, result);
@@ -495,12 +559,14 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
     const Record& record = records[r];
     if (record.measured.quantity == MeasuredQuantity::kMagnitude) {
       const double p = unit_prediction.head<3>().norm();
-      numerator += p * record.measured.magnitude_m;
+      // What the fixed part leaves to explain, to first order.
+      numerator += p * (record.measured.magnitude_m - problem.offset(r).head<3>().norm());
       fallback_numerator += p * record.measured.magnitude_m;
       denominator += p * p;
     } else {
       const int rows = rows_of(record);
-      numerator += unit_prediction.head(rows).dot(record.measured.deflection.head(rows));
+      numerator += unit_prediction.head(rows).dot(
+          (record.measured.deflection - problem.offset(r)).head(rows));
       fallback_numerator +=
           unit_prediction.head(rows).norm() * record.measured.deflection.head(rows).norm();
       denominator += unit_prediction.head(rows).squaredNorm();
@@ -519,9 +585,12 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   }
   const Vector& u = best.u;
   for (int k = 0; k < n; ++k) {
-    if (u(k) <= 0 || u(k) >= upper(k)) result.at_bound_joint_mask |= groups.joint_mask(k);
+    if (u(k) <= 0 || u(k) >= upper(k)) {
+      result.at_bound_joint_mask |= groups.joint_mask(k);
+      result.at_bound_link_mask |= groups.link_mask(k);
+    }
   }
-  set_values(problem, groups, u, result);
+  set_values(problem, groups, fixed, u, result);
   result.iterations = best.iterations;
   fill_residuals(records, result);
   set_standard_errors(problem, groups, u, result);
@@ -534,6 +603,7 @@ FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& group
   if (at_solution.rank < n) {
     result.more_records_needed = needed_records(n - at_solution.rank);
     result.undetermined_joint_mask = joints_of_groups(groups, at_solution.undetermined_group_mask);
+    result.undetermined_link_mask = links_of_groups(groups, at_solution.undetermined_group_mask);
     return result.status = FitStatus::kRankDeficient;
   }
   return result.status = best.converged ? FitStatus::kOk : FitStatus::kNotConverged;
@@ -610,6 +680,14 @@ int describe_fit(const FitResult& result, char* buffer, std::size_t size) {
       put("every measured deflection is zero: the joints look rigid, nothing can be fitted");
       break;
     case FitStatus::kJointUnobservable: {
+      if (result.unobservable_joint_mask == 0) {
+        put("underdetermined: the scale of link(s) ");
+        used = append_joints(buffer, size, used, result.unobservable_link_mask);
+        put(" changes no measured value in any record (a link with a = d = 0 and no compliance "
+            "of its own has no pattern to scale, or no load bends it); leave it out of --links or "
+            "give it a compliance in the robot file");
+        break;
+      }
       const bool several =
           (result.unobservable_joint_mask & (result.unobservable_joint_mask - 1)) != 0;
       put("underdetermined: the compliance of joint%s ", several ? "s" : "");
@@ -641,9 +719,13 @@ int describe_fit(const FitResult& result, char* buffer, std::size_t size) {
           result.unknowns, result.independent_equations,
           result.independent_equations == 1 ? "" : "s", result.condition_number);
       used = append_joints(buffer, size, used, result.undetermined_joint_mask);
+      if (result.undetermined_link_mask != 0) {
+        put(" and links ");
+        used = append_joints(buffer, size, used, result.undetermined_link_mask);
+      }
       put(" deflect the loaded point in ways these records cannot tell apart: add at least %d "
-          "more record%s in other postures or load directions, or put those joints in one group "
-          "with --groups",
+          "more record%s in other postures or load directions, or put those joints (links) in one "
+          "group with --groups (--links)",
           result.more_records_needed, result.more_records_needed == 1 ? "" : "s");
       break;
     case FitStatus::kNotConverged:

@@ -6,12 +6,22 @@ namespace {
 constexpr int kJoints = static_cast<int>(kinematics::kJointCount);
 }  // namespace
 
-std::uint8_t JointGroups::joint_mask(int group) const {
+namespace {
+std::uint8_t mask_of(const std::array<std::uint8_t, kinematics::kJointCount>& group_of, int group) {
   unsigned mask = 0;
   for (int j = 0; j < kJoints; ++j) {
-    if (group_of_joint[static_cast<std::size_t>(j)] == group) mask |= 1u << j;
+    if (group_of[static_cast<std::size_t>(j)] == group) mask |= 1u << j;
   }
   return static_cast<std::uint8_t>(mask);
+}
+}  // namespace
+
+std::uint8_t JointGroups::joint_mask(int group) const {
+  return mask_of(group_of_joint, group);
+}
+
+std::uint8_t JointGroups::link_mask(int group) const {
+  return mask_of(group_of_link, group);
 }
 
 namespace {
@@ -34,12 +44,13 @@ int read_joint(std::string_view text, std::size_t& pos) {
   return value;
 }
 
-}  // namespace
-
-GroupsParse parse_joint_groups(std::string_view text, JointGroups& groups) {
-  constexpr std::uint8_t kUnassigned = 0xFF;
-  JointGroups parsed;
-  parsed.group_of_joint.fill(kUnassigned);
+// Groups of joints (or links) 1..6 into `slots`, numbered from `first_group`; every one listed
+// unless `allow_missing`. Returns the number of groups read in `count`.
+GroupsParse parse_groups(std::string_view text, bool allow_missing, int first_group,
+                         std::array<std::uint8_t, kinematics::kJointCount>& slots, int& count) {
+  constexpr std::uint8_t kUnassigned = kFixed;
+  std::array<std::uint8_t, kinematics::kJointCount> parsed_slots;
+  parsed_slots.fill(kUnassigned);
   int group = 0;
   std::size_t pos = 0;
   bool any = false;
@@ -67,9 +78,9 @@ GroupsParse parse_joint_groups(std::string_view text, JointGroups& groups) {
         if (last < first) return {GroupsError::kBadRange, first_pos, 0};
       }
       for (int joint = first; joint <= last; ++joint) {
-        auto& slot = parsed.group_of_joint[static_cast<std::size_t>(joint - 1)];
+        auto& slot = parsed_slots[static_cast<std::size_t>(joint - 1)];
         if (slot != kUnassigned) return {GroupsError::kJointRepeated, first_pos, joint};
-        slot = static_cast<std::uint8_t>(group);
+        slot = static_cast<std::uint8_t>(first_group + group);
       }
       if (pos < text.size() && text[pos] == '+') {
         ++pos;
@@ -83,14 +94,47 @@ GroupsParse parse_joint_groups(std::string_view text, JointGroups& groups) {
     ++pos;
     if (pos >= text.size()) return {GroupsError::kEmptyGroup, pos, 0};
   }
-  for (int j = 0; j < kJoints; ++j) {
-    if (parsed.group_of_joint[static_cast<std::size_t>(j)] == kUnassigned) {
+  for (int j = 0; j < kJoints && !allow_missing; ++j) {
+    if (parsed_slots[static_cast<std::size_t>(j)] == kUnassigned) {
       return {GroupsError::kJointMissing, text.size(), j + 1};
     }
   }
-  parsed.group_count = group;
-  groups = parsed;
+  if (first_group + group > kMaxGroups) return {GroupsError::kTooManyGroups, 0, 0};
+  slots = parsed_slots;
+  count = group;
   return {};
+}
+
+}  // namespace
+
+GroupsParse parse_joint_groups(std::string_view text, JointGroups& groups) {
+  JointGroups parsed;
+  parsed.group_of_link.fill(kFixed);
+  std::size_t first = 0;
+  while (first < text.size() && is_blank(text[first])) ++first;
+  std::size_t last = text.size();
+  while (last > first && is_blank(text[last - 1])) --last;
+  if (text.substr(first, last - first) == "none") {
+    parsed.group_of_joint.fill(kFixed);
+    parsed.group_count = 0;
+    groups = parsed;
+    return {};
+  }
+  const GroupsParse result =
+      parse_groups(text, false, 0, parsed.group_of_joint, parsed.group_count);
+  if (result.error == GroupsError::kNone) groups = parsed;
+  return result;
+}
+
+GroupsParse parse_link_groups(std::string_view text, JointGroups& groups) {
+  JointGroups parsed = groups;
+  int count = 0;
+  const GroupsParse result =
+      parse_groups(text, true, groups.group_count, parsed.group_of_link, count);
+  if (result.error != GroupsError::kNone) return result;
+  parsed.group_count += count;
+  groups = parsed;
+  return result;
 }
 
 const char* to_string(GroupsError error) {
@@ -109,6 +153,8 @@ const char* to_string(GroupsError error) {
       return "joint in no group (every joint 1..6 must be listed)";
     case GroupsError::kEmptyGroup:
       return "empty group";
+    case GroupsError::kTooManyGroups:
+      return "more than 12 groups";
   }
   return "unknown error";
 }

@@ -1,5 +1,7 @@
+#include <stiffis/calibration/link_parameters.h>
 #include <stiffis/calibration/record_set.h>
 #include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/stiffness/link_compliance.h>
 
 #include <cmath>
 
@@ -54,8 +56,33 @@ Matrix6 sensitivity_matrix(const Jacobian& jacobian_base, const Vector6& wrench)
   return a;
 }
 
-Vector6 predicted_deflection(const Record& record, const JointVector& compliance_rad_per_nm) {
-  return record.sensitivity * compliance_rad_per_nm;
+Vector6 predicted_deflection(const Record& record, const JointVector& compliance_rad_per_nm,
+                             const JointVector& link_scale) {
+  return record.sensitivity * compliance_rad_per_nm + record.link_sensitivity * link_scale;
+}
+
+Matrix6 link_sensitivity_matrix(const kinematics::Chain& chain, const JointVector& q_rad,
+                                const Vector6& wrench) {
+  std::array<kinematics::Pose, kinematics::kJointCount> frames;
+  kinematics::link_poses(chain, q_rad, frames);
+  const kinematics::Vector3 end = kinematics::forward_kinematics(chain, q_rad).translation_m;
+  Matrix6 l;
+  for (std::size_t i = 0; i < kinematics::kJointCount; ++i) {
+    const Matrix6 d =
+        stiffness::link_to_end_transform(frames[i].rotation, frames[i].translation_m, end);
+    l.col(static_cast<Eigen::Index>(i)) =
+        d * (link_pattern(chain.model, i) * (d.transpose() * wrench));
+  }
+  return l;
+}
+
+RecordSet RecordSet::without(int index) const {
+  RecordSet fold;
+  fold.records_.reserve(records_.size());
+  for (std::size_t r = 0; r < records_.size(); ++r) {
+    if (static_cast<int>(r) != index) fold.records_.push_back(records_[r]);
+  }
+  return fold;
 }
 
 AddStatus RecordSet::add(const Jacobian& jacobian_base, const Vector6& wrench_n_nm,
@@ -82,14 +109,21 @@ AddStatus RecordSet::add(const Jacobian& jacobian_base, const Vector6& wrench_n_
       kinematics::scaled_norm(wrench_n_nm.tail<3>()) > kMaxLoadN) {
     return AddStatus::kLoadOutOfScale;
   }
-  records_.push_back(Record{sensitivity_matrix(jacobian_base, wrench_n_nm), measured});
+  Record record;
+  record.sensitivity = sensitivity_matrix(jacobian_base, wrench_n_nm);
+  record.measured = measured;
+  records_.push_back(record);
   return AddStatus::kOk;
 }
 
 AddStatus RecordSet::add(const kinematics::Chain& chain, const JointVector& q_rad,
                          const Vector6& wrench_n_nm, const Measurement& measured) {
   if (!q_rad.allFinite()) return AddStatus::kNotFinite;
-  return add(kinematics::jacobian_base(chain, q_rad), wrench_n_nm, measured);
+  const AddStatus status = add(kinematics::jacobian_base(chain, q_rad), wrench_n_nm, measured);
+  if (status == AddStatus::kOk) {
+    records_.back().link_sensitivity = link_sensitivity_matrix(chain, q_rad, wrench_n_nm);
+  }
+  return status;
 }
 
 }  // namespace stiffis::calibration

@@ -1,7 +1,9 @@
 #pragma once
 // Joint-stiffness identification from a RecordSet (Dumas et al. 2011): finds joint compliances
-// x >= 0 (rad/Nm, one value per joint group) so that the model deflections A x match the
-// measurements in the least-squares sense.
+// x >= 0 (rad/Nm, one value per joint group) and link scales s >= 0 (one per link group,
+// link_parameters.h) so that the model deflections A x + L s + (the fixed joints' and links'
+// deflection) match the measurements in the least-squares sense. Joints and links outside every
+// group keep the values in FixedValues.
 //
 //  - Only deflection vectors: the problem is linear. Solved as non-negative linear least squares
 //    (Lawson-Hanson active set, at most 3 * unknowns outer iterations) on the triangular factor
@@ -43,10 +45,10 @@ namespace stiffis::calibration {
 /// Outcome of fit_joint_stiffness().
 enum class FitStatus : std::uint8_t {
   kOk,                 ///< fitted; values and residuals valid
-  kInvalidGroups,      ///< group_count outside 1..6 or a joint's group >= group_count
+  kInvalidGroups,      ///< group_count outside 1..12 or a joint's or link's group >= group_count
   kNoRecords,          ///< the record set is empty
   kZeroDeflection,     ///< every measured deflection is zero (nothing to identify)
-  kJointUnobservable,  ///< no record puts torque on some group's joints (unobservable_joint_mask)
+  kJointUnobservable,  ///< some group changes no measured value (unobservable_joint/link_mask)
   kTooFewEquations,    ///< fewer equations than unknowns (more_records_needed)
   kRankDeficient,      ///< enough equations, but some combination is undetermined
   kNotConverged,       ///< LM hit max_evaluations; values are the best found, not a minimum
@@ -66,6 +68,15 @@ struct FitOptions {
   double rank_tolerance = 1e-9;  ///< singular value / largest one below this: not identifiable
 };
 
+/// The values of the joints and links that are in no group (kFixed), part of every prediction.
+struct FixedValues {
+  JointVector joint_compliance_rad_per_nm = JointVector::Zero();  ///< 1/k of fixed joints
+  JointVector link_scale = JointVector::Zero();                   ///< s of fixed links (0: rigid)
+};
+
+/// A robot model's own values: 1/k per joint, and s = 1 for each link with a compliance.
+[[nodiscard]] FixedValues fixed_values_of(const kinematics::RobotModel& robot);
+
 /// Everything the fit found or why it refused.
 struct FitResult {
   FitStatus status = FitStatus::kNoRecords;  ///< outcome
@@ -79,8 +90,12 @@ struct FitResult {
   std::uint8_t unobservable_joint_mask = 0;
   std::uint8_t undetermined_joint_mask = 0;  ///< bit j: joint j+1 in an undetermined combination
   std::uint8_t at_bound_joint_mask = 0;      ///< bit j: joint j+1's value ended on a bound
+  std::uint8_t unobservable_link_mask = 0;   ///< bit i: link i+1's scale changes nothing measured
+  std::uint8_t undetermined_link_mask = 0;   ///< bit i: link i+1 in an undetermined combination
+  std::uint8_t at_bound_link_mask = 0;       ///< bit i: link i+1's scale ended on a bound
   JointVector compliance_rad_per_nm = JointVector::Zero();  ///< fitted 1/k per joint
   JointVector stiffness_nm_per_rad = JointVector::Zero();   ///< fitted k (inf when 1/k = 0)
+  JointVector link_scale = JointVector::Zero();             ///< per link: fitted (or fixed) scale s
   /// Per record: vectors the norm of (predicted - measured) (m, rad); magnitudes the signed
   /// predicted - measured |dp| (m).
   std::vector<double> residual;
@@ -91,13 +106,20 @@ struct FitResult {
   /// Large (> 1) means the data hardly determine that value. NaN when equations == unknowns
   /// (no redundancy to estimate the noise from); inf when the value is 0 or J^T J is singular.
   JointVector relative_standard_error = JointVector::Zero();
+  /// Per link: the same for its group's scale; 0 for fixed links and joints (nothing fitted).
+  JointVector link_relative_standard_error = JointVector::Zero();
   double rms_residual = 0;      ///< sqrt(sum of squared residuals / equations), m (rad)
   double condition_number = 0;  ///< of the column-scaled (linearised) problem at the solution
   int iterations = 0;           ///< LM iterations of the winning start, all rounds (0 for NNLS)
 };
 
-/// Fits one compliance per group of `groups` to `records`; overwrites `result` entirely.
-/// Returns result.status.
+/// Fits one value per group of `groups` to `records`, the joints and links in no group at
+/// `fixed`; overwrites `result` entirely. Returns result.status.
+FitStatus fit_stiffness(const RecordSet& records, const JointGroups& groups,
+                        const FixedValues& fixed, const FitOptions& options, FitResult& result);
+
+/// fit_stiffness() with fixed joints and links rigid (every joint in a group, links fixed: the
+/// joint-only fit).
 FitStatus fit_joint_stiffness(const RecordSet& records, const JointGroups& groups,
                               const FitOptions& options, FitResult& result);
 

@@ -10,6 +10,10 @@
 // the base frame, N and Nm, moments about that point. Deflections are (dx, dy, dz) in metres and
 // (rx, ry, rz) small rotations in radians, base frame.
 //
+// Links (virtual-joint method, stiffness/link_compliance.h): link i's compliance s_i P_i (see
+// link_parameters.h) adds D_i s_i P_i D_i^T w, linear in s_i too: dX = A x + L s, L's column i
+// being D_i P_i D_i^T w.
+//
 // A RecordSet is the Model of the calibration (read by fit_joint_stiffness()). Host code: the
 // records live in a std::vector (no cap; add() may allocate, reserve() first to avoid repeated
 // growth). Not thread-safe while being filled; concurrent const use (fits) is safe afterwards.
@@ -51,6 +55,9 @@ struct Measurement {
 struct Record {
   /// Column i: deflection (m, rad) per unit compliance (rad/Nm) of joint i, = J_i (J_i^T w).
   Matrix6 sensitivity = Matrix6::Zero();
+  /// Column i: deflection (m, rad) per unit scale of link i's pattern, D_i P_i D_i^T w; zero for
+  /// records added from a Jacobian alone.
+  Matrix6 link_sensitivity = Matrix6::Zero();
   Measurement measured{};  ///< the measured deflection
 };
 
@@ -90,9 +97,16 @@ enum class AddStatus : std::uint8_t {
 /// O(36), no heap.
 [[nodiscard]] Matrix6 sensitivity_matrix(const Jacobian& jacobian_base, const Vector6& wrench);
 
-/// Deflection predicted by the model for joint compliances `compliance_rad_per_nm`: A x (m, rad).
+/// Deflection predicted for joint compliances `compliance_rad_per_nm` and link scales
+/// `link_scale`: A x + L s (m, rad).
 [[nodiscard]] Vector6 predicted_deflection(const Record& record,
-                                           const JointVector& compliance_rad_per_nm);
+                                           const JointVector& compliance_rad_per_nm,
+                                           const JointVector& link_scale = JointVector::Zero());
+
+/// L(q, w) of `chain` at `q_rad` for wrench `wrench` at the end frame origin: column i =
+/// D_i P_i D_i^T w (link_parameters.h). O(36) per link, no heap.
+[[nodiscard]] Matrix6 link_sensitivity_matrix(const kinematics::Chain& chain,
+                                              const JointVector& q_rad, const Vector6& wrench);
 
 /// The measurements of one calibration problem, in the order added.
 class RecordSet {
@@ -102,7 +116,7 @@ class RecordSet {
   AddStatus add(const Jacobian& jacobian_base, const Vector6& wrench_n_nm,
                 const Measurement& measured);
   /// Adds a record from a posture: computes the Jacobian of `chain` at `q_rad` (end frame:
-  /// flange, or TCP when the model has a tool). Amortised O(1).
+  /// flange, or TCP when the model has a tool) and the link sensitivities. Amortised O(1).
   AddStatus add(const kinematics::Chain& chain, const JointVector& q_rad,
                 const Vector6& wrench_n_nm, const Measurement& measured);
   /// Number of stored records.
@@ -115,6 +129,9 @@ class RecordSet {
   void reserve(std::size_t count) { records_.reserve(count); }
   /// Removes every record (keeps the storage).
   void clear() { records_.clear(); }
+  /// A copy of the set without record `index` (0-based, < size(); not checked): a leave-one-out
+  /// fold. O(records).
+  [[nodiscard]] RecordSet without(int index) const;
 
  private:
   std::vector<Record> records_;
