@@ -6,7 +6,7 @@
 #   <prefix>/lib/libstiffis_<module>.a            the libraries
 #   <prefix>/lib/cmake/stiffis/                   stiffisConfig.cmake, version file, targets
 #   <prefix>/bin/                                 stiffis, stiffis-hostsim, stiffis-firmware
-#   <prefix>/share/stiffis/rules/                 the shipped rule files and robots/ur5e.robot
+#   <prefix>/share/stiffis/rules/                 the shipped rule files and robots/*.robot
 #   <prefix>/share/stiffis/stiffis.dbc            the CAN database
 #   <prefix>/etc/stiffis/stiffis.conf             the firmware's documented configuration
 #

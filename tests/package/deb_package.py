@@ -38,6 +38,7 @@ usr/share/stiffis/rules/figures/stability_deformation_damping.png
 usr/share/stiffis/rules/figures/stability_stiffness_damping.png
 usr/share/stiffis/rules/figures/stability_stiffness_deformation.png
 usr/share/stiffis/rules/robots/ur5e.robot
+usr/share/stiffis/rules/robots/ur5e_links.robot
 usr/share/stiffis/rules/ur5e_stability.fcl
 usr/share/stiffis/rules/ur5e_stability.fis
 usr/share/stiffis/rules/ur5e_stability_as_printed.fcl
