@@ -19,6 +19,7 @@
 #include <stiffis/cycle/rule_set.h>
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/robot_file.h>
 #include <stiffis/kinematics/ur_inverse_kinematics.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/node/answer.h>
@@ -198,6 +199,48 @@ const kinematics::RobotModel& ur5e() {
   return *kinematics::find_ur_preset("ur5e");
 }
 
+// Which link compliance a kernel or cycle workload runs with.
+enum class Links { kNone, kShipped, kAllSix };
+
+// The shipped link model, rules/robots/ur5e_links.robot: links 2 and 3 compliant.
+const kinematics::RobotModel& ur5e_links() {
+  static const kinematics::RobotModel robot = [] {
+    kinematics::RobotModel r;
+    kinematics::RobotFileError error;
+    if (!kinematics::parse_robot_file(read_file(source_path("rules/robots/ur5e_links.robot")), r,
+                                      error))
+      throw std::runtime_error("rules/robots/ur5e_links.robot refused");
+    return r;
+  }();
+  return robot;
+}
+
+// The worst case: every link of the ur5e a beam with every rigidity finite.
+const kinematics::RobotModel& ur5e_with_six_links() {
+  static const kinematics::RobotModel robot = [] {
+    kinematics::RobotModel r = ur5e();
+    for (std::size_t i = 0; i < kinematics::kJointCount; ++i) {
+      r.links[i].kind = kinematics::LinkComplianceKind::kBeam;
+      r.links[i].beam = kinematics::BeamSection{std::hypot(r.joints[i].a_m, r.joints[i].d_m), 1e8,
+                                                2.2e5, 2.9e5, 2.9e5};
+    }
+    return r;
+  }();
+  return robot;
+}
+
+const kinematics::RobotModel& ur5e_model(Links links) {
+  switch (links) {
+    case Links::kNone:
+      break;
+    case Links::kShipped:
+      return ur5e_links();
+    case Links::kAllSix:
+      return ur5e_with_six_links();
+  }
+  return ur5e();
+}
+
 std::vector<kinematics::JointVector> postures() {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> angle(-3.0, 3.0);
@@ -322,10 +365,10 @@ class KdlInverseKinematics : public Workload {
 
 class StiffnessKernel : public Workload {
  public:
-  StiffnessKernel() : q_(postures()) {
-    if (stiffness::prepare_model(ur5e(), stiffness::Settings{}, model_).robot.error !=
+  explicit StiffnessKernel(Links links = Links::kNone) : q_(postures()) {
+    if (stiffness::prepare_model(ur5e_model(links), stiffness::Settings{}, model_).robot.error !=
         kinematics::ModelError::kNone)
-      throw std::runtime_error("ur5e preset invalid");
+      throw std::runtime_error("ur5e model invalid");
   }
   double step(std::size_t i) override {
     (void)stiffness::compute(model_, workspace_, q_[i % kInputCount], out_);
@@ -422,10 +465,10 @@ enum class Reload { kNone, kPreparedOffTheCycle, kResetInTheCycle };
 
 class WholeCycle : public Workload {
  public:
-  explicit WholeCycle(Reload reload = Reload::kNone)
+  explicit WholeCycle(Reload reload = Reload::kNone, Links links = Links::kNone)
       : reload_(reload), rules_(std::make_unique<cycle::PreparedRules[]>(2)) {
     cycle::Settings settings;
-    settings.robot = ur5e();
+    settings.robot = ur5e_model(links);
     if (cycle::prepare(settings, model_) != cycle::SetupError::kNone)
       throw std::runtime_error("cycle set-up refused");
     fuzzy::Diagnostic error;
@@ -554,9 +597,17 @@ const std::vector<WorkloadInfo>& workloads() {
     w.push_back({ik, "KDL", "ur_ik/kdl", make<KdlInverseKinematics>});
     w.push_back({"stiffness kernel: FK, J, compliance, deflection, all indices", "stiffis",
                  "kernel/stiffis", make<StiffnessKernel>});
+    w.push_back({"stiffness kernel, link compliance on links 2 and 3 (ur5e_links.robot)", "stiffis",
+                 "kernel_links/stiffis", make<StiffnessKernel, Links::kShipped>});
+    w.push_back({"stiffness kernel, link compliance on all six links", "stiffis",
+                 "kernel_links6/stiffis", make<StiffnessKernel, Links::kAllSix>});
     w.push_back(
         {"whole cycle: decode 3 JOINTS frames, kernel, engine, encode RESULT/INDICES/STATUS",
          "stiffis", "cycle/stiffis", make<WholeCycle>});
+    w.push_back({"whole cycle, link compliance on links 2 and 3 (ur5e_links.robot)", "stiffis",
+                 "cycle_links/stiffis", make<WholeCycle, Reload::kNone, Links::kShipped>});
+    w.push_back({"whole cycle, link compliance on all six links", "stiffis", "cycle_links6/stiffis",
+                 make<WholeCycle, Reload::kNone, Links::kAllSix>});
     const char* reload = "whole cycle, every sample right after a hot reload (two rule sets)";
     w.push_back({reload, "stiffis", "cycle_reload/stiffis",
                  make<WholeCycle, Reload::kPreparedOffTheCycle>});
