@@ -1,6 +1,7 @@
 // The stiffness kernel end to end: every output against an independent computation from its
 // definition, the identities of the compliance model, near-singular sweeps, input rejection
-// that keeps the last good output, and zero heap over 10,000 random postures.
+// that keeps the last good output, and zero heap over 10,000 random postures (also with link
+// compliance on every link).
 
 #include <gtest/gtest.h>
 #include <stiffis/kinematics/ur_presets.h>
@@ -11,6 +12,7 @@
 #include <Eigen/LU>
 
 #include "allocation_counter.h"
+#include "prepared_model.h"
 #include "random_postures.h"
 
 namespace stiffis::stiffness {
@@ -19,13 +21,7 @@ namespace {
 using kinematics::find_ur_preset;
 using kinematics::RobotModel;
 
-Model make_model(const RobotModel& robot, const Settings& settings = {}) {
-  Model model;
-  const ModelStatus status = prepare_model(robot, settings, model);
-  EXPECT_EQ(status.robot.error, kinematics::ModelError::kNone);
-  EXPECT_TRUE(status.settings_valid);
-  return model;
-}
+using test::make_model;
 
 const JointVector kRegular = (JointVector() << 0.3, -1.0, 1.2, -0.7, 1.3, 0.2).finished();
 
@@ -553,11 +549,17 @@ TEST(KernelProperty, EveryOutputIsFiniteAtTheEdgesOfTheAcceptedBounds) {
   EXPECT_EQ(accepted, 300u * 40u);
 }
 
-TEST(Kernel, ZeroHeapOverTenThousandRandomPosturesWithAndWithoutCct) {
-  for (bool cct : {false, true}) {
+TEST(Kernel, ZeroHeapOverTenThousandRandomPosturesWithAndWithoutCctAndLinks) {
+  RobotModel with_links = *find_ur_preset("ur5e");
+  for (std::size_t i = 0; i < 6; ++i) {  // every link compliant: the most link work
+    with_links.links[i].kind = kinematics::LinkComplianceKind::kBeam;
+    with_links.links[i].beam = kinematics::BeamSection{0.3, 1e8, 8e4, 1e5, 1e5};
+  }
+  for (int variant = 0; variant < 4; ++variant) {
+    const bool cct = variant % 2 == 1;
     Settings settings;
     settings.complementary_stiffness = cct;
-    const Model model = make_model(*find_ur_preset("ur5e"), settings);
+    const Model model = make_model(variant < 2 ? *find_ur_preset("ur5e") : with_links, settings);
     std::mt19937_64 rng(34);
     std::vector<JointVector> postures;
     for (int n = 0; n < 10000; ++n)  // readme-tests: zero-heap 10,000

@@ -1,7 +1,8 @@
 // Link compliance (virtual-joint method): the end deflection against finite differences of the
 // forward kinematics with each link's distal frame perturbed by its own deflection, the one-link
 // arm against the closed-form cantilever, the 6x6's symmetry and semi-definiteness, and a model
-// without link compliance running the joint-only kernel unchanged.
+// without link compliance running the joint-only kernel unchanged. (Zero heap with links:
+// kernel_test.cpp and eigen_no_malloc_test.cpp.)
 
 #include <stiffis/stiffness/link_compliance.h>
 
@@ -12,7 +13,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "allocation_counter.h"
+#include "prepared_model.h"
 #include "random_postures.h"
 
 namespace stiffis::stiffness {
@@ -22,13 +23,7 @@ using kinematics::BeamSection;
 using kinematics::LinkComplianceKind;
 using kinematics::RobotModel;
 
-Model make_model(const RobotModel& robot, const Settings& settings = {}) {
-  Model model;
-  const ModelStatus status = prepare_model(robot, settings, model);
-  EXPECT_EQ(status.robot.error, kinematics::ModelError::kNone);
-  EXPECT_TRUE(status.settings_valid);
-  return model;
-}
+using test::make_model;
 
 // The part of the kernel's compliance that the links add: C - J K^-1 J^T.
 Matrix6 link_part(const Model& model, const JointVector& q) {
@@ -212,32 +207,6 @@ TEST(LinkCompliance, ModelWithoutLinksRunsTheJointOnlyKernelAndZeroMatricesAddEx
     EXPECT_EQ(x.working_stiffness_n_per_mm, y.working_stiffness_n_per_mm);
     // And the joint-only compliance is exactly J K^-1 J^T.
     EXPECT_EQ(x.compliance, cartesian_compliance(x.jacobian, rigid.joint_stiffness()));
-  }
-}
-
-TEST(LinkCompliance, ComputeWithLinksAllocatesNothing) {
-  RobotModel robot = *kinematics::find_ur_preset("ur5e");
-  std::mt19937_64 rng(64);
-  for (std::size_t i = 0; i < 6; ++i) {
-    robot.links[i].kind = LinkComplianceKind::kBeam;
-    robot.links[i].beam = BeamSection{0.3, 1e8, 8e4, 1e5, 1e5};
-  }
-  for (bool cct : {false, true}) {
-    Settings settings;
-    settings.complementary_stiffness = cct;
-    const Model model = make_model(robot, settings);
-    std::vector<JointVector> postures;
-    for (int n = 0; n < 2000; ++n) postures.push_back(test::random_posture(robot, rng));
-    Workspace ws;
-    Output out;
-    double sink = 0;
-    test::AllocationScope scope;
-    for (const JointVector& q : postures) {
-      (void)compute(model, ws, q, out);
-      sink += out.working_stiffness_n_per_mm;
-    }
-    EXPECT_EQ(scope.count(), 0u);
-    EXPECT_TRUE(std::isfinite(sink));
   }
 }
 

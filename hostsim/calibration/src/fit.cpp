@@ -72,20 +72,21 @@ RankReport rank_of(Matrix stacked, double tolerance) {
   return report;
 }
 
-std::uint8_t joints_of_groups(const JointGroups& groups, unsigned group_mask) {
+// The joints (or links) of the groups in `group_mask`, as a joint (link) mask.
+std::uint8_t members_of_groups(const JointGroups& groups, unsigned group_mask, bool links) {
   unsigned mask = 0;
   for (int g = 0; g < groups.group_count; ++g) {
-    if (group_mask & (1u << g)) mask |= groups.joint_mask(g);
+    if (group_mask & (1u << g)) mask |= links ? groups.link_mask(g) : groups.joint_mask(g);
   }
   return static_cast<std::uint8_t>(mask);
 }
 
+std::uint8_t joints_of_groups(const JointGroups& groups, unsigned group_mask) {
+  return members_of_groups(groups, group_mask, false);
+}
+
 std::uint8_t links_of_groups(const JointGroups& groups, unsigned group_mask) {
-  unsigned mask = 0;
-  for (int g = 0; g < groups.group_count; ++g) {
-    if (group_mask & (1u << g)) mask |= groups.link_mask(g);
-  }
-  return static_cast<std::uint8_t>(mask);
+  return members_of_groups(groups, group_mask, true);
 }
 
 // The problem in scaled group unknowns u (u_k = scale_k * y_k, y the group compliances and link
@@ -99,22 +100,19 @@ class ScaledProblem {
         b_(Matrix::Zero(6 * Index{records.size()}, groups.group_count)),
         offset_(Vector::Zero(6 * Index{records.size()})) {
     for (int r = 0; r < records.size(); ++r) {
+      // A fitted column joins its group's; a fixed one adds its known deflection.
+      auto add = [&](std::uint8_t group, const Vector6& column, double fixed_value) {
+        if (group == kFixed) {
+          offset_.segment<6>(6 * Index{r}) += column * fixed_value;
+        } else {
+          b_.block<6, 1>(6 * Index{r}, group) += column;
+        }
+      };
       const Record& record_r = records[r];
       for (int j = 0; j < kJoints; ++j) {
-        const std::uint8_t joint_group = groups.group_of_joint[at(j)];
-        if (joint_group == kFixed) {
-          offset_.segment<6>(6 * Index{r}) +=
-              record_r.sensitivity.col(j) * fixed.joint_compliance_rad_per_nm(j);
-        } else {
-          b_.block<6, 1>(6 * Index{r}, joint_group) += record_r.sensitivity.col(j);
-        }
-        const std::uint8_t link_group = groups.group_of_link[at(j)];
-        if (link_group == kFixed) {
-          offset_.segment<6>(6 * Index{r}) +=
-              record_r.link_sensitivity.col(j) * fixed.link_scale(j);
-        } else {
-          b_.block<6, 1>(6 * Index{r}, link_group) += record_r.link_sensitivity.col(j);
-        }
+        add(groups.group_of_joint[at(j)], record_r.sensitivity.col(j),
+            fixed.joint_compliance_rad_per_nm(j));
+        add(groups.group_of_link[at(j)], record_r.link_sensitivity.col(j), fixed.link_scale(j));
       }
     }
     column_norm_sq_ = Vector::Zero(b_.cols());
