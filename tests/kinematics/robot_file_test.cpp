@@ -240,6 +240,12 @@ const Malformed kMalformed[] = {
                  "link 4 row 5 0 0 0 0 1e-6 2e-6\nlink 4 row 6 0 0 0 0 2e-6 1e-6\nend\n",
      "arm.robot:16: invalid robot model: link 4: link compliance matrix is not positive "
      "semi-definite"},
+    // Zero diagonal entries under a non-zero coupling: indefinite, and no pivot can be taken.
+    {HEAD JOINTS "link 4 row 1 1e-6 0 0 0 0 0\nlink 4 row 2 0 1e-6 0 0 0 0\n"
+                 "link 4 row 3 0 0 1e-6 0 0 0\nlink 4 row 4 0 0 0 1e-6 0 0\n"
+                 "link 4 row 5 0 0 0 0 0 1e-6\nlink 4 row 6 0 0 0 0 1e-6 0\nend\n",
+     "arm.robot:16: invalid robot model: link 4: link compliance matrix is not positive "
+     "semi-definite"},
     {HEAD JOINTS "link 4 row 1 1e4 0 0 0 0 0\nlink 4 row 2 0 1e-6 0 0 0 0\n"
                  "link 4 row 3 0 0 1e-6 0 0 0\nlink 4 row 4 0 0 0 1e-6 0 0\n"
                  "link 4 row 5 0 0 0 0 1e-6 0\nlink 4 row 6 0 0 0 0 0 1e-6\nend\n",

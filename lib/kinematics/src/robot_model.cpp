@@ -1,7 +1,7 @@
 #include <stiffis/kinematics/robot_model.h>
 
 #include <cmath>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 namespace stiffis::kinematics {
@@ -44,10 +44,18 @@ ModelError check_link(const JointDh& joint, const LinkCompliance& link) {
       if (!((c - c.transpose()).norm() <= 1e-9 * size)) {
         return ModelError::kLinkComplianceNotSymmetric;
       }
-      // Fixed-size solver: no heap. Text rounded to 17 digits stays within 1e-12 of PSD.
-      const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(c, Eigen::EigenvaluesOnly);
-      const Scalar largest = eigen.eigenvalues().cwiseAbs().maxCoeff();
-      if (eigen.info() != Eigen::Success || eigen.eigenvalues().minCoeff() < -1e-12 * largest) {
+      // Cholesky of C + 1e-12 max|c_ii| I: fixed size (no heap) and no iteration, so the cycle's
+      // re-preparation on a load change stays a few times cheaper than with an eigen-solve. It
+      // succeeds exactly when no eigenvalue of C is below about -1e-12 of the largest, which
+      // leaves a semi-definite matrix rounded to 17 digits accepted.
+      const Scalar scale = c.diagonal().cwiseAbs().maxCoeff();
+      if (scale == 0) {
+        // A PSD matrix with a zero diagonal is zero.
+        return c.cwiseAbs().maxCoeff() > 0 ? ModelError::kLinkComplianceNotPositiveSemidefinite
+                                           : ModelError::kNone;
+      }
+      const Eigen::LLT<Matrix6> factor(c + Matrix6::Identity() * (1e-12 * scale));
+      if (factor.info() != Eigen::Success) {
         return ModelError::kLinkComplianceNotPositiveSemidefinite;
       }
       return ModelError::kNone;

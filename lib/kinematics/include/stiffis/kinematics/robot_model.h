@@ -118,7 +118,7 @@ enum class ModelError : std::uint8_t {
   kBeamAxisUndefined,         ///< a beam on a link with a = d = 0 (no direction; give a matrix)
   kLinkComplianceOutOfRange,  ///< an explicit entry NaN/inf or above the entry bound
   kLinkComplianceNotSymmetric,             ///< |C - C^T| > 1e-9 |C| (Frobenius)
-  kLinkComplianceNotPositiveSemidefinite,  ///< an eigenvalue below -1e-12 x the largest
+  kLinkComplianceNotPositiveSemidefinite,  ///< C + 1e-12 max|c_ii| I has no Cholesky factor
 };
 
 /// True for the errors of ModelCheck::joint's link (kBeam... and kLinkCompliance...).
@@ -130,7 +130,7 @@ struct ModelCheck {
   std::uint8_t joint = 0;  ///< 1..6 for per-joint (and, is_link_error, per-link) errors, else 0
 };
 
-/// Checks every field; O(1) (a fixed-size 6x6 eigenvalue solve per explicit link matrix), no heap.
+/// Checks every field; O(1) (a fixed-size 6x6 Cholesky per explicit link matrix), no heap.
 [[nodiscard]] ModelCheck validate_robot_model(const RobotModel& model);
 
 /// Short English description of an error, e.g. "joint limits inverted (min >= max)".
