@@ -308,7 +308,7 @@ void print_links(const kinematics::RobotModel& robot, const calibration::JointGr
   }
 }
 
-// Ranks records by stiffness |F| / |dp|, stiffest first, as 1-based record numbers.
+// Ranks records by stiffness |F| / |dp|, stiffest first, as 0-based record indices.
 std::vector<int> ranking(const std::vector<double>& stiffness) {
   std::vector<int> order(stiffness.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
@@ -323,7 +323,7 @@ struct PairCount {
   int agree = 0;
   int distinguishable = 0;
 };
-constexpr double kTie = 1e-3;  // 0.1 %: the study's postures 4 and 5 differ by 0.01 %
+constexpr double kTie = 1e-3;  // 0.1 %: the study's postures 4 and 5 differ by 0.003 %
 
 PairCount pairs_in_order(const std::vector<double>& measured, const std::vector<double>& model) {
   PairCount count;
