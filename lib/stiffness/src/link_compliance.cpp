@@ -30,7 +30,7 @@ Matrix6 beam_compliance(const kinematics::BeamSection& beam) {
   Matrix6 c = Matrix6::Zero();
   c(0, 0) = l * compliance_of(beam.axial_rigidity_n);
   c(3, 3) = l * compliance_of(beam.torsional_rigidity_nm2);
-  // Along b1, bending about b2 (+b1 x ... : a force along +b1 turns the tip about +b2).
+  // Along b1, bending about b2: a force along +b1 turns the tip about +b2 (t x b1 = b2).
   c(1, 1) = l * l * l / 3 * bend2;
   c(5, 5) = l * bend2;
   c(1, 5) = c(5, 1) = l * l / 2 * bend2;
