@@ -1,0 +1,51 @@
+// The diff of the edited text against the file as loaded (on disk, when served), and saving:
+// through the server's safe write when the page is served, as a download otherwise.
+'use strict';
+window.Studio = window.Studio || {};
+
+Studio.diffPanel = (function() {
+  let summaryEl, viewEl, saveButton, downloadLink, resultEl, cb, blobUrl = null;
+
+  function init(callbacks) {
+    cb = callbacks;
+    summaryEl = document.getElementById('diff-summary');
+    viewEl = document.getElementById('diff-view');
+    saveButton = document.getElementById('save-button');
+    downloadLink = document.getElementById('download-link');
+    resultEl = document.getElementById('save-result');
+    saveButton.addEventListener('click', () => cb.onSave());
+  }
+
+  function render(fileName, diskText, currentText, canSave) {
+    const d = Studio.lineDiff(diskText, currentText, 2);
+    summaryEl.textContent = d.hunks.length === 0 ?
+        `no changes against ${fileName}` :
+        `${fileName}: ${d.added} lines added, ${d.removed} removed, in ${d.hunks.length} hunks`;
+    viewEl.replaceChildren();
+    for (const h of d.hunks) {
+      const head = document.createElement('span');
+      head.className = 'diff-hunk';
+      head.textContent = `@@ -${h.startA} +${h.startB} @@\n`;
+      viewEl.appendChild(head);
+      for (const l of h.lines) {
+        const span = document.createElement('span');
+        span.className = l.op === '+' ? 'diff-add' : l.op === '-' ? 'diff-del' : 'diff-same';
+        span.textContent = `${l.op} ${l.text}\n`;
+        viewEl.appendChild(span);
+      }
+    }
+    saveButton.disabled = !canSave || d.hunks.length === 0;
+    saveButton.title = canSave ? '' : 'Opened as a file: save with the download link';
+    if (blobUrl) URL.revokeObjectURL(blobUrl);
+    blobUrl = URL.createObjectURL(new Blob([currentText], {type: 'text/plain'}));
+    downloadLink.href = blobUrl;
+    downloadLink.download = fileName;
+  }
+
+  function showResult(ok, message) {
+    resultEl.className = ok ? 'save-ok' : 'save-refused';
+    resultEl.textContent = message;
+  }
+
+  return {init, render, showResult};
+})();

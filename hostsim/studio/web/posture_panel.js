@@ -1,0 +1,135 @@
+// The posture panel: six joint angles (sliders, or a pasted row), a robot preset and the load;
+// shows the kernel's stiffness, deformation and indices and the rule file's output for the
+// inputs the kernel gives. The study's postures are offered in a list.
+'use strict';
+window.Studio = window.Studio || {};
+
+Studio.posturePanel = (function() {
+  let cb, joints = [], robotSel, studySel, pasteEl, resultEl, force = [];
+  let postures = [];
+
+  function init(callbacks) {
+    cb = callbacks;
+    robotSel = document.getElementById('posture-robot');
+    studySel = document.getElementById('posture-study');
+    pasteEl = document.getElementById('posture-paste');
+    resultEl = document.getElementById('posture-result');
+    force = ['posture-fx', 'posture-fy', 'posture-fz'].map((id) => document.getElementById(id));
+    const box = document.getElementById('posture-joints');
+    for (let j = 0; j < 6; j++) {
+      const wrap = document.createElement('div');
+      wrap.className = 'slider';
+      const label = document.createElement('label');
+      label.htmlFor = `posture-q${j + 1}`;
+      label.textContent = `q${j + 1} (deg)`;
+      const range = document.createElement('input');
+      Object.assign(
+          range,
+          {type: 'range', id: `posture-q${j + 1}`, min: -180, max: 180, step: 0.01, value: 0});
+      const numLabel = document.createElement('label');
+      numLabel.htmlFor = `posture-q${j + 1}-value`;
+      numLabel.className = 'visually-hidden';
+      numLabel.textContent = `q${j + 1} value (deg)`;
+      const num = document.createElement('input');
+      Object.assign(num, {type: 'number', id: `posture-q${j + 1}-value`, step: 'any', value: 0});
+      range.addEventListener('input', () => {
+        num.value = range.value;
+        studySel.value = '';
+        cb.onChange();
+      });
+      num.addEventListener('change', () => {
+        range.value = num.value;
+        studySel.value = '';
+        cb.onChange();
+      });
+      wrap.append(label, range, numLabel, num);
+      box.appendChild(wrap);
+      joints.push({range, num});
+    }
+    robotSel.addEventListener('change', () => cb.onRobot());
+    for (const f of force) f.addEventListener('change', () => cb.onChange());
+    studySel.addEventListener('change', () => {
+      const p = postures[Number(studySel.value)];
+      if (p) {
+        setAngles(p.qDeg);
+        cb.onChange();
+      }
+    });
+    document.getElementById('posture-apply').addEventListener('click', applyPasted);
+    pasteEl.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter') applyPasted();
+    });
+    document.getElementById('posture-to-inputs')
+        .addEventListener('click', () => cb.onUseAsInputs());
+  }
+
+  function applyPasted() {
+    const values = pasteEl.value.split(/[\s,;]+/).filter((s) => s !== '').map(Number);
+    if (values.length !== 6 || values.some((v) => !isFinite(v))) {
+      cb.onStatus(`posture: expected 6 angles in degrees, got "${pasteEl.value}"`);
+      return;
+    }
+    setAngles(values);
+    studySel.value = '';
+    cb.onChange();
+  }
+
+  function setAngles(q) {
+    q.forEach((v, j) => {
+      joints[j].range.value = String(v);
+      joints[j].num.value = String(v);
+    });
+  }
+  function setPostures(list) {
+    postures = list;
+    studySel.replaceChildren(
+        new Option('(custom)', ''), ...list.map((p, i) => new Option(p.name, String(i))));
+    if (list.length) {
+      studySel.value = '0';
+      setAngles(list[0].qDeg);
+    }
+  }
+
+  const angles = () => joints.map((j) => Number(j.num.value));
+  const load = () => force.map((f) => Number(f.value));
+  const robot = () => robotSel.value;
+
+  // The kernel's answer; fisInputs are what the shipped config binds the rule inputs to, and
+  // fisOutputs the current rules' answer for them (the firmware's cycle, in one call).
+  function show(result, model) {
+    const rows = [
+      ['kernel status', result.status, ''],
+      ['near singular', result.nearSingular ? 'yes' : 'no', ''],
+      ['deflection under the load', result.deflectionMm, 'mm'],
+      ['stiffness along the load', result.workingStiffnessNPerMm, 'N/mm'],
+      ['normal stiffness', result.normalStiffnessNPerMm, 'N/mm'],
+      ['minimum stiffness', result.minStiffnessNPerMm, 'N/mm'],
+      ['maximum stiffness', result.maxStiffnessNPerMm, 'N/mm'],
+      ['condition number', result.conditionNumber, ''],
+      ['manipulability', result.manipulability, ''],
+      ['flags', result.flags, ''],
+    ];
+    if (model) {
+      (result.fisInputs || []).forEach((v, i) => {
+        if (i < model.inputs.length) {
+          rows.push([`rule input ${model.inputs[i].name}`, v === null ? 'not bound' : v, '']);
+        }
+      });
+      (result.fisOutputs || []).forEach((v, o) => {
+        if (o < model.outputs.length) rows.push([`rule output ${model.outputs[o].name}`, v, '']);
+      });
+    }
+    resultEl.replaceChildren();
+    for (const [name, value, unit] of rows) {
+      const tr = resultEl.insertRow();
+      const th = document.createElement('th');
+      th.scope = 'row';
+      th.textContent = name;
+      tr.appendChild(th);
+      tr.insertCell().textContent =
+          typeof value === 'number' ? `${Studio.draw.fmt(value)} ${unit}`.trim() : String(value);
+    }
+  }
+
+  return {init, setPostures, angles, load, robot, show, postures: () => postures};
+})();
