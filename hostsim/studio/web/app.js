@@ -13,6 +13,7 @@ const state = {
   fileName: 'rules.fcl',
   format: 'fcl',
   diskText: '',
+  diskRewritten: {fcl: null, fis: null},
   text: '',
   model: null,
   inputs: [],
@@ -46,8 +47,25 @@ function loadText(name, text) {
   $('file-format').value = state.format;
   $('file-name').textContent = name;
   state.diskText = text;
+  state.diskRewritten = {fcl: null, fis: null};
   applyText(text);
   $('source-text').value = text;
+  if (state.model) {
+    state.diskRewritten = rewritten();
+    renderDiff();
+  }
+}
+
+// The current system as the writer prints it, in both formats (null: one .fis cannot hold).
+function rewritten() {
+  const write = (format) => {
+    try {
+      return state.core.write(format);
+    } catch (e) {
+      return null;
+    }
+  };
+  return {fcl: write('fcl'), fis: write('fis')};
 }
 
 // Load a text into the engine; a text that does not load leaves no model (the panels empty)
@@ -92,6 +110,7 @@ function lint() {
     findings = [];
   }
   Studio.rulesPanel.showLint(state.model, findings);
+  Studio.mfEditor.showLint(findings);
 }
 
 // Kernel inputs the current rules can take: one number per input (null: an input the shipped
@@ -140,14 +159,19 @@ function redrawLive() {
 
 function renderAll() {
   Studio.rulesPanel.render(state.model);
-  lint();
   Studio.mfEditor.render(state.model);
+  lint();
   studyMarkers();
   posture();
   redrawLive();
+  renderDiff();
+}
+
+function renderDiff() {
   // Save writes the served file, so only its own text in its own format; anything else downloads.
   const canSave = served && state.fileName === state.servedName;
-  Studio.diffPanel.render(state.fileName, state.diskText, state.text, canSave);
+  Studio.diffPanel.render(
+      state.fileName, state.diskText, state.diskRewritten[state.format], state.text, canSave);
 }
 
 // While a vertex is dragged the engine takes each move; the other panels follow at most once
@@ -187,6 +211,7 @@ async function save() {
   const reply = await response.text();
   if (response.ok) {
     state.diskText = body;
+    state.diskRewritten = rewritten();  // the engine holds the saved text's system
     Studio.diffPanel.showResult(true, `saved ${state.fileName}`);
     renderAll();
   } else {
@@ -262,7 +287,7 @@ function wire() {
       }
     },
   });
-  Studio.diffPanel.init({onSave: save});
+  Studio.diffPanel.init({onSave: save, onBase: renderDiff});
   $('trends-spec').addEventListener('input', lint);
   let typing = 0;
   $('source-text').addEventListener('input', () => {

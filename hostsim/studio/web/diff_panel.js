@@ -1,14 +1,18 @@
-// The diff of the edited text against the file as loaded (on disk, when served), and saving:
-// through the server's safe write when the page is served, as a download otherwise.
+// The diff of the edited text against the file as loaded (on disk, when served), or against
+// that file as the writer prints it (a structural edit rewrites the text, dropping comments, so
+// this shows only what was edited), and saving: through the server's safe write when the page is
+// served, as a download otherwise.
 'use strict';
 window.Studio = window.Studio || {};
 
 Studio.diffPanel = (function() {
-  let summaryEl, viewEl, saveButton, downloadLink, resultEl, cb, blobUrl = null;
+  let summaryEl, viewEl, baseSel, saveButton, downloadLink, resultEl, cb, blobUrl = null;
 
   function init(callbacks) {
     cb = callbacks;
     summaryEl = document.getElementById('diff-summary');
+    baseSel = document.getElementById('diff-base');
+    baseSel.addEventListener('change', () => cb.onBase());
     viewEl = document.getElementById('diff-view');
     saveButton = document.getElementById('save-button');
     downloadLink = document.getElementById('download-link');
@@ -16,11 +20,15 @@ Studio.diffPanel = (function() {
     saveButton.addEventListener('click', () => cb.onSave());
   }
 
-  function render(fileName, diskText, currentText, canSave) {
-    const d = Studio.lineDiff(diskText, currentText, 2);
+  // rewrittenDisk: the disk text as the writer prints it in the current format (null: unknown).
+  function render(fileName, diskText, rewrittenDisk, currentText, canSave) {
+    const rewritten = baseSel.value === 'rewritten' && rewrittenDisk !== null;
+    const d = Studio.lineDiff(rewritten ? rewrittenDisk : diskText, currentText, 2);
+    const against = rewritten ? `${fileName} as the writer prints it` : fileName;
     summaryEl.textContent = d.hunks.length === 0 ?
-        `no changes against ${fileName}` :
-        `${fileName}: ${d.added} lines added, ${d.removed} removed, in ${d.hunks.length} hunks`;
+        `no changes against ${against}` :
+        `against ${against}: ${d.added} lines added, ${d.removed} removed, in ${
+            d.hunks.length} hunks`;
     viewEl.replaceChildren();
     for (const h of d.hunks) {
       const head = document.createElement('span');
@@ -34,7 +42,7 @@ Studio.diffPanel = (function() {
         viewEl.appendChild(span);
       }
     }
-    saveButton.disabled = !canSave || d.hunks.length === 0;
+    saveButton.disabled = !canSave || currentText === diskText;
     saveButton.title = canSave ? '' : 'Opened as a file: save with the download link';
     if (blobUrl) URL.revokeObjectURL(blobUrl);
     blobUrl = URL.createObjectURL(new Blob([currentText], {type: 'text/plain'}));

@@ -107,12 +107,14 @@ Studio.mfEditor = (function() {
     view.svg = svg;
     view.axis = el('g', {class: 'mf-axis'}, true);
     svg.appendChild(view.axis);
+    view.holes = el('g', {class: 'mf-holes'}, true);
+    svg.appendChild(view.holes);
     const table = el('div', {class: 'mf-params'});
     v.terms.forEach((t, ti) => {
       const color = palette[ti % palette.length];
       const path = el('path', {class: 'mf-curve', stroke: color, fill: 'none'}, true);
       svg.appendChild(path);
-      const tv = {path, handles: [], inputs: [], color};
+      const tv = {path, handles: [], inputs: [], color, name: null};
       Studio.shapes.handles(t).forEach((h, hi) => {
         const c =
             el('circle', {
@@ -135,6 +137,7 @@ Studio.mfEditor = (function() {
       const name = el('span', {class: 'mf-term-name'});
       name.style.color = color;
       name.textContent = `${t.name} (${t.shape})`;
+      tv.name = name;
       row.appendChild(name);
       t.params.forEach((_, pi) => {
         const f = numberField(
@@ -260,5 +263,49 @@ Studio.mfEditor = (function() {
     });
   }
 
-  return {init, render, isDragging};
+  // Lint findings about terms ("term 'T' of input 'V' ...": unused, too narrow) mark the term's
+  // name; a coverage hole ("input 'V': ... on [a, b]") is shaded on the variable's plot.
+  function showLint(findings) {
+    for (const view of views) {
+      for (const tv of view.terms) {
+        tv.name.classList.remove('lint-term');
+        tv.name.removeAttribute('title');
+      }
+      view.holes.replaceChildren();
+    }
+    const find = (kind, name) =>
+        views.find((view) => view.entry.kind === kind && view.v.name === name);
+    for (const f of findings) {
+      const term = /term '([^']+)' of (input|output) '([^']+)'/.exec(f.message);
+      if (term) {
+        const view = find(term[2], term[3]);
+        const ti = view ? view.v.terms.findIndex((t) => t.name === term[1]) : -1;
+        if (ti >= 0) {
+          const name = view.terms[ti].name;
+          name.classList.add('lint-term');
+          name.title = (name.title ? name.title + '\n' : '') + `${f.kind}: ${f.message}`;
+        }
+      }
+      const hole = /(input|output) '([^']+)': .* on \[([^,\]]+), ([^\]]+)\]/.exec(f.message);
+      const view = hole && find(hole[1], hole[2]);
+      if (view) {
+        const x0 = toX(view, Number(hole[3])), x1 = toX(view, Number(hole[4]));
+        const band =
+            el('rect', {
+              x: x0,
+              y: toY(1),
+              width: Math.max(2, x1 - x0),
+              height: toY(0) - toY(1),
+              class: 'mf-hole'
+            },
+               true);
+        const title = el('title', {}, true);
+        title.textContent = f.message;
+        band.appendChild(title);
+        view.holes.appendChild(band);
+      }
+    }
+  }
+
+  return {init, render, isDragging, showLint};
 })();
