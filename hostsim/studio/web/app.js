@@ -316,11 +316,7 @@ async function start() {
   try {
     state.core = await StiffisCore.create();
   } catch (e) {
-    status(
-        `the engine did not start: ${e.message || e}` +
-        (served ?
-             '' :
-             ' (opened as a file: Chromium refuses to fetch the .wasm from file://; run `stiffis studio`)'));
+    status(`the engine did not start: ${e.message || e}`);
     return;
   }
   Studio.perf.coreReadyMs = performance.now();

@@ -29,12 +29,13 @@ Studio.lineDiff = function(before, after, context) {
       ops.push({op: ' ', text: a[start + i], lineA: start + i + 1, lineB: start + j + 1});
       i++;
       j++;
-    } else if (j < cols && (i === rows || lcs[i][j + 1] >= lcs[i + 1][j])) {
-      ops.push({op: '+', text: b[start + j], lineB: start + j + 1});
-      j++;
-    } else {
+    } else if (i < rows && (j === cols || lcs[i + 1][j] >= lcs[i][j + 1])) {
+      // Removals before additions on a tie, as diff -u prints a changed line.
       ops.push({op: '-', text: a[start + i], lineA: start + i + 1});
       i++;
+    } else {
+      ops.push({op: '+', text: b[start + j], lineB: start + j + 1});
+      j++;
     }
   }
   for (let k = 0; k < n - endA; k++)

@@ -39,6 +39,8 @@ Studio.rulesPanel = (function() {
   }
 
   function render(model) {
+    // The grid is rebuilt after each edit: the cell chosen with the keyboard keeps the focus.
+    const focused = gridEl.contains(document.activeElement) ? document.activeElement.id : '';
     cellByRule = new Map();
     cellByKey = new Map();
     gridEl.replaceChildren();
@@ -51,6 +53,8 @@ Studio.rulesPanel = (function() {
       renderGrid(model);
     else
       renderList(model);
+    const again = focused && document.getElementById(focused);
+    if (again) again.focus();
   }
 
   function renderGrid(model) {
