@@ -46,7 +46,7 @@ Studio.rulesPanel = (function() {
     gridEl.replaceChildren();
     listEl.replaceChildren();
     if (!model) {
-      splitEl.disabled = true;
+      document.getElementById('grid-split-wrap').hidden = true;
       return;
     }
     if (isEditableGrid(model))
@@ -62,7 +62,8 @@ Studio.rulesPanel = (function() {
     const previous = splitEl.value;
     splitEl.replaceChildren(...model.inputs.map((v, i) => new Option(v.name, String(i))));
     splitEl.value = previous !== '' && Number(previous) < n ? previous : '0';
-    splitEl.disabled = n !== 3;
+    // Two inputs make one table: nothing to choose.
+    document.getElementById('grid-split-wrap').hidden = n !== 3;
     const split = n === 3 ? Number(splitEl.value) : -1;
     const others = [...Array(n).keys()].filter((i) => i !== split);
     const [rowIn, colIn] = others;
@@ -133,11 +134,11 @@ Studio.rulesPanel = (function() {
   }
 
   function renderList(model) {
-    splitEl.disabled = true;
+    document.getElementById('grid-split-wrap').hidden = true;
     splitEl.replaceChildren();
     for (const rule of model.rules) {
       const li = document.createElement('li');
-      li.textContent = rule.text;
+      li.textContent = `RULE ${rule.number} (line ${rule.line}): ${rule.text}`;
       li.dataset.rule = String(rule.index);
       const badge = document.createElement('span');
       badge.className = 'lint-badge';
