@@ -98,18 +98,16 @@ function lint() {
     Studio.rulesPanel.showLint(null, []);
     return;
   }
-  let findings;
+  // A trends text the lint refuses (mid-typing, or naming no variable) is reported, and the
+  // other checks still run without it.
+  let findings, trendsError = '';
   try {
     findings = state.core.lint($('trends-spec').value.trim());
   } catch (e) {
-    status(`trends: ${e.message || e}`);
-    findings = [];
+    trendsError = e.message || String(e);
+    findings = state.core.lint('');
   }
-  if (!Array.isArray(findings)) {
-    status(`trends: ${findings && findings.message ? findings.message : 'refused'}`);
-    findings = [];
-  }
-  Studio.rulesPanel.showLint(state.model, findings);
+  Studio.rulesPanel.showLint(state.model, findings, trendsError);
   Studio.mfEditor.showLint(findings);
 }
 

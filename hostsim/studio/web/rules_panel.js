@@ -158,7 +158,7 @@ Studio.rulesPanel = (function() {
     return terms.every((t) => t >= 0) ? cellByKey.get(terms.join(',')) : undefined;
   }
 
-  function showLint(model, findings) {
+  function showLint(model, findings, trendsError) {
     for (const el of [...cellByRule.values(), ...cellByKey.values()]) {
       el.classList.remove(
           'lint-contradiction', 'lint-missing', 'lint-trend', 'lint-unused', 'lint-coverage',
@@ -169,11 +169,19 @@ Studio.rulesPanel = (function() {
     }
     lintEl.replaceChildren();
     if (!model) return;
+    if (trendsError) {
+      const li = document.createElement('li');
+      li.className = 'lint-refused';
+      li.dataset.kind = 'trends-refused';
+      li.textContent = `trends not checked: ${trendsError}`;
+      lintEl.appendChild(li);
+    }
     if (findings.length === 0) {
       const li = document.createElement('li');
       li.className = 'lint-none';
-      li.textContent = `0 warnings (${model.rules.length} rules, ${model.inputs.length} inputs, ${
-          model.outputs.length} outputs)`;
+      const count = (n, word) => `${n} ${word}${n === 1 ? '' : 's'}`;  // as stiffis check says it
+      li.textContent = `0 warnings (${count(model.rules.length, 'rule')}, ${
+          count(model.inputs.length, 'input')}, ${count(model.outputs.length, 'output')})`;
       lintEl.appendChild(li);
     }
     const known = ['contradiction', 'missing', 'trend', 'unused', 'coverage'];
