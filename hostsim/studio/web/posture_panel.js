@@ -17,34 +17,21 @@ Studio.posturePanel = (function() {
     force = ['posture-fx', 'posture-fy', 'posture-fz'].map((id) => document.getElementById(id));
     const box = document.getElementById('posture-joints');
     for (let j = 0; j < 6; j++) {
-      const wrap = document.createElement('div');
-      wrap.className = 'slider';
-      const label = document.createElement('label');
-      label.htmlFor = `posture-q${j + 1}`;
-      label.textContent = `q${j + 1} (deg)`;
-      const range = document.createElement('input');
-      Object.assign(
-          range,
-          {type: 'range', id: `posture-q${j + 1}`, min: -180, max: 180, step: 0.01, value: 0});
-      const numLabel = document.createElement('label');
-      numLabel.htmlFor = `posture-q${j + 1}-value`;
-      numLabel.className = 'visually-hidden';
-      numLabel.textContent = `q${j + 1} value (deg)`;
-      const num = document.createElement('input');
-      Object.assign(num, {type: 'number', id: `posture-q${j + 1}-value`, step: 'any', value: 0});
-      range.addEventListener('input', () => {
-        num.value = range.value;
-        studySel.value = '';
-        cb.onChange();
+      const s = Studio.controls.slider({
+        id: `posture-q${j + 1}`,
+        label: `q${j + 1} (deg)`,
+        min: -180,
+        max: 180,
+        step: 0.01,
+        value: 0,
+        typed: true,
+        onValue: () => {
+          studySel.value = '';
+          cb.onChange();
+        },
       });
-      num.addEventListener('change', () => {
-        range.value = num.value;
-        studySel.value = '';
-        cb.onChange();
-      });
-      wrap.append(label, range, numLabel, num);
-      box.appendChild(wrap);
-      joints.push({range, num});
+      box.appendChild(s.wrap);
+      joints.push(s);
     }
     robotSel.addEventListener('change', () => cb.onRobot());
     for (const f of force) f.addEventListener('change', () => cb.onChange());

@@ -22,30 +22,17 @@ Studio.ruleViewer = (function() {
     slidersEl.replaceChildren();
     outputsEl.replaceChildren();
     sliders = model.inputs.map((v, i) => {
-      const wrap = document.createElement('div');
-      wrap.className = 'slider';
-      const label = document.createElement('label');
-      label.htmlFor = `ruleview-in-${i}`;
-      label.textContent = v.name;
-      const range = document.createElement('input');
-      Object.assign(range, {
-        type: 'range',
+      const s = Studio.controls.slider({
         id: `ruleview-in-${i}`,
+        label: v.name,
         min: v.min,
         max: v.max,
-        step: (v.max - v.min) / 1000
+        step: (v.max - v.min) / 1000,
+        typed: true,
+        onValue: (x) => cb.onInput(i, x),
       });
-      const numLabel = document.createElement('label');
-      numLabel.htmlFor = `ruleview-in-${i}-value`;
-      numLabel.className = 'visually-hidden';
-      numLabel.textContent = `${v.name} value`;
-      const num = document.createElement('input');
-      Object.assign(num, {type: 'number', id: `ruleview-in-${i}-value`, step: 'any'});
-      range.addEventListener('input', () => cb.onInput(i, Number(range.value)));
-      num.addEventListener('change', () => cb.onInput(i, Number(num.value)));
-      wrap.append(label, range, numLabel, num);
-      slidersEl.appendChild(wrap);
-      return {range, num};
+      slidersEl.appendChild(s.wrap);
+      return s;
     });
     model.outputs.forEach((v, o) => {
       const p = document.createElement('p');
@@ -76,8 +63,7 @@ Studio.ruleViewer = (function() {
       ctx.clearRect(0, 0, canvas.width, canvas.height);
       return;
     }
-    const sig = model.inputs.map((v) => `${v.name}${v.min}${v.max}`).join() + '/' +
-        model.outputs.map((v) => v.name).join();
+    const sig = Studio.controls.variablesSignature(model);
     if (sig !== signature) {
       signature = sig;
       buildSliders(model);

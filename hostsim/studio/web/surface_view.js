@@ -49,25 +49,16 @@ Studio.surfaceView = (function() {
     fixedSliders = new Map();
     model.inputs.forEach((v, i) => {
       if (i === x || i === y) return;
-      const wrap = document.createElement('div');
-      wrap.className = 'slider';
-      const label = document.createElement('label');
-      label.htmlFor = `surface-fixed-${i}`;
-      label.textContent = `${v.name} (held)`;
-      const range = document.createElement('input');
-      Object.assign(range, {
-        type: 'range',
+      const s = Studio.controls.slider({
         id: `surface-fixed-${i}`,
+        label: `${v.name} (held)`,
         min: v.min,
         max: v.max,
-        step: (v.max - v.min) / 1000
+        step: (v.max - v.min) / 1000,
+        onValue: (x) => cb.onInput(i, x),
       });
-      range.addEventListener('input', () => cb.onInput(i, Number(range.value)));
-      const value = document.createElement('output');
-      value.htmlFor = range.id;
-      wrap.append(label, range, value);
-      fixedEl.appendChild(wrap);
-      fixedSliders.set(i, {range, value});
+      fixedEl.appendChild(s.wrap);
+      fixedSliders.set(i, s);
     });
   }
 
@@ -76,8 +67,7 @@ Studio.surfaceView = (function() {
       ctx.clearRect(0, 0, canvas.width, canvas.height);
       return;
     }
-    const sig = model.inputs.map((v) => `${v.name}${v.min}${v.max}`).join() + '/' +
-        model.outputs.map((v) => v.name).join();
+    const sig = Studio.controls.variablesSignature(model);
     if (sig !== signature) {
       signature = sig;
       buildControls(model);
@@ -85,7 +75,7 @@ Studio.surfaceView = (function() {
     const o = Number(outSel.value), xi = Number(xSel.value), yi = Number(ySel.value);
     for (const [i, s] of fixedSliders) {
       if (document.activeElement !== s.range) s.range.value = String(inputs[i]);
-      s.value.value = Studio.draw.fmt(inputs[i]);
+      s.out.value = Studio.draw.fmt(inputs[i]);
     }
     const surf = cb.surface(o, xi, yi, inputs, N, N);
     const out = model.outputs[o], vx = model.inputs[xi], vy = model.inputs[yi];
