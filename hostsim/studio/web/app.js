@@ -57,16 +57,7 @@ function loadText(name, text) {
 }
 
 // The current system as the writer prints it, in both formats (null: one .fis cannot hold).
-function rewritten() {
-  const write = (format) => {
-    try {
-      return state.core.write(format);
-    } catch (e) {
-      return null;
-    }
-  };
-  return {fcl: write('fcl'), fis: write('fis')};
-}
+function rewritten() { return {fcl: written('fcl', true), fis: written('fis', true)}; }
 
 // Load a text into the engine; a text that does not load leaves no model (the panels empty)
 // and its diagnostics shown at line:column.
@@ -85,11 +76,25 @@ function applyText(text) {
   renderAll();
 }
 
+// The current system's text in `format`, or null with the writer's reason in the status unless
+// `quiet` (.fis cannot hold everything FCL can).
+function written(format, quiet) {
+  try {
+    return state.core.write(format);
+  } catch (e) {
+    if (!quiet) status(`cannot write ${format}: ${e.message || e}`);
+    return null;
+  }
+}
+
 // After an edit the engine accepted: the model and the text from the engine.
 function edited() {
   state.model = state.core.model();
-  state.text = state.core.write(state.format);
-  $('source-text').value = state.text;
+  const text = written(state.format);
+  if (text !== null) {
+    state.text = text;
+    $('source-text').value = text;
+  }
   renderAll();
 }
 
@@ -145,9 +150,7 @@ function redrawLive() {
     Studio.ruleViewer.render(null);
   }
   const markers = state.markers.slice();
-  if (state.postureInputs && state.model &&
-      state.postureInputs.length === state.model.inputs.length)
-    markers.push({label: 'q', inputs: state.postureInputs, current: true});
+  if (state.postureInputs) markers.push({label: 'q', inputs: state.postureInputs, current: true});
   Studio.surfaceView.render(state.model, state.inputs, markers);
   const dt = performance.now() - t0;
   Studio.perf.redrawMs.push(dt);
@@ -278,8 +281,7 @@ function wire() {
     },
     onStatus: status,
     onUseAsInputs: () => {
-      if (state.postureInputs && state.model &&
-          state.postureInputs.length === state.model.inputs.length) {
+      if (state.postureInputs) {
         state.inputs = state.postureInputs.slice();
         redrawLive();
       }
@@ -293,11 +295,14 @@ function wire() {
     typing = setTimeout(() => applyText($('source-text').value), 300);
   });
   $('file-format').addEventListener('change', () => {
-    state.format = $('file-format').value;
-    if (state.model) {
-      state.text = state.core.write(state.format);
-      $('source-text').value = state.text;
+    const text = state.model ? written($('file-format').value) : state.text;
+    if (text === null) {
+      $('file-format').value = state.format;
+      return;
     }
+    state.format = $('file-format').value;
+    state.text = text;
+    $('source-text').value = text;
     const base = state.fileName.replace(/\.(fcl|fis)$/i, '');
     state.fileName = `${base}.${state.format}`;
     $('file-name').textContent = state.fileName;
@@ -333,7 +338,5 @@ async function start() {
   document.body.dataset.ready = 'true';
 }
 
-Studio.loadText = loadText;
-Studio.redrawLive = redrawLive;
 window.addEventListener('DOMContentLoaded', start);
 })();
