@@ -18,3 +18,17 @@ add_test(NAME studio_wasm_bit_identity
                  ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(studio_wasm_bit_identity PROPERTIES LABELS wasm SKIP_RETURN_CODE 77
                      TIMEOUT 120)
+
+# The page in headless Chromium (browser_test.py says what it checks), served by this build's
+# `stiffis studio` from the wasm build's page folder. Debian's python3 (/usr/bin) runs it:
+# python3-selenium is installed for that interpreter only. Release only, like the package test:
+# one browser run per ./tests/run is enough, and the page does not change with the sanitizers.
+# Without the wasm build it fails, saying how to build it.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT STIFFIS_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+  find_program(STIFFIS_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+  add_test(NAME studio_browser
+           COMMAND ${STIFFIS_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py
+                   --stiffis $<TARGET_FILE:stiffis> --web-root ${STIFFIS_STUDIO_DIR}
+                   --source ${PROJECT_SOURCE_DIR} --out ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(studio_browser PROPERTIES LABELS browser TIMEOUT 300)
+endif()

@@ -209,7 +209,14 @@ async function save() {
     Studio.diffPanel.showResult(false, `save failed: ${e.message || e}`);
     return;
   }
-  const reply = await response.text();
+  // The server answers {ok, error, diagnostics}: its error is `stiffis check`'s message.
+  const text = await response.text();
+  let reply = text;
+  try {
+    reply = JSON.parse(text).error || text;
+  } catch (e) {
+    // not JSON (a proxy's page?): shown as it came
+  }
   if (response.ok) {
     state.diskText = body;
     state.diskRewritten = rewritten();  // the engine holds the saved text's system
@@ -224,9 +231,7 @@ async function initialFile() {
   if (!served) return null;
   const response = await fetch('api/file');
   if (!response.ok) throw new Error(`GET api/file: HTTP ${response.status}`);
-  const type = response.headers.get('Content-Type') || '';
-  if (type.includes('json')) return response.json();
-  return {name: response.headers.get('X-File-Name') || 'rules.fcl', text: await response.text()};
+  return response.json();  // {name, text, shipped}
 }
 
 function wire() {
@@ -327,7 +332,8 @@ async function start() {
   try {
     const file = await initialFile();
     if (file) {
-      state.servedName = file.name;
+      // Without FILE the server serves the shipped rules and saves nothing (409): download then.
+      if (!file.shipped) state.servedName = file.name;
       loadText(file.name, file.text);
     } else
       status('open a rule file (.fcl or .fis)');
