@@ -65,5 +65,13 @@ Studio.draw = (function() {
     ctx.restore();
   }
 
-  return {linspace, fmt, color, axes};
+  // The same ramp as a vertical canvas gradient from y0 (t = 0) to y1 (t = 1): one fill, the
+  // colours of color() (both interpolate linearly between the stops).
+  function colorGradient(ctx, y0, y1) {
+    const g = ctx.createLinearGradient(0, y0, 0, y1);
+    stops.forEach((c, i) => g.addColorStop(i / (stops.length - 1), `rgb(${c[0]},${c[1]},${c[2]})`));
+    return g;
+  }
+
+  return {linspace, fmt, color, colorGradient, axes};
 })();

@@ -142,11 +142,8 @@ Studio.surfaceView = (function() {
     ctx.lineWidth = 1;
     // Colour bar with the contour levels.
     const bar = {left: BOX.left + BOX.width + 20, top: BOX.top, width: 14, height: BOX.height};
-    for (let k = 0; k < bar.height; k++) {
-      const [r, g, b] = Studio.draw.color(1 - k / (bar.height - 1));
-      ctx.fillStyle = `rgb(${r},${g},${b})`;
-      ctx.fillRect(bar.left, bar.top + k, bar.width, 1);
-    }
+    ctx.fillStyle = Studio.draw.colorGradient(ctx, bar.top + bar.height, bar.top);
+    ctx.fillRect(bar.left, bar.top, bar.width, bar.height);
     ctx.strokeStyle = '#444';
     ctx.strokeRect(bar.left, bar.top, bar.width, bar.height);
     ctx.fillStyle = '#222';
