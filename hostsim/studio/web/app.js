@@ -236,8 +236,8 @@ async function initialFile() {
 
 function wire() {
   Studio.rulesPanel.init({
-    onChoose: (rule, term) => {
-      const r = state.core.setRuleOutput(rule, term, 0);
+    onChoose: (rule, term, output) => {
+      const r = state.core.setRuleOutput(rule, term, output);
       if (r.ok)
         edited();
       else {

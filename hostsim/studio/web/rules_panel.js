@@ -5,8 +5,8 @@
 window.Studio = window.Studio || {};
 
 Studio.rulesPanel = (function() {
-  let gridEl, listEl, lintEl, splitEl, diagEl, sourceEl;
-  let onChoose = null;         // (ruleIndex, termIndex) => void
+  let gridEl, listEl, lintEl, splitEl, outputEl, diagEl, sourceEl;
+  let onChoose = null;         // (ruleIndex, termIndex, outputIndex) => void
   let cellByRule = new Map();  // rule index -> <td> (or <li> in the list view)
   let cellByKey = new Map();   // "t0,t1,t2" -> <td>
 
@@ -15,10 +15,12 @@ Studio.rulesPanel = (function() {
     listEl = document.getElementById('rule-list');
     lintEl = document.getElementById('lint-list');
     splitEl = document.getElementById('grid-split');
+    outputEl = document.getElementById('grid-output');
     diagEl = document.getElementById('diagnostics');
     sourceEl = document.getElementById('source-text');
     onChoose = callbacks.onChoose;
     splitEl.addEventListener('change', () => callbacks.onSplit());
+    outputEl.addEventListener('change', () => callbacks.onSplit());
   }
 
   // "MHM": the initials of a rule's input terms, the way the study and the shipped file name rules.
@@ -47,6 +49,7 @@ Studio.rulesPanel = (function() {
     listEl.replaceChildren();
     if (!model) {
       document.getElementById('grid-split-wrap').hidden = true;
+      document.getElementById('grid-output-wrap').hidden = true;
       return;
     }
     if (isEditableGrid(model))
@@ -67,7 +70,15 @@ Studio.rulesPanel = (function() {
     const split = n === 3 ? Number(splitEl.value) : -1;
     const others = [...Array(n).keys()].filter((i) => i !== split);
     const [rowIn, colIn] = others;
-    const out = model.outputs[0];
+    // Several outputs: the cells edit one of them at a time.
+    const previousOutput = outputEl.value;
+    outputEl.replaceChildren(...model.outputs.map((v, i) => new Option(v.name, String(i))));
+    outputEl.value = previousOutput !== '' && Number(previousOutput) < model.outputs.length ?
+        previousOutput :
+        '0';
+    document.getElementById('grid-output-wrap').hidden = model.outputs.length === 1;
+    const o = Number(outputEl.value);
+    const out = model.outputs[o];
     const byKey = new Map(model.rules.map((r) => [r.inputs.join(','), r]));
     const tables = split < 0 ? [-1] : model.inputs[split].terms.map((_, t) => t);
     for (const st of tables) {
@@ -115,8 +126,8 @@ Studio.rulesPanel = (function() {
             label.textContent = `Rule ${code(model, terms)} (rule ${rule.number}): IF ${
                 antecedent(model, terms)} THEN ${out.name} IS`;
             out.terms.forEach((t, k) => select.add(new Option(t.name, String(k))));
-            select.value = String(rule.output);
-            select.addEventListener('change', () => onChoose(rule.index, Number(select.value)));
+            select.value = String(rule.outputs[o]);
+            select.addEventListener('change', () => onChoose(rule.index, Number(select.value), o));
           } else {
             label.textContent =
                 `Rule ${code(model, terms)}: no rule for IF ${antecedent(model, terms)}`;
@@ -135,6 +146,7 @@ Studio.rulesPanel = (function() {
 
   function renderList(model) {
     document.getElementById('grid-split-wrap').hidden = true;
+    document.getElementById('grid-output-wrap').hidden = true;
     splitEl.replaceChildren();
     for (const rule of model.rules) {
       const li = document.createElement('li');
