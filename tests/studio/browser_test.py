@@ -3,12 +3,17 @@
 with the real WebAssembly core, in one browser session:
 
   1. load the shipped rules (a copy, so saving cannot touch the tree), time the first render;
+     every control has a label;
   2. declare the study's trends, change rule MHM's conclusion in the grid: a trend warning appears
      on its cell (there is none before);
-  3. drag one membership-function vertex: its typed parameter and the engine's model follow;
-  4. save through the server; `stiffis check` accepts the saved file, which is the page's text;
+  3. drag one membership-function vertex, then move it by an arrow key: its typed parameter and
+     the engine's model follow;
+  4. the diff against the file as the writer prints it is the two edited lines; save through the
+     server; `stiffis check` accepts the saved file, which is the page's text;
   5. evaluate 500 inputs in the page (core.evaluateMany) and with `stiffis eval` on the saved
      file: identical to the last bit (the doubles' hex); the shipped file's answers differ;
+     then the study's third posture in the posture panel: the page's kernel against `stiffis
+     stiffness`, its rule inputs through `stiffis eval` against the page's rule output;
   6. time slider moves (rule viewer + 41x41 surface redraw, performance.now() in the page);
   7. a screenshot of each panel;
   8. a save the server refuses shows its diagnostic, and the file stays as it was;
@@ -331,6 +336,29 @@ def steps(driver, server, args, rule_file, shipped, shots, work):
           ("" if first_diff is None else f" (first difference at row {first_diff}: {page[first_diff]} vs {native[first_diff]})"))
     unedited = sum(p != n for p, n in zip(page, cli(shipped)))
     check(unedited > 0, f"the shipped (unedited) file differs at {unedited}/{EVAL_COUNT} of them: the comparison can fail")
+
+    # The posture panel: the study's third posture through the page's kernel against
+    # `stiffis stiffness` (the kernel is not bit-identical in wasm: Eigen's SSE2 path natively,
+    # its scalar code in the browser, docs/studio-core.md), and its rule inputs through
+    # `stiffis eval` against the rule output the page shows.
+    Select(by_label(driver, "Study posture")).select_by_visible_text("posture 3")
+    shown = {row.find_element(By.TAG_NAME, "th").text: row.find_element(By.TAG_NAME, "td").get_attribute("data-value")
+             for row in driver.find_elements(By.CSS_SELECTOR, "#posture-result tr")}
+    q = driver.execute_script("return Studio.state.core.studyPostures()[2].qDeg")
+    stiffness = next(csv.DictReader(io.StringIO(
+        run([args.stiffis, "stiffness", "--robot", "ur5e", "--degrees"],
+            input="q1,q2,q3,q4,q5,q6\n" + ",".join(repr(x) for x in q) + "\n").stdout)))
+    pairs = [("stiffness along the load", "working_stiffness_n_per_mm"), ("deflection under the load", "deflection_mm"),
+             ("minimum stiffness", "min_stiffness_n_per_mm"), ("condition number", "condition_number")]
+    worst = max(abs(float(shown[page]) / float(stiffness[column]) - 1) for page, column in pairs)
+    rule_inputs = [shown.get(f"rule input {name}") for name in names]
+    answer = run([args.stiffis, "eval", rule_file], input=",".join(names) + "\n" + ",".join(rule_inputs) + "\n") \
+        if None not in rule_inputs else None
+    page_answer = shown.get(f"rule output {out['name']}")
+    check(worst <= 1e-12 and answer is not None and  # readme-tests: studio-page 1e-12
+          hex_of(float(next(csv.DictReader(io.StringIO(answer.stdout)))[out["name"]])) == hex_of(float(page_answer)),
+          f"posture 3: the kernel within {worst:.1e} of stiffis stiffness (1e-12 allowed); "
+          f"its rule inputs give {page_answer} in the page and in stiffis eval, to the bit")
 
     # 6. Slider moves: what the page redraws (rule viewer + 41x41 surface), timed in the page.
     slider = by_label(driver, "damping")

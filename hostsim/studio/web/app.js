@@ -123,21 +123,30 @@ function bound(fisInputs) {
       fisInputs.every((x) => typeof x === 'number');
 }
 
+// The kernel for angles in degrees, or null with the core's reason (a robot file that does not
+// load, a load that is not three numbers) in the status.
+function kernel(qDeg) {
+  try {
+    return state.core.kernel(Studio.posturePanel.robot(), qDeg, Studio.posturePanel.load());
+  } catch (e) {
+    status(`posture: ${e.message || e}`);
+    return null;
+  }
+}
+
 function studyMarkers() {
   state.markers = [];
   if (!state.model) return;
-  const force = Studio.posturePanel.load();
   Studio.posturePanel.postures().forEach((p, i) => {
-    const k = state.core.kernel(Studio.posturePanel.robot(), p.qDeg, force);
-    if (bound(k.fisInputs)) state.markers.push({label: String(i + 1), inputs: k.fisInputs});
+    const k = kernel(p.qDeg);
+    if (k && bound(k.fisInputs)) state.markers.push({label: String(i + 1), inputs: k.fisInputs});
   });
 }
 
 function posture() {
-  const k = state.core.kernel(
-      Studio.posturePanel.robot(), Studio.posturePanel.angles(), Studio.posturePanel.load());
+  const k = kernel(Studio.posturePanel.angles());
   Studio.posturePanel.show(k, state.model);
-  state.postureInputs = bound(k.fisInputs) ? k.fisInputs : null;
+  state.postureInputs = k && bound(k.fisInputs) ? k.fisInputs : null;
 }
 
 // What a slider move redraws: the rule viewer and the surface (timed for Studio.perf).

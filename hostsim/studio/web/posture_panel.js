@@ -6,6 +6,7 @@ window.Studio = window.Studio || {};
 
 Studio.posturePanel = (function() {
   let cb, joints = [], robotSel, studySel, pasteEl, resultEl, force = [];
+  const robotFiles = new Map();  // option value -> the robot file's text, which kernel() takes
   let postures = [];
 
   function init(callbacks) {
@@ -34,6 +35,16 @@ Studio.posturePanel = (function() {
       joints.push(s);
     }
     robotSel.addEventListener('change', () => cb.onRobot());
+    const robotFile = document.getElementById('posture-robot-file');
+    robotFile.addEventListener('change', async () => {
+      const f = robotFile.files[0];
+      if (!f) return;
+      const value = `file:${robotFiles.size}`;
+      robotFiles.set(value, await f.text());
+      robotSel.add(new Option(`file ${f.name}`, value));
+      robotSel.value = value;
+      cb.onRobot();
+    });
     for (const f of force) f.addEventListener('change', () => cb.onChange());
     studySel.addEventListener('change', () => {
       const p = postures[Number(studySel.value)];
@@ -79,11 +90,15 @@ Studio.posturePanel = (function() {
 
   const angles = () => joints.map((j) => Number(j.num.value));
   const load = () => force.map((f) => Number(f.value));
-  const robot = () => robotSel.value;
+  const robot = () => robotFiles.get(robotSel.value) || robotSel.value;
 
   // The kernel's answer; fisInputs are what the shipped config binds the rule inputs to, and
   // fisOutputs the current rules' answer for them (the firmware's cycle, in one call).
   function show(result, model) {
+    if (!result) {  // the kernel refused (the status says why): no stale numbers
+      resultEl.replaceChildren();
+      return;
+    }
     const rows = [
       ['kernel status', result.status, ''],
       ['near singular', result.nearSingular ? 'yes' : 'no', ''],
@@ -113,8 +128,10 @@ Studio.posturePanel = (function() {
       th.scope = 'row';
       th.textContent = name;
       tr.appendChild(th);
-      tr.insertCell().textContent =
+      const cell = tr.insertCell();
+      cell.textContent =
           typeof value === 'number' ? `${Studio.draw.fmt(value)} ${unit}`.trim() : String(value);
+      if (typeof value === 'number') cell.dataset.value = String(value);  // every digit, for tests
     }
   }
 
