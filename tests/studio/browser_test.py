@@ -138,14 +138,17 @@ def hex_of(x):
 class Studio:
     """`stiffis studio FILE --port 0` and the URL it prints."""
 
-    def __init__(self, stiffis, rule_file, web_root):
+    def __init__(self, stiffis, rule_file, web_root, log_path):
+        # Its log (a line per save) to a file: a pipe nobody reads could fill and stall it.
+        self.log = open(log_path, "w")
         self.process = subprocess.Popen([stiffis, "studio", rule_file, "--port", "0", "--web-root", web_root],
-                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                        stdout=subprocess.PIPE, stderr=self.log, text=True)
         line = self.process.stdout.readline()
         match = re.match(r"stiffis studio: (http://127\.0\.0\.1:\d+/)", line)
         if not match:
             self.stop()
-            raise SystemExit(f"stiffis studio did not print its URL: {line!r} {self.process.stderr.read()!r}")
+            with open(log_path) as f:
+                raise SystemExit(f"stiffis studio did not print its URL: {line!r} {f.read()!r}")
         self.url = match.group(1)
 
     def stop(self):
@@ -154,6 +157,7 @@ class Studio:
             self.process.wait(timeout=10)
         except subprocess.TimeoutExpired:
             self.process.kill()
+        self.log.close()
 
 
 def browser():
@@ -194,7 +198,8 @@ def main():
     parser.add_argument("--out", required=True, help="scratch folder (screenshots by default)")
     args = parser.parse_args()
     if not os.path.isfile(os.path.join(args.web_root, "stiffis_core.wasm")):
-        raise SystemExit(f"{args.web_root}: no stiffis_core.wasm; build it: cmake --preset wasm && cmake --build build-wasm")
+        raise SystemExit(f"{args.web_root}: no stiffis_core.wasm; build it: "
+                         "cmake --preset wasm && cmake --build --preset wasm")
     shots = os.environ.get("STIFFIS_STUDIO_SCREENSHOTS") or os.path.join(args.out, "images")
     os.makedirs(shots, exist_ok=True)
     work = tempfile.mkdtemp(prefix="studio-test-", dir=args.out if os.path.isdir(args.out) else None)
@@ -203,7 +208,7 @@ def main():
     shutil.copyfile(shipped, rule_file)
 
     started = time.monotonic()
-    server = Studio(args.stiffis, rule_file, args.web_root)
+    server = Studio(args.stiffis, rule_file, args.web_root, os.path.join(work, "studio.log"))
     driver = browser()
     try:
         steps(driver, server, args, rule_file, shipped, shots, work)
@@ -218,8 +223,9 @@ def main():
             print("browser console:", e["message"])
     print(f"browser session: {time.monotonic() - started:.1f} s wall")
     if failures:
-        print(f"{len(failures)} failed: " + "; ".join(failures))
+        print(f"{len(failures)} failed: " + "; ".join(failures) + f" (files and the server's log: {work})")
         return 1
+    shutil.rmtree(work)
     print("all passed")
     return 0
 
