@@ -11,13 +11,11 @@ Studio.mfEditor = (function() {
   const palette =
       ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#8c564b', '#e377c2', '#17becf'];
   let root, cb, signature = '', views = [];
-  let dragging = false;
 
   function init(callbacks) {
     root = document.getElementById('mf-vars');
     cb = callbacks;
   }
-  const isDragging = () => dragging;
 
   function variables(model) {
     return [
@@ -237,17 +235,18 @@ Studio.mfEditor = (function() {
       e.preventDefault();
       circle.setPointerCapture(e.pointerId);
       circle.focus();
-      dragging = true;
       const box = view.svg.getBoundingClientRect();
       const scale = W / box.width;
-      const move = (ev) =>
-          moveHandle(view, ti, hi, fromX(view, (ev.clientX - box.left) * scale), false);
+      // Grabbed off its centre, the handle keeps that offset instead of jumping to the pointer.
+      const grab =
+          (e.clientX - box.left) * scale - toX(view, Studio.shapes.handles(view.v.terms[ti])[hi].x);
+      const at = (ev) => fromX(view, (ev.clientX - box.left) * scale - grab);
+      const move = (ev) => moveHandle(view, ti, hi, at(ev), false);
       const up = (ev) => {
         circle.removeEventListener('pointermove', move);
         circle.removeEventListener('pointerup', up);
         circle.removeEventListener('pointercancel', up);
-        dragging = false;
-        moveHandle(view, ti, hi, fromX(view, (ev.clientX - box.left) * scale), true);
+        moveHandle(view, ti, hi, at(ev), true);
       };
       circle.addEventListener('pointermove', move);
       circle.addEventListener('pointerup', up);
@@ -307,5 +306,5 @@ Studio.mfEditor = (function() {
     }
   }
 
-  return {init, render, isDragging, showLint};
+  return {init, render, showLint};
 })();
