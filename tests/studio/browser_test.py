@@ -197,6 +197,8 @@ def main():
     parser.add_argument("--source", required=True, help="the repository")
     parser.add_argument("--out", required=True, help="scratch folder (screenshots by default)")
     args = parser.parse_args()
+    # The browser's file input takes absolute paths only.
+    args.source, args.out = os.path.abspath(args.source), os.path.abspath(args.out)
     if not os.path.isfile(os.path.join(args.web_root, "stiffis_core.wasm")):
         raise SystemExit(f"{args.web_root}: no stiffis_core.wasm; build it: "
                          "cmake --preset wasm && cmake --build --preset wasm")
