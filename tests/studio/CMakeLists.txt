@@ -36,7 +36,7 @@ set_tests_properties(studio_wasm_bit_identity PROPERTIES LABELS wasm SKIP_RETURN
 # python3-selenium is installed for that interpreter only. Release only, like the package test:
 # one browser run per ./tests/run is enough, and the page does not change with the sanitizers.
 # Without the wasm build it fails, saying how to build it.
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT STIFFIS_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT STIFFIS_SANITIZE)
   find_program(STIFFIS_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
   add_test(NAME studio_browser
            COMMAND ${STIFFIS_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py
