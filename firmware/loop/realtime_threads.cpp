@@ -73,6 +73,26 @@ bool open_sockets(const FirmwareConfig& config, const canproto::ProtocolConfig& 
                      : "");
     return false;
   }
+  // Only under an emulator (qemu-user): a Linux kernel with CAN_RAW knows every option.
+  const std::uint8_t missing = ctx.rx_socket.missing_options();
+  if ((missing & transport::kMissingKernelFilter) != 0) {
+    std::fprintf(stderr,
+                 "%s: warning: CAN_RAW_FILTER not supported here (an emulator?): input frames "
+                 "are filtered by ID in the firmware instead\n",
+                 kProgram);
+  }
+  if ((missing & transport::kMissingErrorFrames) != 0) {
+    std::fprintf(stderr,
+                 "%s: warning: CAN_RAW_ERR_FILTER not supported here: no error frames, "
+                 "err_* counters stay 0\n",
+                 kProgram);
+  }
+  if ((missing & transport::kMissingOverflowCounts) != 0) {
+    std::fprintf(stderr,
+                 "%s: warning: SO_RXQ_OVFL not supported here: frames the kernel drops are "
+                 "not counted (rx_overflow_drops stays 0)\n",
+                 kProgram);
+  }
   // The kernel reports twice the payload it grants (its bookkeeping share); without
   // CAP_NET_ADMIN the request is capped at net.core.rmem_max.
   const auto asked = static_cast<long long>(config.can_receive_buffer_bytes);

@@ -50,6 +50,12 @@ bool request_buffer(int fd, int force_option, int option, int bytes) {
   return ::setsockopt(fd, SOL_SOCKET, option, &bytes, sizeof bytes) == 0;
 }
 
+// True when setsockopt failed because the kernel does not know the option at all: an emulator
+// (qemu-user 7.2 refuses SOL_CAN_RAW and SO_RXQ_OVFL so); a kernel with CAN_RAW never does.
+bool option_unknown(int rc) {
+  return rc < 0 && errno == ENOPROTOOPT;
+}
+
 int socket_buffer_bytes(int fd, int option) {
   int bytes = 0;
   socklen_t length = sizeof bytes;
@@ -148,18 +154,30 @@ int CanSocket::open_socket(int& out_fd) {
     filter_bytes = static_cast<socklen_t>(sizeof(can_filter) *
                                           static_cast<std::size_t>(options_.filter_count));
   }
-  if (::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, filter_bytes != 0 ? filters.data() : nullptr,
-                   filter_bytes) < 0) {
+  missing_options_ = 0;
+  int rc = ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER,
+                        filter_bytes != 0 ? filters.data() : nullptr, filter_bytes);
+  if (option_unknown(rc)) {
+    missing_options_ |= kMissingKernelFilter;
+  } else if (rc < 0) {
     return fail(OpenStatus::kSocketOptionFailed);
   }
   const can_err_mask_t err_mask = options_.receive_errors ? CAN_ERR_MASK : 0;
-  if (::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) < 0) {
+  rc = ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask);
+  if (option_unknown(rc)) {
+    if (err_mask != 0) missing_options_ |= kMissingErrorFrames;  // the kernel's default is 0
+  } else if (rc < 0) {
     return fail(OpenStatus::kSocketOptionFailed);
   }
+  // Without the options, the kernel's defaults apply: loopback on, own frames off.
   const int loopback = options_.loopback ? 1 : 0;
   const int own = options_.receive_own ? 1 : 0;
-  if (::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_LOOPBACK, &loopback, sizeof loopback) < 0 ||
-      ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &own, sizeof own) < 0) {
+  rc = ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_LOOPBACK, &loopback, sizeof loopback);
+  if (rc < 0 && !(option_unknown(rc) && loopback == 1)) {
+    return fail(OpenStatus::kSocketOptionFailed);
+  }
+  rc = ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &own, sizeof own);
+  if (rc < 0 && !(option_unknown(rc) && own == 0)) {
     return fail(OpenStatus::kSocketOptionFailed);
   }
   // FD frames are accepted by the socket only so that they can be seen, counted and refused
@@ -168,7 +186,10 @@ int CanSocket::open_socket(int& out_fd) {
   (void)::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &fd_frames, sizeof fd_frames);
 
   const int one = 1;
-  if (::setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one) < 0) {
+  rc = ::setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one);
+  if (option_unknown(rc)) {
+    missing_options_ |= kMissingOverflowCounts;
+  } else if (rc < 0) {
     return fail(OpenStatus::kSocketOptionFailed);
   }
   if (!request_buffer(fd, SO_SNDBUFFORCE, SO_SNDBUF, options_.send_buffer_bytes) ||
@@ -230,6 +251,19 @@ void CanSocket::count_error_frame(std::uint32_t can_id) {
   if (can_id & CAN_ERR_BUSOFF) ++counters_.err_bus_off;
   if (can_id & CAN_ERR_BUSERROR) ++counters_.err_bus_error;
   if (can_id & CAN_ERR_RESTARTED) ++counters_.err_restarted;
+}
+
+// The kernel's reading of the filters open_socket() asks for: (id & mask) == (filter & mask),
+// the mask covering the EFF and RTR flags; error frames go by the error mask (0 without
+// CAN_RAW_ERR_FILTER) and CAN FD frames are not delivered without CAN_RAW_FD_FRAMES.
+bool CanSocket::passes_filter(std::uint32_t can_id) const {
+  if ((can_id & CAN_ERR_FLAG) != 0) return false;
+  if ((can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG)) != 0) return false;
+  if (options_.receive_all) return true;
+  for (int i = 0; i < options_.filter_count; ++i) {
+    if ((can_id & CAN_SFF_MASK) == options_.filter_ids[static_cast<std::size_t>(i)]) return true;
+  }
+  return false;
 }
 
 IoStatus CanSocket::receive(RxFrame& out) {
@@ -310,6 +344,12 @@ IoStatus CanSocket::take(msghdr& msg, const canfd_frame& frame, ssize_t n, RxFra
     }
   }
 
+  // The kernel filter's job, where it could not be installed: what it would have kept out
+  // never arrived, so it is not counted either.
+  if ((missing_options_ & kMissingKernelFilter) != 0 && n >= static_cast<ssize_t>(CAN_MTU) &&
+      !passes_filter(frame.can_id)) {
+    return IoStatus::kRejected;
+  }
   if ((msg.msg_flags & MSG_TRUNC) != 0) {
     ++counters_.rx_rejected_other;
     return IoStatus::kRejected;

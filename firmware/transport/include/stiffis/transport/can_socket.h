@@ -27,6 +27,13 @@
 // close(), so poll() sets need no update (epoll users re-register when generation() changes).
 // Every call is a bounded number of non-blocking syscalls.
 //
+// Emulators: qemu-user (7.2, the ARM suites' emulator) refuses every SOL_CAN_RAW option and
+// SO_RXQ_OVFL with ENOPROTOOPT (a Linux kernel with CAN_RAW never does). Only for that errno,
+// open() then runs without the option and says so in missing_options(): the filter is applied
+// here to each received frame, exactly as the kernel's would be (a frame it would not have
+// delivered is dropped before any counter); error frames and drop counts are absent; a
+// LOOPBACK or RECV_OWN_MSGS request other than the kernel's default still fails the open.
+//
 // Cost: receive() = one recvmsg (+ cmsg walk), receive_batch() = one recvmmsg for up to
 // kMaxBatchFrames frames, send() = one send, send_batch() = one sendmmsg per kMaxBatchFrames
 // frames (+ one to learn why a partial batch stopped), service() = nothing while up when given
@@ -86,6 +93,12 @@ enum class OpenStatus : std::uint8_t {
   kBindFailed,          ///< bind() failed (errno in last_errno())
   kAlreadyOpen,         ///< close() first
 };
+
+/// Bits of CanSocket::missing_options(): socket options the kernel (an emulator) refused with
+/// ENOPROTOOPT, without which the socket runs.
+inline constexpr std::uint8_t kMissingKernelFilter = 1;    ///< CAN_RAW_FILTER: filtered here
+inline constexpr std::uint8_t kMissingErrorFrames = 2;     ///< CAN_RAW_ERR_FILTER: none arrive
+inline constexpr std::uint8_t kMissingOverflowCounts = 4;  ///< SO_RXQ_OVFL: drops not counted
 
 /// Result of receive()/send().
 enum class IoStatus : std::uint8_t {
@@ -205,6 +218,8 @@ class CanSocket {
   [[nodiscard]] int last_errno() const { return last_errno_; }
   /// True when kernel software receive timestamps are active (SO_TIMESTAMPING or NS fallback).
   [[nodiscard]] bool has_kernel_timestamps() const { return timestamps_; }
+  /// kMissing* bits of the options the last (re)open ran without (0 on a real kernel).
+  [[nodiscard]] std::uint8_t missing_options() const { return missing_options_; }
   /// Receive buffer the kernel granted (getsockopt SO_RCVBUF: twice the payload asked, as the
   /// kernel books its own overhead), bytes; refreshed on every (re)open.
   [[nodiscard]] int receive_buffer_bytes() const { return receive_buffer_bytes_; }
@@ -220,6 +235,7 @@ class CanSocket {
   void go_down(int err);
   void note_overflow(std::uint32_t dropped_total);
   void count_error_frame(std::uint32_t can_id);
+  [[nodiscard]] bool passes_filter(std::uint32_t can_id) const;
 
   SocketOptions options_{};
   TransportCounters counters_{};
@@ -233,6 +249,7 @@ class CanSocket {
   int receive_buffer_bytes_ = 0;
   int send_buffer_bytes_ = 0;
   LinkState state_ = LinkState::kClosed;
+  std::uint8_t missing_options_ = 0;
   bool timestamps_ = false;
   bool timestamping_api_ = false;  // SO_TIMESTAMPING (true) or SO_TIMESTAMPNS (false)
 };
