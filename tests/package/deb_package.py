@@ -1,5 +1,10 @@
 #!/usr/bin/env python3
-"""The .deb, built and taken apart: deb_package.py BUILD_DIR WORK_DIR VERSION
+"""The .deb, built and taken apart: deb_package.py BUILD_DIR WORK_DIR VERSION [ARCH]
+
+ARCH (default: this machine's, dpkg --print-architecture) is the package's Debian architecture:
+arm64 or armhf for a cross build tree (build-cross-aarch64, build-cross-armhf), whose packaged
+programs then run under qemu-user and whose Depends dpkg-shlibdeps derives from the multiarch
+libraries of that architecture (.ci/deps cross installs them).
 
 Builds the package from the release tree with cpack (no second build), extracts it into a
 scratch root with `dpkg -x` and checks, against the lists stated here:
@@ -65,6 +70,9 @@ UNIT_KEYS = {
 # firmware sets SCHED_FIFO on its two real-time threads only).
 UNIT_FORBIDDEN = ["AmbientCapabilities", "CPUSchedulingPolicy", "CPUSchedulingPriority"]
 
+# The emulator a packaged program of a foreign architecture runs under (as in cmake/toolchains/).
+EMULATORS = {"arm64": ["qemu-aarch64"], "armhf": ["qemu-arm"]}
+
 failures = []
 
 
@@ -120,12 +128,16 @@ def depends_items(text):
 
 def main():
     build, work, version = sys.argv[1:4]
+    native = checked(["dpkg", "--print-architecture"]).strip()
+    arch = sys.argv[4] if len(sys.argv) > 4 else native
+    if arch != native and arch not in EMULATORS:
+        sys.exit(f"no emulator known for architecture {arch} (known: {sorted(EMULATORS)})")
+    emulator = [] if arch == native else EMULATORS[arch]
     start = time.monotonic()
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     checked(["cpack", "--config", os.path.join(build, "CPackConfig.cmake"), "-B",
              os.path.join(work, "out")])
-    arch = checked(["dpkg", "--print-architecture"]).strip()
     deb = os.path.join(work, "out", f"stiffis_{version}_{arch}.deb")
     if not os.path.isfile(deb):
         sys.exit(f"cpack made no {deb}: {os.listdir(os.path.join(work, 'out'))}")
@@ -248,8 +260,8 @@ def main():
     with open(relocated, "w", encoding="utf-8") as f:
         text = open(os.path.join(root, CONFIG.lstrip("/")), encoding="utf-8").read()
         f.write(text.replace("/usr/share/stiffis/", f"{root}/usr/share/stiffis/"))
-    runs = [[root + FIRMWARE, "--config", relocated, "--check"],
-            [os.path.join(root, "usr/bin/stiffis"), "check", root + RULES]]
+    runs = [emulator + [root + FIRMWARE, "--config", relocated, "--check"],
+            emulator + [os.path.join(root, "usr/bin/stiffis"), "check", root + RULES]]
     for command in runs:
         result = run(command)
         print(f"{' '.join(command)}: {(result.stdout + result.stderr).strip()}")
@@ -262,7 +274,7 @@ def main():
     with open(os.path.join(shlibs_dir, "debian", "control"), "w", encoding="utf-8") as f:
         f.write("Source: stiffis\n\nPackage: stiffis\nArchitecture: any\n")
     shlibs = checked(["dpkg-shlibdeps", "-O"] + [os.path.join(root, p) for p in PROGRAMS],
-                     cwd=shlibs_dir)
+                     cwd=shlibs_dir, env=dict(os.environ, DEB_HOST_ARCH=arch))
     derived = re.search(r"^shlibs:Depends=(.*)$", shlibs, re.M)
     derived = depends_items(derived.group(1)) if derived else []
     if depends_items(fields["Depends"]) != derived:
