@@ -89,11 +89,7 @@ struct Slot {
   iovec iov{};
   void prepare(msghdr& msg) {
     iov = {&frame, sizeof frame};
-    msg = msghdr{};
-    msg.msg_iov = &iov;
-    msg.msg_iovlen = 1;
-    msg.msg_control = control;
-    msg.msg_controllen = sizeof control;
+    msg = {nullptr, 0, &iov, 1, control, sizeof control, 0};
   }
 };
 
