@@ -68,10 +68,15 @@ set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE ${_deb_arch_${_triplet}})
 # Stated, not dpkg-shlibdeps at packaging time: shlibdeps needs the target architecture's
 # libraries registered with dpkg, which a cross build from Debian's cross compilers does not
-# have. The names are the same on every Debian architecture; tests/package checks this list
-# against dpkg-shlibdeps on the amd64 package.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libc6 (>= 2.35), libgcc-s1 (>= 3.0), libpng16-16 (>= 1.6.2-1), libstdc++6 (>= 11)")
+# have. The names are the same on every Debian architecture, one version is not: on armhf the
+# unwinder's symbols are versioned GCC_3.5 (ARM EABI), so dpkg-shlibdeps asks libgcc-s1 >= 3.5
+# there. tests/package checks this list against dpkg-shlibdeps on each architecture's package.
+set(_libgcc_version 3.0)
+if(_triplet STREQUAL "arm-linux-gnueabihf")
+  set(_libgcc_version 3.5)
+endif()
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libc6 (>= 2.35), libgcc-s1 (>= ${_libgcc_version}), \
+libpng16-16 (>= 1.6.2-1), libstdc++6 (>= 11)")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # stiffis_0.1.0_amd64.deb
 set(CPACK_PACKAGING_INSTALL_PREFIX ${STIFFIS_DEB_PREFIX})
 set(CPACK_STRIP_FILES ON)  # with CMAKE_STRIP, the target's strip when cross-compiling
