@@ -28,8 +28,12 @@ echo "== socketcan probe exit $probe_rc (1: some call the firmware makes is not 
 # samples were judged differently by the firmware and by the simulator's kernel-stamped mirror.
 span_us=$((500000 / rate_hz))
 # Normal scheduling: each program has a CPU of its own (see vcan-qemu-user), and a SCHED_FIFO
-# emulator would only keep the guest's own kernel threads off that CPU.
-conf=$(e2e_config qemu_user stale_timeout_us=1000000 sample_span_us=$span_us priority=0)
+# emulator would only keep the guest's own kernel threads off that CPU. STATUS every 20 ms, not
+# 2: without a kernel filter the firmware's receive queue also holds its own STATUS frames, and
+# while the first answers waited 3.7 s for translation under qemu-arm, 500 of them a second
+# overflowed it (2 samples lost, seen as sequence gaps).
+conf=$(e2e_config qemu_user stale_timeout_us=1000000 sample_span_us=$span_us priority=0 \
+  supervision_period_us=20000)
 e2e_start_firmware "$conf"
 # The first answers wait for qemu to translate the code they run (measured: 1.1 s p50 over the
 # first 20 samples, 10 ms once warm), so the simulator waits long for the first STATUS and the
