@@ -24,14 +24,15 @@ echo "== socketcan probe exit $probe_rc (1: some call the firmware makes is not 
 # input (the simulator checks STATUS either way; this keeps its flags about the run, not the rate).
 # Sample span half the period: qemu-user carries no receive timestamps (see the probe), so the
 # firmware times a sample's frames by its own wake-ups, and an emulated thread on a starved
-# guest wakes tens of milliseconds late; at 20 Hz with the 20 ms span of tests/e2e, 5 of 300
-# samples were judged differently by the firmware and by the simulator's kernel-stamped mirror.
+# guest wakes tens of milliseconds late; at 20 Hz with the 20 ms span of tests/e2e (and the
+# programs not yet pinned), 5 of 300 samples were judged differently by the firmware and by the
+# simulator's kernel-stamped mirror.
 span_us=$((500000 / rate_hz))
 # Normal scheduling: each program has a CPU of its own (see vcan-qemu-user), and a SCHED_FIFO
 # emulator would only keep the guest's own kernel threads off that CPU. STATUS every 20 ms, not
-# 2: without a kernel filter the firmware's receive queue also holds its own STATUS frames, and
-# while the first answers waited 3.7 s for translation under qemu-arm, 500 of them a second
-# overflowed it (2 samples lost, seen as sequence gaps).
+# 2: without a kernel filter the firmware's receive queue also holds its own STATUS frames, 500
+# a second at the shipped period, while the first answers wait seconds for translation. (Under
+# qemu-arm answers were lost early with either period: docs/testing.md.)
 conf=$(e2e_config qemu_user stale_timeout_us=1000000 sample_span_us=$span_us priority=0 \
   supervision_period_us=20000)
 e2e_start_firmware "$conf"
