@@ -58,11 +58,32 @@ endif()
 
 # Each directory finds the packages its own targets use (Eigen in the modules that need it,
 # libpng in hostsim/, GoogleTest in tests/), so a component pulls in only its own dependencies.
+# The scalar of the core (the mcu presets set it). Until every module has one, only the fuzzy
+# engine follows it.
+set(STIFFIS_SCALAR double CACHE STRING "Arithmetic type of the core libraries (double|float)")
+set_property(CACHE STIFFIS_SCALAR PROPERTY STRINGS double float)
+if(NOT STIFFIS_SCALAR STREQUAL "double")
+  add_compile_definitions(STIFFIS_FUZZY_SCALAR=${STIFFIS_SCALAR})
+endif()
+# Bare metal (the mcu presets): one core, so node::SharedState's 64-bit atomics are made
+# indivisible by masking interrupts (firmware/mcu provides the __atomic_*_8 functions).
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  add_compile_definitions(STIFFIS_NODE_ATOMICS_BY_IRQ_MASK)
+endif()
 add_subdirectory(lib)
 # The wasm preset: the core, the lint and their C ABI for the `stiffis studio` page, nothing else
 # (a project that builds stiffis for the web as its sub-project gets the libraries only).
 if(CMAKE_SYSTEM_NAME STREQUAL "Emscripten" AND PROJECT_IS_TOP_LEVEL)
   add_subdirectory(hostsim/studio/wasm)
+  return()
+endif()
+# The mcu presets (cmake/toolchains/arm-none-eabi-cortex-m4f.cmake): the core, the Cortex-M4F
+# board support and the bare-metal test image under qemu-system-arm, nothing else (a bare-metal
+# project that builds stiffis as its sub-project gets the libraries only).
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND PROJECT_IS_TOP_LEVEL)
+  enable_testing()
+  add_subdirectory(firmware/mcu)
+  add_subdirectory(tests/mcu)
   return()
 endif()
 if(STIFFIS_FUZZ)

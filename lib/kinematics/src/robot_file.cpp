@@ -1,6 +1,7 @@
 #include <stiffis/kinematics/robot_file.h>
 
 #include <charconv>
+#include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -399,20 +400,22 @@ int format_robot_file_error(const RobotFileError& error, std::string_view file_n
   const char* token = error.token.data();
   if (error.code == RobotFileErrorCode::kInvalidModel) {
     if (error.model_error.joint >= 1) {
-      return std::snprintf(
-          buffer, buffer_size, "%.*s:%u: %s: %s %u: %s", name_length, file_name.data(), error.line,
-          message(error.code), is_link_error(error.model_error.error) ? "link" : "joint",
-          static_cast<unsigned>(error.model_error.joint), to_string(error.model_error.error));
+      return std::snprintf(buffer, buffer_size, "%.*s:%" PRIu32 ": %s: %s %u: %s", name_length,
+                           file_name.data(), error.line, message(error.code),
+                           is_link_error(error.model_error.error) ? "link" : "joint",
+                           static_cast<unsigned>(error.model_error.joint),
+                           to_string(error.model_error.error));
     }
-    return std::snprintf(buffer, buffer_size, "%.*s:%u: %s: %s", name_length, file_name.data(),
-                         error.line, message(error.code), to_string(error.model_error.error));
+    return std::snprintf(buffer, buffer_size, "%.*s:%" PRIu32 ": %s: %s", name_length,
+                         file_name.data(), error.line, message(error.code),
+                         to_string(error.model_error.error));
   }
   if (token[0] == '\0') {
-    return std::snprintf(buffer, buffer_size, "%.*s:%u: %s", name_length, file_name.data(),
+    return std::snprintf(buffer, buffer_size, "%.*s:%" PRIu32 ": %s", name_length, file_name.data(),
                          error.line, message(error.code));
   }
-  return std::snprintf(buffer, buffer_size, "%.*s:%u: %s '%s'", name_length, file_name.data(),
-                       error.line, message(error.code), token);
+  return std::snprintf(buffer, buffer_size, "%.*s:%" PRIu32 ": %s '%s'", name_length,
+                       file_name.data(), error.line, message(error.code), token);
 }
 
 int write_robot_file(const RobotModel& model, char* buffer, std::size_t buffer_size) {

@@ -5,6 +5,7 @@
 #include <stiffis/ruleformat/text.h>
 
 #include <array>
+#include <cinttypes>
 #include <cstdint>
 
 #include "capacity_names.h"
@@ -117,8 +118,8 @@ class Parser {
   bool read_range(fuzzy::Range& range);
   bool end_of_file_in(const char* closer, const char* opener, std::string_view name,
                       SourceLocation opened) {
-    error_.set(token_.where, "unexpected end of file: missing %s for %s '%s' (line %u)", closer,
-               opener, echo(name).c_str(), opened.line);
+    error_.set(token_.where, "unexpected end of file: missing %s for %s '%s' (line %" PRIu32 ")",
+               closer, opener, echo(name).c_str(), opened.line);
     return false;
   }
 
@@ -165,7 +166,8 @@ class Parser {
   std::uint16_t unterminated_rule_ = 0;
   bool semicolon_missing(SourceLocation end, std::uint16_t rule) {
     error_.set(end,
-               "expected ';' at the end of rule %u, as rule %u (line %u) has one: end every "
+               "expected ';' at the end of rule %u, as rule %u (line %" PRIu32
+               ") has one: end every "
                "rule with ';', or none as fuzzylite writes them",
                static_cast<unsigned>(rule), static_cast<unsigned>(terminated_rule_),
                terminated_rule_where_.line);
@@ -220,15 +222,15 @@ bool Parser::read_range(fuzzy::Range& range) {
 bool Parser::check_new_variable_name(const fuzzy::Name& name, SourceLocation at) {
   for (std::uint8_t i = 0; i < system_.input_count; ++i) {
     if (system_.inputs[i].name.equals(name.view())) {
-      error_.set(at, "duplicate variable '%s' (first declared at line %u)", name.text.data(),
-                 system_.inputs[i].where.line);
+      error_.set(at, "duplicate variable '%s' (first declared at line %" PRIu32 ")",
+                 name.text.data(), system_.inputs[i].where.line);
       return false;
     }
   }
   for (std::uint8_t i = 0; i < system_.output_count; ++i) {
     if (system_.outputs[i].name.equals(name.view())) {
-      error_.set(at, "duplicate variable '%s' (first declared at line %u)", name.text.data(),
-                 system_.outputs[i].where.line);
+      error_.set(at, "duplicate variable '%s' (first declared at line %" PRIu32 ")",
+                 name.text.data(), system_.outputs[i].where.line);
       return false;
     }
   }
@@ -345,13 +347,13 @@ bool Parser::parse_block_range(fuzzy::Range& range, VariableState& state,
   if (!expect(TokenKind::kSemicolon, "';' after the RANGE")) return false;
   if (state.has_range) {
     if (state.range_in_block) {
-      error_.set(at, "second RANGE for '%s' (first at line %u)", variable.text.data(),
+      error_.set(at, "second RANGE for '%s' (first at line %" PRIu32 ")", variable.text.data(),
                  state.range_where.line);
       return false;
     }
     if (read.min != range.min || read.max != range.max) {
-      error_.set(at, "RANGE of '%s' differs from the one declared at line %u", variable.text.data(),
-                 state.range_where.line);
+      error_.set(at, "RANGE of '%s' differs from the one declared at line %" PRIu32 "",
+                 variable.text.data(), state.range_where.line);
       return false;
     }
   }
@@ -380,8 +382,8 @@ bool Parser::parse_fuzzify() {
   auto& variable = system_.inputs[static_cast<std::size_t>(index)];
   auto& state = input_state_[static_cast<std::size_t>(index)];
   if (state.has_block) {
-    error_.set(at, "second FUZZIFY block for '%s' (first at line %u)", variable.name.text.data(),
-               state.block_where.line);
+    error_.set(at, "second FUZZIFY block for '%s' (first at line %" PRIu32 ")",
+               variable.name.text.data(), state.block_where.line);
     return false;
   }
   state.has_block = true;
@@ -409,8 +411,8 @@ bool Parser::parse_term(std::array<fuzzy::Term, fuzzy::kMaxTermsPerVariable>& te
   if (token_.kind == TokenKind::kIdentifier) {
     for (std::uint8_t i = 0; i < term_count; ++i) {
       if (terms[i].name.equals(token_.text)) {
-        error_.set(at, "duplicate term '%s' in '%s' (first at line %u)", terms[i].name.text.data(),
-                   variable.text.data(), terms[i].where.line);
+        error_.set(at, "duplicate term '%s' in '%s' (first at line %" PRIu32 ")",
+                   terms[i].name.text.data(), variable.text.data(), terms[i].where.line);
         return false;
       }
     }
@@ -530,8 +532,8 @@ bool Parser::parse_defuzzify() {
   auto& variable = system_.outputs[static_cast<std::size_t>(index)];
   auto& state = output_state_[static_cast<std::size_t>(index)];
   if (state.has_block) {
-    error_.set(at, "second DEFUZZIFY block for '%s' (first at line %u)", variable.name.text.data(),
-               state.block_where.line);
+    error_.set(at, "second DEFUZZIFY block for '%s' (first at line %" PRIu32 ")",
+               variable.name.text.data(), state.block_where.line);
     return false;
   }
   state.has_block = true;
@@ -540,7 +542,7 @@ bool Parser::parse_defuzzify() {
   // A statement may appear once per block; `seen`/`where` track it for the message.
   auto once = [&](bool& seen, SourceLocation& where, const char* what) {
     if (seen) {
-      error_.set(token_.where, "second %s for '%s' (first at line %u)", what,
+      error_.set(token_.where, "second %s for '%s' (first at line %" PRIu32 ")", what,
                  variable.name.text.data(), where.line);
       return false;
     }
@@ -638,7 +640,7 @@ bool Parser::parse_ruleblock() {
       !at_keyword("END_RULEBLOCK")) {
     for (std::uint8_t i = 0; i < index; ++i) {
       if (system_.blocks[i].name.equals(token_.text)) {
-        error_.set(token_.where, "duplicate RULEBLOCK '%s' (first at line %u)",
+        error_.set(token_.where, "duplicate RULEBLOCK '%s' (first at line %" PRIu32 ")",
                    system_.blocks[i].name.text.data(), system_.blocks[i].where.line);
         return false;
       }
@@ -647,7 +649,7 @@ bool Parser::parse_ruleblock() {
   }
   auto once = [&](bool& seen, SourceLocation& where, const char* what) {
     if (seen) {
-      error_.set(token_.where, "second %s in RULEBLOCK '%s' (first at line %u)", what,
+      error_.set(token_.where, "second %s in RULEBLOCK '%s' (first at line %" PRIu32 ")", what,
                  block.name.text.data(), where.line);
       return false;
     }
@@ -743,7 +745,7 @@ bool Parser::parse_rule(std::uint8_t block) {
   current_rule_number_ = static_cast<std::uint16_t>(number);
   for (std::uint16_t i = 0; i < system_.rule_count; ++i) {
     if (system_.rules[i].number == current_rule_number_) {
-      error_.set(number_at, "duplicate rule number %u (first at line %u)",
+      error_.set(number_at, "duplicate rule number %u (first at line %" PRIu32 ")",
                  static_cast<unsigned>(current_rule_number_), system_.rules[i].where.line);
       return false;
     }
@@ -1087,7 +1089,7 @@ bool Parser::finish() {
           state.accu_where = out.accu_where;
         } else if (block.aggregation != out.accu) {
           error_.set(out.accu_where,
-                     "ACCU %s of '%s' disagrees with ACCU %s of RULEBLOCK '%s' (line %u)",
+                     "ACCU %s of '%s' disagrees with ACCU %s of RULEBLOCK '%s' (line %" PRIu32 ")",
                      detail::written_spelling(detail::kFclAccu, out.accu).data(),
                      system_.outputs[rule.consequents[c].variable].name.text.data(),
                      detail::written_spelling(detail::kFclAccu, block.aggregation).data(),

@@ -3,6 +3,7 @@
 #include <stiffis/ruleformat/text.h>
 
 #include <array>
+#include <cinttypes>
 #include <cmath>
 #include <cstdint>
 
@@ -238,8 +239,8 @@ bool Reader::header(Cursor& c) {
   }
   const std::uint32_t declared = input ? declared_inputs_ : declared_outputs_;
   if (number > static_cast<Scalar>(declared)) {
-    error_.set(at, "[%s] but NumInputs=%u, NumOutputs=%u", echo(name).c_str(), declared_inputs_,
-               declared_outputs_);
+    error_.set(at, "[%s] but NumInputs=%" PRIu32 ", NumOutputs=%" PRIu32 "", echo(name).c_str(),
+               declared_inputs_, declared_outputs_);
     return false;
   }
   variable_ = static_cast<std::size_t>(number) - 1;
@@ -423,16 +424,16 @@ bool Reader::variable_key(Cursor& c, std::string_view key, std::size_t value_at)
     for (std::size_t i = 0; i < system_.inputs.size(); ++i) {
       if ((input && i == variable_) || !input_keys_[i].name) continue;
       if (system_.inputs[i].name.equals(name.view())) {
-        error_.set(at, "duplicate variable '%s' (first declared at line %u)", name.text.data(),
-                   input_keys_[i].where.line);
+        error_.set(at, "duplicate variable '%s' (first declared at line %" PRIu32 ")",
+                   name.text.data(), input_keys_[i].where.line);
         return false;
       }
     }
     for (std::size_t i = 0; i < system_.outputs.size(); ++i) {
       if ((!input && i == variable_) || !output_keys_[i].name) continue;
       if (system_.outputs[i].name.equals(name.view())) {
-        error_.set(at, "duplicate variable '%s' (first declared at line %u)", name.text.data(),
-                   output_keys_[i].where.line);
+        error_.set(at, "duplicate variable '%s' (first declared at line %" PRIu32 ")",
+                   name.text.data(), output_keys_[i].where.line);
         return false;
       }
     }
@@ -471,7 +472,7 @@ bool Reader::variable_key(Cursor& c, std::string_view key, std::size_t value_at)
     }
     if (!keys.mf_count) return fail(c.where(0), "MF before NumMFs");
     if (number > static_cast<Scalar>(keys.declared_mfs)) {
-      error_.set(c.where(0), "MF%.0f but NumMFs=%u", static_cast<double>(number),
+      error_.set(c.where(0), "MF%.0f but NumMFs=%" PRIu32 "", static_cast<double>(number),
                  keys.declared_mfs);
       return false;
     }
@@ -484,7 +485,7 @@ bool Reader::variable_key(Cursor& c, std::string_view key, std::size_t value_at)
     if (!read_mf(c, terms[index], 0)) return false;
     for (std::size_t i = 0; i < keys.mf_seen.size(); ++i) {
       if (i != index && keys.mf_seen[i] && terms[i].name.equals(terms[index].name.view())) {
-        error_.set(c.where(value_at), "duplicate term '%s' (first at line %u)",
+        error_.set(c.where(value_at), "duplicate term '%s' (first at line %" PRIu32 ")",
                    terms[index].name.text.data(), terms[i].where.line);
         return false;
       }
@@ -497,7 +498,7 @@ bool Reader::variable_key(Cursor& c, std::string_view key, std::size_t value_at)
 
 bool Reader::rule_line(Cursor& c) {
   if (system_.rule_count >= keys_.rule_count) {
-    error_.set(c.where(0), "more rules than NumRules=%u", keys_.rule_count);
+    error_.set(c.where(0), "more rules than NumRules=%" PRIu32 "", keys_.rule_count);
     return false;
   }
   if (system_.rule_count >= fuzzy::kMaxRules) {  // NumRules is already capped; defensive
@@ -692,8 +693,8 @@ bool Reader::finish_variables(SourceLocation at) {
     if (keys.declared_mfs == 0) return fail(keys.mf_count_where, "NumMFs is 0");
     for (std::size_t k = 0; k < keys.declared_mfs; ++k) {
       if (!keys.mf_seen[k]) {
-        error_.set(keys.where, "[%s%zu] lacks MF%zu (NumMFs=%u)", input ? "Input" : "Output", v + 1,
-                   k + 1, keys.declared_mfs);
+        error_.set(keys.where, "[%s%zu] lacks MF%zu (NumMFs=%" PRIu32 ")",
+                   input ? "Input" : "Output", v + 1, k + 1, keys.declared_mfs);
         return false;
       }
     }
@@ -713,7 +714,7 @@ bool Reader::finish() {
   if (!system_seen_) return fail(end_, "no [System] section");
   if (!rules_seen_) return fail(end_, "no [Rules] section");
   if (system_.rule_count != keys_.rule_count) {
-    error_.set(keys_.rules_where, "NumRules=%u but [Rules] has %u %s", keys_.rule_count,
+    error_.set(keys_.rules_where, "NumRules=%" PRIu32 " but [Rules] has %u %s", keys_.rule_count,
                static_cast<unsigned>(system_.rule_count),
                plural(system_.rule_count, "rule", "rules"));
     return false;

@@ -1,5 +1,6 @@
 #include <stiffis/ruleformat/ruleformat.h>
 
+#include <cinttypes>
 #include <cstdio>
 
 #include <stiffis/ruleformat/text.h>
@@ -53,9 +54,10 @@ std::string_view format_diagnostic(std::string_view file_name, const fuzzy::Diag
   const std::string_view message = error.message();
   int written = 0;
   if (error.where.line != 0) {
-    written = std::snprintf(buffer.data(), buffer.size(), "%.*s:%u:%u: error: %.*s",
-                            static_cast<int>(file_name.size()), file_name.data(), error.where.line,
-                            error.where.column, static_cast<int>(message.size()), message.data());
+    written =
+        std::snprintf(buffer.data(), buffer.size(), "%.*s:%" PRIu32 ":%" PRIu32 ": error: %.*s",
+                      static_cast<int>(file_name.size()), file_name.data(), error.where.line,
+                      error.where.column, static_cast<int>(message.size()), message.data());
   } else {
     written = std::snprintf(buffer.data(), buffer.size(), "%.*s: error: %.*s",
                             static_cast<int>(file_name.size()), file_name.data(),

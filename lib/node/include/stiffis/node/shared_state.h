@@ -6,7 +6,8 @@
 // Cost: every member is O(1), one atomic operation. Memory: a plain object, caller-owned (one
 // per node), no heap. Thread-safety: any thread may call raise() and read the members; the
 // writers are documented per member. A target whose 64-bit atomics are not lock-free cannot use
-// it as is (the static_asserts below say so at compile time).
+// it as is (the static_asserts below say so at compile time), unless it is single-core and says
+// how it makes them indivisible (STIFFIS_NODE_ATOMICS_BY_IRQ_MASK, below).
 
 #include <atomic>
 #include <cstdint>
@@ -54,7 +55,12 @@ struct SharedState {
   void raise(std::uint8_t flags) { pending_flags.fetch_or(flags, std::memory_order_relaxed); }
 };
 
+// A single-core target without 64-bit lock-free atomics (a Cortex-M: no LDREXD) defines
+// STIFFIS_NODE_ATOMICS_BY_IRQ_MASK and provides the 8-byte __atomic_* functions with interrupts
+// masked, which makes them indivisible for every context of that core (firmware/mcu does).
+#ifndef STIFFIS_NODE_ATOMICS_BY_IRQ_MASK
 static_assert(std::atomic<std::uint64_t>::is_always_lock_free, "snapshot must be lock-free");
 static_assert(std::atomic<std::int64_t>::is_always_lock_free, "timestamps must be lock-free");
+#endif
 
 }  // namespace stiffis::node
