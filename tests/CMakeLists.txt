@@ -59,5 +59,6 @@ foreach(component fuzzy ruleformat kinematics stiffness planner calibration canp
                   cli_robot firmware hostsim portability e2e benchmarks studio)
   add_subdirectory(${component})
 endforeach()
+add_subdirectory(mcu)       # the goldens of the Cortex-M4F image (which the mcu presets run)
 add_subdirectory(consumer)  # stiffis from outside: installed and as a sub-project
 add_subdirectory(package)   # the .deb with the firmware's service

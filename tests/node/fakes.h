@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include <stiffis/canproto/messages.h>
 #include <stiffis/node/clock.h>
 #include <stiffis/node/frame_sink.h>
 #include <stiffis/node/log.h>
@@ -75,6 +76,24 @@ class RecordingLog final : public Log {
   std::array<std::array<char, kLineLength>, kLines> lines_{};
   std::size_t count_ = 0;
 };
+
+// The three JOINTS frames of posture `q` (rad) with counter `seq`; `encode_flags` gets the
+// encoders' canproto::EncodeFlag bits ORed (0: every angle fit its field unchanged).
+inline std::array<canproto::Frame, 3> encode_joints(const std::array<double, 6>& q,
+                                                    std::uint8_t seq,
+                                                    const canproto::ProtocolConfig& protocol,
+                                                    std::uint8_t& encode_flags) {
+  std::array<canproto::Frame, 3> frames{};
+  encode_flags = 0;
+  for (std::uint8_t pair = 0; pair < 3; ++pair) {
+    canproto::JointsMessage m;
+    m.pair = static_cast<canproto::JointPair>(pair);
+    m.q_rad = {q[2u * pair], q[2u * pair + 1u]};
+    m.sequence = seq;
+    encode_flags |= canproto::encode(m, protocol, frames[pair]);
+  }
+  return frames;
+}
 
 // The same rules for every wake-up (a target without hot reload).
 class FixedRules final : public RuleSource {

@@ -16,6 +16,7 @@
 #include <stiffis/cycle/rule_set.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/ruleformat/fcl.h>
+#include "fakes.h"
 
 namespace stiffis::node::fake {
 
@@ -26,14 +27,9 @@ inline constexpr std::array<double, 6> kPosture = {-0.06, 0.675, 0.213, 0.852, 0
 inline std::array<canproto::Frame, 3> joints_frames(const std::array<double, 6>& q,
                                                     std::uint8_t seq,
                                                     const canproto::ProtocolConfig& protocol = {}) {
-  std::array<canproto::Frame, 3> frames{};
-  for (std::uint8_t pair = 0; pair < 3; ++pair) {
-    canproto::JointsMessage m;
-    m.pair = static_cast<canproto::JointPair>(pair);
-    m.q_rad = {q[2u * pair], q[2u * pair + 1u]};
-    m.sequence = seq;
-    EXPECT_EQ(canproto::encode(m, protocol, frames[pair]), 0);
-  }
+  std::uint8_t encode_flags = 0;
+  const std::array<canproto::Frame, 3> frames = encode_joints(q, seq, protocol, encode_flags);
+  EXPECT_EQ(encode_flags, 0);
   return frames;
 }
 

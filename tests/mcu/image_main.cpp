@@ -1,0 +1,192 @@
+// The Cortex-M4F test image (docs/porting-mcu.md): the core on the MPS2 AN386 board under
+// qemu-system-arm, checked against the host's double x86-64 goldens (goldens.h) to the
+// tolerances of tolerances.h, then the instructions of one whole node cycle measured on the
+// board's counter (run with -icount shift=0: 1 ns of virtual time per instruction). It is also
+// the example main of a board: the three things a board provides are
+//   a clock        Mps2Clock below (the FPGAIO counter, node::Clock),
+//   frames in/out  the node's on_frame() and a node::FrameSink (rig.h's CycleSink),
+//   rule storage   the FCL text as a constant in flash (rule_text.h), loaded from that buffer.
+// Prints the first failures and one summary line; exits 0 when everything passed.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+#include "cases.h"
+#include "console.h"
+#include "goldens.h"
+#include "heap_guard.h"
+#include "mps2_counter.h"
+#include "scenarios.h"
+#include "stack_paint.h"
+#include "tolerances.h"
+
+namespace stiffis::mcu_test {
+namespace {
+
+constexpr std::size_t kKinds = 7;  // the enumerators of Kind
+constexpr int kPrintedFailures = 10;
+constexpr std::uint32_t kMeasuredCycles = 256;
+// The counter's 25 MHz at 1 GHz of virtual time (-icount shift=0): instructions per tick.
+constexpr std::uint32_t kInstructionsPerTick = 1'000'000'000 / mcu::kCounterHz;
+// Calibration: this many iterations of a two-instruction loop, measured like a cycle.
+constexpr std::uint32_t kCalibrationIterations = 1'000'000;
+
+class Mps2Clock final : public node::Clock {
+ public:
+  std::int64_t now_ns() override { return mcu::counter_ns(); }
+};
+
+// Compares each observation with the next golden; keeps the worst error of each kind.
+class Checker final : public Observer {
+ public:
+  explicit Checker(const GoldenStream& goldens) : goldens_(goldens) {}
+
+  void observe(Kind kind, const char* what, std::size_t index, double value) override {
+    const std::size_t n = next_++;
+    if (n >= goldens_.count) {
+      fail(what, index, "more observations than goldens (stale goldens.h)");
+      return;
+    }
+    if (goldens_.kinds[n] != kind) {
+      fail(what, index, "kind differs from the golden's (stale goldens.h)");
+      return;
+    }
+    const double want = goldens_.values[n];
+    const double error = error_of(kind, value, want);
+    const auto k = static_cast<std::size_t>(kind);
+    if (!(error <= worst_[k])) worst_[k] = error;  // NaN sticks: it fails below
+    if (kind == Kind::kWireLsb && value != want) ++wire_differences_;
+    if (!(error <= tolerance(kind))) {
+      char got_text[24];
+      char want_text[24];
+      char error_text[24];
+      if (failures_ < kPrintedFailures) {
+        print_format("FAIL %s[%u] (%s): got %s, golden %s, error %s", what,
+                     static_cast<unsigned>(index), to_string(kind), format_number(value, got_text),
+                     format_number(want, want_text), format_number(error, error_text));
+      }
+      ++failures_;
+    }
+  }
+  void fail(const char* what, std::size_t index, const char* why) {
+    if (failures_ < kPrintedFailures)
+      print_format("FAIL %s[%u]: %s", what, static_cast<unsigned>(index), why);
+    ++failures_;
+  }
+  [[nodiscard]] bool complete() const { return next_ == goldens_.count; }
+  [[nodiscard]] int failures() const { return failures_; }
+  [[nodiscard]] std::size_t observations() const { return next_; }
+  [[nodiscard]] double worst(Kind kind) const { return worst_[static_cast<std::size_t>(kind)]; }
+  [[nodiscard]] std::uint32_t wire_differences() const { return wire_differences_; }
+
+ private:
+  const GoldenStream& goldens_;
+  std::size_t next_ = 0;
+  int failures_ = 0;
+  std::array<double, kKinds> worst_{};
+  std::uint32_t wire_differences_ = 0;
+};
+
+// Ticks of `iterations` passes of a loop of exactly two instructions (subs, bne).
+std::uint32_t ticks_of_known_loop(std::uint32_t iterations) {
+  const std::uint32_t start = mcu::counter_ticks();
+  asm volatile("1: subs %0, %0, #1\n bne 1b" : "+r"(iterations)::"cc");
+  return mcu::counter_ticks() - start;
+}
+
+// Ticks between two back-to-back counter reads: the measurement's own cost, subtracted.
+std::uint32_t ticks_of_nothing() {
+  const std::uint32_t start = mcu::counter_ticks();
+  return mcu::counter_ticks() - start;
+}
+
+struct CycleCost {
+  double instructions = 0;   // per whole cycle, the measurement's own cost subtracted
+  bool all_answered = true;  // every cycle sent its three frames
+};
+
+// kMeasuredCycles whole node cycles on posture 3, each timed alone (its JOINTS frames are
+// encoded outside the timed part), counters continuing the node's sequence.
+CycleCost measure_cycles(NodeRig& node, std::uint8_t first_sequence) {
+  CycleCost cost;
+  std::uint64_t ticks = 0;
+  std::uint64_t overhead = 0;
+  for (std::uint32_t i = 0; i < kMeasuredCycles; ++i) {
+    const auto frames = measured_cycle_frames(static_cast<std::uint8_t>(first_sequence + i));
+    const std::uint32_t start = mcu::counter_ticks();
+    node.run_cycle(frames);
+    ticks += mcu::counter_ticks() - start;
+    overhead += ticks_of_nothing();
+    cost.all_answered = cost.all_answered && node.sink.frames().size() == CycleSink::kCapacity;
+  }
+  cost.instructions =
+      static_cast<double>((ticks - overhead) * kInstructionsPerTick) / kMeasuredCycles;
+  return cost;
+}
+
+Rig rig;  // .bss: the scenarios' whole working memory
+
+}  // namespace
+}  // namespace stiffis::mcu_test
+
+int main() {
+  using namespace stiffis;
+  using namespace stiffis::mcu_test;
+  print_format("mcu: Cortex-M4F image, %s core, %u golden observations",
+               kFloatImage ? "float" : "double", static_cast<unsigned>(kGoldens.count));
+  Mps2Clock clock;
+  Checker checker(kGoldens);
+  const bool ran = run_scenarios(rig, clock, checker);
+  if (!ran) checker.fail("scenarios", 0, "a step could not run (rules or model refused)");
+  if (ran && !checker.complete()) checker.fail("goldens", 0, "fewer observations than goldens");
+  const fuzzy::Range range = rig.rules.rules.system.outputs[0].range;
+  if (ran && static_cast<double>(range.max - range.min) !=
+                 static_cast<double>(static_cast<fuzzy::Scalar>(32.61) -
+                                     static_cast<fuzzy::Scalar>(0.0361)))
+    checker.fail("stability range", 0, "not the [0.0361, 32.61] tolerances.h assumes");
+
+  char text[24];
+  char bound[24];
+  for (Kind kind : {Kind::kStiffness, Kind::kDeformation, Kind::kCondition, Kind::kStability,
+                    Kind::kDecoded, Kind::kWireLsb, Kind::kExact}) {
+    print_format("mcu: worst %s %s (tolerance %s)", to_string(kind),
+                 format_number(checker.worst(kind), text), format_number(tolerance(kind), bound));
+  }
+  print_format("mcu: wire: %u of %u quantized RESULT/INDICES fields differ from the double build's",
+               static_cast<unsigned>(checker.wire_differences()),
+               static_cast<unsigned>(kPostureCount * 6));
+
+  // The method: a loop of known length measured as the cycles are.
+  const std::uint32_t known = 2 * kCalibrationIterations;
+  const std::uint32_t measured =
+      (ticks_of_known_loop(kCalibrationIterations) - ticks_of_nothing()) * kInstructionsPerTick;
+  const std::uint32_t off = measured > known ? measured - known : known - measured;
+  print_format("mcu: calibration: a loop of %lu instructions measured as %lu",
+               static_cast<unsigned long>(known), static_cast<unsigned long>(measured));
+  if (off > known / 1000)
+    checker.fail("calibration", 0, "not 1 instruction per ns: -icount shift=0?");
+
+  if (ran) {
+    const CycleCost cost = measure_cycles(*rig.node, static_cast<std::uint8_t>(kPostureCount + 1));
+    if (!cost.all_answered) checker.fail("measured cycle", 0, "did not send its three frames");
+    print_format(
+        "mcu: cycle_instructions %s (%u whole node cycles: 3 JOINTS in, RESULT, "
+        "INDICES, STATUS out)",
+        format_number(cost.instructions, text), static_cast<unsigned>(kMeasuredCycles));
+  }
+  const std::uint32_t heap = mcu::heap_requests();
+  print_format("mcu: heap_requests %lu", static_cast<unsigned long>(heap));
+  if (heap != 0) checker.fail("heap", 0, "the core asked for heap memory");
+  print_format("mcu: stack_high_water_bytes %u of %u",
+               static_cast<unsigned>(mcu::stack_high_water_bytes()),
+               static_cast<unsigned>(mcu::stack_size_bytes()));
+
+  if (checker.failures() != 0) {
+    print_format("mcu: FAIL: %d failures in %u observations", checker.failures(),
+                 static_cast<unsigned>(checker.observations()));
+    return 1;
+  }
+  print_format("mcu: PASS: %u observations within tolerance, no heap",
+               static_cast<unsigned>(checker.observations()));
+  return 0;
+}
