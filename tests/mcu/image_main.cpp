@@ -174,6 +174,19 @@ int main() {
         "INDICES, STATUS out)",
         format_number(cost.instructions, text), static_cast<unsigned>(kMeasuredCycles));
   }
+  // What a board's node keeps in RAM, structure by structure (the report's memory table).
+  print_format("mcu: sizeof cycle::Model %u", static_cast<unsigned>(sizeof(cycle::Model)));
+  print_format("mcu: sizeof cycle::PreparedRules %u (fuzzy::System %u + fuzzy::Workspace %u)",
+               static_cast<unsigned>(sizeof(cycle::PreparedRules)),
+               static_cast<unsigned>(sizeof(fuzzy::System)),
+               static_cast<unsigned>(sizeof(fuzzy::Workspace)));
+  print_format(
+      "mcu: sizeof node::ReceiveCycle %u (cycle::Workspace %u + 3 x "
+      "cycle::LatencyHistogram %u)",
+      static_cast<unsigned>(sizeof(node::ReceiveCycle)),
+      static_cast<unsigned>(sizeof(cycle::Workspace)),
+      static_cast<unsigned>(sizeof(cycle::LatencyHistogram)));
+  print_format("mcu: sizeof node::Supervisor %u", static_cast<unsigned>(sizeof(node::Supervisor)));
   const std::uint32_t heap = mcu::heap_requests();
   print_format("mcu: heap_requests %lu", static_cast<unsigned long>(heap));
   if (heap != 0) checker.fail("heap", 0, "the core asked for heap memory");
