@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 
 #include "cases.h"
 #include "console.h"
@@ -136,6 +137,12 @@ int main() {
                kFloatImage ? "float" : "double", static_cast<unsigned>(kGoldens.count));
   Mps2Clock clock;
   Checker checker(kGoldens);
+  // The heap guard itself: a request through a pointer the compiler cannot see through must
+  // be refused and counted, or "no heap" below would prove nothing.
+  void* (*volatile allocate)(std::size_t) = std::malloc;
+  if (allocate(16) != nullptr || mcu::heap_requests() != 1)
+    checker.fail("heap guard", 0, "malloc was not refused and counted");
+  const std::uint32_t guard_requests = mcu::heap_requests();
   const bool ran = run_scenarios(rig, clock, checker);
   if (!ran) checker.fail("scenarios", 0, "a step could not run (rules or model refused)");
   if (ran && !checker.complete()) checker.fail("goldens", 0, "fewer observations than goldens");
@@ -187,12 +194,14 @@ int main() {
       static_cast<unsigned>(sizeof(cycle::Workspace)),
       static_cast<unsigned>(sizeof(cycle::LatencyHistogram)));
   print_format("mcu: sizeof node::Supervisor %u", static_cast<unsigned>(sizeof(node::Supervisor)));
-  const std::uint32_t heap = mcu::heap_requests();
+  const std::uint32_t heap = mcu::heap_requests() - guard_requests;
   print_format("mcu: heap_requests %lu", static_cast<unsigned long>(heap));
   if (heap != 0) checker.fail("heap", 0, "the core asked for heap memory");
-  print_format("mcu: stack_high_water_bytes %u of %u",
-               static_cast<unsigned>(mcu::stack_high_water_bytes()),
+  const std::size_t stack = mcu::stack_high_water_bytes();
+  print_format("mcu: stack_high_water_bytes %u of %u", static_cast<unsigned>(stack),
                static_cast<unsigned>(mcu::stack_size_bytes()));
+  // All of it used: the stack may have run on into .bss, and every result above is suspect.
+  if (stack >= mcu::stack_size_bytes()) checker.fail("stack", 0, "the whole stack was used");
 
   if (checker.failures() != 0) {
     print_format("mcu: FAIL: %d failures in %u observations", checker.failures(),

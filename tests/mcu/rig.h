@@ -1,6 +1,7 @@
 #pragma once
 // Everything the MCU scenarios work in: the pipeline model, the shipped rules prepared for the
-// cycle, an engine and a kernel workspace for the direct checks, an assembler, and the node
+// cycle (whose engine workspace the direct engine checks use too, before the node runs), a
+// kernel workspace for the direct checks, an assembler, and the node
 // (receive cycle + supervision) driven without an OS through small fakes. Large (several fuzzy
 // workspaces): the image keeps one Rig in .bss, the host a static one.
 //
@@ -16,6 +17,7 @@
 #include <stiffis/cycle/pipeline.h>
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/node/frame_sink.h>
+#include <stiffis/node/log.h>
 #include <stiffis/node/receive_cycle.h>
 #include <stiffis/node/sample_assembler.h>
 #include <stiffis/node/supervisor.h>
@@ -39,15 +41,25 @@ class CycleSink final : public node::FrameSink {
   std::size_t count_ = 0;
 };
 
+/// A log that keeps no text, only the number of lines (the supervision's are not checked).
+class CountingLog final : public node::Log {
+ public:
+  void write(const char*) override { ++lines_; }
+  [[nodiscard]] std::uint32_t lines() const { return lines_; }  ///< lines written
+
+ private:
+  std::uint32_t lines_ = 0;
+};
+
 /// The node as a board runs it: one receive cycle, one supervision, their shared state, the
-/// fixed shipped rules, a log kept in fixed storage and the board's clock.
+/// fixed shipped rules, a log and the board's clock.
 struct NodeRig {
   /// `model` and `rules` must outlive the rig; the first rule set is adopted here.
   NodeRig(const cycle::Model& model, cycle::PreparedRules& rules, node::Clock& clock);
   node::Clock& clock;             ///< the board's clock (the rig's times are on it)
   node::SharedState shared;       ///< receive cycle <-> supervision
   node::fake::FixedRules source;  ///< the shipped rules, no reload
-  node::fake::RecordingLog log;   ///< the supervision's lines
+  CountingLog log;                ///< the supervision's lines, counted
   node::ReceiveCycle receive;     ///< decode, assemble, kernel, engine, encode
   node::Supervisor supervisor;    ///< STATUS
   CycleSink sink;                 ///< what one cycle sent
@@ -60,7 +72,6 @@ struct NodeRig {
 struct Rig {
   cycle::Model model;               ///< UR5e preset, default load and damping
   cycle::PreparedRules rules;       ///< the shipped FCL, bound as the firmware binds it
-  fuzzy::Workspace engine;          ///< for the direct engine checks
   stiffness::Workspace kernel;      ///< for the direct kernel checks
   stiffness::Output kernel_output;  ///< the last kernel output
   node::SampleAssembler assembler;  ///< for the assembler's sequences

@@ -60,7 +60,6 @@ bool load_rules(Rig& rig, Observer& o) {
   if (!bound) return false;
   rig.rules.rules.generation = 1;
   cycle::prepare_rules(rig.rules);
-  fuzzy::reset(system, rig.engine);
   return true;
 }
 
@@ -95,7 +94,7 @@ void kernel_and_engine_on_postures(Rig& rig, Observer& o) {
         static_cast<fuzzy::Scalar>(out.deflection_mm), static_cast<fuzzy::Scalar>(kDampingRatio)};
     std::array<fuzzy::Scalar, fuzzy::kMaxOutputs> outputs{};
     exact_enum(o, "engine.posture_status", p,
-               fuzzy::evaluate(rig.rules.rules.system, rig.engine, inputs, outputs));
+               fuzzy::evaluate(rig.rules.rules.system, rig.rules.fuzzy, inputs, outputs));
     o.observe(Kind::kStability, "engine.posture_stability", p, as_double(outputs[0]));
   }
 }
@@ -108,8 +107,8 @@ void engine_on_fixed_inputs(Rig& rig, Observer& o) {
                                                  static_cast<fuzzy::Scalar>(x[2])};
     std::array<fuzzy::Scalar, fuzzy::kMaxOutputs> outputs{};
     exact_enum(o, "engine.status", i,
-               fuzzy::evaluate(rig.rules.rules.system, rig.engine, inputs, outputs));
-    exact(o, "engine.output_flags", i, rig.engine.report().output_flags[0]);
+               fuzzy::evaluate(rig.rules.rules.system, rig.rules.fuzzy, inputs, outputs));
+    exact(o, "engine.output_flags", i, rig.rules.fuzzy.report().output_flags[0]);
     o.observe(Kind::kStability, "engine.stability", i, as_double(outputs[0]));
   }
 }
