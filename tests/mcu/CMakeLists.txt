@@ -30,8 +30,17 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
 else()
   add_executable(stiffis-mcu-goldens make_goldens.cpp)
   target_link_libraries(stiffis-mcu-goldens PRIVATE stiffis_mcu_scenarios stiffis_warnings)
-  add_test(NAME mcu_goldens_fresh
-           COMMAND sh -c "\"$1\" | diff -u \"$2\" - && echo 'goldens.h is current'" sh
-                   $<TARGET_FILE:stiffis-mcu-goldens> ${CMAKE_CURRENT_SOURCE_DIR}/goldens.h)
-  set_tests_properties(mcu_goldens_fresh PROPERTIES LABELS unit)
+  # The goldens are the release build's numbers (g++ -O3). Another compiler or -O0 may round a
+  # last digit differently, so the sanitizer build (clang, Debug) only runs the scenarios, for
+  # ASan and UBSan, and does not compare.
+  if(STIFFIS_SANITIZE)
+    add_test(NAME mcu_goldens_run COMMAND sh -c "\"$1\" >/dev/null" sh
+                                          $<TARGET_FILE:stiffis-mcu-goldens>)
+    set_tests_properties(mcu_goldens_run PROPERTIES LABELS unit)
+  else()
+    add_test(NAME mcu_goldens_fresh
+             COMMAND sh -c "\"$1\" | diff -u \"$2\" - && echo 'goldens.h is current'" sh
+                     $<TARGET_FILE:stiffis-mcu-goldens> ${CMAKE_CURRENT_SOURCE_DIR}/goldens.h)
+    set_tests_properties(mcu_goldens_fresh PROPERTIES LABELS unit)
+  endif()
 endif()

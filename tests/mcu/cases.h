@@ -12,7 +12,9 @@
 
 namespace stiffis::mcu_test {
 
-inline constexpr std::size_t kPostureCount = 5;        ///< the study's postures
+// readme-tests: cortex-m4f-image 5
+inline constexpr std::size_t kPostureCount = 5;  ///< the study's postures
+// readme-tests: cortex-m4f-image 200
 inline constexpr std::size_t kEngineInputCount = 200;  ///< the fixed engine inputs
 inline constexpr std::size_t kJoints = 6;              ///< joint angles per posture
 

@@ -196,7 +196,8 @@ int main() {
   print_format("mcu: sizeof node::Supervisor %u", static_cast<unsigned>(sizeof(node::Supervisor)));
   const std::uint32_t heap = mcu::heap_requests() - guard_requests;
   print_format("mcu: heap_requests %lu", static_cast<unsigned long>(heap));
-  if (heap != 0) checker.fail("heap", 0, "the core asked for heap memory");
+  if (heap != 0)
+    checker.fail("heap", 0, "the core asked for heap memory");  // readme-tests: cortex-m4f-image 0
   const std::size_t stack = mcu::stack_high_water_bytes();
   print_format("mcu: stack_high_water_bytes %u of %u", static_cast<unsigned>(stack),
                static_cast<unsigned>(mcu::stack_size_bytes()));

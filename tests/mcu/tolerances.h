@@ -43,11 +43,11 @@ inline constexpr double kStabilityRange = 32.61 - 0.0361;
     case Kind::kStiffness:
     case Kind::kDeformation:
     case Kind::kCondition:
-      return kFloatImage ? 1e-5 : 1e-12;
+      return kFloatImage ? 1e-5 : 1e-12;  // readme-tests: cortex-m4f-image 1e-5 1e-12
     case Kind::kStability:
-      return kFloatImage ? 1e-4 : 1e-12;
+      return kFloatImage ? 1e-4 : 1e-12;  // readme-tests: cortex-m4f-image 1e-4
     case Kind::kDecoded:
-      return kFloatImage ? 1e-6 : 1e-12;
+      return kFloatImage ? 1e-6 : 1e-12;  // readme-tests: cortex-m4f-image 1e-6
     case Kind::kWireLsb:
       return kFloatImage ? 1 : 0;
   }
