@@ -173,8 +173,14 @@ int main() {
   if (off > known / 1000)
     checker.fail("calibration", 0, "not 1 instruction per ns: -icount shift=0?");
 
+  // The stack so far (start-up: loading, the model's preparation, every check), then painted
+  // again so that the measured cycles' own peak is seen alone.
+  const std::size_t checks_stack = mcu::stack_high_water_bytes();
+  std::size_t cycle_stack = 0;
   if (ran) {
+    mcu::paint_stack();
     const CycleCost cost = measure_cycles(*rig.node, static_cast<std::uint8_t>(kPostureCount + 1));
+    cycle_stack = mcu::stack_high_water_bytes();
     if (!cost.all_answered) checker.fail("measured cycle", 0, "did not send its three frames");
     print_format(
         "mcu: cycle_instructions %s (%u whole node cycles: 3 JOINTS in, RESULT, "
@@ -198,9 +204,10 @@ int main() {
   print_format("mcu: heap_requests %lu", static_cast<unsigned long>(heap));
   if (heap != 0)
     checker.fail("heap", 0, "the core asked for heap memory");  // readme-tests: cortex-m4f-image 0
-  const std::size_t stack = mcu::stack_high_water_bytes();
-  print_format("mcu: stack_high_water_bytes %u of %u", static_cast<unsigned>(stack),
-               static_cast<unsigned>(mcu::stack_size_bytes()));
+  const std::size_t stack = checks_stack > cycle_stack ? checks_stack : cycle_stack;
+  print_format("mcu: stack_high_water_bytes %u of %u (start-up and checks %u, a node cycle %u)",
+               static_cast<unsigned>(stack), static_cast<unsigned>(mcu::stack_size_bytes()),
+               static_cast<unsigned>(checks_stack), static_cast<unsigned>(cycle_stack));
   // All of it used: the stack may have run on into .bss, and every result above is suspect.
   if (stack >= mcu::stack_size_bytes()) checker.fail("stack", 0, "the whole stack was used");
 
