@@ -1,8 +1,10 @@
 // The 8-byte atomic operations that GCC calls out of line on ARMv7E-M (which has LDREX/STREX
 // for up to 4 bytes, and no LDREXD): made indivisible by masking interrupts (PRIMASK) around
-// them. Correct on a single core, which is what STIFFIS_NODE_ATOMICS_BY_IRQ_MASK promises
-// node::SharedState; a multi-core part needs a hardware spinlock instead. The memory-order
-// argument is ignored: with interrupts masked the access is sequentially consistent on one core.
+// them. Only load and store: node::SharedState uses no other 8-byte operation, and one it
+// started to use would fail the link (an undefined __atomic_*_8), not run untested code. Correct on
+// a single core, which is what STIFFIS_NODE_ATOMICS_BY_IRQ_MASK promises node::SharedState; a
+// multi-core part needs a hardware spinlock instead. The memory-order argument is ignored: with
+// interrupts masked the access is sequentially consistent on one core.
 #include <cstdint>
 
 namespace {
@@ -31,27 +33,6 @@ std::uint64_t __atomic_load_8(const volatile void* address, int) {
 void __atomic_store_8(volatile void* address, std::uint64_t value, int) {
   const InterruptMask mask;
   *static_cast<volatile std::uint64_t*>(address) = value;
-}
-
-std::uint64_t __atomic_exchange_8(volatile void* address, std::uint64_t value, int) {
-  const InterruptMask mask;
-  auto* word = static_cast<volatile std::uint64_t*>(address);
-  const std::uint64_t old = *word;
-  *word = value;
-  return old;
-}
-
-bool __atomic_compare_exchange_8(volatile void* address, void* expected, std::uint64_t desired,
-                                 bool, int, int) {
-  const InterruptMask mask;
-  auto* word = static_cast<volatile std::uint64_t*>(address);
-  auto* want = static_cast<std::uint64_t*>(expected);
-  if (*word == *want) {
-    *word = desired;
-    return true;
-  }
-  *want = *word;
-  return false;
 }
 
 }  // extern "C"
