@@ -66,9 +66,11 @@ if(NOT STIFFIS_SCALAR STREQUAL "double")
   add_compile_definitions(STIFFIS_FUZZY_SCALAR=${STIFFIS_SCALAR})
 endif()
 # Bare metal (the mcu presets): one core, so node::SharedState's 64-bit atomics are made
-# indivisible by masking interrupts (firmware/mcu provides the __atomic_*_8 functions).
+# indivisible by masking interrupts (firmware/mcu provides the __atomic_*_8 functions); the
+# node's four latency histograms cover 2^24 ns (16.8 ms) instead of all of uint64: 5 KiB each,
+# not 15.
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  add_compile_definitions(STIFFIS_NODE_ATOMICS_BY_IRQ_MASK)
+  add_compile_definitions(STIFFIS_NODE_ATOMICS_BY_IRQ_MASK STIFFIS_LATENCY_RANGE_BITS=24)
 endif()
 add_subdirectory(lib)
 # The wasm preset: the core, the lint and their C ABI for the `stiffis studio` page, nothing else

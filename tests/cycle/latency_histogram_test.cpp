@@ -1,5 +1,6 @@
 // LatencyHistogram: exact count/min/max, percentiles within one bucket (<= 1/32 above the true
-// order statistic, never below), bucket edges contiguous over all of uint64, no heap.
+// order statistic, never below), bucket edges contiguous over all of uint64, no heap. Built
+// twice: with the default range (all of uint64) and as the mcu presets build it (2^24 ns).
 #include <stiffis/cycle/latency_histogram.h>
 
 #include <gtest/gtest.h>
@@ -76,6 +77,19 @@ TEST(LatencyHistogram, PercentilesBracketTheExactOrderStatistics) {
     EXPECT_LE(static_cast<double>(reported), static_cast<double>(exact) * (1.0 + 1.0 / 32.0)) << p;
   }
   EXPECT_EQ(h->percentile(1.0), values.back());
+}
+
+TEST(LatencyHistogram, ValuesBeyondTheRangeShareTheLastBucketAndReadTheMaximum) {
+  constexpr unsigned kBits = LatencyHistogram::kRangeBits;
+  const std::uint64_t beyond = kBits < 64 ? (std::uint64_t{1} << kBits) + 12'345 : UINT64_MAX;
+  EXPECT_EQ(LatencyHistogram::bucket_of(beyond), LatencyHistogram::kBucketCount - 1);
+  const auto h = std::make_unique<LatencyHistogram>();
+  h->record(1'000);
+  h->record(beyond);
+  EXPECT_EQ(h->max(), beyond);
+  EXPECT_EQ(h->percentile(1.0), beyond);
+  EXPECT_EQ(h->percentile(0.5),
+            LatencyHistogram::bucket_upper_edge(LatencyHistogram::bucket_of(1'000)));
 }
 
 TEST(LatencyHistogram, RecordAndPercentileDoNotAllocate) {

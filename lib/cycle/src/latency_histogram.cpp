@@ -13,11 +13,13 @@ std::size_t LatencyHistogram::bucket_of(std::uint64_t value_ns) {
   if (value_ns < 2 * kSubBuckets) return static_cast<std::size_t>(value_ns);
   // value = m << e with m in [32, 64): bucket e * 32 + m.
   const unsigned exponent = static_cast<unsigned>(std::bit_width(value_ns)) - kSubBucketBits - 1;
-  return static_cast<std::size_t>(exponent * kSubBuckets + (value_ns >> exponent));
+  const auto index = static_cast<std::size_t>(exponent * kSubBuckets + (value_ns >> exponent));
+  return index < kBucketCount ? index : kBucketCount - 1;  // beyond the range: the last bucket
 }
 
 std::uint64_t LatencyHistogram::bucket_upper_edge(std::size_t index) {
   if (index < 2 * kSubBuckets) return index;
+  if (index >= kBucketCount - 1) return UINT64_MAX;  // the last bucket holds the rest of uint64
   const std::uint64_t exponent = index / kSubBuckets - 1;
   const std::uint64_t mantissa = index - exponent * kSubBuckets;
   if (mantissa + 1 >= (std::uint64_t{1} << (64 - exponent))) return UINT64_MAX;

@@ -6,6 +6,11 @@
 // percentile is the upper edge of its bucket: never below the true value, at most 1/32 (3.1 %)
 // above it, and never above the recorded maximum. count, min and max are exact.
 //
+// Range: the buckets cover every value below 2^STIFFIS_LATENCY_RANGE_BITS ns (default 64: all
+// of uint64, 1,920 buckets, 15 KiB); a value at or above it lands in the last bucket, whose upper
+// edge is UINT64_MAX, so a percentile there reads the recorded maximum. A microcontroller build
+// sets 24 (16.8 ms, 640 buckets, 5 KiB: far beyond any deadline of the cycle).
+//
 // Cost: record() is O(1) (a bit_width and an increment); percentile() is O(kBucketCount).
 // Memory: fixed size (kBucketCount 64-bit counters), no heap: keep it static or inside a
 // longer-lived object rather than on a small stack. Errors: none (every uint64 value has a
@@ -17,10 +22,18 @@
 
 namespace stiffis::cycle {
 
+#ifndef STIFFIS_LATENCY_RANGE_BITS
+#define STIFFIS_LATENCY_RANGE_BITS 64
+#endif
+
 class LatencyHistogram {
  public:
   static constexpr unsigned kSubBucketBits = 5;  ///< 32 buckets per octave
-  static constexpr std::size_t kBucketCount = (64 - kSubBucketBits) * 32 + 32;  ///< all of uint64
+  /// Values below 2^kRangeBits ns have buckets of their own; larger ones share the last.
+  static constexpr unsigned kRangeBits = STIFFIS_LATENCY_RANGE_BITS;
+  static_assert(kRangeBits > kSubBucketBits + 1 && kRangeBits <= 64, "6 < range bits <= 64");
+  static constexpr std::size_t kBucketCount =
+      (kRangeBits - kSubBucketBits) * 32 + 32;  ///< up to 2^kRangeBits - 1, and one beyond
 
   /// Add one duration (ns).
   void record(std::uint64_t value_ns);
