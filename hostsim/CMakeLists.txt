@@ -32,7 +32,7 @@ target_compile_definitions(stiffis PRIVATE
 # .ci/deps already), small, and keeps zlib/CRC details out of this project.
 find_package(PNG REQUIRED)
 target_link_libraries(stiffis PRIVATE PNG::PNG)
-target_link_libraries(stiffis PRIVATE stiffis_fuzzy stiffis_ruleformat stiffis_kinematics
+target_link_libraries(stiffis PRIVATE stiffis_fuzzy stiffis_ruleformat stiffis_text stiffis_kinematics
                       stiffis_stiffness stiffis_calibration stiffis_hostio stiffis_svg_canvas
                       stiffis_loop_base)  # loop_base: the signalfd of `studio`
 # `stiffis plan`: the planner, the rule file's stability through the cycle's bindings, hostsim's

@@ -16,8 +16,10 @@ target_link_libraries(stiffis_loop_base PUBLIC stiffis_node Threads::Threads
                       PRIVATE stiffis_hostio stiffis_warnings)
 
 # The cycle needs the kernel, the rule readers and the codec (lib/ is added before firmware/).
-if(NOT (TARGET stiffis_stiffness AND TARGET stiffis_ruleformat AND TARGET stiffis_node))
-  message(STATUS "stiffis-firmware: kernel, ruleformat or node library missing: loop not built")
+# stiffis_text: the messages of a refused rule file, with their numbers.
+if(NOT (TARGET stiffis_stiffness AND TARGET stiffis_ruleformat AND TARGET stiffis_node
+        AND TARGET stiffis_text))
+  message(STATUS "stiffis-firmware: kernel, ruleformat, node or text library missing: loop not built")
   return()
 endif()
 add_library(stiffis_loop STATIC
@@ -28,7 +30,7 @@ add_library(stiffis_loop STATIC
 )
 # The stats structs embed the transport's counters (firmware_stats.h), hence stiffis_transport.
 target_link_libraries(stiffis_loop PUBLIC stiffis_loop_base stiffis_node stiffis_ruleformat
-                      stiffis_transport PRIVATE stiffis_hostio stiffis_warnings)
+                      stiffis_text stiffis_transport PRIVATE stiffis_hostio stiffis_warnings)
 
 if(TARGET stiffis_transport)
   add_library(stiffis_loop_threads STATIC realtime_threads.cpp)

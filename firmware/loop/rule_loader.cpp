@@ -3,6 +3,8 @@
 #include <array>
 
 #include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/text/bind_error.h>
+#include <stiffis/text/diagnostic.h>
 #include "hostio/read_file.h"
 
 namespace stiffis::firmware {

@@ -7,6 +7,7 @@
 #include <stiffis/kinematics/chain.h>
 #include <stiffis/kinematics/robot_file.h>
 #include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/text/robot_file_writer.h>
 
 #include <algorithm>
 #include <cmath>

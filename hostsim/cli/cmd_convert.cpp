@@ -1,6 +1,8 @@
 // `stiffis convert IN OUT`: FCL <-> MATLAB .fis, by the files' extensions.
 #include <iostream>
 
+#include <stiffis/text/diagnostic.h>
+
 #include "args.h"
 #include "commands.h"
 #include "hostio/replace_file.h"
@@ -36,6 +38,7 @@ int run_convert(int argc, char** argv) {
       auto check = std::make_unique<fuzzy::System>();
       fuzzy::Diagnostic error;
       if (!ruleformat::load(out_format, text, *check, error)) {
+        text::render_numbers(error);
         throw RuleFileError(format_located(out_path + " (as written)", text, error.where, "error",
                                            error.message(), true));
       }

@@ -6,6 +6,7 @@
 
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/fuzzy/membership.h>
+#include <stiffis/text/diagnostic.h>
 #include "args.h"
 #include "commands.h"
 #include "csv.h"
@@ -73,6 +74,7 @@ void apply_defuzzifier_options(const ParsedArgs& args, RuleFile& file) {
   }
   fuzzy::Diagnostic error;
   if (!fuzzy::validate(s, error)) {
+    text::render_numbers(error);
     throw UsageError(std::string("the options make the system invalid: ") +
                      std::string(error.message()));
   }

@@ -15,6 +15,8 @@
 #include <functional>
 #include <iostream>
 
+#include <stiffis/text/diagnostic.h>
+
 #include "args.h"
 #include "commands.h"
 #include "hostio/read_file.h"
@@ -133,6 +135,7 @@ int save_file(const Studio& s, const std::string& text, std::string& body) {
     fuzzy::System probe;
     fuzzy::Diagnostic error;
     (void)ruleformat::load(rule_format_for(s.file_path), text, probe, error);
+    text::render_numbers(error);
     body = json_answer([&](studio::JsonWriter& j) {
       j.key("ok").value(false).key("error").value(e.what());
       j.key("diagnostics").begin_array().begin_object();

@@ -1,5 +1,7 @@
 #include "rule_file.h"
 
+#include <stiffis/text/diagnostic.h>
+
 #include "args.h"
 #include "hostio/read_file.h"
 #include "rule_writer.h"
@@ -51,6 +53,7 @@ RuleFile load_rule_text(const std::string& path, std::string text) {
   file.system = std::make_unique<fuzzy::System>();
   fuzzy::Diagnostic error;
   if (!ruleformat::load(file.format, file.text, *file.system, error)) {
+    text::render_numbers(error);
     throw RuleFileError(format_located(path, file.text, error.where, "error", error.message(),
                                        /*excerpt=*/true));
   }
@@ -62,6 +65,7 @@ std::string write_rules(const RuleFile& in, ruleformat::RuleFormat format,
   std::string text;
   fuzzy::Diagnostic error;
   if (!write_rule_text(in.text, *in.system, format, text, error)) {
+    text::render_numbers(error);
     throw RuleFileError(path_for_messages + ": error: " + std::string(error.message()) + "\n");
   }
   return text;

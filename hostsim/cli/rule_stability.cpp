@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include <stiffis/cycle/pipeline.h>
+#include <stiffis/text/bind_error.h>
 #include "rule_file.h"
 
 namespace stiffis::cli {

@@ -11,6 +11,7 @@
 #include <stiffis/fuzzy/diagnostic.h>
 #include <stiffis/fuzzy/system.h>
 #include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/text/rule_writer.h>
 
 namespace stiffis::cli {
 

@@ -18,6 +18,7 @@
 #include <stiffis/kinematics/ur5e_joint_stiffness.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/stiffness/kernel.h>
+#include <stiffis/text/robot_file_writer.h>
 #include "allocation_counter.h"
 
 namespace {

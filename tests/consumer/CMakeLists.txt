@@ -32,7 +32,7 @@ list(JOIN configure_args "|" configure_args)
 if(STIFFIS_INSTALL)
   # What the install must hold, stated here rather than taken from cmake/install.cmake, so that
   # a component, header or file the install rules lose shows up as missing.
-  set(components fuzzy ruleformat kinematics stiffness planner canproto cycle node)
+  set(components fuzzy ruleformat kinematics stiffness planner canproto cycle node text)
   set(roots "")
   set(files ${CMAKE_INSTALL_LIBDIR}/cmake/stiffis/stiffisConfig.cmake
       ${CMAKE_INSTALL_LIBDIR}/cmake/stiffis/stiffisConfigVersion.cmake

@@ -17,6 +17,7 @@
 #include <stiffis/fuzzy/membership.h>
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/ruleformat/fcl.h>
+#include <stiffis/text/bind_error.h>
 
 namespace stiffis::cycle {
 namespace {

@@ -6,6 +6,6 @@ foreach(source ${fuzz_sources})
   add_executable(${name} ${source})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${name} PRIVATE stiffis_warnings stiffis_fuzzy stiffis_ruleformat
+  target_link_libraries(${name} PRIVATE stiffis_warnings stiffis_fuzzy stiffis_ruleformat stiffis_text
                         stiffis_canproto stiffis_node)
 endforeach()

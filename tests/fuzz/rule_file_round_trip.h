@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/text/rule_writer.h>
 #include "location_within_input.h"
 
 namespace stiffis::fuzz {

@@ -1,6 +1,6 @@
 stiffis_add_test(fuzzy_membership_test membership_test.cpp LIBS stiffis_fuzzy)
 stiffis_add_test(fuzzy_engine_test engine_test.cpp LIBS stiffis_fuzzy)
-stiffis_add_test(fuzzy_validate_test validate_test.cpp LIBS stiffis_fuzzy)
+stiffis_add_test(fuzzy_validate_test validate_test.cpp LIBS stiffis_fuzzy stiffis_text)
 
 # Differential test against fuzzylite 6.0 (Debian libfuzzylite-dev); its headers are not ours.
 # The anchor is required: without it the configure stops rather than drop the comparison.

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <stiffis/fuzzy/system.h>
+#include <stiffis/text/diagnostic.h>
 #include "test_systems.h"
 
 namespace stiffis::fuzzy {
@@ -18,10 +19,12 @@ System shipped() {
   return s;
 }
 
-// Expects validate() to fail with a message containing `needle`, at `line` (0: don't care).
+// Expects validate() to fail with a message containing `needle` once stiffis::text has written
+// its numbers in (as a host prints it), at `line` (0: don't care).
 void expect_error(const System& s, const std::string& needle, std::uint32_t line = 0) {
   Diagnostic error;
   ASSERT_FALSE(validate(s, error)) << "expected: " << needle;
+  text::render_numbers(error);
   EXPECT_NE(std::string(error.message()).find(needle), std::string::npos)
       << "message: " << error.message();
   if (line != 0) {
@@ -219,6 +222,47 @@ TEST(Validate, CountsAndNames) {
   s = shipped();
   s.inputs[0].term_count = 0;
   expect_error(s, "input 'stiffness' has no terms");
+}
+
+// The core keeps a message's numbers as values behind '#' marks; the text target writes them in
+// exactly as one vsnprintf of the whole message with "%.17g" / "%g" / "%.0f" would have, cut
+// included. Compared with the C library's own vsnprintf, so the expectation is computed, not
+// typed.
+TEST(Validate, NumbersAreKeptAsValuesAndWrittenInAsPrintfWould) {
+  System s = shipped();
+  s.inputs[1].range = {0.06, 0.0};
+  Diagnostic error;
+  ASSERT_FALSE(validate(s, error));
+  EXPECT_EQ(error.message(), "input 'deformation': range (# .. #) must be finite with min < max");
+  ASSERT_EQ(error.number_count, 2u);
+  EXPECT_EQ(error.numbers[0].value, 0.06);
+  EXPECT_EQ(error.numbers[0].offset, 28u);
+  EXPECT_EQ(error.numbers[1].offset, 33u);
+  text::render_numbers(error);
+  EXPECT_EQ(error.message(),
+            "input 'deformation': range (0.059999999999999998 .. 0) must be finite with min < max");
+  EXPECT_EQ(error.number_count, 0u);
+  text::render_numbers(error);  // nothing left to write: unchanged
+  EXPECT_EQ(error.message().substr(28, 20), "0.059999999999999998");
+
+  // Around the cut at kMaxMessage: a '#' in a quoted text is not a mark, a mark whose number
+  // crosses the cut or lies past it renders as printf's text does, for every filler length.
+  for (int fill = 120; fill <= 200; ++fill) {
+    const std::string pad(static_cast<std::size_t>(fill), 'x');
+    Diagnostic d;
+    d.set({1, 2}, {exact_number(0.1), general_number(1e12), whole_number(12345.0)},
+          "a%s#b '%s' # c # end", pad.c_str(), "q#q");
+    char want[600];
+    std::snprintf(want, sizeof want, "a%s%.17gb '%s' %g c %.0f end", pad.c_str(), 0.1, "q#q", 1e12,
+                  12345.0);
+    std::string expected(want);
+    if (expected.size() > Diagnostic::kMaxMessage) {
+      expected = expected.substr(0, Diagnostic::kMaxMessage - 3) + "...";
+    }
+    text::render_numbers(d);
+    EXPECT_EQ(d.message(), expected) << fill;
+    EXPECT_EQ(d.where.column, 2u);
+  }
 }
 
 TEST(Validate, DiagnosticTruncatesLongMessagesVisibly) {

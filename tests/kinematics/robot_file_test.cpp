@@ -11,6 +11,7 @@
 #include <string>
 
 #include <stiffis/kinematics/ur_presets.h>
+#include <stiffis/text/robot_file_writer.h>
 #include "allocation_counter.h"
 #include "random_postures.h"
 

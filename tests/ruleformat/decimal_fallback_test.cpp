@@ -14,6 +14,7 @@
 #include <string>
 
 #include "ruleformat/src/decimal_fallback.h"
+#include "text/src/shortest_fallback.h"
 
 namespace {
 

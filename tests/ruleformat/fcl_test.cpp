@@ -8,6 +8,8 @@
 #include <string>
 
 #include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/text/diagnostic.h>
+#include <stiffis/text/rule_writer.h>
 #include "allocation_counter.h"
 #include "ruleformat_test_util.h"
 

@@ -13,6 +13,7 @@
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/ruleformat/fcl.h>
 #include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/text/rule_writer.h>
 #include "allocation_counter.h"
 #include "ruleformat_test_util.h"
 

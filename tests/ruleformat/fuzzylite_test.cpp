@@ -17,6 +17,7 @@
 #include <stiffis/fuzzy/membership.h>
 #include <stiffis/ruleformat/fcl.h>
 #include <stiffis/ruleformat/fis.h>
+#include <stiffis/text/rule_writer.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

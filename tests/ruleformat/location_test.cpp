@@ -7,6 +7,7 @@
 #include <string>
 
 #include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/text/diagnostic.h>
 #include "../fuzz/location_within_input.h"
 #include "ruleformat_test_util.h"
 

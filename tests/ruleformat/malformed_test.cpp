@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/text/diagnostic.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

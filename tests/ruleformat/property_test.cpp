@@ -12,6 +12,7 @@
 #include <stiffis/fuzzy/engine.h>
 #include <stiffis/ruleformat/fcl.h>
 #include <stiffis/ruleformat/fis.h>
+#include <stiffis/text/rule_writer.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

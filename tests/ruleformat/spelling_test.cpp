@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <stiffis/fuzzy/system.h>
 #include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/text/rule_writer.h>
 
 #include <array>
 #include <cstdint>

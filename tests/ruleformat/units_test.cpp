@@ -10,6 +10,7 @@
 #include <string>
 
 #include <stiffis/ruleformat/ruleformat.h>
+#include <stiffis/text/rule_writer.h>
 #include "ruleformat_test_util.h"
 
 namespace stiffis::ruleformat {

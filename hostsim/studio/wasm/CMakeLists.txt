@@ -1,7 +1,8 @@
 # stiffis_core.js + stiffis_core.wasm: the core (fuzzy, ruleformat, kinematics, stiffness, the
-# cycle's input binding) and the lint of `stiffis check`, behind a small C ABI of JSON strings
-# and typed arrays, for the `stiffis studio` page. Built only by the `wasm` preset (Debian's
-# emscripten), into build-wasm/studio/ next to a copy of the page (hostsim/studio/web/).
+# cycle's input binding, text: the writers and the numbers of messages) and the lint of `stiffis
+# check`, behind a small C ABI of JSON strings and typed arrays, for the `stiffis studio` page.
+# Built only by the `wasm` preset (Debian's emscripten), into build-wasm/studio/ next to a copy of
+# the page (hostsim/studio/web/).
 set(cli_dir ${PROJECT_SOURCE_DIR}/hostsim/cli)
 set(studio_dir ${PROJECT_BINARY_DIR}/studio)
 
@@ -57,7 +58,8 @@ add_executable(stiffis_studio_core
 target_include_directories(stiffis_studio_core PRIVATE ${cli_dir} ${PROJECT_SOURCE_DIR}/firmware
                            ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(stiffis_studio_core PRIVATE stiffis_core_flags stiffis_fuzzy
-                      stiffis_ruleformat stiffis_kinematics stiffis_stiffness stiffis_cycle)
+                      stiffis_ruleformat stiffis_text stiffis_kinematics stiffis_stiffness
+                      stiffis_cycle)
 # A fixed memory, no growth: the rule text buffer (4 MiB, the CLI's rule-file limit), two number
 # buffers (1 MiB each) and the Systems are static; 32 MiB leaves room for the JSON strings.
 target_link_options(stiffis_studio_core PRIVATE

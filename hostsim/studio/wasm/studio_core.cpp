@@ -26,6 +26,7 @@
 #include <stiffis/kinematics/ur_presets.h>
 #include <stiffis/ruleformat/ruleformat.h>
 #include <stiffis/stiffness/kernel.h>
+#include <stiffis/text/diagnostic.h>
 #include "aggregated_set.h"
 #include "hostio/read_file.h"
 #include "json_writer.h"
@@ -134,7 +135,10 @@ void adopt(const fuzzy::System& s) {
 /// the construct it names.
 const char* commit_candidate() {
   fuzzy::Diagnostic error;
-  if (!fuzzy::validate(g_candidate, error)) return refuse(error.where, error.message());
+  if (!fuzzy::validate(g_candidate, error)) {
+    text::render_numbers(error);
+    return refuse(error.where, error.message());
+  }
   adopt(g_candidate);
   return accept();
 }
@@ -243,6 +247,7 @@ EMSCRIPTEN_KEEPALIVE const char* stiffis_load(std::size_t length, int format) {
                                                       : sniff_format(text);
   fuzzy::Diagnostic error;
   if (!ruleformat::load(chosen, text, g_candidate, error)) {
+    text::render_numbers(error);
     return refuse(error.where, error.message());
   }
   adopt(g_candidate);
@@ -357,6 +362,7 @@ EMSCRIPTEN_KEEPALIVE const char* stiffis_write(int format) {
   std::string text;
   fuzzy::Diagnostic error;
   if (!cli::write_rule_text(g_session.source_text, g_session.system, f, text, error)) {
+    text::render_numbers(error);
     return refuse(error.where, error.message());
   }
   JsonWriter json;

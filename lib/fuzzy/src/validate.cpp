@@ -127,10 +127,10 @@ bool check_term(const System& s, const char* role, const Name& variable, const T
   for (std::size_t k = 0; k < where.count; ++k) {
     const std::size_t i = where.index[k];
     if (!within_magnitude(p[i])) {
-      error.set(term.where,
-                "term '%.*s' of %s '%.*s': %s parameter %zu = %.17g is beyond +-%g, where its "
+      error.set(term.where, {exact_number(d(p[i])), general_number(kMaxMagnitude)},
+                "term '%.*s' of %s '%.*s': %s parameter %zu = # is beyond +-#, where its "
                 "moments would overflow",
-                tl, tn, role, vl, vn, kind_name(mf.kind), i + 1, d(p[i]), kMaxMagnitude);
+                tl, tn, role, vl, vn, kind_name(mf.kind), i + 1);
       return false;
     }
   }
@@ -138,44 +138,47 @@ bool check_term(const System& s, const char* role, const Name& variable, const T
   switch (mf.kind) {
     case MembershipKind::kTriangle:
       if (!(p[0] <= p[1] && p[1] <= p[2]) || !(p[0] < p[2])) {
-        error.set(term.where,
+        error.set(term.where, {exact_number(d(p[0])), exact_number(d(p[1])), exact_number(d(p[2]))},
                   "term '%.*s' of %s '%.*s': triangle needs a <= b <= c and a < c, got "
-                  "(%.17g, %.17g, %.17g)",
-                  tl, tn, role, vl, vn, d(p[0]), d(p[1]), d(p[2]));
+                  "(#, #, #)",
+                  tl, tn, role, vl, vn);
         return false;
       }
       break;
     case MembershipKind::kTrapezoid:
       if (!(p[0] <= p[1] && p[1] <= p[2] && p[2] <= p[3]) || !(p[0] < p[3])) {
         error.set(term.where,
+                  {exact_number(d(p[0])), exact_number(d(p[1])), exact_number(d(p[2])),
+                   exact_number(d(p[3]))},
                   "term '%.*s' of %s '%.*s': trapezoid needs a <= b <= c <= d and a < d, got "
-                  "(%.17g, %.17g, %.17g, %.17g)",
-                  tl, tn, role, vl, vn, d(p[0]), d(p[1]), d(p[2]), d(p[3]));
+                  "(#, #, #, #)",
+                  tl, tn, role, vl, vn);
         return false;
       }
       break;
     case MembershipKind::kGaussian:
       if (!(p[1] > 0)) {
-        error.set(term.where, "term '%.*s' of %s '%.*s': gaussian sigma must be > 0, got %.17g", tl,
-                  tn, role, vl, vn, d(p[1]));
+        error.set(term.where, {exact_number(d(p[1]))},
+                  "term '%.*s' of %s '%.*s': gaussian sigma must be > 0, got #", tl, tn, role, vl,
+                  vn);
         return false;
       }
       break;
     case MembershipKind::kGaussian2:
       if (!(p[1] > 0) || !(p[3] > 0)) {
-        error.set(term.where,
-                  "term '%.*s' of %s '%.*s': two-sided gaussian sigmas must be > 0, got %.17g "
-                  "and %.17g",
-                  tl, tn, role, vl, vn, d(p[1]), d(p[3]));
+        error.set(term.where, {exact_number(d(p[1])), exact_number(d(p[3]))},
+                  "term '%.*s' of %s '%.*s': two-sided gaussian sigmas must be > 0, got # "
+                  "and #",
+                  tl, tn, role, vl, vn);
         return false;
       }
       break;
     case MembershipKind::kBell:
       if (!(p[0] > 0) || !(p[1] > 0)) {
-        error.set(term.where,
-                  "term '%.*s' of %s '%.*s': bell width and slope must be > 0, got %.17g and "
-                  "%.17g",
-                  tl, tn, role, vl, vn, d(p[0]), d(p[1]));
+        error.set(term.where, {exact_number(d(p[0])), exact_number(d(p[1]))},
+                  "term '%.*s' of %s '%.*s': bell width and slope must be > 0, got # and "
+                  "#",
+                  tl, tn, role, vl, vn);
         return false;
       }
       break;
@@ -207,17 +210,17 @@ bool check_term(const System& s, const char* role, const Name& variable, const T
         const Point& pt = s.points[i];
         const std::size_t k = i - mf.first_point + 1;
         if (!finite(pt.x) || !finite(pt.y) || pt.y < 0 || pt.y > 1 || !within_magnitude(pt.x)) {
-          error.set(term.where,
-                    "term '%.*s' of %s '%.*s': point %zu (%.17g, %.17g) needs x within +-1e12 "
+          error.set(term.where, {exact_number(d(pt.x)), exact_number(d(pt.y))},
+                    "term '%.*s' of %s '%.*s': point %zu (#, #) needs x within +-1e12 "
                     "and y in [0, 1]",
-                    tl, tn, role, vl, vn, k, d(pt.x), d(pt.y));
+                    tl, tn, role, vl, vn, k);
           return false;
         }
         if (i > mf.first_point && !(pt.x > s.points[i - 1].x)) {
-          error.set(term.where,
-                    "term '%.*s' of %s '%.*s': point %zu has x = %.17g, not above the previous "
-                    "point's %.17g (x must be strictly ascending)",
-                    tl, tn, role, vl, vn, k, d(pt.x), d(s.points[i - 1].x));
+          error.set(term.where, {exact_number(d(pt.x)), exact_number(d(s.points[i - 1].x))},
+                    "term '%.*s' of %s '%.*s': point %zu has x = #, not above the previous "
+                    "point's # (x must be strictly ascending)",
+                    tl, tn, role, vl, vn, k);
           return false;
         }
       }
@@ -237,15 +240,17 @@ bool check_variable(const System& s, const char* role, const Variable& v, Diagno
     return false;
   }
   if (!finite(v.range.min) || !finite(v.range.max) || !(v.range.min < v.range.max)) {
-    error.set(v.where, "%s '%.*s': range (%.17g .. %.17g) must be finite with min < max", role, vl,
-              vn, d(v.range.min), d(v.range.max));
+    error.set(v.where, {exact_number(d(v.range.min)), exact_number(d(v.range.max))},
+              "%s '%.*s': range (# .. #) must be finite with min < max", role, vl, vn);
     return false;
   }
   if (!within_magnitude(v.range.min) || !within_magnitude(v.range.max)) {
-    error.set(v.where,
-              "%s '%.*s': range (%.17g .. %.17g) goes beyond +-%g, where its width and moments "
-              "would overflow",
-              role, vl, vn, d(v.range.min), d(v.range.max), kMaxMagnitude);
+    error.set(
+        v.where,
+        {exact_number(d(v.range.min)), exact_number(d(v.range.max)), general_number(kMaxMagnitude)},
+        "%s '%.*s': range (# .. #) goes beyond +-#, where its width and moments "
+        "would overflow",
+        role, vl, vn);
     return false;
   }
   if (v.term_count == 0) {
@@ -323,7 +328,7 @@ bool check_rule(const System& s, std::size_t index, const Rule& r, Diagnostic& e
     return false;
   }
   if (!finite(r.weight) || r.weight < 0 || r.weight > 1) {
-    error.set(r.where, "rule %u: weight %.17g is outside [0, 1]", n, d(r.weight));
+    error.set(r.where, {exact_number(d(r.weight))}, "rule %u: weight # is outside [0, 1]", n);
     return false;
   }
   if (r.token_count == 0 || r.token_count > kMaxRuleTokens) {

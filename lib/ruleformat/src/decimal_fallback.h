@@ -1,10 +1,11 @@
 #pragma once
-// Internal to ruleformat: decimal text <-> double without <charconv>'s floating-point overloads,
+// Internal to ruleformat: decimal text -> double without <charconv>'s floating-point overloads,
 // for C++ libraries that lack them (emscripten 3.1.6's libc++ 14, the studio's WebAssembly
-// build). text.cpp uses these only where __cpp_lib_to_chars is not defined; they are built
-// everywhere so that tests/ruleformat checks them against std::to_chars / std::from_chars.
-// Contract: no heap, no exceptions, no state (re-entrant); the C library's strtod and snprintf
-// in the "C" locale (the core never sets another), both correctly rounded in glibc and musl.
+// build). text.cpp uses it only where __cpp_lib_to_chars is not defined; it is built everywhere
+// so that tests/ruleformat checks it against std::from_chars. The way back, double -> text, is
+// stiffis::text's (lib/text/src/shortest_fallback.h): the core formats no floating-point number.
+// Contract: no heap, no exceptions, no state (re-entrant); the C library's strtod in the "C"
+// locale (the core never sets another), correctly rounded in glibc and musl.
 
 #include <cstddef>
 #include <string_view>
@@ -27,10 +28,5 @@ inline constexpr std::size_t kMaxDecimalChars = 1023;
 /// All of `text` as a double, as std::from_chars(general) reads it: subnormals are values,
 /// results that round to 0 or infinity are out of range. `value` is written only on kOk.
 [[nodiscard]] DecimalParse decimal_to_double(std::string_view text, double& value);
-
-/// std::to_chars(first, last, value) for a finite value: the shortest digits that read back to
-/// `value`, in %f or %e style, whichever is shorter (%f on a tie). Returns the characters
-/// written (no NUL), or 0 when they do not fit in `capacity`.
-[[nodiscard]] std::size_t double_to_shortest(double value, char* buffer, std::size_t capacity);
 
 }  // namespace stiffis::ruleformat::detail

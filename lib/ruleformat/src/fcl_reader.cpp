@@ -208,10 +208,10 @@ bool Parser::read_range(fuzzy::Range& range) {
   if (!read_number(range.max, "the upper end of the RANGE")) return false;
   if (!expect(TokenKind::kRightParen, "')' to close the RANGE")) return false;
   if (!(range.min < range.max)) {
-    char lo[kMaxScalarChars + 1];
-    char hi[kMaxScalarChars + 1];
-    error_.set(at, "empty RANGE (%s .. %s): the lower end must be below the upper end",
-               format_scalar(range.min, lo).data(), format_scalar(range.max, hi).data());
+    error_.set(at,
+               {fuzzy::shortest_number(static_cast<double>(range.min)),
+                fuzzy::shortest_number(static_cast<double>(range.max))},
+               "empty RANGE (# .. #): the lower end must be below the upper end");
     return false;
   }
   return true;

@@ -471,8 +471,8 @@ bool Reader::variable_key(Cursor& c, std::string_view key, std::size_t value_at)
     }
     if (!keys.mf_count) return fail(c.where(0), "MF before NumMFs");
     if (number > static_cast<Scalar>(keys.declared_mfs)) {
-      error_.set(c.where(0), "MF%.0f but NumMFs=%u", static_cast<double>(number),
-                 keys.declared_mfs);
+      error_.set(c.where(0), {fuzzy::whole_number(static_cast<double>(number))},
+                 "MF# but NumMFs=%u", keys.declared_mfs);
       return false;
     }
     const std::size_t index = static_cast<std::size_t>(number) - 1;
@@ -532,8 +532,9 @@ bool Reader::rule_line(Cursor& c) {
       return fail(c.where(at), "a hedge or NOT needs a term index (0 alone means not used)");
     }
     if (whole > static_cast<Scalar>(term_count)) {
-      error_.set(c.where(at), "term index %.0f exceeds the variable's %zu %s",
-                 static_cast<double>(whole), term_count, plural(term_count, "term", "terms"));
+      error_.set(c.where(at), {fuzzy::whole_number(static_cast<double>(whole))},
+                 "term index # exceeds the variable's %zu %s", term_count,
+                 plural(term_count, "term", "terms"));
       return false;
     }
     term = static_cast<std::uint8_t>(whole - 1);

@@ -1,7 +1,5 @@
 #include <stiffis/ruleformat/ruleformat.h>
 
-#include <cstdio>
-
 #include <stiffis/ruleformat/text.h>
 
 namespace stiffis::ruleformat {
@@ -26,49 +24,6 @@ bool load(RuleFormat format, std::string_view text, fuzzy::System& out, fuzzy::D
   }
   error.set({}, "unknown rule file format: expected a .fcl or .fis file name");
   return false;
-}
-
-bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink,
-           fuzzy::Diagnostic& error) {
-  return write(format, system, sink, error, VariableUnits{});
-}
-
-bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error,
-           const VariableUnits& units) {
-  switch (format) {
-    case RuleFormat::kFcl:
-      return write_fcl(system, sink, error, units);
-    case RuleFormat::kFis:
-      return write_fis(system, sink, error, units);
-    case RuleFormat::kUnknown:
-      break;
-  }
-  error.set({}, "unknown rule file format: expected a .fcl or .fis file name");
-  return false;
-}
-
-std::string_view format_diagnostic(std::string_view file_name, const fuzzy::Diagnostic& error,
-                                   std::span<char> buffer) {
-  if (buffer.empty()) return {};
-  const std::string_view message = error.message();
-  int written = 0;
-  if (error.where.line != 0) {
-    written = std::snprintf(buffer.data(), buffer.size(), "%.*s:%u:%u: error: %.*s",
-                            static_cast<int>(file_name.size()), file_name.data(), error.where.line,
-                            error.where.column, static_cast<int>(message.size()), message.data());
-  } else {
-    written = std::snprintf(buffer.data(), buffer.size(), "%.*s: error: %.*s",
-                            static_cast<int>(file_name.size()), file_name.data(),
-                            static_cast<int>(message.size()), message.data());
-  }
-  if (written < 0) {
-    buffer[0] = '\0';
-    return {buffer.data(), 0};
-  }
-  const std::size_t length = static_cast<std::size_t>(written) < buffer.size()
-                                 ? static_cast<std::size_t>(written)
-                                 : buffer.size() - 1;
-  return {buffer.data(), length};
 }
 
 }  // namespace stiffis::ruleformat

@@ -123,19 +123,6 @@ void set_number_error(fuzzy::Diagnostic& error, fuzzy::SourceLocation at, std::s
   error.set(at, "malformed number '%s'", quoted.c_str());
 }
 
-std::string_view format_scalar(fuzzy::Scalar value, char (&buffer)[kMaxScalarChars + 1]) {
-  if (value == 0) value = 0;  // print -0 as 0
-#if defined(__cpp_lib_to_chars)
-  const auto result = std::to_chars(buffer, buffer + kMaxScalarChars, value);
-  const std::size_t length =
-      result.ec == std::errc{} ? static_cast<std::size_t>(result.ptr - buffer) : 0;
-#else
-  const std::size_t length = detail::double_to_shortest(value, buffer, kMaxScalarChars);
-#endif
-  buffer[length] = '\0';
-  return {buffer, length};
-}
-
 std::string_view hedge_keyword(fuzzy::Hedge h) {
   return detail::written_spelling(detail::kFclHedges, h);
 }

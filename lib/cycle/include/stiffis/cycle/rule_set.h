@@ -7,12 +7,12 @@
 //   ...fill rules.system with a ruleformat loader...
 //   cycle::BindReport report;
 //   if (!cycle::bind_rules(bindings, "stability", rules, report)) { format_bind_error(...); }
+//   // format_bind_error(), the message, is in stiffis::text (stiffis/text/bind_error.h)
 //
-// Cost: bind_rules() is O(inputs x bindings + terms x term vertices); format_bind_error() is
-// O(message length). Memory: no heap; RuleSet is a large caller-owned value (a whole
-// fuzzy::System). Errors: bind_rules() returns false and says why in BindReport; `rules` may be
-// partly written then and must not be used. Re-entrant (writes only its arguments); a bound
-// RuleSet is read-only and may be shared between threads.
+// Cost: bind_rules() is O(inputs x bindings + terms x term vertices). Memory: no heap; RuleSet is a
+// large caller-owned value (a whole fuzzy::System). Errors: bind_rules() returns false and says why
+// in BindReport; `rules` may be partly written then and must not be used. Re-entrant (writes only
+// its arguments); a bound RuleSet is read-only and may be shared between threads.
 
 #include <array>
 #include <cstddef>
@@ -76,12 +76,5 @@ struct BindReport {
 /// `rules.generation` is untouched.
 [[nodiscard]] bool bind_rules(std::span<const Binding> bindings, std::string_view stability_output,
                               RuleSet& rules, BindReport& report);
-
-/// One-line English message for a failed bind, naming the input/output/binding involved, e.g.
-/// "rule file input 'pressure' is not bound to a quantity (add input.pressure = ...)".
-/// snprintf semantics: returns the length the full message needs.
-int format_bind_error(const BindReport& report, std::span<const Binding> bindings,
-                      std::string_view stability_output, const RuleSet& rules, char* buffer,
-                      std::size_t buffer_size);
 
 }  // namespace stiffis::cycle

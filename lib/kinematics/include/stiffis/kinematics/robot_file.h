@@ -29,7 +29,8 @@
 // pi and 2 pi of the presets. The parsed model is validated (validate_robot_model) before it is
 // returned.
 //
-// Cost: O(text length) to parse, O(1) to format or write. Memory: no heap, no file access;
+// The writer, which formats numbers, is in stiffis::text (stiffis/text/robot_file_writer.h).
+// Cost: O(text length) to parse, O(1) to format an error. Memory: no heap, no file access;
 // output buffers are caller-owned and never overrun (snprintf semantics). Re-entrant.
 // Errors: the first problem, with its line and token (RobotFileError); nothing is thrown.
 
@@ -88,10 +89,5 @@ struct RobotFileError {
 /// Returns the number of characters that the full message needs (as snprintf).
 int format_robot_file_error(const RobotFileError& error, std::string_view file_name, char* buffer,
                             std::size_t buffer_size);
-
-/// Writes `model` in the robot file format (radians and metres, %.17g, so that parsing it back
-/// gives the same DH doubles; a tool rotation goes through roll/pitch/yaw, exact to ~1e-16).
-/// Returns the characters needed (as snprintf).
-int write_robot_file(const RobotModel& model, char* buffer, std::size_t buffer_size);
 
 }  // namespace stiffis::kinematics

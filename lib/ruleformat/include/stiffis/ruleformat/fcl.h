@@ -1,5 +1,6 @@
 #pragma once
-// IEC 61131-7 Fuzzy Control Language: read a rule file into a fuzzy::System, write one back.
+// IEC 61131-7 Fuzzy Control Language: read a rule file into a fuzzy::System. The writer, which
+// formats numbers, is in stiffis::text (stiffis/text/rule_writer.h).
 //
 //   static fuzzy::System system;     // large (docs/engine.md): static or long-lived storage
 //   fuzzy::Diagnostic error;
@@ -63,16 +64,5 @@ namespace stiffis::ruleformat {
 /// unspecified and `error` names the first problem. A text over kMaxRuleTextBytes (text.h) is
 /// refused before it is read.
 [[nodiscard]] bool load_fcl(std::string_view text, fuzzy::System& out, fuzzy::Diagnostic& error);
-
-/// Write `system` as FCL that load_fcl() reads back to an equal System (locations aside). Uses
-/// the fuzzylite shape spellings and the extension keywords for what FCL cannot say. Checks the
-/// System with fuzzy::validate() first. False if the System is malformed (nothing written) or
-/// the sink refuses text (error says how many bytes it took; what it took stays there).
-[[nodiscard]] bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error);
-
-/// As above, and the non-empty `units` in the comments `stiffis surface` reads back
-/// (ruleformat/units.h); false, writing nothing, when a unit cannot be written so.
-[[nodiscard]] bool write_fcl(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error,
-                             const VariableUnits& units);
 
 }  // namespace stiffis::ruleformat

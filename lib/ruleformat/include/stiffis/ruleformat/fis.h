@@ -1,5 +1,6 @@
 #pragma once
-// MATLAB Fuzzy Logic Toolbox `.fis` files: read into a fuzzy::System, write one back.
+// MATLAB Fuzzy Logic Toolbox `.fis` files: read into a fuzzy::System (the writer is in
+// stiffis::text: stiffis/text/rule_writer.h).
 //
 // Contract: as stiffis/ruleformat/fcl.h (memory: no heap, caller-owned text, System and sink;
 // cost: linear in the text or the System; threads: re-entrant; errors: false with the first
@@ -35,15 +36,5 @@ namespace stiffis::ruleformat {
 /// unspecified and `error` names the first problem with its line and column. A text over
 /// kMaxRuleTextBytes (text.h) is refused before it is read.
 [[nodiscard]] bool load_fis(std::string_view text, fuzzy::System& out, fuzzy::Diagnostic& error);
-
-/// Write `system` as .fis that load_fis() reads back to an equal System (names of rule blocks
-/// and locations aside). False on sink overflow (what the sink took stays there) or when the
-/// System is malformed or cannot be expressed (then nothing is written).
-[[nodiscard]] bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error);
-
-/// As above, and the non-empty `units` in the comments `stiffis surface` reads back
-/// (ruleformat/units.h); false, writing nothing, when a unit cannot be written so.
-[[nodiscard]] bool write_fis(const fuzzy::System& system, TextSink& sink, fuzzy::Diagnostic& error,
-                             const VariableUnits& units);
 
 }  // namespace stiffis::ruleformat

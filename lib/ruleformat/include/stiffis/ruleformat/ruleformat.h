@@ -1,7 +1,8 @@
 #pragma once
-// Format-independent entry points: pick FCL or .fis by file extension, load, write, and print a
-// Diagnostic compiler style. Contract as stiffis/ruleformat/fcl.h: no heap (the caller owns every
-// buffer), no OS calls, no exceptions, re-entrant; cost as the format's reader or writer.
+// Format-independent loading: pick FCL or .fis by file extension and load. Contract as
+// stiffis/ruleformat/fcl.h: no heap (the caller owns every buffer), no OS calls, no exceptions,
+// re-entrant; cost as the format's reader. Writing and printing a Diagnostic with its numbers
+// are in stiffis::text (stiffis/text/rule_writer.h, stiffis/text/diagnostic.h):
 //
 //   char message[256];
 //   if (!ruleformat::load(ruleformat::format_of(path), text, system, error))
@@ -32,20 +33,5 @@ enum class RuleFormat : std::uint8_t {
 /// load_fcl() or load_fis(); kUnknown fails with a message naming the accepted extensions.
 [[nodiscard]] bool load(RuleFormat format, std::string_view text, fuzzy::System& out,
                         fuzzy::Diagnostic& error);
-
-/// write_fcl() or write_fis(); kUnknown fails with a message.
-[[nodiscard]] bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink,
-                         fuzzy::Diagnostic& error);
-
-/// write() with the variables' units carried in comments (ruleformat/units.h), so that a
-/// conversion keeps the axis labels of `stiffis surface`.
-[[nodiscard]] bool write(RuleFormat format, const fuzzy::System& system, TextSink& sink,
-                         fuzzy::Diagnostic& error, const VariableUnits& units);
-
-/// `FILE:LINE:COL: error: MESSAGE` (or `FILE: error: MESSAGE` when the diagnostic has no line)
-/// into `buffer`, NUL-terminated, cut to fit; returns the text written (without the NUL), empty
-/// for an empty buffer. O(length of the result).
-std::string_view format_diagnostic(std::string_view file_name, const fuzzy::Diagnostic& error,
-                                   std::span<char> buffer);
 
 }  // namespace stiffis::ruleformat

@@ -69,11 +69,4 @@ enum class NumberStatus : std::uint8_t {
 void set_number_error(fuzzy::Diagnostic& error, fuzzy::SourceLocation at, std::string_view text,
                       NumberStatus status);
 
-/// Characters format_scalar() may write, NUL excluded.
-inline constexpr std::size_t kMaxScalarChars = 32;
-
-/// Shortest decimal text that reads back to exactly `value` (std::to_chars), e.g. "271.78".
-/// Writes at most kMaxScalarChars characters plus a NUL; returns the text.
-std::string_view format_scalar(fuzzy::Scalar value, char (&buffer)[kMaxScalarChars + 1]);
-
 }  // namespace stiffis::ruleformat

@@ -1,6 +1,6 @@
 #pragma once
 // A TextSink wrapper for the writers: remembers the first overflow and the bytes written, so a
-// writer can emit unconditionally and check once. Internal to ruleformat.
+// writer can emit unconditionally and check once. Internal to stiffis::text.
 
 #include <cstddef>
 #include <string_view>
@@ -9,6 +9,7 @@
 #include <stiffis/fuzzy/system.h>
 #include <stiffis/ruleformat/sink.h>
 #include <stiffis/ruleformat/text.h>
+#include <stiffis/text/number.h>
 
 namespace stiffis::ruleformat::detail {
 

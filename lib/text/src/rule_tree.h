@@ -1,6 +1,6 @@
 #pragma once
 // The tree behind a rule's RPN antecedent, for writers that print infix (FCL) or need a flat
-// list of conditions (.fis). Internal to ruleformat. Fixed size, no heap.
+// list of conditions (.fis). Internal to stiffis::text. Fixed size, no heap.
 
 #include <array>
 #include <cstdint>

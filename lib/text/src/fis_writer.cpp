@@ -1,6 +1,6 @@
 // .fis writer: MATLAB's layout. Refuses, with a message, what .fis cannot express.
-#include <stiffis/ruleformat/fis.h>
 #include <stiffis/ruleformat/units.h>
+#include <stiffis/text/rule_writer.h>
 
 #include "fcl_spelling.h"
 #include "fis_spelling.h"

@@ -1,8 +1,8 @@
 // FCL writer: the layout of IEC 61131-7 (VAR, FUZZIFY, DEFUZZIFY, RULEBLOCK), fuzzylite's shape
 // spellings, shortest round-trip numbers, and the stiffis extensions (COG_EXACT, RESOLUTION,
 // WEIGHTING) where FCL has no word.
-#include <stiffis/ruleformat/fcl.h>
 #include <stiffis/ruleformat/units.h>
+#include <stiffis/text/rule_writer.h>
 
 #include "fcl_spelling.h"
 #include "rule_tree.h"
