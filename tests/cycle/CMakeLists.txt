@@ -13,4 +13,5 @@ target_link_libraries(cycle_histogram_range24_test PRIVATE
                       GTest::gtest stiffis_warnings)
 gtest_discover_tests(cycle_histogram_range24_test TEST_PREFIX range24. DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS unit)
-stiffis_add_test(cycle_pipeline_test pipeline_test.cpp LIBS stiffis_cycle stiffis_ruleformat)
+stiffis_add_test(cycle_pipeline_test pipeline_test.cpp LIBS stiffis_cycle stiffis_ruleformat
+                 stiffis_text)
