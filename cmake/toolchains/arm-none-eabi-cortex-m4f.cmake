@@ -17,8 +17,11 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 # are in the archives but not in an image that never calls them).
 set(STIFFIS_MCU_CPU_FLAGS "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16")
 set(CMAKE_C_FLAGS_INIT "${STIFFIS_MCU_CPU_FLAGS} -ffunction-sections -fdata-sections")
+# -Wno-psabi: GCC notes every call that passes a std::initializer_list by value because its
+# Arm ABI changed in GCC 7.1, which matters only when linking objects of an older GCC; an image is
+# built by one compiler.
 set(CMAKE_CXX_FLAGS_INIT
-    "${STIFFIS_MCU_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti")
+    "${STIFFIS_MCU_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -Wno-psabi")
 set(CMAKE_ASM_FLAGS_INIT "${STIFFIS_MCU_CPU_FLAGS}")
 # newlib-nano (--specs=nano.specs): the small libc, whose printf has no float support unless
 # _printf_float is asked for, which nothing here does.

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
+#include <span>
 
 #include "cases.h"
 #include "console.h"
@@ -102,26 +103,36 @@ std::uint32_t ticks_of_nothing() {
 }
 
 struct CycleCost {
-  double instructions = 0;   // per whole cycle, the measurement's own cost subtracted
+  double instructions = 0;   // per whole cycle, building its frames not counted
   bool all_answered = true;  // every cycle sent its three frames
 };
 
-// kMeasuredCycles whole node cycles on posture 3, each timed alone (its JOINTS frames are
-// encoded outside the timed part), counters continuing the node's sequence.
+// Takes the frames a cycle would get, and does nothing with them: the measured loop's twin
+// without the cycle (noinline, so that the frames are built as for a real call).
+[[gnu::noinline]] void discard(std::span<const canproto::Frame> frames) {
+  asm volatile("" ::"r"(frames.data()) : "memory");
+}
+
+// kMeasuredCycles whole node cycles on posture 3, counters continuing the node's sequence, as
+// one interval; minus the same loop that only builds the frames (and hands them to discard()),
+// also one interval. Each interval is read to one tick (40 instructions), so the difference per
+// cycle is within 80 / kMeasuredCycles instructions, whatever the counter's phase.
 CycleCost measure_cycles(NodeRig& node, std::uint8_t first_sequence) {
   CycleCost cost;
-  std::uint64_t ticks = 0;
-  std::uint64_t overhead = 0;
+  const std::uint32_t start = mcu::counter_ticks();
   for (std::uint32_t i = 0; i < kMeasuredCycles; ++i) {
-    const auto frames = measured_cycle_frames(static_cast<std::uint8_t>(first_sequence + i));
-    const std::uint32_t start = mcu::counter_ticks();
-    node.run_cycle(frames);
-    ticks += mcu::counter_ticks() - start;
-    overhead += ticks_of_nothing();
+    node.run_cycle(measured_cycle_frames(static_cast<std::uint8_t>(first_sequence + i)));
     cost.all_answered = cost.all_answered && node.sink.frames().size() == CycleSink::kCapacity;
   }
+  const std::uint32_t cycles_ticks = mcu::counter_ticks() - start;
+  const std::uint32_t twin_start = mcu::counter_ticks();
+  for (std::uint32_t i = 0; i < kMeasuredCycles; ++i) {
+    discard(measured_cycle_frames(static_cast<std::uint8_t>(first_sequence + i)));
+    cost.all_answered = cost.all_answered && node.sink.frames().size() == CycleSink::kCapacity;
+  }
+  const std::uint32_t twin_ticks = mcu::counter_ticks() - twin_start;
   cost.instructions =
-      static_cast<double>((ticks - overhead) * kInstructionsPerTick) / kMeasuredCycles;
+      static_cast<double>(cycles_ticks - twin_ticks) * kInstructionsPerTick / kMeasuredCycles;
   return cost;
 }
 
