@@ -27,7 +27,7 @@ namespace {
 
 constexpr std::size_t kKinds = 7;  // the enumerators of Kind
 constexpr int kPrintedFailures = 10;
-constexpr std::uint32_t kMeasuredCycles = 256;
+constexpr std::uint32_t kMeasuredCalls = 256;
 // The counter's 25 MHz at 1 GHz of virtual time (-icount shift=0): instructions per tick.
 constexpr std::uint32_t kInstructionsPerTick = 1'000'000'000 / mcu::kCounterHz;
 // Calibration: this many iterations of a two-instruction loop, measured like a cycle.
@@ -102,38 +102,71 @@ std::uint32_t ticks_of_nothing() {
   return mcu::counter_ticks() - start;
 }
 
-struct CycleCost {
-  double instructions = 0;   // per whole cycle, building its frames not counted
-  bool all_answered = true;  // every cycle sent its three frames
-};
-
-// Takes the frames a cycle would get, and does nothing with them: the measured loop's twin
-// without the cycle (noinline, so that the frames are built as for a real call).
-[[gnu::noinline]] void discard(std::span<const canproto::Frame> frames) {
-  asm volatile("" ::"r"(frames.data()) : "memory");
+// Instructions per call of `work(i)`, for i in [0, kMeasuredCalls): the loop as one interval,
+// minus its twin, the same loop calling `twin(i)` (which builds the same arguments and does
+// nothing with them), also one interval. Each interval is read to one tick (40 instructions), so
+// the difference per call is within 80 / kMeasuredCalls instructions, whatever the counter's
+// phase.
+template <class Work, class Twin>
+double instructions_per_call(Work work, Twin twin) {
+  const std::uint32_t start = mcu::counter_ticks();
+  for (std::uint32_t i = 0; i < kMeasuredCalls; ++i) work(i);
+  const std::uint32_t work_ticks = mcu::counter_ticks() - start;
+  const std::uint32_t twin_start = mcu::counter_ticks();
+  for (std::uint32_t i = 0; i < kMeasuredCalls; ++i) twin(i);
+  const std::uint32_t twin_ticks = mcu::counter_ticks() - twin_start;
+  return static_cast<double>(work_ticks - twin_ticks) * kInstructionsPerTick / kMeasuredCalls;
 }
 
-// kMeasuredCycles whole node cycles on posture 3, counters continuing the node's sequence, as
-// one interval; minus the same loop that only builds the frames (and hands them to discard()),
-// also one interval. Each interval is read to one tick (40 instructions), so the difference per
-// cycle is within 80 / kMeasuredCycles instructions, whatever the counter's phase.
-CycleCost measure_cycles(NodeRig& node, std::uint8_t first_sequence) {
-  CycleCost cost;
-  const std::uint32_t start = mcu::counter_ticks();
-  for (std::uint32_t i = 0; i < kMeasuredCycles; ++i) {
-    node.run_cycle(measured_cycle_frames(static_cast<std::uint8_t>(first_sequence + i)));
-    cost.all_answered = cost.all_answered && node.sink.frames().size() == CycleSink::kCapacity;
-  }
-  const std::uint32_t cycles_ticks = mcu::counter_ticks() - start;
-  const std::uint32_t twin_start = mcu::counter_ticks();
-  for (std::uint32_t i = 0; i < kMeasuredCycles; ++i) {
-    discard(measured_cycle_frames(static_cast<std::uint8_t>(first_sequence + i)));
-    cost.all_answered = cost.all_answered && node.sink.frames().size() == CycleSink::kCapacity;
-  }
-  const std::uint32_t twin_ticks = mcu::counter_ticks() - twin_start;
-  cost.instructions =
-      static_cast<double>(cycles_ticks - twin_ticks) * kInstructionsPerTick / kMeasuredCycles;
-  return cost;
+// Takes what a measured call would get and does nothing with it (noinline, so that the
+// arguments are built as for a real call).
+[[gnu::noinline]] void discard(const void* argument) {
+  asm volatile("" ::"r"(argument) : "memory");
+}
+
+struct Costs {
+  double cycle = 0;          // one whole node cycle, building its JOINTS frames not counted
+  double kernel = 0;         // one stiffness::compute of posture 3
+  double engine = 0;         // one fuzzy::evaluate of posture 3's inputs
+  bool all_answered = true;  // every measured cycle sent its three frames
+};
+
+// Whole node cycles on posture 3, counters continuing the node's sequence; then the kernel and
+// the engine alone on the same posture, for the split of the cycle's cost.
+Costs measure(Rig& rig, std::uint8_t first_sequence) {
+  Costs costs;
+  NodeRig& node = *rig.node;
+  const auto frames = [&](std::uint32_t i) {
+    return measured_cycle_frames(static_cast<std::uint8_t>(first_sequence + i));
+  };
+  costs.cycle = instructions_per_call(
+      [&](std::uint32_t i) {
+        node.run_cycle(frames(i));
+        costs.all_answered =
+            costs.all_answered && node.sink.frames().size() == CycleSink::kCapacity;
+      },
+      [&](std::uint32_t i) {
+        discard(frames(i).data());
+        costs.all_answered =
+            costs.all_answered && node.sink.frames().size() == CycleSink::kCapacity;
+      });
+  const kinematics::JointVector q = measured_posture();
+  costs.kernel = instructions_per_call(
+      [&](std::uint32_t) {
+        (void)stiffness::compute(rig.model.kernel, rig.kernel, q, rig.kernel_output);
+      },
+      [&](std::uint32_t) { discard(&q); });
+  const stiffness::Output& answer = rig.kernel_output;
+  const std::array<fuzzy::Scalar, 3> inputs = {
+      static_cast<fuzzy::Scalar>(answer.working_stiffness_n_per_mm),
+      static_cast<fuzzy::Scalar>(answer.deflection_mm), static_cast<fuzzy::Scalar>(0.05)};
+  std::array<fuzzy::Scalar, fuzzy::kMaxOutputs> outputs{};
+  costs.engine = instructions_per_call(
+      [&](std::uint32_t) {
+        (void)fuzzy::evaluate(rig.rules.rules.system, rig.rules.fuzzy, inputs, outputs);
+      },
+      [&](std::uint32_t) { discard(inputs.data()); });
+  return costs;
 }
 
 Rig rig;  // .bss: the scenarios' whole working memory
@@ -190,13 +223,15 @@ int main() {
   std::size_t cycle_stack = 0;
   if (ran) {
     mcu::paint_stack();
-    const CycleCost cost = measure_cycles(*rig.node, static_cast<std::uint8_t>(kPostureCount + 1));
+    const Costs costs = measure(rig, static_cast<std::uint8_t>(kPostureCount + 1));
     cycle_stack = mcu::stack_high_water_bytes();
-    if (!cost.all_answered) checker.fail("measured cycle", 0, "did not send its three frames");
+    if (!costs.all_answered) checker.fail("measured cycle", 0, "did not send its three frames");
     print_format(
         "mcu: cycle_instructions %s (%u whole node cycles: 3 JOINTS in, RESULT, "
         "INDICES, STATUS out)",
-        format_number(cost.instructions, text), static_cast<unsigned>(kMeasuredCycles));
+        format_number(costs.cycle, text), static_cast<unsigned>(kMeasuredCalls));
+    print_format("mcu: kernel_instructions %s", format_number(costs.kernel, text));
+    print_format("mcu: engine_instructions %s", format_number(costs.engine, text));
   }
   // What a board's node keeps in RAM, structure by structure (the report's memory table).
   print_format("mcu: sizeof cycle::Model %u", static_cast<unsigned>(sizeof(cycle::Model)));

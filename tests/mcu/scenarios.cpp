@@ -16,10 +16,24 @@ namespace {
 constexpr std::size_t kMeasuredPosture = 2;  // posture 3: regular, the node tests' posture
 constexpr double kDampingRatio = 0.05;       // the assembler's default until a PROCESS frame
 
+// The codec's physical fields follow the core's scalar (float or double); the scenarios'
+// values are double constants and inputs, converted once here.
+using WireValue = decltype(canproto::ResultMessage{}.stability);
+constexpr WireValue wire(double value) {
+  return static_cast<WireValue>(value);
+}
+
 // Passes any Scalar (float or double) on exactly; observe() takes double.
 template <class T>
 double as_double(T value) {
   return static_cast<double>(value);
+}
+
+kinematics::JointVector joint_vector(const std::array<double, 6>& q) {
+  kinematics::JointVector v;
+  for (std::size_t j = 0; j < 6; ++j)
+    v[static_cast<Eigen::Index>(j)] = static_cast<kinematics::Scalar>(q[j]);
+  return v;
 }
 
 void exact(Observer& o, const char* what, std::size_t index, std::uint32_t value) {
@@ -73,9 +87,7 @@ bool prepare_model(Rig& rig, Observer& o) {
 
 void kernel_and_engine_on_postures(Rig& rig, Observer& o) {
   for (std::size_t p = 0; p < kPostureCount; ++p) {
-    const std::array<double, 6> q = posture_rad(p);
-    kinematics::JointVector q_rad;
-    for (std::size_t j = 0; j < 6; ++j) q_rad[static_cast<Eigen::Index>(j)] = q[j];
+    const kinematics::JointVector q_rad = joint_vector(posture_rad(p));
     const stiffness::Status status =
         stiffness::compute(rig.model.kernel, rig.kernel, q_rad, rig.kernel_output);
     const stiffness::Output& out = rig.kernel_output;
@@ -138,17 +150,20 @@ void codec_round_trips(Observer& o) {
     const auto back =
         round_trip(o, "codec.joints", pair,
                    canproto::JointsMessage{.pair = static_cast<canproto::JointPair>(pair),
-                                           .q_rad = {q[2u * pair], q[2u * pair + 1u]},
+                                           .q_rad = {wire(q[2u * pair]), wire(q[2u * pair + 1u])},
                                            .sequence = static_cast<std::uint8_t>(40 + pair)});
-    for (double q_rad : back.q_rad) decoded(o, "codec.joints", pair, q_rad);
+    for (const auto q_rad : back.q_rad) decoded(o, "codec.joints", pair, q_rad);
   }
-  const auto load = round_trip(o, "codec.load", 0, canproto::LoadMessage{{12.34, -50.0, 7.89}, 7});
-  for (double force_n : load.force_n) decoded(o, "codec.load", 0, force_n);
-  decoded(o, "codec.process", 0,
-          round_trip(o, "codec.process", 0, canproto::ProcessMessage{0.04321, 3}).damping_ratio);
+  const auto load = round_trip(o, "codec.load", 0,
+                               canproto::LoadMessage{{wire(12.34), wire(-50.0), wire(7.89)}, 7});
+  for (const auto force_n : load.force_n) decoded(o, "codec.load", 0, force_n);
+  decoded(
+      o, "codec.process", 0,
+      round_trip(o, "codec.process", 0, canproto::ProcessMessage{wire(0.04321), 3}).damping_ratio);
   const auto result =
-      round_trip(o, "codec.result", 0, canproto::ResultMessage{1326.54, 37.71, 15.8904, 200});
-  for (double v : {result.working_stiffness_n_per_mm, result.deformation_um, result.stability})
+      round_trip(o, "codec.result", 0,
+                 canproto::ResultMessage{wire(1326.54), wire(37.71), wire(15.8904), 200});
+  for (const auto v : {result.working_stiffness_n_per_mm, result.deformation_um, result.stability})
     decoded(o, "codec.result", 0, v);
   const auto status = round_trip(
       o, "codec.status", 0,
@@ -157,12 +172,13 @@ void codec_round_trips(Observer& o) {
   exact_enum(o, "codec.status", 0, status.state);
   exact(o, "codec.status", 0, status.compute_time_ns);
   const auto indices =
-      round_trip(o, "codec.indices", 0, canproto::IndicesMessage{2210.37, 498.12, 3.4567, 201});
-  for (double v : {indices.normal_stiffness_n_per_mm, indices.condition_number})
+      round_trip(o, "codec.indices", 0,
+                 canproto::IndicesMessage{wire(2210.37), wire(498.12), wire(3.4567), 201});
+  for (const auto v : {indices.normal_stiffness_n_per_mm, indices.condition_number})
     decoded(o, "codec.indices", 0, v);
-  const auto advice =
-      round_trip(o, "codec.advice", 0, canproto::AdviceMessage{-37.25, 1402.26, 73.44, 202});
-  for (double v : {advice.rotation_deg, advice.gain_n_per_mm}) decoded(o, "codec.advice", 0, v);
+  const auto advice = round_trip(
+      o, "codec.advice", 0, canproto::AdviceMessage{wire(-37.25), wire(1402.26), wire(73.44), 202});
+  for (const auto v : {advice.rotation_deg, advice.gain_n_per_mm}) decoded(o, "codec.advice", 0, v);
 }
 
 // One stream through every rule of the assembler that it counts (sample_assembler.h): in
@@ -202,11 +218,11 @@ void assembler_sequences(Rig& rig, Observer& o) {
   for (const auto& f : frames(18)) push(f);
   canproto::Frame f;
   canproto::LoadMessage load;
-  load.force_n = {0.0, -80.0, 5.0};
+  load.force_n = {wire(0.0), wire(-80.0), wire(5.0)};
   (void)canproto::encode(load, c, f);
   push(f);
   canproto::ProcessMessage process;
-  process.damping_ratio = 0.035;
+  process.damping_ratio = wire(0.035);
   (void)canproto::encode(process, c, f);
   push(f);
   push(frames(17)[1]);  // late: behind the reference
@@ -270,6 +286,10 @@ bool run_scenarios(Rig& rig, node::Clock& clock, Observer& observer) {
   rig.node.emplace(rig.model, rig.rules, clock);
   node_cycles(rig, observer);
   return true;
+}
+
+kinematics::JointVector measured_posture() {
+  return joint_vector(posture_rad(kMeasuredPosture));
 }
 
 std::array<canproto::Frame, 3> measured_cycle_frames(std::uint8_t sequence) {

@@ -25,4 +25,7 @@ bool run_scenarios(Rig& rig, node::Clock& clock, Observer& observer);
 /// The frames of the node cycle the image measures: posture 3's JOINTS with counter `sequence`.
 [[nodiscard]] std::array<canproto::Frame, 3> measured_cycle_frames(std::uint8_t sequence);
 
+/// Posture 3 as the kernel takes it (rad).
+[[nodiscard]] kinematics::JointVector measured_posture();
+
 }  // namespace stiffis::mcu_test

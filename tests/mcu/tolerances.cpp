@@ -9,9 +9,10 @@ double error_of(Kind kind, double got, double want) {
   switch (kind) {
     case Kind::kStiffness:
     case Kind::kDeformation:
-    case Kind::kCondition:
     case Kind::kDecoded:
       return std::fabs(want) > 1e-30 ? difference / std::fabs(want) : difference;
+    case Kind::kCondition:  // kappa >= 1 by its definition: no division by zero
+      return difference / (want * want);
     case Kind::kStability:
       return difference / kStabilityRange;
     case Kind::kExact:

@@ -88,7 +88,8 @@ inline std::array<canproto::Frame, 3> encode_joints(const std::array<double, 6>&
   for (std::uint8_t pair = 0; pair < 3; ++pair) {
     canproto::JointsMessage m;
     m.pair = static_cast<canproto::JointPair>(pair);
-    m.q_rad = {q[2u * pair], q[2u * pair + 1u]};
+    using Angle = decltype(m.q_rad)::value_type;  // the core's scalar: float or double
+    m.q_rad = {static_cast<Angle>(q[2u * pair]), static_cast<Angle>(q[2u * pair + 1u])};
     m.sequence = seq;
     encode_flags |= canproto::encode(m, protocol, frames[pair]);
   }
