@@ -26,6 +26,15 @@ option(STIFFIS_PROGRAMS
 option(STIFFIS_WERROR "Treat the project's own warnings as errors" ${PROJECT_IS_TOP_LEVEL})
 option(STIFFIS_INSTALL "Generate the install rules and the find_package(stiffis) package"
        ${PROJECT_IS_TOP_LEVEL})
+# The arithmetic type of every core library (lib/scalar carries it to the others and to the
+# installed package). float is for targets whose FPU is single precision only (Cortex-M4F),
+# where double runs in software 10-50x slower.
+set(STIFFIS_SCALAR double CACHE STRING "Arithmetic type of the core libraries: double or float")
+set_property(CACHE STIFFIS_SCALAR PROPERTY STRINGS double float)
+if(NOT STIFFIS_SCALAR STREQUAL "double" AND NOT STIFFIS_SCALAR STREQUAL "float")
+  message(FATAL_ERROR "STIFFIS_SCALAR is '${STIFFIS_SCALAR}': the accepted values are double and "
+                      "float")
+endif()
 if(STIFFIS_TESTS AND NOT STIFFIS_PROGRAMS AND NOT STIFFIS_FUZZ)
   message(FATAL_ERROR "STIFFIS_TESTS=ON needs STIFFIS_PROGRAMS=ON: the tests drive the programs")
 endif()

@@ -18,7 +18,7 @@ include(CMakePackageConfigHelpers)
 # Components, by export name. A library that does not exist in this tree (node before it is
 # written, transport_socketcan off Linux) is left out; the installed package then lists only
 # what it has, and asking it for the rest fails with that list.
-set(STIFFIS_COMPONENTS fuzzy ruleformat kinematics stiffness planner canproto cycle node
+set(STIFFIS_COMPONENTS scalar fuzzy ruleformat kinematics stiffness planner canproto cycle node
                        transport_socketcan)
 set(STIFFIS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/stiffis)
 

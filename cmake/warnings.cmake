@@ -31,4 +31,9 @@ function(stiffis_add_core_library module)
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:stiffis_core_flags>)
+  # Every module computes in stiffis::Scalar: its STIFFIS_SCALAR definition is PUBLIC through
+  # this link, so no consumer compiles these headers with another scalar than the archive's.
+  if(NOT module STREQUAL "scalar")
+    target_link_libraries(${target} PUBLIC stiffis_scalar)
+  endif()
 endfunction()

@@ -52,6 +52,22 @@ endfunction()
 
 stiffis_add_test(allocation_counter_test support/allocation_counter_test.cpp)
 
+# stiffis_float_variant(MODULE [LINKS lib...]): stiffis_MODULE_float, a test-only copy of the core
+# library stiffis_MODULE compiled from the same sources with STIFFIS_SCALAR=float, linking LINKS
+# PUBLIC (the float copies of what MODULE links: the scalar link tag refuses a mix with the double
+# archives). It proves the float build in the host's normal build; the MCU image covers the rest.
+function(stiffis_float_variant module)
+  cmake_parse_arguments(V "" "" "LINKS" ${ARGN})
+  get_target_property(sources stiffis_${module} SOURCES)
+  get_target_property(dir stiffis_${module} SOURCE_DIR)
+  list(TRANSFORM sources PREPEND ${dir}/)
+  add_library(stiffis_${module}_float STATIC ${sources})
+  target_include_directories(stiffis_${module}_float PUBLIC ${dir}/include PRIVATE ${dir}/src)
+  target_link_libraries(stiffis_${module}_float PRIVATE stiffis_core_flags PUBLIC ${V_LINKS})
+endfunction()
+stiffis_float_variant(scalar)
+target_compile_definitions(stiffis_scalar_float PUBLIC STIFFIS_SCALAR=float)
+
 # Tests that need a CAN bus: stiffis_add_vcan_test() runs them on a real vcan0 (native or sandbox).
 include(${PROJECT_SOURCE_DIR}/hostsim/vcan/vcan_test.cmake)
 

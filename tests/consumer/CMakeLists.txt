@@ -32,7 +32,7 @@ list(JOIN configure_args "|" configure_args)
 if(STIFFIS_INSTALL)
   # What the install must hold, stated here rather than taken from cmake/install.cmake, so that
   # a component, header or file the install rules lose shows up as missing.
-  set(components fuzzy ruleformat kinematics stiffness planner canproto cycle node)
+  set(components scalar fuzzy ruleformat kinematics stiffness planner canproto cycle node)
   set(roots "")
   set(files ${CMAKE_INSTALL_LIBDIR}/cmake/stiffis/stiffisConfig.cmake
       ${CMAKE_INSTALL_LIBDIR}/cmake/stiffis/stiffisConfigVersion.cmake
@@ -103,6 +103,24 @@ add_test(NAME consumer_libraries_only
                  "-DCONFIGURE_ARGS=${configure_args}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/libraries_only.cmake)
 set_tests_properties(consumer_libraries_only PROPERTIES LABELS consumer TIMEOUT 120)
+
+# A translation unit compiled with the other scalar than this build's archives does not link
+# (undefined stiffis_scalar_is_<other>); with the archives' own scalar it links and runs.
+if(STIFFIS_SCALAR STREQUAL "double")
+  set(_other_scalar float)
+else()
+  set(_other_scalar double)
+endif()
+add_test(NAME consumer_scalar_mismatch
+         COMMAND bash -c [=[set -u; cxx=$0 src=$1 lib=$2 inc=$3 own=$4 other=$5 out=$6
+                           "$cxx" -std=c++20 -DSTIFFIS_SCALAR="$own" -I"$inc" "$src" "$lib" -o "$out" &&
+                           "$out" || { echo "the archives' own scalar ($own) does not link"; exit 1; }
+                           log=$("$cxx" -std=c++20 -DSTIFFIS_SCALAR="$other" -I"$inc" "$src" "$lib"                                  -o "$out.other" 2>&1) && { echo "$other linked"; exit 1; }
+                           echo "$log"; grep -q "stiffis_scalar_is_$other" <<<"$log"]=]
+                 ${CMAKE_CXX_COMPILER} ${CMAKE_CURRENT_SOURCE_DIR}/scalar_mismatch.cpp
+                 $<TARGET_FILE:stiffis_scalar> ${PROJECT_SOURCE_DIR}/lib/scalar/include
+                 ${STIFFIS_SCALAR} ${_other_scalar} ${work}/scalar_mismatch)
+set_tests_properties(consumer_scalar_mismatch PROPERTIES LABELS consumer TIMEOUT 60)
 
 # Label native-only (the cross presets leave it out): these check the CMake package, which is
 # the same for every target, and they run the installed programs and the outside project's

@@ -7,14 +7,15 @@
 #
 # Configure only: the package config and the export files are written at generate time, so the
 # bug shows there without compiling the libraries again (consumer_find_package already builds,
-# installs and runs a consumer of this build's package).
+# installs and runs a consumer of this build's package). It is configured with the non-default
+# STIFFIS_SCALAR=float, which the package must carry to its consumers.
 cmake_minimum_required(VERSION 3.25)
 set(STEP_PREFIX "libraries-only configuration")
 include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 string(REPLACE "|" ";" configure_args "${CONFIGURE_ARGS}")
 
 run_step(configure ${CMAKE_COMMAND} --fresh -S ${SOURCE_DIR} -B ${WORK}/build -DSTIFFIS_TESTS=OFF
-         -DSTIFFIS_PROGRAMS=OFF ${configure_args})
+         -DSTIFFIS_PROGRAMS=OFF -DSTIFFIS_SCALAR=float ${configure_args})
 if(step_output MATCHES "Found (GTest|PNG|PkgConfig|benchmark)")
   message(FATAL_ERROR "${STEP_PREFIX}: a test or program package was looked for:\n${step_output}")
 endif()
@@ -40,16 +41,27 @@ foreach(component kinematics stiffness)
   endif()
 endforeach()
 
-# The export file CMake generated for kinematics must link Eigen's target, not a bare name.
-file(GLOB_RECURSE exports ${WORK}/build/CMakeFiles/Export/*/stiffis-kinematics-targets.cmake)
-if(NOT exports)
-  message(FATAL_ERROR "${STEP_PREFIX}: no generated stiffis-kinematics-targets.cmake")
-endif()
-list(GET exports 0 export_file)
-file(READ ${export_file} export_text)
-if(NOT export_text MATCHES "INTERFACE_LINK_LIBRARIES \"[^\"]*Eigen3::Eigen")
-  message(FATAL_ERROR "${STEP_PREFIX}: stiffis::kinematics does not link Eigen3::Eigen in "
-                      "${export_file}")
+# expect_export(COMPONENT PROPERTY ITEM): the targets file CMake generated for COMPONENT sets
+# PROPERTY to a list that holds ITEM (a target, not a bare name; a definition).
+function(expect_export component property item)
+  file(GLOB_RECURSE exports ${WORK}/build/CMakeFiles/Export/*/stiffis-${component}-targets.cmake)
+  if(NOT exports)
+    message(FATAL_ERROR "${STEP_PREFIX}: no generated stiffis-${component}-targets.cmake")
+  endif()
+  list(GET exports 0 export_file)
+  file(READ ${export_file} export_text)
+  if(NOT export_text MATCHES "${property} \"[^\"]*${item}")
+    message(FATAL_ERROR "${STEP_PREFIX}: stiffis::${component} has no ${item} in its ${property} "
+                        "in ${export_file}")
+  endif()
+endfunction()
+
+# kinematics links Eigen's target and the scalar's; the scalar carries its PUBLIC definition.
+expect_export(kinematics INTERFACE_LINK_LIBRARIES Eigen3::Eigen)
+expect_export(kinematics INTERFACE_LINK_LIBRARIES stiffis::scalar)
+expect_export(scalar INTERFACE_COMPILE_DEFINITIONS STIFFIS_SCALAR=float)
+if(NOT config_text MATCHES "set\\(stiffis_SCALAR float\\)")
+  message(FATAL_ERROR "${STEP_PREFIX}: the package config does not set stiffis_SCALAR float")
 endif()
 message("${STEP_PREFIX}: no test or program package, no program target, Eigen3 carried by "
-        "kinematics and stiffness")
+        "kinematics and stiffness, STIFFIS_SCALAR=float by stiffis::scalar")

@@ -19,14 +19,7 @@ stiffis_add_test(fuzzy_closed_form_test closed_form_test.cpp LIBS stiffis_fuzzy)
 
 # The engine compiled with Scalar = float (a separate copy of the library, never mixed with the
 # double one): proves the single-precision build compiles warning-free and works.
-get_target_property(STIFFIS_FUZZY_SOURCES stiffis_fuzzy SOURCES)
-get_target_property(STIFFIS_FUZZY_DIR stiffis_fuzzy SOURCE_DIR)
-list(TRANSFORM STIFFIS_FUZZY_SOURCES PREPEND ${STIFFIS_FUZZY_DIR}/)
-add_library(stiffis_fuzzy_float STATIC ${STIFFIS_FUZZY_SOURCES})
-target_include_directories(stiffis_fuzzy_float PUBLIC ${STIFFIS_FUZZY_DIR}/include
-                           PRIVATE ${STIFFIS_FUZZY_DIR}/src)
-target_link_libraries(stiffis_fuzzy_float PRIVATE stiffis_core_flags)
-target_compile_definitions(stiffis_fuzzy_float PUBLIC STIFFIS_FUZZY_SCALAR=float)
+stiffis_float_variant(fuzzy LINKS stiffis_scalar_float)
 stiffis_add_test(fuzzy_float_test float_test.cpp LIBS stiffis_fuzzy_float)
 
 # Golden test against Octave's fuzzy-logic-toolkit 0.4.6: the goldens are committed

@@ -1,4 +1,4 @@
-// The single-precision build (-DSTIFFIS_FUZZY_SCALAR=float, for MCUs without a double FPU):
+// The single-precision build (STIFFIS_SCALAR=float, for MCUs without a double FPU):
 // the whole engine compiles with Scalar = float and the shipped system agrees with the double
 // build's reference to float precision.
 
@@ -13,7 +13,7 @@
 namespace stiffis::fuzzy {
 namespace {
 
-static_assert(std::is_same_v<Scalar, float>, "this test is built with STIFFIS_FUZZY_SCALAR=float");
+static_assert(std::is_same_v<Scalar, float>, "this test is built with STIFFIS_SCALAR=float");
 
 TEST(SinglePrecision, ShippedSystemEvaluates) {
   System s;

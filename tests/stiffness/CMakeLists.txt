@@ -20,7 +20,7 @@ foreach(src compliance kernel link_compliance)
   list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/stiffness/src/${src}.cpp)
 endforeach()
 stiffis_add_test(stiffness_eigen_no_malloc_test eigen_no_malloc_test.cpp ${kernel_sources}
-                 LIBS Eigen3::Eigen)
+                 LIBS stiffis_scalar Eigen3::Eigen)
 target_include_directories(stiffness_eigen_no_malloc_test PRIVATE
   ${PROJECT_SOURCE_DIR}/lib/kinematics/include ${PROJECT_SOURCE_DIR}/lib/stiffness/include
   ${PROJECT_SOURCE_DIR}/lib/stiffness/src ${PROJECT_SOURCE_DIR}/tests/kinematics)

@@ -12,13 +12,11 @@
 
 #include <cstddef>
 
+#include <stiffis/scalar/scalar.h>
+
 namespace stiffis::fuzzy {
 
-#ifdef STIFFIS_FUZZY_SCALAR
-using Scalar = STIFFIS_FUZZY_SCALAR;  ///< arithmetic type of the engine (float for an MCU build)
-#else
-using Scalar = double;  ///< arithmetic type of the engine; double by default
-#endif
+using Scalar = stiffis::Scalar;  ///< arithmetic type of the engine: the core's (scalar.h)
 
 #ifndef STIFFIS_FUZZY_MAX_INPUTS
 #define STIFFIS_FUZZY_MAX_INPUTS 4

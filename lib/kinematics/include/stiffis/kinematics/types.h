@@ -10,12 +10,14 @@
 #include <cstddef>
 #include <Eigen/Core>
 
+#include <stiffis/scalar/scalar.h>
+
 namespace stiffis::kinematics {
 
 /// Number of joints of every supported arm (6R serial chains).
 inline constexpr std::size_t kJointCount = 6;
 
-using Scalar = double;
+using Scalar = stiffis::Scalar;  ///< the core's arithmetic type (stiffis/scalar/scalar.h)
 using JointVector = Eigen::Matrix<Scalar, 6, 1>;  ///< one value per joint (rad, Nm/rad, ...)
 using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
 using Vector6 = Eigen::Matrix<Scalar, 6, 1>;  ///< twist or wrench, (linear, angular)
