@@ -3,15 +3,17 @@
 #include <cmath>
 #include <numbers>
 
+#include <stiffis/kinematics/precision.h>
+
 namespace stiffis::kinematics {
 namespace {
 
 bool near(Scalar value, Scalar target) {
-  return std::abs(value - target) <= 1e-12;
+  return std::abs(value - target) <= precision::kUrStructure;
 }
 
 bool has_ur_structure(const RobotModel& model) {
-  constexpr Scalar kHalfPi = std::numbers::pi / 2;
+  constexpr Scalar kHalfPi = std::numbers::pi_v<Scalar> / 2;
   const Scalar alpha[kJointCount] = {kHalfPi, 0, 0, kHalfPi, -kHalfPi, 0};
   const auto& j = model.joints;
   for (std::size_t i = 0; i < kJointCount; ++i) {

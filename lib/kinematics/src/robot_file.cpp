@@ -160,8 +160,8 @@ class Parser {
   }
 
   Scalar angle(Scalar value) const {
-    // (deg / 180) * pi keeps 90, 180, 360 exact multiples of the double pi.
-    return degrees_ ? (value / 180) * std::numbers::pi : value;
+    // (deg / 180) * pi keeps 90, 180, 360 exact multiples of the Scalar pi.
+    return degrees_ ? (value / 180) * std::numbers::pi_v<Scalar> : value;
   }
 
   bool statement(const Tokens& t, std::uint32_t line) {
@@ -194,7 +194,7 @@ class Parser {
       if (t.count != 2) return fail(RobotFileErrorCode::kWrongFieldCount, line, keyword);
       const std::string_view unit = t.items[1];
       if (is_length && (unit == "m" || unit == "mm")) {
-        length_scale_ = unit == "mm" ? 1e-3 : 1.0;
+        length_scale_ = unit == "mm" ? Scalar(1e-3) : Scalar(1);
       } else if (!is_length && (unit == "rad" || unit == "deg")) {
         degrees_ = unit == "deg";
       } else {
@@ -415,6 +415,10 @@ int format_robot_file_error(const RobotFileError& error, std::string_view file_n
                        error.line, message(error.code), token);
 }
 
+// printf's %.17g takes a double: in the float build every Scalar argument is promoted, exactly,
+// which is what the text wants (the float's own value), not a silent loss of speed.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdouble-promotion"
 int write_robot_file(const RobotModel& model, char* buffer, std::size_t buffer_size) {
   std::size_t used = 0;
   int total = 0;
@@ -476,5 +480,6 @@ int write_robot_file(const RobotModel& model, char* buffer, std::size_t buffer_s
   append(std::snprintf(at(), rest(), "end\n"));
   return total;
 }
+#pragma GCC diagnostic pop
 
 }  // namespace stiffis::kinematics

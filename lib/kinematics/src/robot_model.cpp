@@ -4,11 +4,13 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include <stiffis/kinematics/precision.h>
+
 namespace stiffis::kinematics {
 
 static_assert(kMaxLinkLengthM == 10 && kMinJointStiffnessNmPerRad == 1 &&
-                  kMaxJointStiffnessNmPerRad == 1e9 && kMinBeamRigidity == 1 &&
-                  kMaxBeamRigidity == 1e15 && kMaxLinkComplianceEntry == 1e3,
+                  kMaxJointStiffnessNmPerRad == Scalar(1e9) && kMinBeamRigidity == 1 &&
+                  kMaxBeamRigidity == Scalar(1e15) && kMaxLinkComplianceEntry == Scalar(1e3),
               "to_string(ModelError) states these bounds");
 
 namespace {
@@ -32,7 +34,8 @@ ModelError check_link(const JointDh& joint, const LinkCompliance& link) {
         return ModelError::kBeamRigidityOutOfRange;
       }
       // The axis is the DH link vector; 1 nm is far below any real link and far above rounding.
-      if (std::abs(joint.a_m) + std::abs(joint.d_m) < 1e-9) return ModelError::kBeamAxisUndefined;
+      if (std::abs(joint.a_m) + std::abs(joint.d_m) < Scalar(1e-9))
+        return ModelError::kBeamAxisUndefined;
       return ModelError::kNone;
     }
     case LinkComplianceKind::kMatrix: {
@@ -41,7 +44,7 @@ ModelError check_link(const JointDh& joint, const LinkCompliance& link) {
         return ModelError::kLinkComplianceOutOfRange;
       }
       const Scalar size = c.norm();
-      if (!((c - c.transpose()).norm() <= 1e-9 * size)) {
+      if (!((c - c.transpose()).norm() <= precision::kComplianceSymmetry * size)) {
         return ModelError::kLinkComplianceNotSymmetric;
       }
       // Cholesky of C + 1e-12 max|c_ii| I: fixed size (no heap) and no iteration, so the cycle's
@@ -54,7 +57,8 @@ ModelError check_link(const JointDh& joint, const LinkCompliance& link) {
         return c.cwiseAbs().maxCoeff() > 0 ? ModelError::kLinkComplianceNotPositiveSemidefinite
                                            : ModelError::kNone;
       }
-      const Eigen::LLT<Matrix6> factor(c + Matrix6::Identity() * (1e-12 * scale));
+      const Eigen::LLT<Matrix6> factor(c + Matrix6::Identity() *
+                                               (precision::kCompliancePsdShift * scale));
       if (factor.info() != Eigen::Success) {
         return ModelError::kLinkComplianceNotPositiveSemidefinite;
       }
@@ -149,7 +153,8 @@ ModelCheck validate_robot_model(const RobotModel& model) {
     const Scalar orthonormality_error = (should_be_identity - Matrix3::Identity()).norm();
     // A rotation rebuilt from 17-digit text is orthonormal to ~1e-16; 1e-9 rejects typing errors
     // without rejecting rounded input.
-    if (!(orthonormality_error < 1e-9) || !(model.tool.rotation.determinant() > 0)) {
+    if (!(orthonormality_error < precision::kOrthonormality) ||
+        !(model.tool.rotation.determinant() > 0)) {
       return {ModelError::kToolNotRigid, 0};
     }
   }

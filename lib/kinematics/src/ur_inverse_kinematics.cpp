@@ -6,14 +6,16 @@
 #include <utility>
 #include <Eigen/LU>
 
+#include <stiffis/kinematics/precision.h>
+
 namespace stiffis::kinematics {
 namespace {
 
-constexpr Scalar kTwoPi = 2 * std::numbers::pi;
+constexpr Scalar kTwoPi = 2 * std::numbers::pi_v<Scalar>;
 
 // Input rotations rebuilt from 17-digit text are orthonormal to ~1e-16; 1e-9 (the tool's check
 // in validate_robot_model) rejects a wrong matrix without rejecting rounded input.
-constexpr Scalar kOrthonormalityTolerance = 1e-9;
+constexpr Scalar kOrthonormalityTolerance = precision::kOrthonormality;
 
 // A square root or an acos argument (shoulder: wrist-centre radius minus |d4|; elbow:
 // 1 - |cos q3|) within this of its boundary is flagged singular; one past the boundary by less
@@ -24,12 +26,12 @@ constexpr Scalar kOrthonormalityTolerance = 1e-9;
 // far inside the 1e-10 x reach the solutions are checked to. Inside the boundary nothing is
 // clamped: the solution stays exact, and the two branches across the boundary differ by at
 // most ~sqrt(1e-12) rad.
-constexpr Scalar kBoundaryTolerance = 1e-12;
+constexpr Scalar kBoundaryTolerance = precision::kIkBoundary;
 
 // |sin q5| below this: axes 4 and 6 are parallel to rounding (x6.z1 and y6.z1 are products of
 // unit vectors, accurate to a few ulps), q6 is not determined and is taken from the reference.
 // Treating it as 0 changes the reached rotation by at most this.
-constexpr Scalar kWristSinTolerance = 1e-12;
+constexpr Scalar kWristSinTolerance = precision::kIkWristSin;
 
 // The UR geometry read once from a Chain (theta offsets are 0 on the UR structure).
 struct UrGeometry {
@@ -153,8 +155,9 @@ void keep_elbow_in_reach(const Chain& chain, const Target& target, const Shoulde
   if (sine >= low && sine <= high) return;
   // sin(theta) in [low, high]: theta in [asin low, asin high] or [pi - asin high, pi - asin low].
   const Scalar theta = wrist.q234 - std::atan2(up, along);
-  const Scalar edges[4] = {std::asin(low), std::asin(high), std::numbers::pi - std::asin(high),
-                           std::numbers::pi - std::asin(low)};
+  const Scalar edges[4] = {std::asin(low), std::asin(high),
+                           std::numbers::pi_v<Scalar> - std::asin(high),
+                           std::numbers::pi_v<Scalar> - std::asin(low)};
   Scalar shift = std::remainder(edges[0] - theta, kTwoPi);
   for (const Scalar edge : edges) {
     const Scalar candidate = std::remainder(edge - theta, kTwoPi);
@@ -208,8 +211,8 @@ WristSolution wrist_flipped(const WristSolution& wrist) {
   if (wrist.singular != 0) return wrist;
   WristSolution flipped = wrist;
   flipped.q5 = -wrist.q5;
-  flipped.q6 = wrist.q6 + std::numbers::pi;
-  flipped.q234 = wrist.q234 + std::numbers::pi;
+  flipped.q6 = wrist.q6 + std::numbers::pi_v<Scalar>;
+  flipped.q234 = wrist.q234 + std::numbers::pi_v<Scalar>;
   flipped.c234 = -wrist.c234;
   flipped.s234 = -wrist.s234;
   return flipped;
@@ -270,12 +273,13 @@ void solve_elbow(const Chain& chain, const ShoulderRoot& root, const WristSoluti
 // The 2 pi multiple of `angle_rad` nearest `reference_rad` (ties to the lower value) within
 // [min_rad, max_rad]; false when no multiple fits. The distance is convex in the multiple, so
 // when the unconstrained nearest lies beyond a limit, the admissible multiple nearest that limit
-// is the answer. Doubles throughout: a far reference or wide limits cannot overflow an integer.
+// is the answer. Floating point throughout: a far reference or wide limits cannot overflow an
+// integer.
 bool wrap_into_limits(Scalar angle_rad, Scalar reference_rad, const JointDh& joint,
                       Scalar& wrapped_rad) {
   constexpr Scalar kTurnsPerRad = 1 / kTwoPi;
   Scalar candidate =
-      angle_rad + kTwoPi * std::ceil((reference_rad - angle_rad) * kTurnsPerRad - 0.5);
+      angle_rad + kTwoPi * std::ceil((reference_rad - angle_rad) * kTurnsPerRad - Scalar(0.5));
   if (candidate > joint.max_rad) {
     candidate -= kTwoPi * std::ceil((candidate - joint.max_rad) * kTurnsPerRad);
   } else if (candidate < joint.min_rad) {

@@ -1,5 +1,6 @@
 #include <stiffis/kinematics/ur_presets.h>
 
+#include <array>
 #include <numbers>
 
 #include <stiffis/kinematics/ur5e_joint_stiffness.h>
@@ -7,22 +8,42 @@
 namespace stiffis::kinematics {
 namespace {
 
-constexpr Scalar kHalfPi = std::numbers::pi / 2;
+constexpr Scalar kHalfPi = std::numbers::pi_v<Scalar> / 2;
 
+// A preset's dimensions and joint stiffness in Scalar. ur() rounds the published decimals once
+// and scales the stiffness in double, at compile time: no double arithmetic at run time.
 struct UrDimensions {
   const char* name;
   Scalar d1, a2, a3, d4, d5, d6;
-  Scalar stiffness_scale;  // rated payload / 5 kg: the non-official first guess (see header)
+  std::array<Scalar, kJointCount> stiffness_nm_per_rad;
 };
 
+// stiffness_scale: rated payload / 5 kg, the non-official first guess (see header).
+constexpr UrDimensions ur(const char* name, double d1, double a2, double a3, double d4, double d5,
+                          double d6, double stiffness_scale) {
+  UrDimensions dim{name,
+                   static_cast<Scalar>(d1),
+                   static_cast<Scalar>(a2),
+                   static_cast<Scalar>(a3),
+                   static_cast<Scalar>(d4),
+                   static_cast<Scalar>(d5),
+                   static_cast<Scalar>(d6),
+                   {}};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    dim.stiffness_nm_per_rad[i] =
+        static_cast<Scalar>(kUr5eJointStiffnessNmPerRad[i] * stiffness_scale);
+  }
+  return dim;
+}
+
 constexpr UrDimensions kDimensions[] = {
-    {"ur3", 0.1519, -0.24365, -0.21325, 0.11235, 0.08535, 0.0819, 0.6},
-    {"ur5", 0.089159, -0.425, -0.39225, 0.10915, 0.09465, 0.0823, 1.0},
-    {"ur10", 0.1273, -0.612, -0.5723, 0.163941, 0.1157, 0.0922, 2.0},
-    {"ur3e", 0.15185, -0.24355, -0.2132, 0.13105, 0.08535, 0.0921, 0.6},
-    {"ur5e", 0.1625, -0.425, -0.3922, 0.1333, 0.0997, 0.0996, 1.0},
-    {"ur10e", 0.1807, -0.6127, -0.57155, 0.17415, 0.11985, 0.11655, 2.5},
-    {"ur16e", 0.1807, -0.4784, -0.36, 0.17415, 0.11985, 0.11655, 3.2},
+    ur("ur3", 0.1519, -0.24365, -0.21325, 0.11235, 0.08535, 0.0819, 0.6),
+    ur("ur5", 0.089159, -0.425, -0.39225, 0.10915, 0.09465, 0.0823, 1.0),
+    ur("ur10", 0.1273, -0.612, -0.5723, 0.163941, 0.1157, 0.0922, 2.0),
+    ur("ur3e", 0.15185, -0.24355, -0.2132, 0.13105, 0.08535, 0.0921, 0.6),
+    ur("ur5e", 0.1625, -0.425, -0.3922, 0.1333, 0.0997, 0.0996, 1.0),
+    ur("ur10e", 0.1807, -0.6127, -0.57155, 0.17415, 0.11985, 0.11655, 2.5),
+    ur("ur16e", 0.1807, -0.4784, -0.36, 0.17415, 0.11985, 0.11655, 3.2),
 };
 constexpr std::size_t kPresetCount = sizeof(kDimensions) / sizeof(kDimensions[0]);
 
@@ -38,9 +59,9 @@ RobotModel make_preset(const UrDimensions& dim) {
     joint.d_m = d[i];
     joint.alpha_rad = alpha[i];
     joint.theta_offset_rad = 0;
-    joint.min_rad = -2 * std::numbers::pi;
-    joint.max_rad = 2 * std::numbers::pi;
-    joint.stiffness_nm_per_rad = kUr5eJointStiffnessNmPerRad[i] * dim.stiffness_scale;
+    joint.min_rad = -2 * std::numbers::pi_v<Scalar>;
+    joint.max_rad = 2 * std::numbers::pi_v<Scalar>;
+    joint.stiffness_nm_per_rad = dim.stiffness_nm_per_rad[i];
   }
   return model;
 }

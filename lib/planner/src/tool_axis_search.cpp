@@ -9,7 +9,7 @@ namespace stiffis::planner {
 
 namespace {
 
-constexpr kinematics::Scalar kFullTurnRad = 2 * std::numbers::pi;
+constexpr kinematics::Scalar kFullTurnRad = 2 * std::numbers::pi_v<kinematics::Scalar>;
 
 SearchStatus search(const stiffness::Model& model, stiffness::Workspace& ws,
                     const kinematics::JointVector& q_now_rad,
@@ -81,7 +81,8 @@ kinematics::Scalar tool_axis_sample_rad(const ToolAxisSearchSettings& settings, 
   const auto n = static_cast<kinematics::Scalar>(settings.samples);
   const auto index = static_cast<kinematics::Scalar>(k);
   if (settings.samples <= 1) return 0;
-  if (settings.range_rad >= kFullTurnRad) return -std::numbers::pi + index * kFullTurnRad / n;
+  if (settings.range_rad >= kFullTurnRad)
+    return -std::numbers::pi_v<kinematics::Scalar> + index * kFullTurnRad / n;
   return -settings.range_rad / 2 + index * settings.range_rad / (n - 1);
 }
 

@@ -7,8 +7,9 @@
 namespace stiffis::stiffness {
 namespace {
 
-constexpr Scalar kMetresPerMm = 1e-3;
-static_assert(kMinWorkingForceN == 1e-6 && kMaxWorkingForceN == 1e6 && kMaxWorkingMomentNm == 1e6,
+constexpr Scalar kMetresPerMm = Scalar(1e-3);
+static_assert(kMinWorkingForceN == Scalar(1e-6) && kMaxWorkingForceN == Scalar(1e6) &&
+                  kMaxWorkingMomentNm == Scalar(1e6),
               "to_string(SettingsError) states these bounds");
 
 SettingsError check_settings(const Settings& s) {

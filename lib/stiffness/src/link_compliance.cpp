@@ -3,6 +3,8 @@
 #include <cmath>
 #include <Eigen/Geometry>
 
+#include <stiffis/kinematics/precision.h>
+
 namespace stiffis::stiffness {
 namespace {
 
@@ -47,7 +49,7 @@ Matrix3 beam_axes(const kinematics::JointDh& joint) {
   const Vector3 t = link.normalized();
   Vector3 b1 = Vector3::UnitZ() - t.z() * t;
   // z_i along the beam (|sin| below 1e-6): x_i, perpendicular to z_i and so to t.
-  if (b1.norm() < 1e-6) b1 = Vector3::UnitX() - t.x() * t;
+  if (b1.norm() < kinematics::precision::kBeamAxisParallel) b1 = Vector3::UnitX() - t.x() * t;
   b1.normalize();
   Matrix3 axes;
   axes.col(0) = t;

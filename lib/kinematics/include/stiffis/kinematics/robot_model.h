@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <string_view>
 
 namespace stiffis::kinematics {
@@ -26,13 +27,13 @@ inline constexpr std::size_t kMaxRobotNameLength = 31;
 
 /// One revolute joint and the link after it.
 struct JointDh {
-  Scalar a_m = 0;                       ///< link length along x_i, metres
-  Scalar d_m = 0;                       ///< link offset along z_{i-1}, metres
-  Scalar alpha_rad = 0;                 ///< link twist about x_i, radians
-  Scalar theta_offset_rad = 0;          ///< added to the joint angle before Rz, radians
-  Scalar min_rad = -6.283185307179586;  ///< lowest accepted joint angle (before offset), rad
-  Scalar max_rad = 6.283185307179586;   ///< highest accepted joint angle (before offset), rad
-  Scalar stiffness_nm_per_rad = 1e5;    ///< joint (gear + link) torsional stiffness, Nm/rad
+  Scalar a_m = 0;               ///< link length along x_i, metres
+  Scalar d_m = 0;               ///< link offset along z_{i-1}, metres
+  Scalar alpha_rad = 0;         ///< link twist about x_i, radians
+  Scalar theta_offset_rad = 0;  ///< added to the joint angle before Rz, radians
+  Scalar min_rad = -2 * std::numbers::pi_v<Scalar>;  ///< lowest accepted angle (before offset), rad
+  Scalar max_rad = 2 * std::numbers::pi_v<Scalar>;  ///< highest accepted angle (before offset), rad
+  Scalar stiffness_nm_per_rad = 1e5;  ///< joint (gear + link) torsional stiffness, Nm/rad
 };
 
 /// A rigidity that stands for "no compliance in this mode" (written `rigid` in a robot file).
@@ -98,8 +99,9 @@ inline constexpr Scalar kMaxJointStiffnessNmPerRad = 1e9;  ///< highest accepted
 /// A beam rigidity (EA in N; GJ, EI in N m^2) is kInfinitelyRigid or within these bounds: a 10 m
 /// beam of rigidity 1 gives a compliance of 333 m/N, the explicit matrix's bound; a solid steel bar
 /// of 0.3 m diameter has EI = 8e7 N m^2 and EA = 1.4e10 N, so 1e15 leaves decades.
-inline constexpr Scalar kMinBeamRigidity = 1;     ///< lowest accepted EA, GJ or EI (SI)
-inline constexpr Scalar kMaxBeamRigidity = 1e15;  ///< highest accepted finite EA, GJ or EI (SI)
+inline constexpr Scalar kMinBeamRigidity = 1;  ///< lowest accepted EA, GJ or EI (SI)
+inline constexpr Scalar kMaxBeamRigidity =
+    Scalar(1e15);  ///< highest accepted finite EA, GJ or EI (SI)
 /// Largest |entry| of an explicit link compliance (SI), the beam bound above.
 inline constexpr Scalar kMaxLinkComplianceEntry = 1e3;
 

@@ -22,11 +22,11 @@ namespace stiffis::kinematics {
 /// the Jacobian's condition number exceeds ~20x its regular value; a wrist centre within 10 mm
 /// of axis 1 makes the base rotation move the flange by < 10 mm per rad.
 struct SingularityThresholds {
-  Scalar elbow_sin = 0.05;           ///< flag when |sin q3| < this
-  Scalar wrist_sin = 0.05;           ///< flag when |sin q5| < this
-  Scalar shoulder_radius_m = 0.010;  ///< flag when |shoulder radius| < this, metres
+  Scalar elbow_sin = Scalar(0.05);           ///< flag when |sin q3| < this
+  Scalar wrist_sin = Scalar(0.05);           ///< flag when |sin q5| < this
+  Scalar shoulder_radius_m = Scalar(0.010);  ///< flag when |shoulder radius| < this, metres
   /// Other arms: flag when |det J| / reach^3 < this (det J has units m^3).
-  Scalar normalized_determinant = 1e-4;
+  Scalar normalized_determinant = Scalar(1e-4);
 };
 
 /// Which singularities are near (bits of SingularityReport::flags).

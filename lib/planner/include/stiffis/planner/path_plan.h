@@ -77,7 +77,7 @@ enum class Aggregate : std::uint8_t {
 struct PathPlanSettings {
   Aggregate aggregate = Aggregate::kWeakestPoint;  ///< max-min or mean
   /// Largest change of any joint between consecutive points, rad (> 0, finite).
-  kinematics::Scalar max_joint_step_rad = 0.08726646259971647;  // 5 deg
+  kinematics::Scalar max_joint_step_rad = kinematics::Scalar(0.08726646259971647);  // 5 deg
 };
 
 /// The plan's branch and figures (the chosen sample per point goes to the caller's span).

@@ -27,10 +27,12 @@
 // them) and `out`. Errors: a SearchStatus; `out` is untouched on kRejectedInput and
 // kSettingsInvalid.
 
+#include <stiffis/kinematics/precision.h>
 #include <stiffis/kinematics/ur_inverse_kinematics.h>
 #include <stiffis/planner/objective.h>
 
 #include <cstdint>
+#include <numbers>
 
 namespace stiffis::planner {
 
@@ -38,13 +40,14 @@ namespace stiffis::planner {
 inline constexpr std::uint16_t kMaxToolAxisSamples = 720;
 
 /// Smallest relative gain over the best so far that makes a sample the best (far above the
-/// kernel's rounding, ~1e-13, far below any gain worth a motion).
-inline constexpr kinematics::Scalar kMinRelativeGain = 1e-9;
+/// kernel's rounding, ~1e-13 in double, far below any gain worth a motion): precision.h.
+inline constexpr kinematics::Scalar kMinRelativeGain = kinematics::precision::kMinRelativeGain;
 
 /// How the in-loop search samples the free rotation about the tool axis (end frame z).
 struct ToolAxisSearchSettings {
   std::uint16_t samples = 36;  ///< N rotations tried, evenly over the range, 1..kMaxToolAxisSamples
-  kinematics::Scalar range_rad = 6.283185307179586;    ///< full span, centred on the current
+  kinematics::Scalar range_rad =
+      2 * std::numbers::pi_v<kinematics::Scalar>;      ///< full span, centred on the current
                                                        ///< rotation, in [0, 2 pi]
   Objective objective = Objective::kWorkingStiffness;  ///< what is maximised
 };

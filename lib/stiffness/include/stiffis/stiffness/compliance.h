@@ -9,6 +9,7 @@
 // bool result (outputs untouched), never by assertion.
 
 #include <stiffis/kinematics/forward_kinematics.h>
+#include <stiffis/kinematics/precision.h>
 
 #include <array>
 
@@ -28,16 +29,17 @@ using kinematics::Vector6;
 
 /// Inverse of a 3x3 matrix (symmetric or not) by the adjugate. Returns false (out
 /// untouched) when |det| <= relative_floor * ||m||_F^3 (numerically singular).
-[[nodiscard]] bool invert_symmetric3(const Matrix3& m, Matrix3& inverse,
-                                     Scalar relative_floor = 1e-14);
+[[nodiscard]] bool invert_symmetric3(
+    const Matrix3& m, Matrix3& inverse,
+    Scalar relative_floor = kinematics::precision::kInverseRelativeFloor);
 
 /// Inverse of a 6x6 compliance (symmetric or not) by 3x3 blocks: with C = [A B; E D] and the
 /// given A^-1 (e.g. K_t), S = D - E A^-1 B and K = [A^-1 + A^-1 B S^-1 E A^-1, -A^-1 B S^-1;
 /// -S^-1 E A^-1, S^-1]: 3x3 work only, no 6x6 LU. Returns false (out untouched) when S
 /// is numerically singular (relative_floor as above) or the result is not finite.
-[[nodiscard]] bool invert_compliance6(const Matrix6& compliance,
-                                      const Matrix3& translational_inverse, Matrix6& stiffness,
-                                      Scalar relative_floor = 1e-14);
+[[nodiscard]] bool invert_compliance6(
+    const Matrix6& compliance, const Matrix3& translational_inverse, Matrix6& stiffness,
+    Scalar relative_floor = kinematics::precision::kInverseRelativeFloor);
 
 /// Frobenius condition number of a 3x3 matrix and its inverse: (1/3) ||A||_F ||A^-1||_F (>= 1).
 [[nodiscard]] Scalar frobenius_condition3(const Matrix3& a, const Matrix3& a_inverse);

@@ -58,9 +58,9 @@ struct Settings {
 /// with the robot bounds (kinematics/robot_model.h) keeps dX = C w below 1e11 m: finite. A force
 /// below 1e-6 N (under any force sensor's resolution) is refused rather than taken as none: its
 /// |F| / |dp| would be computed from subnormal deflections. Give 0 for no force.
-inline constexpr Scalar kMaxWorkingForceN = 1e6;    ///< highest accepted |F|, N
-inline constexpr Scalar kMinWorkingForceN = 1e-6;   ///< lowest accepted |F| other than 0, N
-inline constexpr Scalar kMaxWorkingMomentNm = 1e6;  ///< highest accepted |M|, N m
+inline constexpr Scalar kMaxWorkingForceN = 1e6;           ///< highest accepted |F|, N
+inline constexpr Scalar kMinWorkingForceN = Scalar(1e-6);  ///< lowest accepted |F| other than 0, N
+inline constexpr Scalar kMaxWorkingMomentNm = 1e6;         ///< highest accepted |M|, N m
 
 /// Why prepare_model() refused the Settings.
 enum class SettingsError : std::uint8_t {
@@ -138,8 +138,8 @@ struct Output {
 };
 
 /// Caps used when C_t is numerically singular, so every output stays finite.
-inline constexpr Scalar kMaxReportedStiffnessNPerMm = 1e12;  ///< max stiffness cap
-inline constexpr Scalar kMaxReportedConditionNumber = 1e12;  ///< condition number cap
+inline constexpr Scalar kMaxReportedStiffnessNPerMm = Scalar(1e12);  ///< max stiffness cap
+inline constexpr Scalar kMaxReportedConditionNumber = Scalar(1e12);  ///< condition number cap
 
 /// Per-instance state: counters and the frames of the last accepted cycle.
 struct Workspace {
