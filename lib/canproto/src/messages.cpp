@@ -60,13 +60,13 @@ bool is_kind(const Frame& f, const ProtocolConfig& c, MessageKind kind) {
   return classify(f.id, c) == kind;
 }
 
-double scaled(std::int32_t raw, double scale) {
-  return static_cast<double>(raw) * scale;
+Scalar scaled(std::int32_t raw, Scalar scale) {
+  return static_cast<Scalar>(raw) * scale;
 }
 
 }  // namespace
 
-std::int32_t quantize(double value, double scale, std::int32_t lo, std::int32_t hi,
+std::int32_t quantize(Scalar value, Scalar scale, std::int32_t lo, std::int32_t hi,
                       std::uint8_t* flags) {
   std::uint8_t local = 0;
   std::int32_t raw = 0;
@@ -75,17 +75,17 @@ std::int32_t quantize(double value, double scale, std::int32_t lo, std::int32_t 
     raw = 0 < lo ? lo : (0 > hi ? hi : 0);
   } else {
     // Division (not multiplication by 1/scale) keeps decode -> encode an exact round trip.
-    const double units = value / scale;
-    if (units >= static_cast<double>(hi) + 0.5) {
+    const Scalar units = value / scale;
+    if (units >= static_cast<Scalar>(hi) + Scalar(0.5)) {
       raw = hi;
       local = kEncodeClamped;
-    } else if (units <= static_cast<double>(lo) - 0.5) {
+    } else if (units <= static_cast<Scalar>(lo) - Scalar(0.5)) {
       raw = lo;
       local = kEncodeClamped;
     } else {
       // Round half away from zero; the range check above keeps the cast defined.
-      raw = units >= 0.0 ? static_cast<std::int32_t>(units + 0.5)
-                         : -static_cast<std::int32_t>(-units + 0.5);
+      raw = units >= 0 ? static_cast<std::int32_t>(units + Scalar(0.5))
+                       : -static_cast<std::int32_t>(-units + Scalar(0.5));
       if (raw > hi) raw = hi;  // units in [hi+0.5-ulp, hi+0.5) cannot round higher, but be safe
       if (raw < lo) raw = lo;
     }

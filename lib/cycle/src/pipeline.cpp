@@ -7,14 +7,14 @@
 namespace stiffis::cycle {
 namespace {
 
-bool finite3(const std::array<double, 3>& v) {
+bool finite3(const std::array<Scalar, 3>& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
 // The kernel model for `force_n`: the model's default wrench with its force part replaced.
 // Re-prepared only when the force changed (a LOAD frame with a new value), so the common cycle
 // pays nothing for it.
-bool load_kernel(const Model& model, Workspace& ws, const std::array<double, 3>& force_n) {
+bool load_kernel(const Model& model, Workspace& ws, const std::array<Scalar, 3>& force_n) {
   if (ws.loaded_for == &model && ws.loaded_force_n == force_n) return true;
   stiffness::Settings settings = model.settings.kernel;
   settings.working_wrench.head<3>() = kinematics::Vector3(force_n[0], force_n[1], force_n[2]);
@@ -44,7 +44,7 @@ void clear_values(Result& out) {
 }  // namespace
 
 SetupError prepare(const Settings& settings, Model& model) {
-  if (!std::isfinite(settings.default_damping_ratio) || settings.default_damping_ratio < 0.0) {
+  if (!std::isfinite(settings.default_damping_ratio) || settings.default_damping_ratio < 0) {
     return SetupError::kDampingInvalid;
   }
   stiffness::Model kernel;
@@ -94,7 +94,7 @@ const char* to_string(CycleStatus status) {
   return "unknown cycle status";
 }
 
-double quantity_value(Quantity q, const stiffness::Output& kernel, double damping_ratio) {
+Scalar quantity_value(Quantity q, const stiffness::Output& kernel, Scalar damping_ratio) {
   switch (q) {
     case Quantity::kWorkingStiffness:
       return kernel.working_stiffness_n_per_mm;
@@ -115,10 +115,10 @@ double quantity_value(Quantity q, const stiffness::Output& kernel, double dampin
     case Quantity::kManipulability:
       return kernel.manipulability;
   }
-  return 0.0;
+  return 0;
 }
 
-StabilityClass stability_class(const RuleSet& rules, double value) {
+StabilityClass stability_class(const RuleSet& rules, Scalar value) {
   const int term = fuzzy::dominant_term(rules.system.outputs[rules.stability_output], rules.system,
                                         static_cast<fuzzy::Scalar>(value));
   if (term < 0) return StabilityClass::kLess;
@@ -148,7 +148,7 @@ bool note_rules(const RuleSet& rules, Workspace& ws) {
 // The cycle after the engine memory `engine` has been prepared for `rules.system`.
 CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Workspace& engine,
                          Workspace& ws, const kinematics::JointVector& q_rad,
-                         const std::array<double, 3>& force_n, double damping_ratio, Result& out) {
+                         const std::array<Scalar, 3>& force_n, Scalar damping_ratio, Result& out) {
   if (!finite3(force_n) || !std::isfinite(damping_ratio) || !load_kernel(model, ws, force_n)) {
     ++ws.counters.load_rejected;
     out.state = State::kFault;
@@ -183,8 +183,8 @@ CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Worksp
   }
 
   out.working_stiffness_n_per_mm = k.working_stiffness_n_per_mm;
-  out.deformation_um = k.deflection_mm * 1000.0;
-  out.stability = static_cast<double>(outputs[rules.stability_output]);
+  out.deformation_um = k.deflection_mm * 1000;
+  out.stability = static_cast<Scalar>(outputs[rules.stability_output]);
   out.normal_stiffness_n_per_mm = k.normal_stiffness_n_per_mm;
   out.min_stiffness_n_per_mm = k.min_stiffness_n_per_mm;
   out.condition_number = k.condition_number;
@@ -220,8 +220,8 @@ CycleStatus process_with(const Model& model, const RuleSet& rules, fuzzy::Worksp
 }  // namespace
 
 CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
-                    const kinematics::JointVector& q_rad, const std::array<double, 3>& force_n,
-                    double damping_ratio, Result& out) {
+                    const kinematics::JointVector& q_rad, const std::array<Scalar, 3>& force_n,
+                    Scalar damping_ratio, Result& out) {
   begin_result(ws, out);
   if (note_rules(rules, ws)) fuzzy::reset(rules.system, ws.fuzzy);
   return process_with(model, rules, ws.fuzzy, ws, q_rad, force_n, damping_ratio, out);
@@ -232,8 +232,8 @@ void prepare_rules(PreparedRules& p) {
 }
 
 CycleStatus process(const Model& model, PreparedRules& rules, Workspace& ws,
-                    const kinematics::JointVector& q_rad, const std::array<double, 3>& force_n,
-                    double damping_ratio, Result& out) {
+                    const kinematics::JointVector& q_rad, const std::array<Scalar, 3>& force_n,
+                    Scalar damping_ratio, Result& out) {
   begin_result(ws, out);
   (void)note_rules(rules.rules, ws);
   if (!fuzzy::is_reset_for(rules.fuzzy, rules.rules.system)) {

@@ -26,7 +26,7 @@ const char* to_string(AdviceStatus status) {
 std::uint8_t encode_advice(const planner::ToolAxisAdvice& advice, std::uint8_t sequence,
                            const canproto::ProtocolConfig& protocol, canproto::Frame& frame) {
   canproto::AdviceMessage message;
-  message.rotation_deg = advice.rotation_rad * (180.0 / std::numbers::pi);
+  message.rotation_deg = advice.rotation_rad * (180 / std::numbers::pi_v<Scalar>);
   message.objective_n_per_mm = advice.objective_best;
   message.gain_n_per_mm = advice.objective_best - advice.objective_now;
   message.sequence = sequence;

@@ -5,8 +5,8 @@ namespace {
 
 template <typename Rules>
 cycle::CycleStatus answer_with(const cycle::Model& model, Rules& rules, cycle::Workspace& ws,
-                               const JointSample& sample, const std::array<double, 3>& force_n,
-                               double damping_ratio, const canproto::ProtocolConfig& protocol,
+                               const JointSample& sample, const std::array<Scalar, 3>& force_n,
+                               Scalar damping_ratio, const canproto::ProtocolConfig& protocol,
                                cycle::Result& result, ResultFrames& frames,
                                std::uint8_t& encode_flags) {
   kinematics::JointVector q_rad;
@@ -71,7 +71,7 @@ std::uint8_t encode_answer(const cycle::Result& result, std::uint8_t sequence,
 
 cycle::CycleStatus answer_sample(const cycle::Model& model, cycle::PreparedRules& rules,
                                  cycle::Workspace& ws, const JointSample& sample,
-                                 const std::array<double, 3>& force_n, double damping_ratio,
+                                 const std::array<Scalar, 3>& force_n, Scalar damping_ratio,
                                  const canproto::ProtocolConfig& protocol, cycle::Result& result,
                                  ResultFrames& frames, std::uint8_t& encode_flags) {
   return answer_with(model, rules, ws, sample, force_n, damping_ratio, protocol, result, frames,
@@ -80,7 +80,7 @@ cycle::CycleStatus answer_sample(const cycle::Model& model, cycle::PreparedRules
 
 cycle::CycleStatus answer_sample(const cycle::Model& model, const cycle::RuleSet& rules,
                                  cycle::Workspace& ws, const JointSample& sample,
-                                 const std::array<double, 3>& force_n, double damping_ratio,
+                                 const std::array<Scalar, 3>& force_n, Scalar damping_ratio,
                                  const canproto::ProtocolConfig& protocol, cycle::Result& result,
                                  ResultFrames& frames, std::uint8_t& encode_flags) {
   return answer_with(model, rules, ws, sample, force_n, damping_ratio, protocol, result, frames,

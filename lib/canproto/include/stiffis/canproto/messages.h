@@ -10,6 +10,14 @@
 //   ID not the expected message -> kUnknownId, dlc != 8 -> kWrongDlc, CRC -> kBadCrc,
 //   reserved bytes/bits nonzero -> kReservedNonzero, field outside its legal set -> kOutOfRange.
 //
+// Scalar: the physical fields and the (de)quantising arithmetic are in the core's Scalar
+// (stiffis/scalar/scalar.h). Decode -> encode gives back the raw value, checked for every raw
+// value of every field: always in double; in float for every field but JOINTS at |q| >= 8 rad
+// (raw >= 8,000,011 urad, beyond the default limit of 2 pi, reached only by raising
+// max_abs_joint_urad), where float's ulp of 0.95 urad brings a value back at most 1 urad off
+// (and raw -2^23 comes back flagged kEncodeClamped). A value not decoded from a frame may quantise
+// one unit apart in the two builds when it lies within float rounding of a half unit.
+//
 // Units: as named per field (rad, deg, N, N/mm, um, ns; damping, stability and condition number are
 // dimensionless). Cost: O(1), constant work per field plus one frame CRC; no OS calls.
 // Memory: no heap; messages and frames are caller-owned values. Errors: encoders never fail
@@ -49,28 +57,28 @@ enum class JointPair : std::uint8_t { k12 = 0, k34 = 1, k56 = 2 };
 /// JOINTS_12/34/56: two joint angles.
 struct JointsMessage {
   JointPair pair = JointPair::k12;  ///< which two joints
-  std::array<double, 2> q_rad{};    ///< angles of joints 2*pair+1, 2*pair+2 (rad)
+  std::array<Scalar, 2> q_rad{};    ///< angles of joints 2*pair+1, 2*pair+2 (rad)
   std::uint8_t sequence = 0;        ///< joint sample counter
 };
 
 /// LOAD: external force at the flange in the base frame.
 struct LoadMessage {
-  std::array<double, 3> force_n{};  ///< Fx, Fy, Fz (N), +-327.67 N representable
+  std::array<Scalar, 3> force_n{};  ///< Fx, Fy, Fz (N), +-327.67 N representable
   std::uint8_t sequence = 0;        ///< sender's counter (not checked by the assembler)
 };
 
 /// PROCESS: process parameters.
 struct ProcessMessage {
-  double damping_ratio = 0.0;  ///< dimensionless, 0 .. 0.65535 representable
-  std::uint8_t sequence = 0;   ///< sender's counter (not checked by the assembler)
+  Scalar damping_ratio = 0;   ///< dimensionless, 0 .. 0.65535 representable
+  std::uint8_t sequence = 0;  ///< sender's counter (not checked by the assembler)
 };
 
 /// RESULT: the cycle's main answer.
 struct ResultMessage {
-  double working_stiffness_n_per_mm = 0.0;  ///< 0 .. 6553.5 N/mm representable
-  double deformation_um = 0.0;              ///< 0 .. 6553.5 um representable
-  double stability = 0.0;                   ///< 0 .. 65.535 representable (engine output)
-  std::uint8_t sequence = 0;                ///< sequence of the joint sample answered
+  Scalar working_stiffness_n_per_mm = 0;  ///< 0 .. 6553.5 N/mm representable
+  Scalar deformation_um = 0;              ///< 0 .. 6553.5 um representable
+  Scalar stability = 0;                   ///< 0 .. 65.535 representable (engine output)
+  std::uint8_t sequence = 0;              ///< sequence of the joint sample answered
 };
 
 /// STATUS byte 0.
@@ -111,10 +119,10 @@ struct StatusMessage {
 
 /// INDICES: posture indices.
 struct IndicesMessage {
-  double normal_stiffness_n_per_mm = 0.0;             ///< 0 .. 6553.5 N/mm
-  double min_translational_stiffness_n_per_mm = 0.0;  ///< 0 .. 6553.5 N/mm
-  double condition_number = 0.0;                      ///< Frobenius, 0 .. 655.35
-  std::uint8_t sequence = 0;                          ///< sequence of the joint sample answered
+  Scalar normal_stiffness_n_per_mm = 0;             ///< 0 .. 6553.5 N/mm
+  Scalar min_translational_stiffness_n_per_mm = 0;  ///< 0 .. 6553.5 N/mm
+  Scalar condition_number = 0;                      ///< Frobenius, 0 .. 655.35
+  std::uint8_t sequence = 0;                        ///< sequence of the joint sample answered
 };
 
 /// Largest |rotation| ADVICE carries, in its 0.01 deg units: +-180.00 deg, the farthest a
@@ -126,11 +134,11 @@ inline constexpr std::int32_t kAdviceMaxAbsRotationRaw = 18000;
 /// sender must not put a frame on the bus whose encode() reported kEncodeNotFinite (a NaN
 /// advice is no advice; the encoder still returns a sealed frame, as every encoder does).
 struct AdviceMessage {
-  double rotation_deg = 0.0;  ///< best rotation relative to the current one, +-180.00 deg
+  Scalar rotation_deg = 0;  ///< best rotation relative to the current one, +-180.00 deg
   /// The objective at that rotation (the configured stiffness objective), 0 .. 6553.5 N/mm.
-  double objective_n_per_mm = 0.0;
-  double gain_n_per_mm = 0.0;  ///< objective there minus objective now, +-3276.7 N/mm
-  std::uint8_t sequence = 0;   ///< sequence of the joint sample the search started from
+  Scalar objective_n_per_mm = 0;
+  Scalar gain_n_per_mm = 0;   ///< objective there minus objective now, +-3276.7 N/mm
+  std::uint8_t sequence = 0;  ///< sequence of the joint sample the search started from
 };
 
 // Encoders: write a complete frame into `out`; return EncodeFlag bits (0 = exact up to
@@ -158,7 +166,7 @@ struct AdviceMessage {
 // Raw quantizers (used by the encoders; public so that a checker can compare "after
 // quantization" without building frames). Same rounding/saturation/NaN rules as above.
 /// value/scale rounded and saturated to [lo, hi]; NaN -> 0 (sets kEncodeNotFinite in *flags).
-[[nodiscard]] std::int32_t quantize(double value, double scale, std::int32_t lo, std::int32_t hi,
+[[nodiscard]] std::int32_t quantize(Scalar value, Scalar scale, std::int32_t lo, std::int32_t hi,
                                     std::uint8_t* flags);
 
 }  // namespace stiffis::canproto

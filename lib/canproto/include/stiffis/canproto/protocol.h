@@ -12,6 +12,8 @@
 
 #include <cstdint>
 
+#include <stiffis/scalar/scalar.h>
+
 namespace stiffis::canproto {
 
 /// Every message of the protocol, with its offset from its direction's base ID.
@@ -46,16 +48,16 @@ inline constexpr std::uint8_t kSequenceByte = 6;
 /// Byte index of the CRC.
 inline constexpr std::uint8_t kCrcByte = 7;
 
-// Scales: physical value = raw * scale (offset 0 for every signal).
-inline constexpr double kJointRadPerBit = 1e-6;            ///< JOINTS: 1 urad per bit
-inline constexpr double kForceNPerBit = 0.01;              ///< LOAD: 0.01 N per bit
-inline constexpr double kDampingPerBit = 1e-5;             ///< PROCESS: damping ratio per bit
-inline constexpr double kStiffnessNPerMmPerBit = 0.1;      ///< RESULT/INDICES/ADVICE: 0.1 N/mm
-inline constexpr double kDeformationUmPerBit = 0.1;        ///< RESULT deformation: 0.1 um per bit
-inline constexpr double kStabilityPerBit = 0.001;          ///< RESULT stability: 0.001 per bit
-inline constexpr double kConditionPerBit = 0.01;           ///< INDICES condition number: 0.01
-inline constexpr std::uint32_t kComputeTimeNsPerBit = 10;  ///< STATUS compute time: 10 ns
-inline constexpr double kAdviceRotationDegPerBit = 0.01;   ///< ADVICE rotation: 0.01 deg
+// Scales: physical value = raw * scale (offset 0 for every signal), in the core's Scalar.
+inline constexpr Scalar kJointRadPerBit = Scalar(1e-6);        ///< JOINTS: 1 urad per bit
+inline constexpr Scalar kForceNPerBit = Scalar(0.01);          ///< LOAD: 0.01 N per bit
+inline constexpr Scalar kDampingPerBit = Scalar(1e-5);         ///< PROCESS: damping ratio per bit
+inline constexpr Scalar kStiffnessNPerMmPerBit = Scalar(0.1);  ///< RESULT/INDICES/ADVICE: 0.1 N/mm
+inline constexpr Scalar kDeformationUmPerBit = Scalar(0.1);  ///< RESULT deformation: 0.1 um per bit
+inline constexpr Scalar kStabilityPerBit = Scalar(0.001);    ///< RESULT stability: 0.001 per bit
+inline constexpr Scalar kConditionPerBit = Scalar(0.01);     ///< INDICES condition number: 0.01
+inline constexpr std::uint32_t kComputeTimeNsPerBit = 10;    ///< STATUS compute time: 10 ns
+inline constexpr Scalar kAdviceRotationDegPerBit = Scalar(0.01);  ///< ADVICE rotation: 0.01 deg
 
 /// int24 range of a joint field.
 inline constexpr std::int32_t kInt24Min = -(1 << 23);

@@ -44,7 +44,7 @@ struct Settings {
   /// Kernel options; working_wrench is the default load (used until a LOAD frame arrives, and
   /// the shape of the wrench for later ones: LOAD replaces its force part).
   stiffness::Settings kernel{};
-  double default_damping_ratio = 0.05;  ///< damping until a PROCESS frame arrives
+  Scalar default_damping_ratio = Scalar(0.05);  ///< damping until a PROCESS frame arrives
 };
 
 /// Why prepare() refused.
@@ -95,12 +95,12 @@ struct Result {
   State state = State::kOk;  ///< ok / singular / no rule fired / fault
   StabilityClass stability_class = StabilityClass::kLess;  ///< class of the stability value
   bool inputs_clamped = false;  ///< at least one fuzzy input lay outside its range (clamped)
-  double working_stiffness_n_per_mm = 0;  ///< |F| / |dp|, N/mm
-  double deformation_um = 0;              ///< |dp|, micrometres
-  double stability = 0;                   ///< the stability output's crisp value
-  double normal_stiffness_n_per_mm = 0;   ///< k_n along the surface normal, N/mm
-  double min_stiffness_n_per_mm = 0;      ///< smallest translational stiffness, N/mm
-  double condition_number = 0;            ///< Frobenius condition number of C_t, 1
+  Scalar working_stiffness_n_per_mm = 0;  ///< |F| / |dp|, N/mm
+  Scalar deformation_um = 0;              ///< |dp|, micrometres
+  Scalar stability = 0;                   ///< the stability output's crisp value
+  Scalar normal_stiffness_n_per_mm = 0;   ///< k_n along the surface normal, N/mm
+  Scalar min_stiffness_n_per_mm = 0;      ///< smallest translational stiffness, N/mm
+  Scalar condition_number = 0;            ///< Frobenius condition number of C_t, 1
   std::array<fuzzy::Scalar, fuzzy::kMaxInputs> fuzzy_inputs{};  ///< what the engine received
   stiffness::Status kernel_status = stiffness::Status::kOk;     ///< the kernel's verdict
   fuzzy::EvalStatus engine_status = fuzzy::EvalStatus::kOk;     ///< the engine's verdict
@@ -123,7 +123,7 @@ struct Counters {
 /// Per-instance working memory (the "Data"). Construct once; reusable for any Model.
 struct Workspace {
   stiffness::Model loaded_kernel{};        ///< kernel model for the force last seen
-  std::array<double, 3> loaded_force_n{};  ///< that force (N, base frame)
+  std::array<Scalar, 3> loaded_force_n{};  ///< that force (N, base frame)
   const Model* loaded_for = nullptr;       ///< model loaded_kernel was derived from
   stiffness::Workspace kernel{};           ///< kernel counters and frames
   stiffness::Output kernel_output{};       ///< the last accepted posture's full kernel output
@@ -139,7 +139,7 @@ struct Workspace {
 /// ws.fuzzy inside this call; a real-time cycle that hot-reloads uses PreparedRules instead.
 [[nodiscard]] CycleStatus process(const Model& model, const RuleSet& rules, Workspace& ws,
                                   const kinematics::JointVector& q_rad,
-                                  const std::array<double, 3>& force_n, double damping_ratio,
+                                  const std::array<Scalar, 3>& force_n, Scalar damping_ratio,
                                   Result& out);
 
 /// A RuleSet with the fuzzy engine already prepared for it: what a hot reload hands to a
@@ -159,15 +159,15 @@ void prepare_rules(PreparedRules& p);
 /// `rules.fuzzy` not prepared for `rules.rules.system` is refused as kEngineFault (counted).
 [[nodiscard]] CycleStatus process(const Model& model, PreparedRules& rules, Workspace& ws,
                                   const kinematics::JointVector& q_rad,
-                                  const std::array<double, 3>& force_n, double damping_ratio,
+                                  const std::array<Scalar, 3>& force_n, Scalar damping_ratio,
                                   Result& out);
 
 /// The kernel quantity `q` of the last kernel output (units as documented in Quantity).
-[[nodiscard]] double quantity_value(Quantity q, const stiffness::Output& kernel,
-                                    double damping_ratio);
+[[nodiscard]] Scalar quantity_value(Quantity q, const stiffness::Output& kernel,
+                                    Scalar damping_ratio);
 
 /// Stability class of a crisp `value` of output `rules.stability_output`: the class of the term
 /// of greatest membership at `value` (the first such term on ties).
-[[nodiscard]] StabilityClass stability_class(const RuleSet& rules, double value);
+[[nodiscard]] StabilityClass stability_class(const RuleSet& rules, Scalar value);
 
 }  // namespace stiffis::cycle

@@ -55,14 +55,14 @@ struct ResultFrames {
 /// The host simulator calls this too, so that its expected answer is the node's own.
 [[nodiscard]] cycle::CycleStatus answer_sample(
     const cycle::Model& model, cycle::PreparedRules& rules, cycle::Workspace& ws,
-    const JointSample& sample, const std::array<double, 3>& force_n, double damping_ratio,
+    const JointSample& sample, const std::array<Scalar, 3>& force_n, Scalar damping_ratio,
     const canproto::ProtocolConfig& protocol, cycle::Result& result, ResultFrames& frames,
     std::uint8_t& encode_flags);
 /// The same with a plain RuleSet (the engine is reset inside when the rules changed: see
 /// cycle::process).
 [[nodiscard]] cycle::CycleStatus answer_sample(
     const cycle::Model& model, const cycle::RuleSet& rules, cycle::Workspace& ws,
-    const JointSample& sample, const std::array<double, 3>& force_n, double damping_ratio,
+    const JointSample& sample, const std::array<Scalar, 3>& force_n, Scalar damping_ratio,
     const canproto::ProtocolConfig& protocol, cycle::Result& result, ResultFrames& frames,
     std::uint8_t& encode_flags);
 

@@ -101,7 +101,7 @@ static_assert(kinematics::kJointCount == 2 * 3, "three JOINTS frames of two angl
 
 /// A complete joint sample.
 struct JointSample {
-  std::array<double, kinematics::kJointCount> q_rad{};  ///< q1..q6 (rad), 1 urad resolution
+  std::array<Scalar, kinematics::kJointCount> q_rad{};  ///< q1..q6 (rad), 1 urad resolution
   std::uint8_t sequence = 0;                            ///< the counter shared by its three frames
   std::int64_t first_frame_ns = 0;  ///< receive time of its first frame (caller's clock)
   std::int64_t last_frame_ns = 0;   ///< receive time of the completing frame
@@ -129,11 +129,11 @@ struct AssemblerCounters {
 
 /// Set-up of an assembler (the "Model"; copied in configure()).
 struct AssemblerConfig {
-  ProtocolConfig protocol{};                               ///< IDs and decode limits
-  std::array<double, 3> default_force_n{0.0, -50.0, 0.0};  ///< LOAD until the first one (N)
-  double default_damping_ratio = 0.05;                     ///< PROCESS until the first one
-  std::int64_t max_sample_span_ns = 1'000'000;             ///< first to last frame of one sample
-  std::int64_t resync_after_ns = 100'000'000;  ///< silence that resets sequence tracking
+  ProtocolConfig protocol{};                         ///< IDs and decode limits
+  std::array<Scalar, 3> default_force_n{0, -50, 0};  ///< LOAD until the first one (N)
+  Scalar default_damping_ratio = Scalar(0.05);       ///< PROCESS until the first one
+  std::int64_t max_sample_span_ns = 1'000'000;       ///< first to last frame of one sample
+  std::int64_t resync_after_ns = 100'000'000;        ///< silence that resets sequence tracking
   /// W of the rules: counters within this many samples of the reference belong to the stream
   /// (1..127). Larger: bigger gaps counted as gaps; smaller: fewer foreign frames taken for
   /// the stream's (2W + 1 of the 256 counters are "near").
@@ -184,9 +184,9 @@ class SampleAssembler {
   [[nodiscard]] PushResult push(const Frame& frame, std::int64_t rx_time_ns, JointSample& sample);
 
   /// The latched (or default) force at the flange, base frame (N).
-  [[nodiscard]] const std::array<double, 3>& force_n() const { return force_n_; }
+  [[nodiscard]] const std::array<Scalar, 3>& force_n() const { return force_n_; }
   /// The latched (or default) damping ratio.
-  [[nodiscard]] double damping_ratio() const { return damping_ratio_; }
+  [[nodiscard]] Scalar damping_ratio() const { return damping_ratio_; }
   /// True until the first valid LOAD frame.
   [[nodiscard]] bool load_is_default() const { return load_is_default_; }
   /// True until the first valid PROCESS frame.
@@ -199,7 +199,7 @@ class SampleAssembler {
  private:
   // One sample being assembled: the stream's open sample, or the probe.
   struct Slot {
-    std::array<double, kinematics::kJointCount> q_rad{};
+    std::array<Scalar, kinematics::kJointCount> q_rad{};
     std::int64_t first_ns = 0;
     std::uint8_t sequence = 0;
     std::uint8_t parts = 0;  // bit p: JOINTS pair p received
@@ -216,8 +216,8 @@ class SampleAssembler {
   AssemblerCounters counters_{};
   Slot open_{};   // P of the rules
   Slot probe_{};  // frames of a counter far from the stream
-  std::array<double, 3> force_n_{};
-  double damping_ratio_ = 0.0;
+  std::array<Scalar, 3> force_n_{};
+  Scalar damping_ratio_ = 0;
   std::int64_t last_joint_frame_ns_ = 0;
   std::uint8_t reference_ = 0;       // R of the rules
   std::uint8_t newest_started_ = 0;  // L of the rules
