@@ -28,3 +28,9 @@ target_compile_definitions(stiffness_eigen_no_malloc_test PRIVATE EIGEN_RUNTIME_
 target_compile_options(stiffness_eigen_no_malloc_test PRIVATE -UNDEBUG)
 # Eigen in the tests' precompiled header was compiled without both.
 set_target_properties(stiffness_eigen_no_malloc_test PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
+
+# The kernel in float (the MCU's scalar), from the same sources: test-only copies of kinematics
+# and stiffness (tests/CMakeLists.txt: stiffis_float_variant), checked against the identities.
+stiffis_float_variant(kinematics LINKS stiffis_scalar_float Eigen3::Eigen)
+stiffis_float_variant(stiffness LINKS stiffis_kinematics_float Eigen3::Eigen)
+stiffis_add_test(stiffness_float_kernel_test float_kernel_test.cpp LIBS stiffis_stiffness_float)
