@@ -9,7 +9,7 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(float_text_check ${CMAKE_CURRENT_SOURCE_DIR}/check_core_float_text.py)
 set(core_source_dirs "")
-foreach(module fuzzy ruleformat kinematics stiffness canproto cycle node planner)
+foreach(module scalar fuzzy ruleformat kinematics stiffness canproto cycle node planner)
   list(APPEND core_source_dirs ${PROJECT_SOURCE_DIR}/lib/${module})
 endforeach()
 add_test(NAME core_formats_no_floats COMMAND ${Python3_EXECUTABLE} ${float_text_check}

@@ -7,6 +7,10 @@
 
 namespace stiffis::kinematics {
 
+// printf's %.17g takes a double: in the float build each Scalar argument is promoted, exactly,
+// which is what the text wants (the float's own value). Text is not in the cycle.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdouble-promotion"
 int write_robot_file(const RobotModel& model, char* buffer, std::size_t buffer_size) {
   std::size_t used = 0;
   int total = 0;
@@ -68,5 +72,6 @@ int write_robot_file(const RobotModel& model, char* buffer, std::size_t buffer_s
   append(std::snprintf(at(), rest(), "end\n"));
   return total;
 }
+#pragma GCC diagnostic pop
 
 }  // namespace stiffis::kinematics
