@@ -3,7 +3,7 @@
 # (calibration) without editing this list's users; cmake/install.cmake exports what was built.
 # text is not part of what a microcontroller links: it formats floating-point numbers (the writers,
 # the numbers of diagnostics) for the host programs and the WebAssembly core.
-foreach(module fuzzy ruleformat kinematics stiffness planner canproto cycle node text)
+foreach(module scalar fuzzy ruleformat kinematics stiffness planner canproto cycle node text)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
