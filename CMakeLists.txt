@@ -26,6 +26,15 @@ option(STIFFIS_PROGRAMS
 option(STIFFIS_WERROR "Treat the project's own warnings as errors" ${PROJECT_IS_TOP_LEVEL})
 option(STIFFIS_INSTALL "Generate the install rules and the find_package(stiffis) package"
        ${PROJECT_IS_TOP_LEVEL})
+# The arithmetic type of every core library (lib/scalar carries it to the others and to the
+# installed package). float is for targets whose FPU is single precision only (Cortex-M4F),
+# where double runs in software 10-50x slower.
+set(STIFFIS_SCALAR double CACHE STRING "Arithmetic type of the core libraries: double or float")
+set_property(CACHE STIFFIS_SCALAR PROPERTY STRINGS double float)
+if(NOT STIFFIS_SCALAR STREQUAL "double" AND NOT STIFFIS_SCALAR STREQUAL "float")
+  message(FATAL_ERROR "STIFFIS_SCALAR is '${STIFFIS_SCALAR}': the accepted values are double and "
+                      "float")
+endif()
 if(STIFFIS_TESTS AND NOT STIFFIS_PROGRAMS AND NOT STIFFIS_FUZZ)
   message(FATAL_ERROR "STIFFIS_TESTS=ON needs STIFFIS_PROGRAMS=ON: the tests drive the programs")
 endif()
@@ -58,13 +67,6 @@ endif()
 
 # Each directory finds the packages its own targets use (Eigen in the modules that need it,
 # libpng in hostsim/, GoogleTest in tests/), so a component pulls in only its own dependencies.
-# The scalar of the core (the mcu presets set it). Until every module has one, only the fuzzy
-# engine follows it.
-set(STIFFIS_SCALAR double CACHE STRING "Arithmetic type of the core libraries (double|float)")
-set_property(CACHE STIFFIS_SCALAR PROPERTY STRINGS double float)
-if(NOT STIFFIS_SCALAR STREQUAL "double")
-  add_compile_definitions(STIFFIS_FUZZY_SCALAR=${STIFFIS_SCALAR})
-endif()
 # Bare metal (the mcu presets): one core, so node::SharedState's 64-bit atomics are made
 # indivisible by masking interrupts (firmware/mcu provides the __atomic_*_8 functions); the
 # node's four latency histograms cover 2^24 ns (16.8 ms) instead of all of uint64: 5 KiB each,

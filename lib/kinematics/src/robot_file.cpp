@@ -161,8 +161,8 @@ class Parser {
   }
 
   Scalar angle(Scalar value) const {
-    // (deg / 180) * pi keeps 90, 180, 360 exact multiples of the double pi.
-    return degrees_ ? (value / 180) * std::numbers::pi : value;
+    // (deg / 180) * pi keeps 90, 180, 360 exact multiples of the Scalar pi.
+    return degrees_ ? (value / 180) * std::numbers::pi_v<Scalar> : value;
   }
 
   bool statement(const Tokens& t, std::uint32_t line) {
@@ -195,7 +195,7 @@ class Parser {
       if (t.count != 2) return fail(RobotFileErrorCode::kWrongFieldCount, line, keyword);
       const std::string_view unit = t.items[1];
       if (is_length && (unit == "m" || unit == "mm")) {
-        length_scale_ = unit == "mm" ? 1e-3 : 1.0;
+        length_scale_ = unit == "mm" ? Scalar(1e-3) : Scalar(1);
       } else if (!is_length && (unit == "rad" || unit == "deg")) {
         degrees_ = unit == "deg";
       } else {
