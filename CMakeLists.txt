@@ -69,10 +69,11 @@ endif()
 # libpng in hostsim/, GoogleTest in tests/), so a component pulls in only its own dependencies.
 # Bare metal (the mcu presets): one core, so node::SharedState's 64-bit atomics are made
 # indivisible by masking interrupts (firmware/mcu provides the __atomic_*_8 functions); the
-# node's four latency histograms cover 2^24 ns (16.8 ms) instead of all of uint64: 5 KiB each,
-# not 15.
+# node's four latency histograms cover 2^24 ns (16.8 ms) instead of all of uint64, in 32-bit
+# (saturating) buckets: 2.5 KiB each, not 15.
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  add_compile_definitions(STIFFIS_NODE_ATOMICS_BY_IRQ_MASK STIFFIS_LATENCY_RANGE_BITS=24)
+  add_compile_definitions(STIFFIS_NODE_ATOMICS_BY_IRQ_MASK STIFFIS_LATENCY_RANGE_BITS=24
+                          STIFFIS_LATENCY_BUCKET_BITS=32)
 endif()
 add_subdirectory(lib)
 # The wasm preset: the core, the lint and their C ABI for the `stiffis studio` page, nothing else

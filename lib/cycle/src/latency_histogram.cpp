@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cmath>
+#include <limits>
 
 namespace stiffis::cycle {
 
@@ -27,7 +28,9 @@ std::uint64_t LatencyHistogram::bucket_upper_edge(std::size_t index) {
 }
 
 void LatencyHistogram::record(std::uint64_t value_ns) {
-  ++buckets_[bucket_of(value_ns)];
+  BucketCount& bucket = buckets_[bucket_of(value_ns)];
+  // Saturate rather than wrap: a wrapped bucket would hide its values from every percentile.
+  if (bucket != std::numeric_limits<BucketCount>::max()) ++bucket;
   ++count_;
   if (value_ns < min_) min_ = value_ns;
   if (value_ns > max_) max_ = value_ns;

@@ -11,19 +11,28 @@
 // edge is UINT64_MAX, so a percentile there reads the recorded maximum. A microcontroller build
 // sets 24 (16.8 ms, 640 buckets, 5 KiB: far beyond any deadline of the cycle).
 //
+// Bucket width: STIFFIS_LATENCY_BUCKET_BITS (default 64; a microcontroller build sets 32, which
+// halves the size). A 32-bit bucket saturates at UINT32_MAX instead of wrapping: at one value per
+// 2 ms UR period that takes 99 days in one bucket, after which percentiles lean towards the
+// buckets that still count. count, min and max stay 64-bit and exact.
+//
 // Cost: record() is O(1) (a bit_width and an increment); percentile() is O(kBucketCount).
-// Memory: fixed size (kBucketCount 64-bit counters), no heap: keep it static or inside a
+// Memory: fixed size (kBucketCount counters of BucketCount), no heap: keep it static or inside a
 // longer-lived object rather than on a small stack. Errors: none (every uint64 value has a
 // bucket). Not thread-safe: one writer, read it after the writer stopped (or from the writer
 // itself).
 
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 namespace stiffis::cycle {
 
 #ifndef STIFFIS_LATENCY_RANGE_BITS
 #define STIFFIS_LATENCY_RANGE_BITS 64
+#endif
+#ifndef STIFFIS_LATENCY_BUCKET_BITS
+#define STIFFIS_LATENCY_BUCKET_BITS 64
 #endif
 
 class LatencyHistogram {
@@ -34,6 +43,11 @@ class LatencyHistogram {
   static_assert(kRangeBits > kSubBucketBits + 1 && kRangeBits <= 64, "6 < range bits <= 64");
   static constexpr std::size_t kBucketCount =
       (kRangeBits - kSubBucketBits) * 32 + 32;  ///< up to 2^kRangeBits - 1, and one beyond
+  static_assert(STIFFIS_LATENCY_BUCKET_BITS == 32 || STIFFIS_LATENCY_BUCKET_BITS == 64,
+                "bucket bits: 32 or 64");
+  /// One bucket's counter: 64-bit by default, 32-bit (saturating) where RAM is scarce.
+  using BucketCount =
+      std::conditional_t<STIFFIS_LATENCY_BUCKET_BITS == 32, std::uint32_t, std::uint64_t>;
 
   /// Add one duration (ns).
   void record(std::uint64_t value_ns);
@@ -52,7 +66,7 @@ class LatencyHistogram {
   [[nodiscard]] static std::uint64_t bucket_upper_edge(std::size_t index);
 
  private:
-  std::array<std::uint64_t, kBucketCount> buckets_{};
+  std::array<BucketCount, kBucketCount> buckets_{};
   std::uint64_t count_ = 0;
   std::uint64_t min_ = UINT64_MAX;
   std::uint64_t max_ = 0;
