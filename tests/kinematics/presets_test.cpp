@@ -67,6 +67,38 @@ TEST(UrPresets, Ur5eUsesTheJointStiffnessHeaderUnscaled) {
   }
 }
 
+// make_ur_preset is for boards without room for the table: it must give the table's model,
+// value for value (exact: both come from the same construction).
+TEST(UrPresets, MakeUrPresetBuildsTheTablesModel) {
+  for (const Published& row : kTable) {
+    RobotModel made;
+    ASSERT_TRUE(make_ur_preset(row.name, made)) << row.name;
+    const RobotModel& table = *find_ur_preset(row.name);
+    EXPECT_EQ(made.name_view(), table.name_view());
+    EXPECT_EQ(made.has_tool, table.has_tool);
+    for (std::size_t i = 0; i < 6; ++i) {
+      const JointDh& x = made.joints[i];
+      const JointDh& y = table.joints[i];
+      EXPECT_EQ(x.a_m, y.a_m) << row.name << " joint " << i;
+      EXPECT_EQ(x.d_m, y.d_m) << row.name << " joint " << i;
+      EXPECT_EQ(x.alpha_rad, y.alpha_rad) << row.name << " joint " << i;
+      EXPECT_EQ(x.theta_offset_rad, y.theta_offset_rad) << row.name << " joint " << i;
+      EXPECT_EQ(x.min_rad, y.min_rad) << row.name << " joint " << i;
+      EXPECT_EQ(x.max_rad, y.max_rad) << row.name << " joint " << i;
+      EXPECT_EQ(x.stiffness_nm_per_rad, y.stiffness_nm_per_rad) << row.name << " joint " << i;
+    }
+  }
+}
+
+TEST(UrPresets, MakeUrPresetRefusesUnknownNamesAndLeavesTheModelAlone) {
+  RobotModel model = *find_ur_preset("ur10");
+  EXPECT_FALSE(make_ur_preset("UR5e", model));
+  EXPECT_FALSE(make_ur_preset("ur20", model));
+  EXPECT_FALSE(make_ur_preset("", model));
+  EXPECT_EQ(model.name_view(), "ur10");
+  EXPECT_EQ(model.joints[1].a_m, find_ur_preset("ur10")->joints[1].a_m);
+}
+
 TEST(UrPresets, UnknownNamesAreNotFound) {
   EXPECT_EQ(find_ur_preset("UR5e"), nullptr);
   EXPECT_EQ(find_ur_preset("ur5e "), nullptr);

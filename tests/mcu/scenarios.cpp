@@ -79,7 +79,8 @@ bool load_rules(Rig& rig, Observer& o) {
 
 bool prepare_model(Rig& rig, Observer& o) {
   cycle::Settings settings;
-  settings.robot = *kinematics::find_ur_preset("ur5e");
+  // Built into settings, not taken from find_ur_preset's static table of all seven presets.
+  if (!kinematics::make_ur_preset("ur5e", settings.robot)) return false;
   const cycle::SetupError error = cycle::prepare(settings, rig.model);
   exact_enum(o, "model.setup", 0, error);
   return error == cycle::SetupError::kNone;

@@ -92,6 +92,16 @@ const RobotModel* find_ur_preset(std::string_view name) {
   return nullptr;
 }
 
+bool make_ur_preset(std::string_view name, RobotModel& out) {
+  for (const UrDimensions& dim : kDimensions) {
+    if (name == dim.name) {
+      out = make_preset(dim);
+      return true;
+    }
+  }
+  return false;
+}
+
 const char* ur_preset_names() {
   return "ur3, ur5, ur10, ur3e, ur5e, ur10e, ur16e";
 }

@@ -36,6 +36,12 @@ namespace stiffis::kinematics {
 /// re-entrant.
 [[nodiscard]] const RobotModel* find_ur_preset(std::string_view name);
 
+/// Build the preset named `name` (as find_ur_preset) into `out` and return true, or return false
+/// and leave `out` alone. The same model as find_ur_preset's, without its static table of all
+/// seven (9 KiB in float): for a board that needs one preset and has little RAM. O(presets x
+/// name length + one model), re-entrant, no heap.
+[[nodiscard]] bool make_ur_preset(std::string_view name, RobotModel& out);
+
 /// Comma-separated list of the preset names, for help and error messages (static string).
 [[nodiscard]] const char* ur_preset_names();
 
