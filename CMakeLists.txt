@@ -71,9 +71,14 @@ endif()
 # indivisible by masking interrupts (firmware/mcu provides the __atomic_*_8 functions); the
 # node's four latency histograms cover 2^24 ns (16.8 ms) instead of all of uint64, in 32-bit
 # (saturating) buckets: 2.5 KiB each, not 15.
+# The fuzzy capacities are sized for the shipped rules (3 inputs x 3 terms, 27 rules, one output
+# sampled at 101 points: 3 x 112 padded samples cached) with room for a few more rules and terms,
+# not for the host's 64 rules: a bigger rule file is refused at load time, naming the limit.
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  add_compile_definitions(STIFFIS_NODE_ATOMICS_BY_IRQ_MASK STIFFIS_LATENCY_RANGE_BITS=24
-                          STIFFIS_LATENCY_BUCKET_BITS=32)
+  add_compile_definitions(
+    STIFFIS_NODE_ATOMICS_BY_IRQ_MASK STIFFIS_LATENCY_RANGE_BITS=24 STIFFIS_LATENCY_BUCKET_BITS=32
+    STIFFIS_FUZZY_MAX_OUTPUTS=1 STIFFIS_FUZZY_MAX_TERMS=5 STIFFIS_FUZZY_MAX_RULES=32
+    STIFFIS_FUZZY_MAX_RULE_BLOCKS=1 STIFFIS_FUZZY_MAX_POINTS=8 STIFFIS_FUZZY_SAMPLE_CACHE=336)
 endif()
 add_subdirectory(lib)
 # The wasm preset: the core, the lint and their C ABI for the `stiffis studio` page, nothing else
