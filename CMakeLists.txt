@@ -74,9 +74,10 @@ endif()
 # The fuzzy capacities are sized for the shipped rules (3 inputs x 3 terms, 27 rules, one output
 # sampled at 101 points: 3 x 112 padded samples cached) with room for a few more rules and terms,
 # not for the host's 64 rules: a bigger rule file is refused at load time, naming the limit.
+# The engine's centroid runs in one plain lane: the M4 has no SIMD for the vector extension.
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   add_compile_definitions(
-    STIFFIS_NODE_ATOMICS_BY_IRQ_MASK STIFFIS_LATENCY_RANGE_BITS=24 STIFFIS_LATENCY_BUCKET_BITS=32
+    STIFFIS_FUZZY_SCALAR_LANES STIFFIS_NODE_ATOMICS_BY_IRQ_MASK STIFFIS_LATENCY_RANGE_BITS=24 STIFFIS_LATENCY_BUCKET_BITS=32
     STIFFIS_FUZZY_MAX_OUTPUTS=1 STIFFIS_FUZZY_MAX_TERMS=5 STIFFIS_FUZZY_MAX_RULES=32
     STIFFIS_FUZZY_MAX_RULE_BLOCKS=1 STIFFIS_FUZZY_MAX_POINTS=8 STIFFIS_FUZZY_SAMPLE_CACHE=336)
 endif()

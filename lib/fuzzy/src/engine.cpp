@@ -133,13 +133,26 @@ Defuzzified centroid(const SampledSet& s, SampleWeighting weighting) {
   return {moment / area, false};
 }
 
+#if defined(STIFFIS_FUZZY_SCALAR_LANES)
+// One lane of plain Scalar: for targets without SIMD (a Cortex-M4F), where GCC lowers a 16-byte
+// vector extension element by element through memory and the vectors only cost instructions.
+// The sums run in a different order than with four lanes (float rounding, not the method).
+constexpr std::size_t kLanes = 1;
+using Vec = Scalar;
+Vec load(const Scalar* p) {
+  return *p;
+}
+Vec splat(Scalar a) {
+  return a;
+}
+Scalar hsum(Vec v) {
+  return v;
+}
+#else
 // 16-byte vectors of Scalar (GCC/Clang vector extension): the baseline SIMD width of x86-64
 // (SSE2) and AArch64 (NEON), plain scalar code elsewhere. 2 doubles or 4 floats.
 constexpr std::size_t kLanes = 16 / sizeof(Scalar);
 using Vec = Scalar __attribute__((vector_size(kLanes * sizeof(Scalar))));
-static_assert(kBlock % kLanes == 0);
-constexpr std::size_t kVecPerBlock = kBlock / kLanes;
-
 Vec load(const Scalar* p) {
   Vec v;
   std::memcpy(&v, p, sizeof v);
@@ -148,6 +161,12 @@ Vec load(const Scalar* p) {
 Vec splat(Scalar a) {
   return Vec{} + a;
 }
+Scalar hsum(Vec v) {
+  Scalar s = 0;
+  for (std::size_t k = 0; k < kLanes; ++k) s += v[k];
+  return s;
+}
+#endif
 constexpr Vec kZeroVec{};
 Vec vmax(Vec a, Vec b) {
   return a < b ? b : a;
@@ -155,11 +174,8 @@ Vec vmax(Vec a, Vec b) {
 Vec vmin(Vec a, Vec b) {
   return b < a ? b : a;
 }
-Scalar hsum(Vec v) {
-  Scalar s = 0;
-  for (std::size_t k = 0; k < kLanes; ++k) s += v[k];
-  return s;
-}
+static_assert(kBlock % kLanes == 0);
+constexpr std::size_t kVecPerBlock = kBlock / kLanes;
 
 // The default configuration's hot path: centroid of max-aggregated, per-term clipped (or
 // scaled) cached rows, skipping blocks outside every active term's support. Sums mu_i and
