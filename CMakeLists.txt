@@ -82,6 +82,13 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
     STIFFIS_FUZZY_MAX_RULE_BLOCKS=1 STIFFIS_FUZZY_MAX_POINTS=8 STIFFIS_FUZZY_SAMPLE_CACHE=336)
 endif()
 add_subdirectory(lib)
+# Bare metal builds for size (-Os), but the kernel's fixed-size Eigen arithmetic at -Os stays
+# out of line: at -O2 the float kernel took 6,005 instructions instead of 15,181 for +1.4 KiB of
+# flash (kinematics and stiffness). The engine at -O2 saved 531 for +7.9 KiB: it stays at -Os.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  target_compile_options(stiffis_kinematics PRIVATE -O2)
+  target_compile_options(stiffis_stiffness PRIVATE -O2)
+endif()
 # The wasm preset: the core, the lint and their C ABI for the `stiffis studio` page, nothing else
 # (a project that builds stiffis for the web as its sub-project gets the libraries only).
 if(CMAKE_SYSTEM_NAME STREQUAL "Emscripten" AND PROJECT_IS_TOP_LEVEL)
