@@ -185,7 +185,10 @@ class ScaledProblem {
         ++row;
       } else {
         const int used = rows_of(record_r);
-        residual.segment(row, used) = (predicted - record_r.measured.deflection).head(used);
+        // Evaluated whole before the head is taken: aarch64 g++ 12 at -O3 reported `predicted`
+        // as maybe used uninitialized inside the fused head(used) of the difference.
+        const Vector6 difference = predicted - record_r.measured.deflection;
+        residual.segment(row, used) = difference.head(used);
         if (jacobian != nullptr) jacobian->middleRows(row, used) = b.topRows(used);
         row += used;
       }
