@@ -1,6 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Cross builds run their tests under qemu-user (cmake/toolchains/). STIFFIS_EMULATED is to them
+# what STIFFIS_SANITIZED is to the sanitizer builds: the slowest random-case loops run fewer
+# cases (same tolerances), and what the emulator cannot do is left out. The x86-64 builds run
+# every case.
+if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+  add_compile_definitions(STIFFIS_EMULATED=1)
+endif()
+
 # Every test binary links the counting allocator, so any test can prove "zero heap".
 add_library(stiffis_test_support STATIC support/allocation_counter.cpp)
 target_include_directories(stiffis_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
@@ -36,11 +44,31 @@ target_compile_definitions(stiffis_test_paths INTERFACE STIFFIS_SOURCE_DIR="${PR
 target_compile_options(stiffis_test_paths INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=array-bounds>)
 
+# Unity builds: each test binary (one per folder, as far as the tests' flags allow) compiles its
+# test sources as one translation unit, which parses the project's headers and generates the
+# inline code they share (GoogleTest's assertions, Eigen, std::string) once instead of once per
+# file. Measured with g++ -O3 on six ruleformat tests: 16.2 s of CPU apart, 6.9 s as one unit.
+# Names at file scope must then be unique within a folder (anonymous namespaces are one per
+# unit). OFF compiles each file alone, e.g. to iterate on one test.
+option(STIFFIS_TEST_UNITY_BUILD "Compile each test binary's test sources as one translation unit" ON)
+
 # stiffis_add_test(NAME SOURCES... LIBS lib...): a GoogleTest binary registered with CTest.
 # The allocator object is linked whole so its operator new/malloc replace the library's.
+# SOURCES outside tests/ (a program's own files that a test compiles in) are compiled alone, as
+# the program compiles them, never inside the tests' unity unit.
 function(stiffis_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${STIFFIS_TEST_UNITY_BUILD}
+                                           UNITY_BUILD_BATCH_SIZE 0)
+  set(tests_dir ${PROJECT_SOURCE_DIR}/tests)
+  foreach(source IN LISTS T_UNPARSED_ARGUMENTS)
+    cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} OUTPUT_VARIABLE path)
+    cmake_path(IS_PREFIX tests_dir "${path}" NORMALIZE in_tests)
+    if(NOT in_tests)
+      set_source_files_properties(${source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
+  endforeach()
   target_link_libraries(${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>"
                         stiffis_test_main ${T_LIBS} GTest::gtest Eigen3::Eigen stiffis_warnings
                         stiffis_test_paths)

@@ -14,8 +14,6 @@
 namespace stiffis::calibration {
 namespace {
 
-const JointVector kTrue = (JointVector() << 3.2e5, 2.6e5, 1.5e5, 4.5e4, 3.5e4, 2.4e4).finished();
-
 std::string message(const FitResult& result) {
   char buffer[1024];
   stiffis::test::AllocationScope scope;
@@ -28,7 +26,8 @@ std::string message(const FitResult& result) {
 class Refusal : public ::testing::Test {
  protected:
   void SetUp() override {
-    robot_ = test::ur5e_with(kTrue, true);  // TCP off the flange axis: joint 6 observable
+    robot_ =
+        test::ur5e_with(test::kTrueStiffness, true);  // TCP off the flange axis: joint 6 observable
     ASSERT_EQ(kinematics::prepare_chain(robot_, chain_).error, kinematics::ModelError::kNone);
   }
   void add(int count, MeasuredQuantity quantity, bool with_moments, bool study_load = false) {
@@ -46,7 +45,7 @@ class Refusal : public ::testing::Test {
 
   kinematics::RobotModel robot_;
   kinematics::Chain chain_;
-  test::SampleGenerator gen_{test::ur5e_with(kTrue, true), 21};
+  test::SampleGenerator gen_{test::ur5e_with(test::kTrueStiffness, true), 21};
   std::unique_ptr<RecordSet> records_ = std::make_unique<RecordSet>();
   std::unique_ptr<FitResult> result_ = std::make_unique<FitResult>();
 };
@@ -78,7 +77,7 @@ TEST_F(Refusal, OneVectorForSixJointsNeedsOneMoreVector) {
 TEST(RefusalAtFlange, TranslationsAtTheFlangeNeverSeeJointSix) {
   // Joint 6's axis passes through the flange origin: its compliance rotates the flange about
   // that point and moves it not at all, whatever the load (moments included).
-  const kinematics::RobotModel robot = test::ur5e_with(kTrue);
+  const kinematics::RobotModel robot = test::ur5e_with(test::kTrueStiffness);
   kinematics::Chain chain;
   ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
   test::SampleGenerator gen(robot, 22);
@@ -103,7 +102,7 @@ TEST(RefusalAtFlange, TranslationsAtTheFlangeNeverSeeJointSix) {
 }
 
 TEST(RefusalAtFlange, PureForcesNeverLoadJointSixEvenWithRotationsMeasured) {
-  const kinematics::RobotModel robot = test::ur5e_with(kTrue);
+  const kinematics::RobotModel robot = test::ur5e_with(test::kTrueStiffness);
   kinematics::Chain chain;
   ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
   test::SampleGenerator gen(robot, 23);

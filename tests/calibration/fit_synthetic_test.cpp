@@ -23,8 +23,6 @@ using test::measure;
 using test::Sample;
 using test::SampleGenerator;
 
-// Distinct values per joint, of the order of real UR joints (wrist softer than shoulder).
-const JointVector kTrue = (JointVector() << 3.2e5, 2.6e5, 1.5e5, 4.5e4, 3.5e4, 2.4e4).finished();
 // The same with the UR's two joint sizes.
 const JointVector kTrueTwoSizes =
     (JointVector() << 3.0e5, 3.0e5, 3.0e5, 5.0e4, 5.0e4, 5.0e4).finished();
@@ -77,7 +75,7 @@ void expect_within_standard_error(const FitResult& result, const JointVector& tr
 
 TEST(CalibrationVectors, RecoverSixJointsExactly) {
   Problem p;
-  ASSERT_EQ(run(p, kTrue, 8, MeasuredQuantity::kTranslation, true, 0.0,
+  ASSERT_EQ(run(p, test::kTrueStiffness, 8, MeasuredQuantity::kTranslation, true, 0.0,
                 JointGroups::each_joint_alone(), 1),
             FitStatus::kOk);
   EXPECT_EQ(p.result->method, FitMethod::kNonNegativeLeastSquares);
@@ -85,19 +83,19 @@ TEST(CalibrationVectors, RecoverSixJointsExactly) {
   EXPECT_EQ(p.result->equations, 24);
   EXPECT_EQ(p.result->independent_equations, 6);
   EXPECT_EQ(p.result->at_bound_joint_mask, 0);
-  expect_recovered(*p.result, kTrue, 1e-9);  // readme-tests: calibration 1e-9
-  EXPECT_LT(p.result->rms_residual, 1e-15);  // metres; deflections are ~1e-4 m
+  expect_recovered(*p.result, test::kTrueStiffness, 1e-9);  // readme-tests: calibration 1e-9
+  EXPECT_LT(p.result->rms_residual, 1e-15);                 // metres; deflections are ~1e-4 m
   EXPECT_GT(p.result->condition_number, 1.0);
   EXPECT_TRUE(std::isfinite(p.result->condition_number));
 }
 
 TEST(CalibrationVectors, RecoverTwistsExactly) {
   Problem p;
-  ASSERT_EQ(
-      run(p, kTrue, 3, MeasuredQuantity::kTwist, true, 0.0, JointGroups::each_joint_alone(), 2),
-      FitStatus::kOk);
+  ASSERT_EQ(run(p, test::kTrueStiffness, 3, MeasuredQuantity::kTwist, true, 0.0,
+                JointGroups::each_joint_alone(), 2),
+            FitStatus::kOk);
   EXPECT_EQ(p.result->equations, 18);
-  expect_recovered(*p.result, kTrue, 1e-9);
+  expect_recovered(*p.result, test::kTrueStiffness, 1e-9);
 }
 
 TEST(CalibrationVectors, RecoverTwoSizesFromTheStudyLoadExactly) {
@@ -112,10 +110,10 @@ TEST(CalibrationVectors, RecoverTwoSizesFromTheStudyLoadExactly) {
 
 TEST(CalibrationVectors, NoisyWithinStandardError) {
   Problem p;
-  ASSERT_EQ(run(p, kTrue, 120, MeasuredQuantity::kTranslation, true, 0.01,
+  ASSERT_EQ(run(p, test::kTrueStiffness, 120, MeasuredQuantity::kTranslation, true, 0.01,
                 JointGroups::each_joint_alone(), 4),
             FitStatus::kOk);
-  expect_within_standard_error(*p.result, kTrue);
+  expect_within_standard_error(*p.result, test::kTrueStiffness);
   // The rms residual estimates the injected noise (1 % of |dp| per component).
   EXPECT_GT(p.result->rms_residual, 0.0);
 }
@@ -130,13 +128,13 @@ TEST(CalibrationVectors, NoisyGroupedWithinStandardError) {
 
 TEST(CalibrationMagnitudes, RecoverSixJointsExactly) {
   Problem p;
-  ASSERT_EQ(run(p, kTrue, 30, MeasuredQuantity::kMagnitude, true, 0.0,
+  ASSERT_EQ(run(p, test::kTrueStiffness, 30, MeasuredQuantity::kMagnitude, true, 0.0,
                 JointGroups::each_joint_alone(), 6),
             FitStatus::kOk);
   EXPECT_EQ(p.result->method, FitMethod::kLevenbergMarquardt);
   EXPECT_EQ(p.result->equations, 30);
   EXPECT_EQ(p.result->independent_equations, 6);
-  expect_recovered(*p.result, kTrue, 1e-7);  // readme-tests: calibration 1e-7
+  expect_recovered(*p.result, test::kTrueStiffness, 1e-7);  // readme-tests: calibration 1e-7
   EXPECT_GT(p.result->iterations, 0);
 }
 
@@ -152,10 +150,10 @@ TEST(CalibrationMagnitudes, RecoverTwoSizesFromFiveStudyLoadPostures) {
 
 TEST(CalibrationMagnitudes, NoisyWithinStandardError) {
   Problem p;
-  ASSERT_EQ(run(p, kTrue, 250, MeasuredQuantity::kMagnitude, true, 0.002,
+  ASSERT_EQ(run(p, test::kTrueStiffness, 250, MeasuredQuantity::kMagnitude, true, 0.002,
                 JointGroups::each_joint_alone(), 8),
             FitStatus::kOk);
-  expect_within_standard_error(*p.result, kTrue);
+  expect_within_standard_error(*p.result, test::kTrueStiffness);
 }
 
 // The core's RecordSet stopped at 256 records; the host one has no cap. Four times the records
@@ -164,17 +162,17 @@ TEST(CalibrationMagnitudes, NoisyWithinStandardError) {
 TEST(CalibrationMagnitudes, MoreThan256RecordsFitAndNarrowTheStandardErrors) {
   Problem few;
   // readme-tests: calibration 250
-  ASSERT_EQ(run(few, kTrue, 250, MeasuredQuantity::kMagnitude, true, 0.002,
+  ASSERT_EQ(run(few, test::kTrueStiffness, 250, MeasuredQuantity::kMagnitude, true, 0.002,
                 JointGroups::each_joint_alone(), 8),
             FitStatus::kOk);
   Problem many;
-  ASSERT_EQ(run(many, kTrue, 1000, MeasuredQuantity::kMagnitude, true, 0.002,
+  ASSERT_EQ(run(many, test::kTrueStiffness, 1000, MeasuredQuantity::kMagnitude, true, 0.002,
                 JointGroups::each_joint_alone(), 8),
             FitStatus::kOk);
   EXPECT_EQ(many.records->size(), 1000);  // readme-tests: calibration 1,000
   EXPECT_EQ(many.result->equations, 1000);
   EXPECT_EQ(many.result->residual.size(), 1000u);
-  expect_within_standard_error(*many.result, kTrue);
+  expect_within_standard_error(*many.result, test::kTrueStiffness);
   for (int j = 0; j < 6; ++j) {
     // readme-tests: calibration 1.5
     EXPECT_LT(many.result->relative_standard_error(j) * 1.5, few.result->relative_standard_error(j))
@@ -185,11 +183,11 @@ TEST(CalibrationMagnitudes, MoreThan256RecordsFitAndNarrowTheStandardErrors) {
 TEST(CalibrationVectors, MoreThan256RecordsRecoverExactly) {
   Problem p;
   // readme-tests: calibration 600
-  ASSERT_EQ(run(p, kTrue, 600, MeasuredQuantity::kTranslation, true, 0.0,
+  ASSERT_EQ(run(p, test::kTrueStiffness, 600, MeasuredQuantity::kTranslation, true, 0.0,
                 JointGroups::each_joint_alone(), 13),
             FitStatus::kOk);
   EXPECT_EQ(p.result->equations, 1800);
-  expect_recovered(*p.result, kTrue, 1e-9);
+  expect_recovered(*p.result, test::kTrueStiffness, 1e-9);
 }
 
 TEST(CalibrationMagnitudes, NoisyGroupedWithinStandardError) {
@@ -201,7 +199,7 @@ TEST(CalibrationMagnitudes, NoisyGroupedWithinStandardError) {
 }
 
 TEST(CalibrationMixed, VectorsAndMagnitudesTogether) {
-  const kinematics::RobotModel robot = test::ur5e_with(kTrue, true);
+  const kinematics::RobotModel robot = test::ur5e_with(test::kTrueStiffness, true);
   kinematics::Chain chain;
   ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
   SampleGenerator gen(robot, 10);
@@ -216,7 +214,7 @@ TEST(CalibrationMixed, VectorsAndMagnitudesTogether) {
             FitStatus::kOk);
   EXPECT_EQ(p.result->method, FitMethod::kLevenbergMarquardt);
   EXPECT_EQ(p.result->equations, 6 * 3 + 6 * 1);
-  expect_recovered(*p.result, kTrue, 1e-7);
+  expect_recovered(*p.result, test::kTrueStiffness, 1e-7);
 }
 
 TEST(CalibrationResiduals, PerRecordResidualsMatchTheKernelWithTheFittedStiffness) {
@@ -246,7 +244,7 @@ TEST(CalibrationResiduals, PerRecordResidualsMatchTheKernelWithTheFittedStiffnes
 // `compliance` through the calibration's own sensitivity (so it may be unphysical, e.g. < 0).
 void add_exact_records(Problem& p, const JointVector& compliance, MeasuredQuantity quantity,
                        int count, unsigned seed) {
-  const kinematics::RobotModel robot = test::ur5e_with(kTrue, true);
+  const kinematics::RobotModel robot = test::ur5e_with(test::kTrueStiffness, true);
   kinematics::Chain chain;
   ASSERT_EQ(kinematics::prepare_chain(robot, chain).error, kinematics::ModelError::kNone);
   SampleGenerator gen(robot, seed);
@@ -266,7 +264,7 @@ TEST(CalibrationNnls, NonNegativeSolutionSatisfiesOptimalityConditions) {
   // Measurements from compliances with a negative entry (no physical arm): the unconstrained
   // solution is infeasible, so NNLS must hold that joint at 0 (rigid) and satisfy the KKT
   // conditions: zero gradient on the free joints, a non-negative one on the held joint.
-  JointVector compliance = kTrue.cwiseInverse();
+  JointVector compliance = test::kTrueStiffness.cwiseInverse();
   compliance(2) = -0.5 * compliance(2);
   Problem p;
   add_exact_records(p, compliance, MeasuredQuantity::kTranslation, 10, 12);
@@ -303,7 +301,7 @@ TEST(CalibrationMagnitudes, BoundIsAConstraintWithOptimalityConditions) {
   // conditions of the magnitude cost: zero gradient on the free joints, one pointing out of the
   // box (positive) on the held joint. Clamping the unconstrained solution would leave the free
   // joints off their optimum.
-  JointVector compliance = kTrue.cwiseInverse();
+  JointVector compliance = test::kTrueStiffness.cwiseInverse();
   compliance(2) = -0.5 * compliance(2);
   Problem p;
   add_exact_records(p, compliance, MeasuredQuantity::kMagnitude, 40, 14);

@@ -41,7 +41,7 @@ TEST(JointGroups, EachJointAloneIsTheDefault) {
   EXPECT_EQ(all.group_count, 1);
 }
 
-struct Refusal {
+struct GroupsRefusal {
   const char* text;
   GroupsError error;
   std::size_t position;
@@ -49,7 +49,7 @@ struct Refusal {
 };
 
 TEST(JointGroups, RefusalsNameWhatAndWhere) {
-  const Refusal refusals[] = {
+  const GroupsRefusal refusals[] = {
       {"", GroupsError::kEmpty, 0, 0},
       {"  ", GroupsError::kEmpty, 0, 0},
       {"1-3", GroupsError::kJointMissing, 3, 4},
@@ -64,7 +64,7 @@ TEST(JointGroups, RefusalsNameWhatAndWhere) {
       {"a", GroupsError::kBadJoint, 0, 0},
       {"123", GroupsError::kBadJoint, 0, 0},
   };
-  for (const Refusal& r : refusals) {
+  for (const GroupsRefusal& r : refusals) {
     JointGroups groups;
     groups.group_count = 42;  // must stay untouched on error
     const GroupsParse parse = parse_joint_groups(r.text, groups);

@@ -11,6 +11,11 @@
 
 namespace stiffis::calibration::test {
 
+/// Distinct joint stiffness values (N m/rad), of the order of real UR joints (wrist softer than
+/// shoulder): what the recovery and refusal tests generate their data with.
+inline const JointVector kTrueStiffness =
+    (JointVector() << 3.2e5, 2.6e5, 1.5e5, 4.5e4, 3.5e4, 2.4e4).finished();
+
 /// A posture, its load and the kernel's deflection.
 struct Sample {
   JointVector q_rad = JointVector::Zero();

@@ -1,27 +1,22 @@
 # The `stiffis` rule-file CLI: its shared helpers in-process, and the built binary end to end.
 set(cli_dir ${PROJECT_SOURCE_DIR}/hostsim/cli)
 
-stiffis_add_test(cli_args_csv_test args_csv_test.cpp ${cli_dir}/args.cpp ${cli_dir}/csv.cpp
-                 LIBS stiffis_hostio stiffis_ruleformat)
-target_include_directories(cli_args_csv_test PRIVATE ${cli_dir})
-
-# The checker, rule views and term shapes in-process, over Systems built in code.
-stiffis_add_test(cli_lint_test lint_test.cpp ${cli_dir}/args.cpp ${cli_dir}/lint/lint.cpp
+# One binary: the shared helpers, the checker, rule views and term shapes over Systems built in
+# code, the shared host file I/O (firmware/hostio: bounded reads, atomic replacement), the one
+# command-line parser of the three programs (firmware/hostio/command_line.h); and the built
+# programs end to end, compared with the engine in-process: `stiffis`, every program's file
+# safety (write errors, unbounded or odd input files, replacing an output file: symlinks,
+# modes, hard links), and `stiffis plan` (its trajectory read back with hostsim's own CSV
+# reader and checked by forward kinematics in-process, its report and summary, its refusals).
+stiffis_add_test(cli_test args_csv_test.cpp lint_test.cpp cli_binary_test.cpp hostio_test.cpp
+                 command_line_test.cpp file_safety_test.cpp cli_plan_test.cpp
+                 ${cli_dir}/args.cpp ${cli_dir}/csv.cpp ${cli_dir}/lint/lint.cpp
                  ${cli_dir}/lint/rule_view.cpp ${cli_dir}/lint/term_shape.cpp
-                 ${cli_dir}/lint/trend_spec.cpp LIBS stiffis_ruleformat stiffis_hostio)
-target_include_directories(cli_lint_test PRIVATE ${cli_dir})
-
-# The built binary end to end; compares with the engine in-process.
-stiffis_add_test(cli_binary_test cli_binary_test.cpp ${cli_dir}/args.cpp ${cli_dir}/csv.cpp
-                 LIBS stiffis_ruleformat stiffis_fuzzy stiffis_hostio)
-target_include_directories(cli_binary_test PRIVATE ${cli_dir})
-add_dependencies(cli_binary_test stiffis)
-
-# The shared host file I/O (firmware/hostio) in-process: bounded reads, atomic replacement.
-stiffis_add_test(cli_hostio_test hostio_test.cpp LIBS stiffis_hostio)
-
-# The one command-line parser of the three programs (firmware/hostio/command_line.h).
-stiffis_add_test(cli_command_line_test command_line_test.cpp LIBS stiffis_hostio)
+                 ${cli_dir}/lint/trend_spec.cpp
+                 LIBS stiffis_hostsim_core stiffis_stiffness stiffis_kinematics stiffis_ruleformat
+                      stiffis_fuzzy stiffis_hostio)
+target_include_directories(cli_test PRIVATE ${cli_dir})
+add_dependencies(cli_test stiffis stiffis-firmware)
 
 stiffis_shell_program(firmware stiffis-firmware)
 # stiffis-firmware's command line through that parser: both value spellings, and each usage
@@ -43,19 +38,3 @@ add_test(NAME cli_firmware_arguments
                             exit $fail]=]
                  ${firmware} ${PROJECT_SOURCE_DIR}/firmware/stiffis.conf)
 set_tests_properties(cli_firmware_arguments PROPERTIES LABELS unit)
-
-# Every program's file safety end to end: write errors, unbounded or odd input files, and
-# replacing an output file (symlinks, modes, hard links).
-stiffis_add_test(cli_file_safety_test file_safety_test.cpp)
-add_dependencies(cli_file_safety_test stiffis stiffis-firmware)
-if(CMAKE_CROSSCOMPILING)
-  target_compile_definitions(cli_file_safety_test PRIVATE STIFFIS_EMULATED=1)
-endif()
-
-# `stiffis plan` end to end: its trajectory read back with hostsim's own CSV reader and checked
-# by forward kinematics in-process, its report and summary, and its refusals.
-stiffis_add_test(cli_plan_test cli_plan_test.cpp ${cli_dir}/args.cpp ${cli_dir}/csv.cpp
-                 LIBS stiffis_hostsim_core stiffis_stiffness stiffis_kinematics stiffis_ruleformat
-                      stiffis_hostio)
-target_include_directories(cli_plan_test PRIVATE ${cli_dir})
-add_dependencies(cli_plan_test stiffis)

@@ -18,6 +18,7 @@
 #include <stiffis/ruleformat/ruleformat.h>
 #include "csv.h"
 #include "text_files.h"
+#include "tree_paths.h"
 
 namespace fs = std::filesystem;
 namespace cli = stiffis::cli;
@@ -25,12 +26,10 @@ namespace fuzzy = stiffis::fuzzy;
 
 namespace {
 
-const std::string kSource = STIFFIS_SOURCE_DIR;
-// STIFFIS_CLI_BINARY runs the tests against another build of the tool (e.g. an installed one).
-const std::string kBinary = std::getenv("STIFFIS_CLI_BINARY") != nullptr
-                                ? std::getenv("STIFFIS_CLI_BINARY")
-                                : std::string(STIFFIS_BINARY_DIR) + "/bin/stiffis";
-const std::string kShipped = kSource + "/rules/ur5e_stability.fcl";
+using stiffis::test::kShipped;
+using stiffis::test::kSource;
+using stiffis::test::kStiffis;
+using stiffis::test::scratch;
 const std::string kAsPrinted = kSource + "/rules/ur5e_stability_as_printed.fcl";
 const std::string kTrends = "stability:+stiffness,-deformation,-damping";
 
@@ -47,18 +46,12 @@ fs::path test_dir() {
   return dir;
 }
 
-// test_dir(), emptied: call once at the start of a test that writes files.
-fs::path scratch() {
-  fs::remove_all(test_dir());
-  return test_dir();
-}
-
 // Runs `stiffis ARGS` from the source directory, stdin from `input`.
 Outcome run_stiffis(const std::string& args, const std::string& input = "") {
   const fs::path dir = test_dir() / "run";
   fs::create_directories(dir);
   write_text(dir / "stdin", input);
-  const std::string command = "cd '" + kSource + "' && '" + kBinary + "' " + args + " <'" +
+  const std::string command = "cd '" + kSource + "' && '" + kStiffis + "' " + args + " <'" +
                               (dir / "stdin").string() + "' >'" + (dir / "stdout").string() +
                               "' 2>'" + (dir / "stderr").string() + "'";
   return stiffis::test::run_shell(command, dir);
@@ -285,8 +278,11 @@ TEST(CliEval, CsvRoundTripMatchesTheEngineBitForBit) {
     const double expected = evaluate_in_process(*s, v);
     EXPECT_EQ(reader.number(row, 4), expected) << "row " << n;  // %.17g round-trips exactly
     std::string flags;
+    // Appended piece by piece: g++ 12 reports a false -Wstringop-overflow for `"|" + string`
+    // inlined into this test when it shares a unity unit with the other cli tests.
     const auto add = [&](const char* word) {
-      flags += (flags.empty() ? "" : "|") + std::string(word);
+      if (!flags.empty()) flags += '|';
+      flags += word;
     };
     if (v[0] < 0 || v[0] > 1600) add("clamped:stiffness");
     if (v[1] < 0 || v[1] > 0.06) add("clamped:deformation");

@@ -22,6 +22,7 @@
 #include "csv.h"
 #include "sim/trajectory.h"
 #include "text_files.h"
+#include "tree_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -32,8 +33,9 @@ using stiffis::test::Outcome;
 using stiffis::test::read_text;
 using stiffis::test::write_text;
 
-const std::string kSource = STIFFIS_SOURCE_DIR;
-const std::string kBinary = std::string(STIFFIS_BINARY_DIR) + "/bin/stiffis";
+using stiffis::test::kSource;
+using stiffis::test::kStiffis;
+using stiffis::test::scratch;
 constexpr double kDeg = std::numbers::pi / 180.0;
 // Quick grids keep each run well under a second: 60 raster points 40 ms apart, 36 rotations;
 // under sanitizers (the program then runs about 30 times slower) 20 points and 12 rotations.
@@ -53,18 +55,9 @@ std::string raster_of(std::size_t points) {
          std::to_string(0.04 * static_cast<double>(points)) + " ";
 }
 
-fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(STIFFIS_BINARY_DIR) / "tests" / "cli_scratch" /
-                 (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 Outcome run_stiffis(const fs::path& dir, const std::string& args) {
   const std::string command =
-      "cd '" + dir.string() + "' && '" + kBinary + "' " + args + " </dev/null >stdout 2>stderr";
+      "cd '" + dir.string() + "' && '" + kStiffis + "' " + args + " </dev/null >stdout 2>stderr";
   return stiffis::test::run_shell(command, dir);
 }
 

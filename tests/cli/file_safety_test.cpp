@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "text_files.h"
+#include "tree_paths.h"
 
 namespace fs = std::filesystem;
 using stiffis::test::Outcome;
@@ -23,23 +24,10 @@ using stiffis::test::write_text;
 
 namespace {
 
-const std::string kSource = STIFFIS_SOURCE_DIR;
-const std::string kShipped = kSource + "/rules/ur5e_stability.fcl";
-
-std::string binary(const char* variable, const char* name) {
-  const char* other = std::getenv(variable);
-  return other != nullptr ? other : std::string(STIFFIS_BINARY_DIR) + "/bin/" + name;
-}
-
-// An empty scratch directory for the running test, under the build tree.
-fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(STIFFIS_BINARY_DIR) / "tests" / "file_safety_scratch" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using stiffis::test::kShipped;
+using stiffis::test::kSource;
+using stiffis::test::mode_of;
+using stiffis::test::scratch;
 
 // Runs the shell `command` in `dir` with $STIFFIS, $FIRMWARE and $SRC set; its stdout and
 // stderr are captured unless the command redirects them itself. An old build that reads
@@ -54,8 +42,8 @@ Outcome sh(const fs::path& dir, const std::string& command) {
       "ulimit -v 2000000; ";
 #endif
   const std::string line =
-      "cd '" + dir.string() + "' && export STIFFIS='" + binary("STIFFIS_CLI_BINARY", "stiffis") +
-      "' FIRMWARE='" + binary("STIFFIS_FIRMWARE_BINARY", "stiffis-firmware") + "' SRC='" + kSource +
+      "cd '" + dir.string() + "' && export STIFFIS='" + stiffis::test::kStiffis + "' FIRMWARE='" +
+      stiffis::test::program("STIFFIS_FIRMWARE_BINARY", "stiffis-firmware") + "' SRC='" + kSource +
       "' && (" + limits + "timeout 60 " + command + ") >.stdout 2>.stderr </dev/null";
   const int status = std::system(line.c_str());
   Outcome r;
@@ -72,12 +60,6 @@ void expect_fails(const fs::path& dir, const std::string& command, const std::st
   const Outcome r = sh(dir, command);
   EXPECT_EQ(r.exit_code, 1) << command;
   EXPECT_EQ(r.err, err) << command;
-}
-
-mode_t mode_of(const fs::path& p) {
-  struct stat st {};
-  EXPECT_EQ(::stat(p.c_str(), &st), 0) << p;
-  return st.st_mode & 07777;
 }
 
 std::string postures_csv(const char* header = "q1,q2,q3,q4,q5,q6") {

@@ -12,21 +12,16 @@
 #include "hostio/read_file.h"
 #include "hostio/replace_file.h"
 #include "text_files.h"
+#include "tree_paths.h"
 
 namespace fs = std::filesystem;
 namespace hostio = stiffis::hostio;
 
 namespace {
 
-fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(STIFFIS_BINARY_DIR) / "tests" / "hostio_scratch" / info->name();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
+using stiffis::test::mode_of;
 using stiffis::test::read_text;
+using stiffis::test::scratch;
 using stiffis::test::write_text;
 
 std::string read_error(const fs::path& p, const hostio::ReadLimit& limit) {
@@ -41,12 +36,6 @@ std::string replace_error(const fs::path& p, const std::string& contents) {
   std::string error;
   EXPECT_FALSE(hostio::replace_file(p.string(), contents, error)) << p;
   return error;
-}
-
-mode_t mode_of(const fs::path& p) {
-  struct stat st {};
-  EXPECT_EQ(::stat(p.c_str(), &st), 0);
-  return st.st_mode & 07777;
 }
 
 // Only the named entries are in `dir`: no temporary file is left behind.

@@ -3,12 +3,11 @@
 if(NOT TARGET stiffis_loop OR NOT TARGET stiffis-firmware)
   message(FATAL_ERROR "tests/firmware: stiffis_loop or stiffis-firmware is not built (firmware/loop)")
 endif()
-stiffis_add_test(firmware_config_test config_test.cpp LIBS stiffis_loop_base)
-stiffis_add_test(firmware_loop_test loop_test.cpp LIBS stiffis_loop)
-
-# KernelTimeMapper on the system's clocks and on scripted ones (clock steps either way, slews
-# within the threshold, the re-check period, preempted estimates).
-stiffis_add_test(firmware_kernel_time_mapper_test kernel_time_mapper_test.cpp LIBS stiffis_loop)
+# The config parser, the loop body and KernelTimeMapper on the system's clocks and on scripted
+# ones (clock steps either way, slews within the threshold, the re-check period, preempted
+# estimates).
+stiffis_add_test(firmware_test config_test.cpp loop_test.cpp kernel_time_mapper_test.cpp
+                 LIBS stiffis_loop)
 
 # The process itself, without a bus: --check accepts the shipped config and rules; a bad
 # config stops it with FILE:LINE and exit 1.

@@ -1,7 +1,5 @@
-stiffis_add_test(fuzzy_membership_test membership_test.cpp LIBS stiffis_fuzzy)
-stiffis_add_test(fuzzy_engine_test engine_test.cpp LIBS stiffis_fuzzy)
-stiffis_add_test(fuzzy_validate_test validate_test.cpp LIBS stiffis_fuzzy)
-
+# One binary for the double engine's tests (one unity unit: tests/CMakeLists.txt); the float
+# engine's test is a binary of its own, below, since its Scalar differs.
 # Differential test against fuzzylite 6.0 (Debian libfuzzylite-dev); its headers are not ours.
 # The anchor is required: without it the configure stops rather than drop the comparison.
 find_library(STIFFIS_FUZZYLITE_LIB fuzzylite)
@@ -11,11 +9,16 @@ if(NOT STIFFIS_FUZZYLITE_LIB OR NOT STIFFIS_FUZZYLITE_INCLUDE)
                       "${STIFFIS_FUZZYLITE_INCLUDE}): the differential tests need it "
                       "(apt-get install libfuzzylite-dev, or .ci/deps test)")
 endif()
-stiffis_add_test(fuzzy_differential_test differential_test.cpp LIBS stiffis_fuzzy
-                 ${STIFFIS_FUZZYLITE_LIB})
-target_include_directories(fuzzy_differential_test SYSTEM PRIVATE ${STIFFIS_FUZZYLITE_INCLUDE})
-stiffis_add_test(fuzzy_property_test property_test.cpp LIBS stiffis_fuzzy)
-stiffis_add_test(fuzzy_closed_form_test closed_form_test.cpp LIBS stiffis_fuzzy)
+# The golden test against Octave's fuzzy-logic-toolkit 0.4.6 reads its systems with the
+# rule-file reader (ruleformat); the goldens are committed (tests/fuzzy/octave/regenerate
+# rewrites them where Octave is installed; CI does not need it).
+stiffis_add_test(fuzzy_test membership_test.cpp engine_test.cpp validate_test.cpp
+                 differential_test.cpp property_test.cpp closed_form_test.cpp
+                 octave_golden_test.cpp
+                 LIBS stiffis_fuzzy stiffis_ruleformat ${STIFFIS_FUZZYLITE_LIB})
+target_include_directories(fuzzy_test SYSTEM PRIVATE ${STIFFIS_FUZZYLITE_INCLUDE})
+target_compile_definitions(fuzzy_test
+                           PRIVATE STIFFIS_OCTAVE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/octave/goldens")
 
 # The engine compiled with Scalar = float (a separate copy of the library, never mixed with the
 # double one): proves the single-precision build compiles warning-free and works.
@@ -28,9 +31,3 @@ target_include_directories(stiffis_fuzzy_float PUBLIC ${STIFFIS_FUZZY_DIR}/inclu
 target_link_libraries(stiffis_fuzzy_float PRIVATE stiffis_core_flags)
 target_compile_definitions(stiffis_fuzzy_float PUBLIC STIFFIS_FUZZY_SCALAR=float)
 stiffis_add_test(fuzzy_float_test float_test.cpp LIBS stiffis_fuzzy_float)
-
-# Golden test against Octave's fuzzy-logic-toolkit 0.4.6: the goldens are committed
-# (tests/fuzzy/octave/regenerate rewrites them where Octave is installed; CI does not need it).
-stiffis_add_test(fuzzy_octave_golden_test octave_golden_test.cpp LIBS stiffis_ruleformat)
-target_compile_definitions(fuzzy_octave_golden_test
-                           PRIVATE STIFFIS_OCTAVE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/octave/goldens")

@@ -32,7 +32,7 @@ namespace {
 using detail::LinearTerm;
 using detail::SampleGrid;
 
-struct Case {
+struct OutputCase {
   System system{};
   std::array<LinearTerm, kMaxTermsPerVariable> terms{};
   std::size_t count = 0;
@@ -42,7 +42,7 @@ struct Case {
 
 // A random output over [lo, hi] = [0, 1] or [-2, 3]: vertices on a coarse lattice (so that
 // they coincide with sample points and with each other), some outside the range.
-void random_case(std::mt19937_64& rng, Case& c) {
+void random_case(std::mt19937_64& rng, OutputCase& c) {
   std::uniform_int_distribution<int> pick(0, 99);
   const bool unit = pick(rng) < 50;
   c.lo = unit ? 0 : -2;
@@ -103,7 +103,7 @@ void random_case(std::mt19937_64& rng, Case& c) {
   }
 }
 
-Scalar implied_at(const Case& c, Scalar x) {
+Scalar implied_at(const OutputCase& c, Scalar x) {
   Scalar mu = 0;
   for (std::size_t t = 0; t < c.count; ++t) {
     mu = max_of(mu, apply_implication(c.implication, c.terms[t].level,
@@ -112,7 +112,7 @@ Scalar implied_at(const Case& c, Scalar x) {
   return mu;
 }
 
-SampleGrid grid_of(const Case& c, std::size_t n, SampleWeighting weighting) {
+SampleGrid grid_of(const OutputCase& c, std::size_t n, SampleWeighting weighting) {
   SampleGrid g;
   g.lo = c.lo;
   g.n = n;
@@ -127,7 +127,7 @@ SampleGrid grid_of(const Case& c, std::size_t n, SampleWeighting weighting) {
 }
 
 // The definition: every sample, in order, with the same grid expression as the engine.
-detail::SampleSums reference_sums(const Case& c, const SampleGrid& g) {
+detail::SampleSums reference_sums(const OutputCase& c, const SampleGrid& g) {
   detail::SampleSums s;
   for (std::size_t i = 0; i < g.n; ++i) {
     const Scalar x = g.lo + (static_cast<Scalar>(i) + g.offset) * g.step;
@@ -151,7 +151,7 @@ TEST(ClosedForm, SampledSumsAgreeWithEverySampleSummed) {
   const std::array<std::size_t, 5> counts = {2, 3, 101, 1000, 10001};
   int checked = 0, empty = 0;
   for (int k = 0; k < 400; ++k) {
-    Case c;
+    OutputCase c;
     random_case(rng, c);
     for (std::size_t n : counts) {
       for (SampleWeighting w :
@@ -198,7 +198,7 @@ TEST(ClosedForm, BreakpointIntegratorAgreesWithAlignedMidpointSums) {
   double worst = 0;
   // readme-tests: fast-strategies 400
   for (int k = 0; k < 400; ++k) {
-    Case c;
+    OutputCase c;
     random_case(rng, c);
     detail::AggregatedSet set;
     set.system = &c.system;
@@ -234,7 +234,7 @@ TEST(ExactTable, AgreesWithTheBreakpointIntegrator) {
   std::array<Scalar, kSampleCacheScalars> table{};
   int tabled = 0, too_big = 0, empty = 0, max_groups = 0;
   for (int k = 0; k < 400; ++k) {
-    Case c;
+    OutputCase c;
     random_case(rng, c);
     const OutputVariable& out = c.system.outputs[0];
     std::size_t groups = 0;
@@ -339,7 +339,7 @@ TEST(ExactTable, HandComputedCases) {
 // A grid whose samples sit exactly on vertical flanks: the formula's own value must be taken
 // there (a == b: 1 at a; b == c: 1 at c), not the line's limit.
 TEST(ClosedForm, SamplesOnVerticalFlanksTakeTheFormulaValue) {
-  Case c;
+  OutputCase c;
   c.lo = 0;
   c.hi = 1;
   OutputVariable& out = c.system.outputs[0];

@@ -144,14 +144,14 @@ const char* weighting_name(SampleWeighting w) {
   return w == SampleWeighting::kPoint ? "point" : "trapezoid";
 }
 
-struct Case {
+struct GoldenCase {
   const char* fis;             // relative to the source tree
   const char* golden;          // in STIFFIS_OCTAVE_GOLDEN_DIR
   std::size_t rows;            // as regenerate writes them: a missing or cut golden fails
   std::size_t min_empty_rows;  // rows where no rule fires, which the system was built to have
 };
 
-void check_system(const Case& c) {
+void check_system(const GoldenCase& c) {
   SCOPED_TRACE(c.golden);
   auto system = std::make_unique<System>();
   Diagnostic error;

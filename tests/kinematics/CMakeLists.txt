@@ -3,15 +3,9 @@
 # the closed-form UR inverse kinematics.
 find_package(orocos_kdl REQUIRED)
 
-stiffis_add_test(kinematics_kdl_differential_test kdl_differential_test.cpp
+# The closed-form UR IK test: FK round trips, singular postures, statuses, heap, and KDL's
+# numeric IK.
+stiffis_add_test(kinematics_test kdl_differential_test.cpp jacobian_test.cpp presets_test.cpp
+                 robot_file_test.cpp ur_inverse_kinematics_test.cpp
                  LIBS stiffis_kinematics ${orocos_kdl_LIBRARIES})
-target_include_directories(kinematics_kdl_differential_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-
-stiffis_add_test(kinematics_jacobian_test jacobian_test.cpp LIBS stiffis_kinematics)
-stiffis_add_test(kinematics_presets_test presets_test.cpp LIBS stiffis_kinematics)
-stiffis_add_test(kinematics_robot_file_test robot_file_test.cpp LIBS stiffis_kinematics)
-# Closed-form UR IK: FK round trips, singular postures, statuses, heap, and KDL's numeric IK.
-stiffis_add_test(kinematics_ur_inverse_kinematics_test ur_inverse_kinematics_test.cpp
-                 LIBS stiffis_kinematics ${orocos_kdl_LIBRARIES})
-target_include_directories(kinematics_ur_inverse_kinematics_test SYSTEM PRIVATE
-                           ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(kinematics_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

@@ -2,23 +2,15 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
 
-stiffis_add_test(ruleformat_fcl_test fcl_test.cpp LIBS stiffis_ruleformat)
-stiffis_add_test(ruleformat_fis_test fis_test.cpp LIBS stiffis_ruleformat)
-stiffis_add_test(ruleformat_malformed_test malformed_test.cpp LIBS stiffis_ruleformat)
-stiffis_add_test(ruleformat_fuzzylite_test fuzzylite_test.cpp LIBS stiffis_ruleformat
-                 PkgConfig::FUZZYLITE)
-stiffis_add_test(ruleformat_property_test property_test.cpp LIBS stiffis_ruleformat)
-stiffis_add_test(ruleformat_location_test location_test.cpp LIBS stiffis_ruleformat)
-stiffis_add_test(ruleformat_message_test message_test.cpp LIBS stiffis_ruleformat)
-# The <charconv>-free number text of builds without it (wasm), against <charconv>.
-stiffis_add_test(ruleformat_decimal_fallback_test decimal_fallback_test.cpp LIBS stiffis_ruleformat)
-# Every enum value through both formats' spelling tables, by value.
-stiffis_add_test(ruleformat_spelling_test spelling_test.cpp LIBS stiffis_ruleformat)
-# The caret excerpt of the host CLI's diagnostics (hostsim/cli/source_excerpt.cpp, no CLI deps).
-stiffis_add_test(ruleformat_excerpt_test excerpt_test.cpp
-                 ${PROJECT_SOURCE_DIR}/hostsim/cli/source_excerpt.cpp LIBS stiffis_fuzzy)
-target_include_directories(ruleformat_excerpt_test PRIVATE ${PROJECT_SOURCE_DIR}/hostsim/cli)
-# Units across a conversion, read back by the host CLI's own unit reader.
-stiffis_add_test(ruleformat_units_test units_test.cpp ${PROJECT_SOURCE_DIR}/hostsim/cli/plot/units.cpp
-                 LIBS stiffis_ruleformat)
-target_include_directories(ruleformat_units_test PRIVATE ${PROJECT_SOURCE_DIR}/hostsim/cli)
+stiffis_add_test(ruleformat_test fcl_test.cpp fis_test.cpp malformed_test.cpp fuzzylite_test.cpp
+                 property_test.cpp location_test.cpp message_test.cpp
+                 # the <charconv>-free number text of builds without it (wasm), against <charconv>
+                 decimal_fallback_test.cpp
+                 # every enum value through both formats' spelling tables, by value
+                 spelling_test.cpp
+                 # the caret excerpt of the host CLI's diagnostics (no CLI deps)
+                 excerpt_test.cpp ${PROJECT_SOURCE_DIR}/hostsim/cli/source_excerpt.cpp
+                 # units across a conversion, read back by the host CLI's own unit reader
+                 units_test.cpp ${PROJECT_SOURCE_DIR}/hostsim/cli/plot/units.cpp
+                 LIBS stiffis_ruleformat stiffis_fuzzy PkgConfig::FUZZYLITE)
+target_include_directories(ruleformat_test PRIVATE ${PROJECT_SOURCE_DIR}/hostsim/cli)

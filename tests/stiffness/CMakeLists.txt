@@ -1,17 +1,13 @@
 # The stiffness kernel: identities, definitions of every index, near-singular sweeps, input
 # rejection, the CCT against finite differences, zero heap (counting allocator and Eigen's own
 # runtime malloc check).
-stiffis_add_test(stiffness_kernel_test kernel_test.cpp LIBS stiffis_stiffness)
-target_include_directories(stiffness_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
-stiffis_add_test(stiffness_eigenvalues_test kernel_eigenvalues_test.cpp LIBS stiffis_stiffness)
-stiffis_add_test(stiffness_cct_test cct_test.cpp LIBS stiffis_stiffness)
-stiffis_add_test(stiffness_link_compliance_test link_compliance_test.cpp LIBS stiffis_stiffness)
-target_include_directories(stiffness_link_compliance_test PRIVATE
-  ${PROJECT_SOURCE_DIR}/tests/kinematics)
-target_include_directories(stiffness_cct_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
+stiffis_add_test(stiffness_test kernel_test.cpp kernel_eigenvalues_test.cpp cct_test.cpp
+                 link_compliance_test.cpp LIBS stiffis_stiffness)
+target_include_directories(stiffness_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
 
 # Eigen checks "no malloc" only in code compiled with EIGEN_RUNTIME_NO_MALLOC and assertions on,
-# so this test compiles the kernel's sources itself with both (whatever the build type).
+# so this test compiles the kernel's sources itself with both (whatever the build type): a
+# binary of its own, without the tests' precompiled header.
 set(kernel_sources)
 foreach(src robot_model ur_presets chain forward_kinematics ur_singularity robot_file)
   list(APPEND kernel_sources ${PROJECT_SOURCE_DIR}/lib/kinematics/src/${src}.cpp)
