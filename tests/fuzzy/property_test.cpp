@@ -175,8 +175,10 @@ void expect_finite_in_range_deterministic(bool extreme) {
   // The extreme ranges make the exact centroid's quadrature use its whole budget: fewer systems.
   // The sanitizer build looks for memory errors and undefined behaviour on the same paths, at
   // about 20 times the release build's cost per evaluation; a fifth of the systems keeps it to
-  // a minute of a CI run, and the release build checks the property on all of them.
-#ifdef STIFFIS_SANITIZED
+  // a minute of a CI run, and the release build checks the property on all of them. The same
+  // fifth under qemu-user (STIFFIS_EMULATED): all of them took 401 s of the aarch64 suite's
+  // 1,058 s there.
+#if defined(STIFFIS_SANITIZED) || defined(STIFFIS_EMULATED)
   const int systems = extreme ? 6 : 60;
 #else
   const int systems = extreme ? 24 : 300;

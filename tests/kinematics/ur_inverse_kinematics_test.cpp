@@ -42,8 +42,9 @@ namespace stiffis::kinematics {
 namespace {
 
 // Sanitized builds (unoptimised, instrumented: ~190x slower here) sample less: 2,000 postures per
-// preset took 8.9 s there, 500 take about 2 s.
-#ifdef STIFFIS_SANITIZED
+// preset took 8.9 s there, 500 take about 2 s. So do the emulated ones (qemu-user): the
+// round trip took 147 s of the aarch64 suite's 1,058 s with all 100,000.
+#if defined(STIFFIS_SANITIZED) || defined(STIFFIS_EMULATED)
 constexpr int kRoundTripPosturesPerPreset = 500;  // readme-tests: ur-inverse 500
 constexpr int kFewer = 10;                        // the other loops run a tenth
 #else
@@ -674,7 +675,7 @@ TEST(UrInverseKinematics, SolvingAllocatesNothing) {
 constexpr double kKdlEpsilon = 1e-12;  // readme-tests: ur-inverse 1e-12
 constexpr double kKdlMatch = 1e-7;     // readme-tests: ur-inverse 1e-7
 constexpr double kKdlMinConditioning = 1e-3;
-#ifdef STIFFIS_SANITIZED
+#if defined(STIFFIS_SANITIZED) || defined(STIFFIS_EMULATED)
 constexpr int kKdlPosesPerPreset = 5;
 #else
 constexpr int kKdlPosesPerPreset = 40;  // readme-tests: ur-inverse 40

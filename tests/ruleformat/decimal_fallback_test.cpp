@@ -53,9 +53,17 @@ void expect_same_parse(const std::string& text) {
   }
 }
 
+// Under qemu-user (STIFFIS_EMULATED) a fifth of the patterns: all of them took 52 s of the
+// aarch64 suite's 1,058 s; the x86-64 builds check every one.
+#ifdef STIFFIS_EMULATED
+constexpr int kRandomPatterns = 40000;  // readme-tests: decimal-text 40,000
+#else
+constexpr int kRandomPatterns = 200000;  // readme-tests: decimal-text 200,000
+#endif
+
 TEST(DecimalFallback, ShortestTextIsToCharsForRandomBitPatterns) {
   std::mt19937_64 random(20261222);
-  for (int i = 0; i < 200000; ++i) {  // readme-tests: decimal-text 200,000
+  for (int i = 0; i < kRandomPatterns; ++i) {
     const std::uint64_t bits = random();
     double v = 0;
     std::memcpy(&v, &bits, sizeof v);
