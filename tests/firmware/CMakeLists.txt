@@ -31,9 +31,12 @@ stiffis_add_vcan_test(firmware_vcan TIMING
 # Zero heap over the real socket path: the firmware's own receive and supervision threads on a
 # real CAN interface, every fault class on every input ID and a hot reload of other rules from
 # text, allocations counted process-wide. One binary, one sandbox boot; not timing-bound.
-add_executable(firmware_socket_path_heap_test socket_path_heap_test.cpp)
-target_link_libraries(firmware_socket_path_heap_test PRIVATE
-                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_test_main
-                      stiffis_loop_threads GTest::gtest stiffis_warnings stiffis_test_paths)
-stiffis_add_vcan_test(firmware_socket_path_heap
-                      COMMAND $<TARGET_FILE:firmware_socket_path_heap_test> TIMEOUT 300)
+# Not built in the cross builds, whose suites leave the vcan tests out (tests/transport).
+if(NOT CMAKE_CROSSCOMPILING)
+  add_executable(firmware_socket_path_heap_test socket_path_heap_test.cpp)
+  target_link_libraries(firmware_socket_path_heap_test PRIVATE
+                        "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_test_main
+                        stiffis_loop_threads GTest::gtest stiffis_warnings stiffis_test_paths)
+  stiffis_add_vcan_test(firmware_socket_path_heap
+                        COMMAND $<TARGET_FILE:firmware_socket_path_heap_test> TIMEOUT 300)
+endif()
