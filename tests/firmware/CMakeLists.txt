@@ -3,12 +3,11 @@
 if(NOT TARGET stiffis_loop OR NOT TARGET stiffis-firmware)
   message(FATAL_ERROR "tests/firmware: stiffis_loop or stiffis-firmware is not built (firmware/loop)")
 endif()
-stiffis_add_test(firmware_config_test config_test.cpp LIBS stiffis_loop_base)
-stiffis_add_test(firmware_loop_test loop_test.cpp LIBS stiffis_loop)
-
-# KernelTimeMapper on the system's clocks and on scripted ones (clock steps either way, slews
-# within the threshold, the re-check period, preempted estimates).
-stiffis_add_test(firmware_kernel_time_mapper_test kernel_time_mapper_test.cpp LIBS stiffis_loop)
+# The config parser, the loop body and KernelTimeMapper on the system's clocks and on scripted
+# ones (clock steps either way, slews within the threshold, the re-check period, preempted
+# estimates).
+stiffis_add_test(firmware_test config_test.cpp loop_test.cpp kernel_time_mapper_test.cpp
+                 LIBS stiffis_loop)
 
 # The process itself, without a bus: --check accepts the shipped config and rules; a bad
 # config stops it with FILE:LINE and exit 1.
@@ -32,9 +31,12 @@ stiffis_add_vcan_test(firmware_vcan TIMING
 # Zero heap over the real socket path: the firmware's own receive and supervision threads on a
 # real CAN interface, every fault class on every input ID and a hot reload of other rules from
 # text, allocations counted process-wide. One binary, one sandbox boot; not timing-bound.
-add_executable(firmware_socket_path_heap_test socket_path_heap_test.cpp)
-target_link_libraries(firmware_socket_path_heap_test PRIVATE
-                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_test_main
-                      stiffis_loop_threads GTest::gtest stiffis_warnings stiffis_test_paths)
-stiffis_add_vcan_test(firmware_socket_path_heap
-                      COMMAND $<TARGET_FILE:firmware_socket_path_heap_test> TIMEOUT 300)
+# Not built in the cross builds, whose suites leave the vcan tests out (tests/transport).
+if(NOT CMAKE_CROSSCOMPILING)
+  add_executable(firmware_socket_path_heap_test socket_path_heap_test.cpp)
+  target_link_libraries(firmware_socket_path_heap_test PRIVATE
+                        "$<LINK_LIBRARY:WHOLE_ARCHIVE,stiffis_test_support>" stiffis_test_main
+                        stiffis_loop_threads GTest::gtest stiffis_warnings stiffis_test_paths)
+  stiffis_add_vcan_test(firmware_socket_path_heap
+                        COMMAND $<TARGET_FILE:firmware_socket_path_heap_test> TIMEOUT 300)
+endif()
