@@ -69,12 +69,26 @@ endif()
 # libpng in hostsim/, GoogleTest in tests/), so a component pulls in only its own dependencies.
 # Bare metal (the mcu presets): one core, so node::SharedState's 64-bit atomics are made
 # indivisible by masking interrupts (firmware/mcu provides the __atomic_*_8 functions); the
-# node's four latency histograms cover 2^24 ns (16.8 ms) instead of all of uint64: 5 KiB each,
-# not 15.
+# node's four latency histograms cover 2^24 ns (16.8 ms) instead of all of uint64, in 32-bit
+# (saturating) buckets: 2.5 KiB each, not 15.
+# The fuzzy capacities are sized for the shipped rules (3 inputs x 3 terms, 27 rules, one output
+# sampled at 101 points: 3 x 112 padded samples cached) with room for a few more rules and terms,
+# not for the host's 64 rules: a bigger rule file is refused at load time, naming the limit.
+# The engine's centroid runs in one plain lane: the M4 has no SIMD for the vector extension.
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  add_compile_definitions(STIFFIS_NODE_ATOMICS_BY_IRQ_MASK STIFFIS_LATENCY_RANGE_BITS=24)
+  add_compile_definitions(
+    STIFFIS_FUZZY_SCALAR_LANES STIFFIS_NODE_ATOMICS_BY_IRQ_MASK STIFFIS_LATENCY_RANGE_BITS=24 STIFFIS_LATENCY_BUCKET_BITS=32
+    STIFFIS_FUZZY_MAX_OUTPUTS=1 STIFFIS_FUZZY_MAX_TERMS=5 STIFFIS_FUZZY_MAX_RULES=32
+    STIFFIS_FUZZY_MAX_RULE_BLOCKS=1 STIFFIS_FUZZY_MAX_POINTS=8 STIFFIS_FUZZY_SAMPLE_CACHE=336)
 endif()
 add_subdirectory(lib)
+# Bare metal builds for size (-Os), but the kernel's fixed-size Eigen arithmetic at -Os stays
+# out of line: at -O2 the float kernel took 6,005 instructions instead of 15,181 for +1.4 KiB of
+# flash (kinematics and stiffness). The engine at -O2 saved 531 for +7.9 KiB: it stays at -Os.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  target_compile_options(stiffis_kinematics PRIVATE -O2)
+  target_compile_options(stiffis_stiffness PRIVATE -O2)
+endif()
 # The wasm preset: the core, the lint and their C ABI for the `stiffis studio` page, nothing else
 # (a project that builds stiffis for the web as its sub-project gets the libraries only).
 if(CMAKE_SYSTEM_NAME STREQUAL "Emscripten" AND PROJECT_IS_TOP_LEVEL)
