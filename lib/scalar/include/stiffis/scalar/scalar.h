@@ -31,10 +31,12 @@ inline constexpr bool kSinglePrecision = std::is_same_v<Scalar, float>;
 /// A precision-dependent constant: `for_double` in the double build, exactly the value the double
 /// code was tuned and tested with, `for_float` in the float build.
 [[nodiscard]] constexpr Scalar by_precision(double for_double, float for_float) {
+  // Both branches cast: clang checks the discarded one too (-Wdouble-promotion in the double
+  // build, -Wimplicit-float-conversion in the float one); each cast is the identity where taken.
   if constexpr (kSinglePrecision) {
-    return for_float;
+    return static_cast<Scalar>(for_float);
   } else {
-    return static_cast<Scalar>(for_double);  // the identity: clang checks this discarded branch
+    return static_cast<Scalar>(for_double);
   }
 }
 
