@@ -33,7 +33,12 @@ else()
   # The goldens are the release build's numbers (g++ -O3). Another compiler or -O0 may round a
   # last digit differently, so the sanitizer build (clang, Debug) only runs the scenarios, for
   # ASan and UBSan, and does not compare.
-  if(STIFFIS_SANITIZE)
+  # A cross build (ARM Linux, under qemu-user) runs them too, without comparing: another libm.
+  # Named as a target, the program runs under CMAKE_CROSSCOMPILING_EMULATOR.
+  if(CMAKE_CROSSCOMPILING)
+    add_test(NAME mcu_goldens_run COMMAND stiffis-mcu-goldens)
+    set_tests_properties(mcu_goldens_run PROPERTIES LABELS unit)
+  elseif(STIFFIS_SANITIZE)
     add_test(NAME mcu_goldens_run COMMAND sh -c "\"$1\" >/dev/null" sh
                                           $<TARGET_FILE:stiffis-mcu-goldens>)
     set_tests_properties(mcu_goldens_run PROPERTIES LABELS unit)
